@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(underact VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(UNDERACT_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(UNDERACT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# Sources include each other from the top: "spec/robot_spec.h", "runtime/model/params.h".
+include_directories(${PROJECT_SOURCE_DIR})
+
+add_subdirectory(spec)
+add_subdirectory(runtime)
+
+if(UNDERACT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# underact quick start.
+#   ./run.sh main   set up, build (Release) and run the main job
+#   ./run.sh test   set up, build and run the whole test suite
+set -euo pipefail
+cd "$(dirname "$0")"
+job=${1:-main}
+build=${UNDERACT_BUILD_DIR:-build}
+
+# Set-up: install the Debian packages of debian-packages.txt that are missing.
+mapfile -t pkgs < <(grep -vE '^\s*(#|$)' debian-packages.txt)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  if [[ $(id -u) -eq 0 ]]; then
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  else
+    echo "underact needs these Debian packages; install them with:" >&2
+    echo "  sudo apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j "$(nproc)"
+
+case "$job" in
+  main)
+    # Until `underact reproduce` lands: the dynamics of the U-ARM at one state.
+    "$build/runtime/underact" eval robots/uarm2.yaml --q 0.3,0.7 --qd 1.1,-0.4
+    ;;
+  test)
+    ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+    ;;
+  *)
+    echo "usage: ./run.sh main|test" >&2
+    exit 2
+    ;;
+esac

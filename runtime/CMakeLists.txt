@@ -1,0 +1,12 @@
+# The runtime: no GiNaC here (design §1).
+add_library(underact_runtime STATIC
+  model/params.cc
+  model/numeric_model.cc
+  report/json.cc
+  cli/cli_error.cc
+  cli/eval_command.cc
+)
+target_link_libraries(underact_runtime PUBLIC underact_spec Eigen3::Eigen fmt::fmt)
+
+add_executable(underact cli/main.cc)
+target_link_libraries(underact PRIVATE underact_runtime CLI11::CLI11)

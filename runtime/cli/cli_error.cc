@@ -1,0 +1,37 @@
+#include "runtime/cli/cli_error.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+
+namespace underact::cli {
+
+std::vector<double> parse_number_list(const std::string& flag, const std::string& text,
+                                      int count) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(',', start);
+    std::string item = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const auto first = item.find_first_not_of(" \t");
+    const auto last = item.find_last_not_of(" \t");
+    item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
+    const char* b = item.data();
+    const char* e = item.data() + item.size();
+    if (b != e && *b == '+') ++b;
+    double v = 0.0;
+    auto [ptr, ec] = std::from_chars(b, e, v);
+    if (item.empty() || ec != std::errc() || ptr != e || !std::isfinite(v))
+      throw UsageError(fmt::format("{}: '{}' is not a finite number (in '{}')", flag, item, text));
+    values.push_back(v);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  if (count >= 0 && static_cast<int>(values.size()) != count)
+    throw UsageError(fmt::format("{}: expected {} comma-separated values, got {} ('{}')", flag,
+                                 count, values.size(), text));
+  return values;
+}
+
+}  // namespace underact::cli

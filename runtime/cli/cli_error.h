@@ -1,0 +1,22 @@
+// Errors of the command line: bad flags and bad values are exit code 2 (design §6).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace underact::cli {
+
+enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2 };
+
+/// A bad command-line value; the message names the flag.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses `a,b,c` given to `flag` into exactly `count` finite numbers (count < 0: any number).
+std::vector<double> parse_number_list(const std::string& flag, const std::string& text,
+                                      int count);
+
+}  // namespace underact::cli

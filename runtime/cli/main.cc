@@ -1,0 +1,47 @@
+// underact: the runtime's command line (design §6).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "runtime/cli/cli_error.h"
+#include "runtime/cli/eval_command.h"
+#include "spec/yaml_node.h"
+
+int main(int argc, char** argv) {
+  using namespace underact;
+  CLI::App app{"underact: simulate and control underactuated planar manipulators"};
+  app.require_subcommand(1);
+
+  cli::EvalOptions eval;
+  auto* eval_cmd = app.add_subcommand("eval", "Print M, b, x, J and Jdot*qd at one state as JSON");
+  eval_cmd->add_option("SPEC", eval.spec_path, "robot spec (YAML)")->required();
+  eval_cmd->add_option("--q", eval.q, "joint angles, rad: a,b,...")->required();
+  eval_cmd->add_option("--qd", eval.qd, "joint velocities, rad/s: a,b,...")->required();
+  eval_cmd->add_option("--backend", eval.backend, "numeric or generated (default: best available)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "underact: error: " << e.what() << "\n";
+    return cli::kExitBadInput;
+  }
+
+  try {
+    if (*eval_cmd) cli::run_eval(eval, std::cout);
+  } catch (const spec::SpecError& e) {
+    std::cerr << e.what() << "\n";
+    return cli::kExitBadInput;
+  } catch (const cli::UsageError& e) {
+    std::cerr << "underact: error: " << e.what() << "\n";
+    return cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "underact: failure: " << e.what() << "\n";
+    return cli::kExitFailure;
+  }
+  return cli::kExitOk;
+}

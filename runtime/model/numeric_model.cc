@@ -1,0 +1,157 @@
+#include "runtime/model/numeric_model.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace underact {
+
+NumericData::NumericData(int n_)
+    : n(n_),
+      theta(n_),
+      joint(2, n_ + 1),
+      com(2, n_),
+      omega(n_),
+      alpha(n_),
+      a_joint(2, n_ + 1),
+      a_com(2, n_),
+      force(2, n_ + 1),
+      moment(n_ + 1),
+      composite(static_cast<std::size_t>(n_)),
+      zero(Eigen::VectorXd::Zero(n_)) {}
+
+namespace {
+inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+inline Eigen::Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+inline Eigen::Vector2d perp(const Eigen::Vector2d& u) { return {-u.y(), u.x()}; }
+}  // namespace
+
+void forward_kinematics(const Params& p, NumericData& d, const VecRef& q) {
+  double theta = 0.0;
+  d.joint.col(0).setZero();
+  for (int i = 0; i < d.n; ++i) {
+    theta += q[i];
+    d.theta[i] = theta;
+    const Eigen::Vector2d u = unit(theta);
+    d.com.col(i) = d.joint.col(i) + p.com[i] * u;
+    d.joint.col(i + 1) = d.joint.col(i) + p.length[i] * u;
+  }
+}
+
+void inverse_dynamics(const Params& p, NumericData& d, const VecRef& q, const VecRef& qd,
+                      const VecRef& qdd, Eigen::Ref<Eigen::VectorXd> tau) {
+  const int n = d.n;
+  forward_kinematics(p, d, q);
+  // Forward pass: velocities and accelerations. The base accelerates at -g, which puts gravity
+  // into every link's inertial force (the usual Newton–Euler device).
+  double omega = 0.0, alpha = 0.0;
+  d.a_joint.col(0) = -p.gravity;
+  for (int i = 0; i < n; ++i) {
+    omega += qd[i];
+    alpha += qdd[i];
+    d.omega[i] = omega;
+    d.alpha[i] = alpha;
+    const Eigen::Vector2d u = unit(d.theta[i]);
+    const Eigen::Vector2d rate = alpha * perp(u) - omega * omega * u;  // d²u/dt²
+    d.a_com.col(i) = d.a_joint.col(i) + p.com[i] * rate;
+    d.a_joint.col(i + 1) = d.a_joint.col(i) + p.length[i] * rate;
+  }
+  // Backward pass: the force and moment that link i-1 exerts on link i at joint i.
+  d.force.col(n).setZero();
+  d.moment[n] = 0.0;
+  for (int i = n - 1; i >= 0; --i) {
+    const Eigen::Vector2d u = unit(d.theta[i]);
+    const Eigen::Vector2d f_inertial = p.mass[i] * d.a_com.col(i);
+    d.force.col(i) = f_inertial + d.force.col(i + 1);
+    d.moment[i] = p.inertia[i] * d.alpha[i] + cross(p.com[i] * u, f_inertial) +
+                  cross(p.length[i] * u, d.force.col(i + 1)) + d.moment[i + 1];
+    tau[i] = d.moment[i];
+  }
+}
+
+void bias(const Params& p, NumericData& d, const VecRef& q, const VecRef& qd,
+          Eigen::Ref<Eigen::VectorXd> b) {
+  inverse_dynamics(p, d, q, qd, d.zero, b);
+}
+
+void mass_matrix(const Params& p, NumericData& d, const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) {
+  const int n = d.n;
+  forward_kinematics(p, d, q);
+  // Planar spatial inertia of link k at the base origin, in coordinates (omega, vx, vy):
+  //   [[I + m|c|², -m c_y, m c_x], [-m c_y, m, 0], [m c_x, 0, m]],
+  // accumulated from the tip inwards into composite inertias of links i..n.
+  Eigen::Matrix3d acc = Eigen::Matrix3d::Zero();
+  for (int k = n - 1; k >= 0; --k) {
+    const double m = p.mass[k];
+    const double cx = d.com(0, k), cy = d.com(1, k);
+    Eigen::Matrix3d I;
+    I << p.inertia[k] + m * (cx * cx + cy * cy), -m * cy, m * cx,  //
+        -m * cy, m, 0.0,                                           //
+        m * cx, 0.0, m;
+    acc += I;
+    d.composite[static_cast<std::size_t>(k)] = acc;
+  }
+  // Motion subspace of joint i (a unit rotation about joint i's axis), seen at the origin:
+  // S_i = (1, p_iy, -p_ix). M_ij = S_i^T Ic_max(i,j) S_j.
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d Si(1.0, d.joint(1, i), -d.joint(0, i));
+    for (int j = i; j < n; ++j) {
+      const Eigen::Vector3d Sj(1.0, d.joint(1, j), -d.joint(0, j));
+      const double v = Si.dot(d.composite[static_cast<std::size_t>(j)] * Sj);
+      M(i, j) = v;
+      M(j, i) = v;
+    }
+  }
+}
+
+void tip(const Params& p, NumericData& d, const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) {
+  forward_kinematics(p, d, q);
+  x[0] = d.joint(0, d.n);
+  x[1] = d.joint(1, d.n);
+  x[2] = d.theta[d.n - 1];
+}
+
+void jacobian(const Params& p, NumericData& d, const VecRef& q, Eigen::Ref<Eigen::MatrixXd> J) {
+  forward_kinematics(p, d, q);
+  const Eigen::Vector2d t = d.joint.col(d.n);
+  for (int j = 0; j < d.n; ++j) {
+    // Rotating about joint j moves the tip along ẑ × (tip - p_j); phi turns one for one.
+    J(0, j) = -(t.y() - d.joint(1, j));
+    J(1, j) = t.x() - d.joint(0, j);
+    J(2, j) = 1.0;
+  }
+}
+
+void jacobian_dot_qd(const Params& p, NumericData& d, const VecRef& q, const VecRef& qd,
+                     Eigen::Ref<Eigen::VectorXd> a) {
+  forward_kinematics(p, d, q);
+  Eigen::Vector2d acc = Eigen::Vector2d::Zero();
+  double omega = 0.0;
+  for (int i = 0; i < d.n; ++i) {
+    omega += qd[i];
+    acc -= p.length[i] * omega * omega * unit(d.theta[i]);  // centripetal part of d²u/dt²
+  }
+  a[0] = acc.x();
+  a[1] = acc.y();
+  a[2] = 0.0;
+}
+
+Eigen::VectorXd forward_dynamics(const Params& p, NumericData& d, const VecRef& q,
+                                 const VecRef& qd, const VecRef& tau) {
+  Eigen::MatrixXd M(d.n, d.n);
+  Eigen::VectorXd b(d.n);
+  mass_matrix(p, d, q, M);
+  bias(p, d, q, qd, b);
+  return M.llt().solve(tau - b);
+}
+
+double total_energy(const Params& p, NumericData& d, const VecRef& q, const VecRef& qd) {
+  Eigen::MatrixXd M(d.n, d.n);
+  mass_matrix(p, d, q, M);
+  double potential = 0.0;
+  for (int i = 0; i < d.n; ++i) potential -= p.mass[i] * p.gravity.dot(d.com.col(i));
+  return 0.5 * qd.dot(M * qd) + potential;
+}
+
+}  // namespace underact

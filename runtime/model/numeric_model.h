@@ -1,0 +1,71 @@
+// Numeric reference model of a planar serial arm (any n), by recursive algorithms:
+// Newton–Euler for inverse dynamics and the bias b(q, qd), composite rigid bodies for M(q).
+// It is independent of the Lagrangian derivation of the generator, so the two witness each
+// other in the tests.
+//
+// Conventions (design §3): q1 is link 1's angle from the base x axis, q_i (i > 1) link i's
+// angle relative to link i-1; absolute angles theta_i = q_1 + ... + q_i. All vectors are in the
+// base frame. Task coordinates are the tip's (x, y, phi) with phi = theta_n.
+//
+// Every function takes the parameters (constant) and a workspace (scratch), Pinocchio style, and
+// allocates nothing once the workspace is built.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "runtime/model/params.h"
+
+namespace underact {
+
+/// Scratch space for the numeric model of an n-joint arm. Sized once, reused by every call.
+struct NumericData {
+  explicit NumericData(int n);
+  int n;
+  Eigen::VectorXd theta;     ///< absolute link angles (dim n)
+  Eigen::Matrix2Xd joint;    ///< joint positions; column n is the tip (2 x n+1)
+  Eigen::Matrix2Xd com;      ///< COM positions (2 x n)
+  Eigen::VectorXd omega;     ///< absolute angular velocities (dim n)
+  Eigen::VectorXd alpha;     ///< absolute angular accelerations (dim n)
+  Eigen::Matrix2Xd a_joint;  ///< joint accelerations, column n the tip (2 x n+1)
+  Eigen::Matrix2Xd a_com;    ///< COM accelerations (2 x n)
+  Eigen::Matrix2Xd force;    ///< force of link i-1 on link i at joint i (2 x n+1)
+  Eigen::VectorXd moment;    ///< moment of link i-1 on link i (dim n+1)
+  std::vector<Eigen::Matrix3d> composite;  ///< composite spatial inertia of links i..n, at the origin
+  Eigen::VectorXd zero;                    ///< n zeros (qdd of the bias), never written
+};
+
+using VecRef = Eigen::Ref<const Eigen::VectorXd>;
+
+/// Link angles and joint / COM positions: fills theta, joint, com.
+void forward_kinematics(const Params& p, NumericData& d, const VecRef& q);
+
+/// tau = M(q) qdd + b(q, qd), eq. (1), by recursive Newton–Euler. tau: dim n.
+void inverse_dynamics(const Params& p, NumericData& d, const VecRef& q, const VecRef& qd,
+                      const VecRef& qdd, Eigen::Ref<Eigen::VectorXd> tau);
+
+/// b(q, qd): Coriolis, centrifugal and gravity torques, eq. (1) (inverse dynamics at qdd = 0).
+void bias(const Params& p, NumericData& d, const VecRef& q, const VecRef& qd,
+          Eigen::Ref<Eigen::VectorXd> b);
+
+/// M(q), eq. (1), by the composite rigid body algorithm. M: n x n.
+void mass_matrix(const Params& p, NumericData& d, const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M);
+
+/// The tip's task coordinates (x, y, phi). x: dim 3.
+void tip(const Params& p, NumericData& d, const VecRef& q, Eigen::Ref<Eigen::VectorXd> x);
+
+/// J(q) with xd = J qd, eq. (7), for the task vector (x, y, phi). J: 3 x n.
+void jacobian(const Params& p, NumericData& d, const VecRef& q, Eigen::Ref<Eigen::MatrixXd> J);
+
+/// Jdot(q, qd) qd: the tip's acceleration at qdd = 0 (used in eq. (8)). a: dim 3.
+void jacobian_dot_qd(const Params& p, NumericData& d, const VecRef& q, const VecRef& qd,
+                     Eigen::Ref<Eigen::VectorXd> a);
+
+/// Forward dynamics qdd = M^-1 (tau - b), by a Cholesky solve (allocates; not for control loops).
+Eigen::VectorXd forward_dynamics(const Params& p, NumericData& d, const VecRef& q,
+                                 const VecRef& qd, const VecRef& tau);
+
+/// Kinetic plus potential energy (the potential is zero at the base's height).
+double total_energy(const Params& p, NumericData& d, const VecRef& q, const VecRef& qd);
+
+}  // namespace underact

@@ -1,0 +1,5 @@
+# The spec loader: linked by the generator and the runtime alike.
+add_library(underact_spec STATIC yaml_node.cc robot_spec.cc)
+target_link_libraries(underact_spec PUBLIC yaml-cpp fmt::fmt)
+# GCC 12 warns inside yaml-cpp 0.7's own inline headers (false positives at -O2).
+target_compile_options(underact_spec PRIVATE -Wno-dangling-pointer -Wno-maybe-uninitialized -Wno-restrict)

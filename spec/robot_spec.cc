@@ -1,0 +1,221 @@
+#include "spec/robot_spec.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+
+namespace underact::spec {
+
+const char* task_coordinate_name(int c) {
+  static const char* names[] = {"x", "y", "phi"};
+  return (c >= 0 && c < 3) ? names[c] : "?";
+}
+
+int RobotSpec::actuated_count() const {
+  return static_cast<int>(std::count_if(joints.begin(), joints.end(),
+                                        [](const JointSpec& j) { return j.actuated; }));
+}
+
+std::vector<int> RobotSpec::actuated_joints() const {
+  std::vector<int> a;
+  for (int i = 0; i < dof(); ++i)
+    if (joints[i].actuated) a.push_back(i);
+  return a;
+}
+
+std::vector<int> RobotSpec::passive_joints() const {
+  std::vector<int> p;
+  for (int i = 0; i < dof(); ++i)
+    if (!joints[i].actuated) p.push_back(i);
+  return p;
+}
+
+std::vector<int> RobotSpec::driving_joints() const {
+  std::vector<int> d;
+  for (int i : actuated_joints())
+    if (std::find(controlled.begin(), controlled.end(), i) == controlled.end()) d.push_back(i);
+  return d;
+}
+
+namespace {
+
+double positive(const Node& n) {
+  const double v = n.as_double();
+  if (!(v > 0.0)) n.fail(fmt::format("must be positive, got {}", n.describe()));
+  return v;
+}
+
+double non_negative(const Node& n) {
+  const double v = n.as_double();
+  if (v < 0.0) n.fail(fmt::format("must not be negative, got {}", n.describe()));
+  return v;
+}
+
+LinkSpec read_link(const Node& n) {
+  n.expect_map({"mass", "inertia", "length", "com"}, {});
+  LinkSpec l;
+  l.mass = positive(n["mass"]);
+  l.inertia = positive(n["inertia"]);
+  l.length = positive(n["length"]);
+  l.com = non_negative(n["com"]);
+  return l;
+}
+
+JointSpec read_joint(const Node& n) {
+  n.expect_map({"name", "actuated", "link"}, {"torque_limit", "friction"});
+  JointSpec j;
+  const Node name = n["name"];
+  j.name = name.as_string();
+  if (j.name.empty()) name.fail("must not be empty");
+  j.actuated = n["actuated"].as_bool();
+  if (n.has("torque_limit")) {
+    const Node t = n["torque_limit"];
+    if (!j.actuated) t.fail_at_key("a passive joint has no actuator, so no torque limit");
+    j.torque_limit = positive(t);
+  }
+  if (n.has("friction")) {
+    const Node f = n["friction"];
+    f.expect_map({}, {"viscous", "coulomb"});
+    if (f.has("viscous")) j.friction.viscous = non_negative(f["viscous"]);
+    if (f.has("coulomb")) j.friction.coulomb = non_negative(f["coulomb"]);
+  }
+  j.link = read_link(n["link"]);
+  return j;
+}
+
+int joint_index(const RobotSpec& spec, const Node& n) {
+  const std::string name = n.as_string();
+  for (int i = 0; i < spec.dof(); ++i)
+    if (spec.joints[i].name == name) return i;
+  n.fail(fmt::format("'{}' is not a joint of this robot", name));
+}
+
+// q_c, eq. (4) and (18): by default the r - p actuated joints nearest the base, then every
+// passive joint, so that q_d (eq. (5)) holds p actuated joints and M_pd can be inverted.
+std::vector<int> read_controlled(const RobotSpec& spec, const Node* n) {
+  const int r = spec.actuated_count();
+  const int p = spec.passive_count();
+  std::vector<int> qc;
+  if (!n) {
+    for (int i : spec.actuated_joints())
+      if (static_cast<int>(qc.size()) < r - p) qc.push_back(i);
+    for (int i : spec.passive_joints()) qc.push_back(i);
+    return qc;
+  }
+  n->expect_sequence();
+  if (n->size() != r)
+    n->fail(fmt::format("must list r = {} joints (one per actuator), got {}", r, n->size()));
+  for (int k = 0; k < n->size(); ++k) {
+    const Node e = n->at(k);
+    const int i = joint_index(spec, e);
+    if (std::find(qc.begin(), qc.end(), i) != qc.end())
+      e.fail(fmt::format("joint '{}' is listed twice", spec.joints[i].name));
+    qc.push_back(i);
+  }
+  for (int i : spec.passive_joints())
+    if (std::find(qc.begin(), qc.end(), i) == qc.end())
+      n->fail(fmt::format("must contain every passive joint; '{}' is missing",
+                          spec.joints[i].name));
+  return qc;
+}
+
+// x_a of eq. (23): r of the first n task coordinates (x, y, phi); by default the first r.
+std::vector<int> read_cartesian(const RobotSpec& spec, const Node* n) {
+  const int r = spec.actuated_count();
+  std::vector<int> xa;
+  if (!n) {
+    if (spec.dof() <= 3)
+      for (int c = 0; c < r; ++c) xa.push_back(c);
+    return xa;
+  }
+  if (spec.dof() > 3)
+    n->fail_at_key(fmt::format(
+        "the Cartesian law needs n <= 3 task coordinates (x, y, phi), this robot has n = {}",
+        spec.dof()));
+  n->expect_sequence();
+  if (n->size() != r)
+    n->fail(fmt::format("must list r = {} task coordinates (one per actuator), got {}", r,
+                        n->size()));
+  for (int k = 0; k < n->size(); ++k) {
+    const Node e = n->at(k);
+    const std::string s = e.as_string();
+    int c = -1;
+    for (int t = 0; t < spec.dof(); ++t)
+      if (s == task_coordinate_name(t)) c = t;
+    if (c < 0) {
+      std::string allowed;
+      for (int t = 0; t < spec.dof(); ++t)
+        allowed += fmt::format("{}{}", t ? ", " : "", task_coordinate_name(t));
+      e.fail(fmt::format("'{}' is not a task coordinate of an n = {} arm (one of: {})", s,
+                         spec.dof(), allowed));
+    }
+    if (std::find(xa.begin(), xa.end(), c) != xa.end())
+      e.fail(fmt::format("'{}' is listed twice", s));
+    xa.push_back(c);
+  }
+  return xa;
+}
+
+}  // namespace
+
+RobotSpec read_robot_spec(const Node& root) {
+  root.expect_map({"name", "joints"}, {"gravity", "control"});
+  RobotSpec spec;
+  spec.file = root.file();
+
+  const Node name = root["name"];
+  spec.name = name.as_string();
+  static const std::regex kName("[a-z][a-z0-9_]*");
+  if (!std::regex_match(spec.name, kName))
+    name.fail(fmt::format("must match [a-z][a-z0-9_]* (it is a C prefix), got {}",
+                          name.describe()));
+
+  if (root.has("gravity")) {
+    const Node g = root["gravity"];
+    g.expect_sequence(2);
+    spec.gravity = {g.at(0).as_double(), g.at(1).as_double()};
+  }
+
+  const Node joints = root["joints"];
+  joints.expect_sequence();
+  for (int i = 0; i < joints.size(); ++i) {
+    const Node jn = joints.at(i);
+    JointSpec j = read_joint(jn);
+    for (const auto& other : spec.joints)
+      if (other.name == j.name)
+        jn["name"].fail(fmt::format("duplicate joint name '{}'", j.name));
+    spec.joints.push_back(std::move(j));
+  }
+  if (spec.dof() < 2)
+    joints.fail(fmt::format("an underactuated arm needs n >= 2 joints, got {}", spec.dof()));
+  const int r = spec.actuated_count();
+  const int p = spec.passive_count();
+  if (r < p)
+    joints.fail(fmt::format(
+        "fewer actuated than passive joints (r = {}, p = {}): r >= p is needed to control the "
+        "passive joints (Arai and Tachi, 1991)",
+        r, p));
+
+  std::optional<Node> controlled, cartesian;
+  if (root.has("control")) {
+    const Node c = root["control"];
+    c.expect_map({}, {"controlled", "cartesian"});
+    if (c.has("controlled")) controlled = c["controlled"];
+    if (c.has("cartesian")) cartesian = c["cartesian"];
+  }
+  spec.controlled = read_controlled(spec, controlled ? &*controlled : nullptr);
+  spec.cartesian = read_cartesian(spec, cartesian ? &*cartesian : nullptr);
+  return spec;
+}
+
+RobotSpec parse_robot_spec(const std::string& yaml, const std::string& file) {
+  return read_robot_spec(parse_yaml(yaml, file));
+}
+
+RobotSpec load_robot_spec(const std::string& path) {
+  return read_robot_spec(load_yaml_file(path));
+}
+
+}  // namespace underact::spec

@@ -1,0 +1,70 @@
+// Robot spec: a planar serial arm with actuated and passive (braked) revolute joints
+// (design §3). Loaded from YAML and validated; every error is a SpecError naming the file,
+// line, column, key and value.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spec/yaml_node.h"
+
+namespace underact::spec {
+
+/// Link i: mass m_i, inertia I_i about its centre of mass, length l_i, COM distance l_ci.
+struct LinkSpec {
+  double mass = 0.0;     ///< kg
+  double inertia = 0.0;  ///< kg·m², about the COM, about the plane's normal
+  double length = 0.0;   ///< m, joint axis to the next joint (last link: to the tip)
+  double com = 0.0;      ///< m, joint axis to the COM along the link
+};
+
+/// Joint friction of the plant (the controllers do not know it).
+struct FrictionSpec {
+  double viscous = 0.0;  ///< N·m·s/rad
+  double coulomb = 0.0;  ///< N·m
+};
+
+struct JointSpec {
+  std::string name;
+  bool actuated = true;
+  std::optional<double> torque_limit;  ///< N·m; actuated joints only
+  FrictionSpec friction;
+  LinkSpec link;
+};
+
+/// Task coordinates of the tip, in the order of the task vector (x, y, phi).
+enum TaskCoordinate : int { kTaskX = 0, kTaskY = 1, kTaskPhi = 2 };
+const char* task_coordinate_name(int c);
+
+struct RobotSpec {
+  std::string file;  ///< where it was loaded from (for messages)
+  std::string name;  ///< [a-z][a-z0-9_]*: the C prefix of generated code
+  std::array<double, 2> gravity{0.0, -9.81};  ///< m/s² in the base frame
+  std::vector<JointSpec> joints;              ///< base to tip
+  /// q_c of eq. (18): the r joint indices controlled first, in the order of qc_dd.
+  std::vector<int> controlled;
+  /// x_a of eq. (23): r indices into (x, y, phi); empty when n > 3 (no Cartesian law).
+  std::vector<int> cartesian;
+
+  int dof() const { return static_cast<int>(joints.size()); }
+  int actuated_count() const;
+  int passive_count() const { return dof() - actuated_count(); }
+  /// Indices of the actuated joints (q_a of eq. (2)), in spec order.
+  std::vector<int> actuated_joints() const;
+  /// Indices of the passive joints (q_p of eq. (2)), in spec order.
+  std::vector<int> passive_joints() const;
+  /// q_d of eq. (5): the actuated joints not in q_c, in spec order (p of them).
+  std::vector<int> driving_joints() const;
+  bool has_cartesian() const { return !cartesian.empty(); }
+};
+
+/// Loads and validates a robot spec file. Throws SpecError on any problem.
+RobotSpec load_robot_spec(const std::string& path);
+/// Validates a robot spec given as YAML text; `file` names it in messages.
+RobotSpec parse_robot_spec(const std::string& yaml, const std::string& file);
+/// Validates an already-parsed document (the root node).
+RobotSpec read_robot_spec(const Node& root);
+
+}  // namespace underact::spec

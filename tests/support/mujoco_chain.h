@@ -1,0 +1,40 @@
+// The same planar chain as an MJCF model in MuJoCo, an independent multibody engine.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "runtime/model/params.h"
+
+namespace underact::testing {
+
+/// MJCF text for a planar chain of hinge joints about z. The spec's inertia is about the COM,
+/// which is what MJCF's <inertial> takes; the x and y moments do not enter planar motion and
+/// are set to keep MuJoCo's triangle inequality.
+std::string mjcf_chain(const Params& p);
+
+/// An mjModel/mjData pair for a chain; loads through a temporary file.
+class MujocoChain {
+ public:
+  explicit MujocoChain(const Params& p);
+  ~MujocoChain();
+  MujocoChain(const MujocoChain&) = delete;
+  MujocoChain& operator=(const MujocoChain&) = delete;
+
+  /// Runs MuJoCo's forward computations at (q, qd): mass matrix and bias forces.
+  void evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+  Eigen::MatrixXd mass_matrix() const;  ///< mj_fullM of qM
+  Eigen::VectorXd bias() const;         ///< qfrc_bias: Coriolis, centrifugal and gravity
+
+  mjModel* model() const { return m_; }
+  mjData* data() const { return d_; }
+
+ private:
+  mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+};
+
+}  // namespace underact::testing

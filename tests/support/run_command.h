@@ -1,0 +1,21 @@
+// Running the command-line programs from tests: exit code, stdout and stderr.
+#pragma once
+
+#include <string>
+
+namespace underact::testing {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+/// Runs `command` through /bin/sh and captures its output.
+CommandResult run_command(const std::string& command);
+
+/// A new empty temporary folder.
+std::string temp_dir();
+void write_file(const std::string& path, const std::string& text);
+std::string read_file(const std::string& path);
+
+}  // namespace underact::testing
