@@ -2,6 +2,9 @@
 add_library(underact_runtime STATIC
   model/params.cc
   model/numeric_model.cc
+  model/partition.cc
+  model/torque_laws.cc
+  model/arm_model.cc
   report/json.cc
   cli/cli_error.cc
   cli/eval_command.cc

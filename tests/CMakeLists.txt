@@ -14,6 +14,8 @@ target_link_libraries(underact_test_main PUBLIC Catch2::Catch2)
 
 # Shared test helpers: random arms, MuJoCo chains, running the programs.
 add_library(underact_test_support STATIC support/mujoco_chain.cc support/run_command.cc)
+# Interposes the allocator: link it (as an object) into binaries that count heap calls.
+add_library(underact_heap_counter OBJECT support/heap_counter.cc)
 target_link_libraries(underact_test_support PUBLIC underact_runtime underact_mujoco fmt::fmt)
 
 # One executable per folder of units; each registers its Catch2 cases with ctest.
@@ -27,9 +29,13 @@ function(underact_add_test NAME)
   catch_discover_tests(${NAME})
 endfunction()
 
+underact_add_test(test_support SOURCES support/heap_counter_test.cc
+  $<TARGET_OBJECTS:underact_heap_counter> LIBS Eigen3::Eigen)
 underact_add_test(test_spec SOURCES spec/robot_spec_test.cc spec/robot_spec_fuzz_test.cc LIBS underact_spec)
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
+          runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
+          $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)

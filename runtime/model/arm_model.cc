@@ -1,0 +1,81 @@
+#include "runtime/model/arm_model.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "runtime/model/numeric_model.h"
+#include "runtime/model/torque_laws.h"
+
+namespace underact {
+
+namespace {
+
+class NumericArmModel final : public ArmModel {
+ public:
+  NumericArmModel(Partition part, Params params)
+      : ArmModel(std::move(part), std::move(params)), laws_(partition_) {}
+
+  void set_params(const Params& p) override {
+    if (p.dof() != dof()) throw std::invalid_argument("set_params: wrong number of joints");
+    params_.mass = p.mass;  // same sizes: Eigen copies without allocating
+    params_.inertia = p.inertia;
+    params_.length = p.length;
+    params_.com = p.com;
+    params_.gravity = p.gravity;
+  }
+  const char* backend() const override { return "numeric"; }
+
+  void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) override {
+    underact::mass_matrix(params_, laws_.model, q, M);
+  }
+  void bias(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> b) override {
+    underact::bias(params_, laws_.model, q, qd, b);
+  }
+  void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) override {
+    underact::tip(params_, laws_.model, q, x);
+  }
+  void jacobian(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> J) override {
+    underact::jacobian(params_, laws_.model, q, J);
+  }
+  void jacobian_dot_qd(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> a) override {
+    underact::jacobian_dot_qd(params_, laws_.model, q, qd, a);
+  }
+  int joint_torque(const VecRef& q, const VecRef& qd, const VecRef& qc_dd,
+                   Eigen::Ref<Eigen::VectorXd> tau_a) override {
+    return underact::joint_torque(params_, partition_, laws_, q, qd, qc_dd, tau_a);
+  }
+  int braked_torque(const VecRef& q, const VecRef& qd, const VecRef& qa_dd,
+                    Eigen::Ref<Eigen::VectorXd> tau_a) override {
+    return underact::braked_torque(params_, partition_, laws_, q, qd, qa_dd, tau_a);
+  }
+  int cartesian_torque(const VecRef& q, const VecRef& qd, const VecRef& xa_dd,
+                       Eigen::Ref<Eigen::VectorXd> tau_a) override {
+    if (!partition_.has_cartesian())
+      throw std::logic_error("cartesian_torque: this robot has no Cartesian law (n > 3)");
+    return underact::cartesian_torque(params_, partition_, laws_, q, qd, xa_dd, tau_a);
+  }
+
+ private:
+  TorqueLawData laws_;
+};
+
+}  // namespace
+
+std::unique_ptr<ArmModel> make_numeric_model(const spec::RobotSpec& spec, const Params& params) {
+  if (params.dof() != spec.dof())
+    throw std::invalid_argument(fmt::format("parameters for {} joints given to a {}-joint spec",
+                                            params.dof(), spec.dof()));
+  return std::make_unique<NumericArmModel>(Partition::from_spec(spec), params);
+}
+
+std::unique_ptr<ArmModel> make_model(const spec::RobotSpec& spec, const Params& params,
+                                     Backend backend) {
+  // The generated backend is registered by the generator issue (compiled-in robots).
+  if (backend == Backend::generated)
+    throw std::invalid_argument(
+        fmt::format("no generated kernels are compiled in for robot '{}'", spec.name));
+  return make_numeric_model(spec, params);
+}
+
+}  // namespace underact

@@ -1,0 +1,62 @@
+// The model concept of the runtime: one arm's dynamics, kinematics and torque laws with one set
+// of parameters, behind one interface whether it is computed by the numeric reference model or
+// by the generated kernels of a compiled-in robot. The plant holds one with the true parameters,
+// a controller one with its estimate. No method allocates.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "runtime/model/params.h"
+#include "runtime/model/partition.h"
+
+namespace underact {
+
+using VecRef = Eigen::Ref<const Eigen::VectorXd>;
+
+class ArmModel {
+ public:
+  virtual ~ArmModel() = default;
+
+  int dof() const { return partition_.n; }
+  const Partition& partition() const { return partition_; }
+  const Params& params() const { return params_; }
+  /// Replaces the parameters (same n); copies into storage sized at construction.
+  virtual void set_params(const Params& p) = 0;
+  /// "numeric" or "generated".
+  virtual const char* backend() const = 0;
+
+  virtual void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) = 0;    ///< eq. (1)
+  virtual void bias(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> b) = 0;
+  virtual void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) = 0;            ///< (x, y, phi)
+  virtual void jacobian(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> J) = 0;       ///< 3 x n, eq. (7)
+  virtual void jacobian_dot_qd(const VecRef& q, const VecRef& qd,
+                               Eigen::Ref<Eigen::VectorXd> a) = 0;                 ///< 3
+  /// eq. (20); qc_dd in the order of partition().controlled. Returns 0, or 1 if M_pd is singular.
+  virtual int joint_torque(const VecRef& q, const VecRef& qd, const VecRef& qc_dd,
+                           Eigen::Ref<Eigen::VectorXd> tau_a) = 0;
+  /// eq. (21), passive joints locked; qa_dd in the order of partition().actuated.
+  virtual int braked_torque(const VecRef& q, const VecRef& qd, const VecRef& qa_dd,
+                            Eigen::Ref<Eigen::VectorXd> tau_a) = 0;
+  /// eq. (12); xa_dd in the order of partition().cartesian. Returns 1 if J or M_p K_p is singular.
+  virtual int cartesian_torque(const VecRef& q, const VecRef& qd, const VecRef& xa_dd,
+                               Eigen::Ref<Eigen::VectorXd> tau_a) = 0;
+
+ protected:
+  ArmModel(Partition part, Params params) : partition_(std::move(part)), params_(std::move(params)) {}
+  Partition partition_;
+  Params params_;
+};
+
+/// The numeric reference backend (any spec).
+std::unique_ptr<ArmModel> make_numeric_model(const spec::RobotSpec& spec, const Params& params);
+
+enum class Backend { best, numeric, generated };
+
+/// The generated backend where the spec's robot is compiled in (by name, and with the same
+/// joints and partition), else the numeric one; `generated` throws if it is not available.
+std::unique_ptr<ArmModel> make_model(const spec::RobotSpec& spec, const Params& params,
+                                     Backend backend = Backend::best);
+
+}  // namespace underact

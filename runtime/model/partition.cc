@@ -1,0 +1,22 @@
+#include "runtime/model/partition.h"
+
+#include <algorithm>
+
+namespace underact {
+
+Partition Partition::from_spec(const spec::RobotSpec& spec) {
+  Partition part;
+  part.n = spec.dof();
+  part.actuated = spec.actuated_joints();
+  part.passive = spec.passive_joints();
+  part.controlled = spec.controlled;
+  part.driving = spec.driving_joints();
+  part.cartesian = spec.cartesian;
+  if (part.has_cartesian())
+    for (int c = 0; c < part.n; ++c)
+      if (std::find(part.cartesian.begin(), part.cartesian.end(), c) == part.cartesian.end())
+        part.cartesian_passive.push_back(c);
+  return part;
+}
+
+}  // namespace underact

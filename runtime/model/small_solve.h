@@ -1,0 +1,42 @@
+// Solving small dense systems in place, with the singularity test that the generated kernels
+// use too: Gaussian elimination with partial pivoting; the matrix is singular when a pivot's
+// magnitude is at most kSingularTolerance times a scale that the caller gives (the size of the
+// matrix's entries). Allocation-free.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace underact {
+
+inline constexpr double kSingularTolerance = 1e-12;
+
+/// Solves A X = B for X, overwriting B with X and destroying A (k x k, B k x m).
+/// Returns false, leaving B unspecified, if A is singular relative to `scale`.
+template <typename MatA, typename MatB>
+bool solve_in_place(MatA& A, MatB& B, double scale) {
+  const Eigen::Index k = A.rows();
+  const double tol = kSingularTolerance * scale;
+  for (Eigen::Index c = 0; c < k; ++c) {
+    Eigen::Index piv = c;
+    for (Eigen::Index i = c + 1; i < k; ++i)
+      if (std::abs(A(i, c)) > std::abs(A(piv, c))) piv = i;
+    if (!(std::abs(A(piv, c)) > tol)) return false;
+    if (piv != c) {
+      A.row(c).swap(A.row(piv));
+      B.row(c).swap(B.row(piv));
+    }
+    for (Eigen::Index i = c + 1; i < k; ++i) {
+      const double f = A(i, c) / A(c, c);
+      A.row(i).tail(k - c - 1) -= f * A.row(c).tail(k - c - 1);
+      B.row(i) -= f * B.row(c);
+    }
+  }
+  for (Eigen::Index c = k - 1; c >= 0; --c) {
+    B.row(c) /= A(c, c);
+    for (Eigen::Index i = 0; i < c; ++i) B.row(i) -= A(i, c) * B.row(c);
+  }
+  return true;
+}
+
+}  // namespace underact

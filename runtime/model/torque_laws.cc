@@ -1,0 +1,129 @@
+#include "runtime/model/torque_laws.h"
+
+#include "runtime/model/small_solve.h"
+
+namespace underact {
+
+TorqueLawData::TorqueLawData(const Partition& part)
+    : model(part.n),
+      M(part.n, part.n),
+      J(3, part.n),
+      K(part.n, part.n),
+      Jn(part.n, part.n),
+      b(part.n),
+      qd_locked(part.n),
+      a(3),
+      rhs(part.n),
+      xdd(part.n),
+      A(part.p(), part.p()),
+      B(part.p(), part.r() + 1),
+      MaKp(part.r(), part.p()) {}
+
+namespace {
+double max_abs(const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  return m.size() ? m.cwiseAbs().maxCoeff() : 0.0;
+}
+}  // namespace
+
+int joint_torque(const Params& prm, const Partition& part, TorqueLawData& d, const VecRef& q,
+                 const VecRef& qd, const VecRef& qc_dd, Eigen::Ref<Eigen::VectorXd> tau_a) {
+  const int r = part.r(), p = part.p();
+  mass_matrix(prm, d.model, q, d.M);
+  bias(prm, d.model, q, qd, d.b);
+  // Second line of eq. (5): M_pd qd_dd = -(M_pc qc_dd + b_p), eq. (17). Solve for qd_dd.
+  for (int i = 0; i < p; ++i) {
+    const int row = part.passive[i];
+    double s = d.b[row];
+    for (int k = 0; k < r; ++k) s += d.M(row, part.controlled[k]) * qc_dd[k];
+    d.B(i, 0) = -s;
+    for (int j = 0; j < p; ++j) d.A(i, j) = d.M(row, part.driving[j]);
+  }
+  auto rhs = d.B.leftCols(1);
+  if (p > 0 && !solve_in_place(d.A, rhs, max_abs(d.M))) {
+    tau_a.setZero();
+    return kTorqueSingular;
+  }
+  // First line of eq. (5) with qd_dd from (17): this is eq. (20).
+  for (int i = 0; i < r; ++i) {
+    const int row = part.actuated[i];
+    double s = d.b[row];
+    for (int k = 0; k < r; ++k) s += d.M(row, part.controlled[k]) * qc_dd[k];
+    for (int j = 0; j < p; ++j) s += d.M(row, part.driving[j]) * d.B(j, 0);
+    tau_a[i] = s;
+  }
+  return kTorqueOk;
+}
+
+int braked_torque(const Params& prm, const Partition& part, TorqueLawData& d, const VecRef& q,
+                  const VecRef& qd, const VecRef& qa_dd, Eigen::Ref<Eigen::VectorXd> tau_a) {
+  const int r = part.r();
+  d.qd_locked = qd;
+  for (int j : part.passive) d.qd_locked[j] = 0.0;
+  mass_matrix(prm, d.model, q, d.M);
+  bias(prm, d.model, q, d.qd_locked, d.b);
+  for (int i = 0; i < r; ++i) {  // eq. (21)
+    const int row = part.actuated[i];
+    double s = d.b[row];
+    for (int k = 0; k < r; ++k) s += d.M(row, part.actuated[k]) * qa_dd[k];
+    tau_a[i] = s;
+  }
+  return kTorqueOk;
+}
+
+int cartesian_torque(const Params& prm, const Partition& part, TorqueLawData& d, const VecRef& q,
+                     const VecRef& qd, const VecRef& xa_dd, Eigen::Ref<Eigen::VectorXd> tau_a) {
+  const int n = part.n, r = part.r(), p = part.p();
+  mass_matrix(prm, d.model, q, d.M);
+  bias(prm, d.model, q, qd, d.b);
+  jacobian(prm, d.model, q, d.J);
+  jacobian_dot_qd(prm, d.model, q, qd, d.a);
+  // K = J^-1 over the first n task coordinates, eq. (8).
+  d.Jn = d.J.topRows(n);
+  d.K.setIdentity();
+  if (!solve_in_place(d.Jn, d.K, max_abs(d.J.topRows(n)))) {
+    tau_a.setZero();
+    return kTorqueSingular;
+  }
+  // eq. (9)-(11) with the unknown xp_dd eliminated: in joint space,
+  //   qdd = K_a xa_dd + K_p xp_dd - K Jdot qd,  and  M_p qdd + b_p = 0 gives xp_dd.
+  // rhs = K_a xa_dd - K Jdot qd.
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int k = 0; k < r; ++k) s += d.K(i, part.cartesian[k]) * xa_dd[k];
+    for (int c = 0; c < n; ++c) s -= d.K(i, c) * d.a[c];
+    d.rhs[i] = s;
+  }
+  // A = M_p K_p (p x p); B = -(M_p rhs + b_p). Scale: |M_p| |K_p|, the size of A's entries.
+  double kp_scale = 0.0;
+  for (int j = 0; j < p; ++j)
+    for (int i = 0; i < n; ++i) kp_scale = std::max(kp_scale, std::abs(d.K(i, part.cartesian_passive[j])));
+  for (int i = 0; i < p; ++i) {
+    const int row = part.passive[i];
+    for (int j = 0; j < p; ++j) {
+      double s = 0.0;
+      for (int k = 0; k < n; ++k) s += d.M(row, k) * d.K(k, part.cartesian_passive[j]);
+      d.A(i, j) = s;
+    }
+    double s = d.b[row];
+    for (int k = 0; k < n; ++k) s += d.M(row, k) * d.rhs[k];
+    d.B(i, 0) = -s;
+  }
+  auto xp_dd = d.B.leftCols(1);
+  if (p > 0 && !solve_in_place(d.A, xp_dd, max_abs(d.M) * kp_scale)) {
+    tau_a.setZero();
+    return kTorqueSingular;
+  }
+  // qdd = rhs + K_p xp_dd; tau_a = M_a qdd + b_a: eq. (12) regrouped.
+  d.xdd = d.rhs;
+  for (int j = 0; j < p; ++j)
+    for (int i = 0; i < n; ++i) d.xdd[i] += d.K(i, part.cartesian_passive[j]) * d.B(j, 0);
+  for (int i = 0; i < r; ++i) {
+    const int row = part.actuated[i];
+    double s = d.b[row];
+    for (int k = 0; k < n; ++k) s += d.M(row, k) * d.xdd[k];
+    tau_a[i] = s;
+  }
+  return kTorqueOk;
+}
+
+}  // namespace underact

@@ -1,0 +1,121 @@
+// The numeric torque laws (20), (21), (12) by their defining properties, through ArmModel.
+#include "runtime/model/torque_laws.h"
+
+#include <Eigen/Cholesky>
+#include <catch2/catch.hpp>
+
+#include "runtime/model/arm_model.h"
+#include "tests/support/random_arm.h"
+#include "tests/support/random_spec.h"
+
+using namespace underact;
+using underact::testing::RandomArm;
+
+namespace {
+
+// Full joint torque from the r actuated ones (zero at the passive joints, eq. 2).
+Eigen::VectorXd embed(const Partition& part, const Eigen::VectorXd& tau_a) {
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(part.n);
+  for (int i = 0; i < part.r(); ++i) tau[part.actuated[i]] = tau_a[i];
+  return tau;
+}
+
+Eigen::VectorXd qdd_of(ArmModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                       const Eigen::VectorXd& tau) {
+  const int n = m.dof();
+  Eigen::MatrixXd M(n, n);
+  Eigen::VectorXd b(n);
+  m.mass_matrix(q, M);
+  m.bias(q, qd, b);
+  return M.llt().solve(tau - b);
+}
+
+}  // namespace
+
+TEST_CASE("eq. (20) yields the asked qc_dd in the forward dynamics", "[model][laws]") {
+  RandomArm rnd(21);
+  int checked = 0;
+  for (int n = 2; n <= 7; ++n)
+    for (int k = 0; k < 30; ++k) {
+      const spec::RobotSpec s = underact::testing::random_spec(rnd, n);
+      auto m = make_numeric_model(s, rnd.params(n));
+      const Partition& part = m->partition();
+      const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), qc_dd = rnd.vector(part.r(), 5);
+      Eigen::VectorXd tau_a(part.r());
+      REQUIRE(m->joint_torque(q, qd, qc_dd, tau_a) == kTorqueOk);
+      const Eigen::VectorXd qdd = qdd_of(*m, q, qd, embed(part, tau_a));
+      for (int i = 0; i < part.r(); ++i)
+        CHECK(qdd[part.controlled[i]] == Approx(qc_dd[i]).margin(1e-8));
+      ++checked;
+    }
+  CHECK(checked == 180);
+}
+
+TEST_CASE("eq. (21) yields the asked qa_dd with the passive joints locked", "[model][laws]") {
+  RandomArm rnd(22);
+  for (int n = 2; n <= 7; ++n)
+    for (int k = 0; k < 30; ++k) {
+      const spec::RobotSpec s = underact::testing::random_spec(rnd, n);
+      auto m = make_numeric_model(s, rnd.params(n));
+      const Partition& part = m->partition();
+      const int r = part.r();
+      Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), qa_dd = rnd.vector(r, 5);
+      Eigen::VectorXd tau_a(r);
+      REQUIRE(m->braked_torque(q, qd, qa_dd, tau_a) == kTorqueOk);
+      // Locked: passive velocities zero, and the reduced dynamics M_aa qa_dd + b_a = tau_a.
+      for (int j : part.passive) qd[j] = 0.0;
+      Eigen::MatrixXd M(n, n), Maa(r, r);
+      Eigen::VectorXd b(n), ba(r);
+      m->mass_matrix(q, M);
+      m->bias(q, qd, b);
+      for (int i = 0; i < r; ++i) {
+        ba[i] = b[part.actuated[i]];
+        for (int j = 0; j < r; ++j) Maa(i, j) = M(part.actuated[i], part.actuated[j]);
+      }
+      const Eigen::VectorXd got = Maa.llt().solve(tau_a - ba);
+      CHECK((got - qa_dd).cwiseAbs().maxCoeff() < 1e-8);
+    }
+}
+
+TEST_CASE("eq. (12) yields the asked xa_dd", "[model][laws]") {
+  RandomArm rnd(23);
+  int checked = 0;
+  for (int n = 2; n <= 3; ++n)
+    for (int k = 0; k < 100; ++k) {
+      const spec::RobotSpec s = underact::testing::random_spec(rnd, n);
+      auto m = make_numeric_model(s, rnd.params(n));
+      const Partition& part = m->partition();
+      const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), xa_dd = rnd.vector(part.r(), 5);
+      Eigen::VectorXd tau_a(part.r());
+      if (m->cartesian_torque(q, qd, xa_dd, tau_a) != kTorqueOk) continue;
+      const Eigen::VectorXd qdd = qdd_of(*m, q, qd, embed(part, tau_a));
+      Eigen::MatrixXd J(3, n);
+      Eigen::VectorXd a(3);
+      m->jacobian(q, J);
+      m->jacobian_dot_qd(q, qd, a);
+      const Eigen::VectorXd xdd = J * qdd + a;
+      for (int i = 0; i < part.r(); ++i)
+        CHECK(xdd[part.cartesian[i]] == Approx(xa_dd[i]).margin(1e-6 * (1 + tau_a.cwiseAbs().maxCoeff())));
+      ++checked;
+    }
+  CHECK(checked > 190);
+}
+
+TEST_CASE("singular matrices give status 1 and zero torque, never Inf or NaN", "[model][laws]") {
+  // Two links with M_21 = m2 (lc2^2 + l1 lc2 cos q2) + I2 = 0 at cos q2 = -0.7: M_pd = 0.
+  spec::RobotSpec s = spec::parse_robot_spec(R"(name: two
+joints:
+  - {name: a, actuated: false, link: {mass: 1, inertia: 0.1, length: 1, com: 0.5}}
+  - {name: b, actuated: true, link: {mass: 1, inertia: 0.1, length: 1, com: 0.5}}
+)", "two.yaml");
+  auto m = make_numeric_model(s, Params::from_spec(s));
+  Eigen::VectorXd tau_a = Eigen::VectorXd::Constant(1, 42.0);
+  const Eigen::Vector2d q(0.3, std::acos(-0.7)), qd(0.5, -1.0);
+  CHECK(m->joint_torque(q, qd, Eigen::VectorXd::Constant(1, 1.0), tau_a) == kTorqueSingular);
+  CHECK(tau_a[0] == 0.0);
+  // A straight arm (q2 = 0) has a singular Jacobian.
+  tau_a[0] = 42.0;
+  CHECK(m->cartesian_torque(Eigen::Vector2d(0.3, 0.0), qd, Eigen::VectorXd::Constant(1, 1.0), tau_a) ==
+        kTorqueSingular);
+  CHECK(tau_a[0] == 0.0);
+}
