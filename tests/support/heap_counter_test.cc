@@ -16,7 +16,7 @@ TEST_CASE("the heap counter counts new, malloc and Eigen allocations", "[support
   }
   {
     HeapCounter heap;
-    void* p = std::malloc(10);
+    void* volatile p = std::malloc(10);  // volatile: the pair may not be elided
     std::free(p);
     CHECK(heap.calls() == 1);
   }
