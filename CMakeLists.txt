@@ -22,7 +22,11 @@ add_compile_options(-Wall -Wextra)
 # Sources include each other from the top: "spec/robot_spec.h", "runtime/model/params.h".
 include_directories(${PROJECT_SOURCE_DIR})
 
+include(cmake/UnderactRobot.cmake)
+
 add_subdirectory(spec)
+add_subdirectory(generator)
+add_subdirectory(robots)
 add_subdirectory(runtime)
 
 if(UNDERACT_BUILD_TESTS)

@@ -5,11 +5,23 @@ add_library(underact_runtime STATIC
   model/partition.cc
   model/torque_laws.cc
   model/arm_model.cc
+  model/generated_model.cc
+  model/compiled_robots.cc
   report/json.cc
   cli/cli_error.cc
   cli/eval_command.cc
 )
 target_link_libraries(underact_runtime PUBLIC underact_spec Eigen3::Eigen fmt::fmt)
+
+# The robots of robots/ are compiled in: a kernel table each, listed for the registry.
+get_property(_robots GLOBAL PROPERTY UNDERACT_ROBOTS)
+set(_inc "")
+foreach(robot IN LISTS _robots)
+  string(APPEND _inc "UNDERACT_ROBOT(${robot})\n")
+  target_link_libraries(underact_runtime PUBLIC underact_robot_${robot})
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/compiled_robots.inc CONTENT "${_inc}")
+target_include_directories(underact_runtime PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 
 add_executable(underact cli/main.cc)
 target_link_libraries(underact PRIVATE underact_runtime CLI11::CLI11)

@@ -3,21 +3,19 @@
 #include <fmt/format.h>
 
 #include "runtime/cli/cli_error.h"
-#include "runtime/model/numeric_model.h"
 #include "runtime/report/json.h"
 #include "spec/robot_spec.h"
 
 namespace underact::cli {
 
-EvalResult eval_numeric(const Params& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  const int n = p.dof();
-  NumericData d(n);
+EvalResult evaluate(ArmModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  const int n = m.dof();
   EvalResult r{Eigen::MatrixXd(n, n), Eigen::VectorXd(n), {}, Eigen::MatrixXd(3, n), {}};
-  mass_matrix(p, d, q, r.M);
-  bias(p, d, q, qd, r.b);
-  tip(p, d, q, r.x);
-  jacobian(p, d, q, r.J);
-  jacobian_dot_qd(p, d, q, qd, r.Jdot_qd);
+  m.mass_matrix(q, r.M);
+  m.bias(q, qd, r.b);
+  m.tip(q, r.x);
+  m.jacobian(q, r.J);
+  m.jacobian_dot_qd(q, qd, r.Jdot_qd);
   return r;
 }
 
@@ -35,14 +33,21 @@ void run_eval(const EvalOptions& o, std::ostream& out) {
   const std::vector<double> qd = parse_number_list("--qd", o.qd, n);
   const Eigen::VectorXd qv = Eigen::Map<const Eigen::VectorXd>(q.data(), n);
   const Eigen::VectorXd qdv = Eigen::Map<const Eigen::VectorXd>(qd.data(), n);
-  const Params p = Params::from_spec(spec);
-  if (o.backend == "generated")
-    throw UsageError(fmt::format(
-        "--backend: no generated kernels are compiled in for robot '{}'", spec.name));
-  if (!o.backend.empty() && o.backend != "numeric")
+  Backend backend = Backend::best;
+  if (o.backend == "numeric")
+    backend = Backend::numeric;
+  else if (o.backend == "generated")
+    backend = Backend::generated;
+  else if (!o.backend.empty())
     throw UsageError(
         fmt::format("--backend: '{}' is not a backend (numeric or generated)", o.backend));
-  write_eval_json(out, eval_numeric(p, qv, qdv));
+  std::unique_ptr<ArmModel> model;
+  try {
+    model = make_model(spec, Params::from_spec(spec), backend);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("--backend: {}", e.what()));
+  }
+  write_eval_json(out, evaluate(*model, qv, qdv));
 }
 
 }  // namespace underact::cli

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "runtime/model/params.h"
+#include "runtime/model/arm_model.h"
 
 namespace underact::cli {
 
@@ -19,7 +19,7 @@ struct EvalResult {
   Eigen::Vector3d Jdot_qd;  ///< 3
 };
 
-EvalResult eval_numeric(const Params& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+EvalResult evaluate(ArmModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
 
 /// The JSON object of design §6, on one line.
 void write_eval_json(std::ostream& out, const EvalResult& r);
@@ -27,7 +27,7 @@ void write_eval_json(std::ostream& out, const EvalResult& r);
 struct EvalOptions {
   std::string spec_path;
   std::string q, qd;
-  std::string backend;  ///< "numeric", "generated", or empty for the best available
+  std::string backend;  ///< "numeric", "generated", or empty: generated where compiled in
 };
 
 /// Runs the command; throws spec::SpecError or UsageError on bad input.

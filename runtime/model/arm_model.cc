@@ -69,13 +69,4 @@ std::unique_ptr<ArmModel> make_numeric_model(const spec::RobotSpec& spec, const 
   return std::make_unique<NumericArmModel>(Partition::from_spec(spec), params);
 }
 
-std::unique_ptr<ArmModel> make_model(const spec::RobotSpec& spec, const Params& params,
-                                     Backend backend) {
-  // The generated backend is registered by the generator issue (compiled-in robots).
-  if (backend == Backend::generated)
-    throw std::invalid_argument(
-        fmt::format("no generated kernels are compiled in for robot '{}'", spec.name));
-  return make_numeric_model(spec, params);
-}
-
 }  // namespace underact

@@ -1,7 +1,7 @@
 // Solving small dense systems in place, with the singularity test that the generated kernels
-// use too: Gaussian elimination with partial pivoting; the matrix is singular when a pivot's
-// magnitude is at most kSingularTolerance times a scale that the caller gives (the size of the
-// matrix's entries). Allocation-free.
+// use too (generator/torque_laws.h): a k x k matrix A is singular when |det A| <= 1e-12 s^k,
+// s a scale the caller gives (the size of the entries A came from). Gaussian elimination with
+// partial pivoting; det A is the product of the pivots. Allocation-free.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,12 +16,13 @@ inline constexpr double kSingularTolerance = 1e-12;
 template <typename MatA, typename MatB>
 bool solve_in_place(MatA& A, MatB& B, double scale) {
   const Eigen::Index k = A.rows();
-  const double tol = kSingularTolerance * scale;
+  double det = 1.0;
   for (Eigen::Index c = 0; c < k; ++c) {
     Eigen::Index piv = c;
     for (Eigen::Index i = c + 1; i < k; ++i)
       if (std::abs(A(i, c)) > std::abs(A(piv, c))) piv = i;
-    if (!(std::abs(A(piv, c)) > tol)) return false;
+    det *= A(piv, c);
+    if (A(piv, c) == 0.0) return false;
     if (piv != c) {
       A.row(c).swap(A.row(piv));
       B.row(c).swap(B.row(piv));
@@ -32,6 +33,7 @@ bool solve_in_place(MatA& A, MatB& B, double scale) {
       B.row(i) -= f * B.row(c);
     }
   }
+  if (!(std::abs(det) > kSingularTolerance * std::pow(scale, static_cast<double>(k)))) return false;
   for (Eigen::Index c = k - 1; c >= 0; --c) {
     B.row(c) /= A(c, c);
     for (Eigen::Index i = 0; i < c; ++i) B.row(i) -= A(i, c) * B.row(c);

@@ -1,0 +1,24 @@
+# underact-gen: the only part that links GiNaC (design §1).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+
+# The templates of templates/, embedded so the generator needs no files at run time.
+set(_templates "kRobotHeaderTemplate=${PROJECT_SOURCE_DIR}/templates/robot.h.mustache|kRobotSourceTemplate=${PROJECT_SOURCE_DIR}/templates/robot.c.mustache")
+set(_embedded ${CMAKE_CURRENT_BINARY_DIR}/templates.cc)
+add_custom_command(
+  OUTPUT ${_embedded}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_embedded} -DNAMESPACE=underact::gen
+          "-DENTRIES=${_templates}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/templates/robot.h.mustache
+          ${PROJECT_SOURCE_DIR}/templates/robot.c.mustache
+          ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding templates/"
+  VERBATIM)
+
+add_library(underact_generator STATIC
+  ir.cc symbols.cc functions.cc recursive_model.cc lagrangian.cc torque_laws.cc kernels.cc
+  optimiser.cc c_printer.cc emitter.cc generate.cc ${_embedded})
+target_link_libraries(underact_generator PUBLIC underact_spec PkgConfig::GINAC fmt::fmt)
+
+add_executable(underact-gen main.cc)
+target_link_libraries(underact-gen PRIVATE underact_generator CLI11::CLI11)

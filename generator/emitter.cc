@@ -1,0 +1,145 @@
+#include "generator/emitter.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <kainjow/mustache.hpp>
+
+#include "generator/c_printer.h"
+#include "generator/templates.h"
+
+namespace underact::gen {
+
+const char* const kGeneratorVersion = "0.1.0";
+
+namespace mustache = kainjow::mustache;
+
+namespace {
+
+std::string join(const std::vector<int>& v) {
+  std::string s;
+  for (int x : v) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return s;
+}
+
+std::string plural(int count, const char* one, const char* many) {
+  return fmt::format("{} {}", count, count == 1 ? one : many);
+}
+
+}  // namespace
+
+std::string kernel_declaration(const std::string& robot, const Kernel& k) {
+  std::string args = fmt::format("const {}_params* p", robot);
+  for (const auto& in : k.inputs) args += fmt::format(", const double* {}", in.name);
+  for (const auto& out : k.outputs) args += fmt::format(", double* {}", out.name);
+  return fmt::format("{} {}_{}({})", k.returns_status ? "int" : "void", robot, k.name, args);
+}
+
+std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym) {
+  const CPrinter printer(sym.c_names);
+  std::vector<std::string> lines;
+  std::vector<std::string> zero_outputs;
+  for (const auto& out : k.outputs)
+    for (std::size_t i = 0; i < out.elements.size(); ++i)
+      zero_outputs.push_back(fmt::format("{}[{}] = 0.0;", out.name, i));
+  for (const auto& s : k.body) {
+    if (s.kind == Statement::Kind::assign) {
+      lines.push_back(
+          fmt::format("const double {} = {};", s.target.get_name(), printer.print(s.value)));
+    } else {  // guard: a singular matrix gives zero outputs and status 1
+      lines.push_back(fmt::format("if (!(fabs({}) > {})) {{", printer.print(s.value),
+                                  printer.print(s.bound)));
+      for (const auto& z : zero_outputs) lines.push_back("  " + z);
+      lines.push_back("  return 1;");
+      lines.push_back("}");
+    }
+  }
+  for (const auto& out : k.outputs)
+    for (std::size_t i = 0; i < out.elements.size(); ++i)
+      lines.push_back(fmt::format("{}[{}] = {};", out.name, i, printer.print(out.elements[i])));
+  if (k.returns_status) lines.push_back("return 0;");
+  // Arguments a kernel does not read (p when baked, say) are marked used for the compiler.
+  std::vector<std::string> unused;
+  auto reads = [&lines](const std::string& token) {
+    return std::any_of(lines.begin(), lines.end(),
+                       [&](const std::string& l) { return l.find(token) != std::string::npos; });
+  };
+  if (!reads("p->")) unused.push_back("(void)p;");
+  for (const auto& in : k.inputs)
+    if (!reads(in.name + "[")) unused.push_back(fmt::format("(void){};", in.name));
+  lines.insert(lines.begin(), unused.begin(), unused.end());
+  return lines;
+}
+
+std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols& sym,
+                                const std::vector<Kernel>& optimised) {
+  mustache::data d;
+  std::string upper = spec.name;
+  std::transform(upper.begin(), upper.end(), upper.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  d.set("name", spec.name);
+  d.set("upper", upper);
+  d.set("version", kGeneratorVersion);
+  d.set("spec_file", std::filesystem::path(spec.file).filename().string());
+  d.set("dof", std::to_string(spec.dof()));
+  d.set("actuated", std::to_string(spec.actuated_count()));
+  d.set("has_cartesian", spec.has_cartesian() ? "1" : "0");
+  d.set("has_cartesian_table", spec.has_cartesian() ? mustache::data::type::bool_true
+                                                    : mustache::data::type::bool_false);
+  d.set("baked_flag", sym.baked ? "1" : "0");
+  d.set("baked", sym.baked ? mustache::data::type::bool_true : mustache::data::type::bool_false);
+  d.set("controlled", join(spec.controlled));
+  d.set("actuated_joints", join(spec.actuated_joints()));
+  d.set("cartesian", join(spec.cartesian));
+
+  mustache::data defaults{mustache::data::type::list};
+  auto add_default = [&](const char* field, int index, double value) {
+    mustache::data row;
+    row.set("field", field);
+    row.set("index", std::to_string(index));
+    row.set("value", CPrinter::number(GiNaC::ex_to<GiNaC::numeric>(exact_number(value))));
+    defaults.push_back(row);
+  };
+  for (int i = 0; i < spec.dof(); ++i) add_default("mass", i, spec.joints[i].link.mass);
+  for (int i = 0; i < spec.dof(); ++i) add_default("inertia", i, spec.joints[i].link.inertia);
+  for (int i = 0; i < spec.dof(); ++i) add_default("length", i, spec.joints[i].link.length);
+  for (int i = 0; i < spec.dof(); ++i) add_default("com", i, spec.joints[i].link.com);
+  add_default("gravity", 0, spec.gravity[0]);
+  add_default("gravity", 1, spec.gravity[1]);
+  d.set("defaults", defaults);
+
+  mustache::data kernels{mustache::data::type::list};
+  for (const auto& k : optimised) {
+    mustache::data kd;
+    kd.set("summary", k.summary);
+    kd.set("declaration", kernel_declaration(spec.name, k));
+    const OpCount c = count_ops(k);
+    kd.set("ops", fmt::format("{}, {}, {}, {}, {} fabs/fmax/guards.",
+                              plural(c.add, "addition", "additions"),
+                              plural(c.mul, "multiplication", "multiplications"),
+                              plural(c.div, "division", "divisions"),
+                              plural(c.trig, "sin/cos", "sin/cos"), c.other));
+    mustache::data lines{mustache::data::type::list};
+    for (const auto& l : kernel_body(k, sym)) {
+      mustache::data ld;
+      ld.set("line", l);
+      lines.push_back(ld);
+    }
+    kd.set("lines", lines);
+    kernels.push_back(kd);
+  }
+  d.set("kernels", kernels);
+
+  std::vector<GeneratedFile> files;
+  for (const auto& [suffix, text] : {std::pair{".h", kRobotHeaderTemplate},
+                                     std::pair{".c", kRobotSourceTemplate}}) {
+    mustache::mustache tmpl{std::string(text)};
+    if (!tmpl.is_valid()) throw std::logic_error("template: " + tmpl.error_message());
+    files.push_back({spec.name + suffix, tmpl.render(d)});
+  }
+  return files;
+}
+
+}  // namespace underact::gen

@@ -1,0 +1,32 @@
+// The emitter: optimised kernels → the text of NAME.h and NAME.c through the templates in
+// templates/ (layout only; every expression is printed by CPrinter).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "generator/ir.h"
+#include "generator/optimiser.h"
+#include "generator/symbols.h"
+#include "spec/robot_spec.h"
+
+namespace underact::gen {
+
+struct GeneratedFile {
+  std::string name;  ///< file name, e.g. "uarm2.h"
+  std::string text;
+};
+
+/// The C statements of one optimised kernel's body (without the braces).
+std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym);
+
+/// `NAME_kernel(args)` with its return type.
+std::string kernel_declaration(const std::string& robot, const Kernel& k);
+
+std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols& sym,
+                                const std::vector<Kernel>& optimised);
+
+/// The generator's version, written into every banner.
+extern const char* const kGeneratorVersion;
+
+}  // namespace underact::gen

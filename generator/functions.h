@@ -1,0 +1,16 @@
+// Functions the kernels need beyond GiNaC's own: fmax2(a, b) = max(a, b), emitted as fmax.
+// (|x| is GiNaC's abs, emitted as fabs.)
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <vector>
+
+namespace underact::gen {
+
+DECLARE_FUNCTION_2P(fmax2)
+
+/// max_i |e_i| as a chain of fmax2 and abs (0 for an empty list).
+GiNaC::ex max_abs(const std::vector<GiNaC::ex>& e);
+
+}  // namespace underact::gen

@@ -1,0 +1,51 @@
+#include "generator/generate.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "generator/kernels.h"
+
+namespace underact::gen {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options) {
+  Generated g;
+  auto t0 = std::chrono::steady_clock::now();
+  const ModelSymbols sym = make_symbols(spec, options.bake);
+  const std::vector<Kernel> kernels = derive_kernels(spec, sym);
+  g.derive_s = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  std::vector<Kernel> optimised;
+  for (const auto& k : kernels) {
+    optimised.push_back(optimise(k));
+    g.kernels.push_back({k.name, count_ops(optimised.back())});
+  }
+  g.optimise_s = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  g.files = emit(spec, sym, optimised);
+  g.emit_s = seconds_since(t0);
+  return g;
+}
+
+std::string format_stats(const spec::RobotSpec& spec, const Generated& g) {
+  std::string s = fmt::format("{} (n = {}, r = {}){}\n", spec.name, spec.dof(),
+                              spec.actuated_count(), "");
+  s += fmt::format("  {:<18} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", "kernel", "add", "mul", "div",
+                   "arith", "trig", "other");
+  for (const auto& k : g.kernels)
+    s += fmt::format("  {:<18} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", k.name, k.ops.add,
+                     k.ops.mul, k.ops.div, k.ops.arithmetic(), k.ops.trig, k.ops.other);
+  s += fmt::format("  time: derive {:.3f} s, optimise {:.3f} s, emit {:.3f} s, total {:.3f} s\n",
+                   g.derive_s, g.optimise_s, g.emit_s, g.derive_s + g.optimise_s + g.emit_s);
+  return s;
+}
+
+}  // namespace underact::gen

@@ -1,0 +1,33 @@
+// The generator's pipeline: spec → symbols → kernel IR (derive) → optimised IR → text (emit).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "generator/emitter.h"
+#include "generator/optimiser.h"
+#include "spec/robot_spec.h"
+
+namespace underact::gen {
+
+struct GenerateOptions {
+  bool bake = false;  ///< fold the spec's parameter values in as constants
+};
+
+struct KernelStats {
+  std::string name;
+  OpCount ops;
+};
+
+struct Generated {
+  std::vector<GeneratedFile> files;
+  std::vector<KernelStats> kernels;
+  double derive_s = 0, optimise_s = 0, emit_s = 0;  ///< wall time of each stage
+};
+
+Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options = {});
+
+/// `--stats` text: per kernel the operation counts, then the time of each stage.
+std::string format_stats(const spec::RobotSpec& spec, const Generated& g);
+
+}  // namespace underact::gen

@@ -1,0 +1,23 @@
+#include "generator/ir.h"
+
+namespace underact::gen {
+
+ex Builder::let(const std::string& hint, const ex& value) {
+  if (GiNaC::is_a<GiNaC::numeric>(value) || GiNaC::is_a<GiNaC::symbol>(value)) return value;
+  Statement s;
+  s.kind = Statement::Kind::assign;
+  s.target = symbol(hint + "_" + std::to_string(counter_++));
+  s.value = value;
+  body_.push_back(s);
+  return s.target;
+}
+
+void Builder::guard(const ex& value, const ex& bound) {
+  Statement s;
+  s.kind = Statement::Kind::guard;
+  s.value = value;
+  s.bound = bound;
+  body_.push_back(s);
+}
+
+}  // namespace underact::gen

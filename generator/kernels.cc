@@ -1,0 +1,114 @@
+#include "generator/kernels.h"
+
+#include "generator/recursive_model.h"
+#include "generator/torque_laws.h"
+
+namespace underact::gen {
+
+namespace {
+
+Kernel make_kernel(std::string name, std::string summary, std::vector<Array> inputs,
+                   Builder& B, std::vector<Array> outputs, bool status) {
+  Kernel k;
+  k.name = std::move(name);
+  k.summary = std::move(summary);
+  k.inputs = std::move(inputs);
+  k.body = B.take();
+  k.outputs = std::move(outputs);
+  k.returns_status = status;
+  return k;
+}
+
+std::vector<ex> flatten(const ExMatrix& m) { return m.data; }
+
+// M and b from kinematics in link 1's frame (M does not depend on q_1; b's gravity is rotated).
+struct Dynamics {
+  ExMatrix M;
+  std::vector<ex> b;
+};
+Dynamics dynamics(Builder& B, const ModelSymbols& sym, const std::vector<ex>& qd, bool with_M,
+                  bool with_b) {
+  const Kinematics k = forward_kinematics(B, sym.params, sym.q, Frame::link1);
+  Dynamics d;
+  if (with_M) d.M = mass_matrix(B, sym.params, k);
+  if (with_b) {
+    const auto [gx, gy] = gravity_in_link1(B, sym.params, sym.q[0]);
+    d.b = bias(B, sym.params, k, qd, gx, gy);
+  }
+  return d;
+}
+
+}  // namespace
+
+std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym) {
+  const ParamExprs& p = sym.params;
+  const Array q{"q", sym.q}, qd{"qd", sym.qd};
+  std::vector<Kernel> ks;
+  {
+    Builder B;
+    const Dynamics d = dynamics(B, sym, sym.qd, true, false);
+    ks.push_back(make_kernel("mass_matrix", "M(q), eq. (1): composite rigid bodies", {q}, B,
+                             {{"M", flatten(d.M)}}, false));
+  }
+  {
+    Builder B;
+    const Dynamics d = dynamics(B, sym, sym.qd, false, true);
+    ks.push_back(make_kernel("bias",
+                             "b(q, qd) of eq. (1): Coriolis, centrifugal and gravity torques "
+                             "(Newton-Euler at qdd = 0)",
+                             {q, qd}, B, {{"b", d.b}}, false));
+  }
+  {
+    Builder B;
+    const Dynamics d = dynamics(B, sym, sym.qd, true, true);
+    ks.push_back(make_kernel("dynamics", "M(q) and b(q, qd) of eq. (1) together, sharing their work",
+                             {q, qd}, B, {{"M", flatten(d.M)}, {"b", d.b}}, false));
+  }
+  {
+    Builder B;
+    const Kinematics k = forward_kinematics(B, p, sym.q);
+    ks.push_back(make_kernel("tip", "the tip's task coordinates (x, y, phi)", {q}, B,
+                             {{"x", tip(k, sym.q)}}, false));
+  }
+  {
+    Builder B;
+    const Kinematics k = forward_kinematics(B, p, sym.q);
+    ks.push_back(make_kernel("jacobian", "J(q), eq. (7): xd = J qd, rows (x, y, phi)", {q}, B,
+                             {{"J", flatten(jacobian(k))}}, false));
+  }
+  {
+    Builder B;
+    const Kinematics k = forward_kinematics(B, p, sym.q);
+    ks.push_back(make_kernel("jacobian_dot_qd", "Jdot(q, qd) qd, the velocity term of eq. (8)",
+                             {q, qd}, B, {{"a", jacobian_dot_qd(B, p, k, sym.qd)}}, false));
+  }
+  {
+    Builder B;
+    const Dynamics d = dynamics(B, sym, sym.qd, true, true);
+    const auto tau = joint_torque_law(B, spec, d.M, d.b, sym.qc_dd);
+    ks.push_back(make_kernel("joint_torque", "tau_a of eq. (20), qd_dd from eq. (17)",
+                             {q, qd, {"qc_dd", sym.qc_dd}}, B, {{"tau_a", tau}}, true));
+  }
+  {
+    Builder B;
+    std::vector<ex> qd_locked = sym.qd;  // braked passive joints: velocities taken as zero
+    for (int j : spec.passive_joints()) qd_locked[static_cast<std::size_t>(j)] = 0;
+    const Dynamics d = dynamics(B, sym, qd_locked, true, true);
+    const auto tau = braked_torque_law(spec, d.M, d.b, sym.qa_dd);
+    ks.push_back(make_kernel("braked_torque", "tau_a of eq. (21), passive joints braked",
+                             {q, qd, {"qa_dd", sym.qa_dd}}, B, {{"tau_a", tau}}, true));
+  }
+  if (spec.has_cartesian()) {
+    Builder B;
+    const Dynamics d = dynamics(B, sym, sym.qd, true, true);
+    const Kinematics k = forward_kinematics(B, p, sym.q);
+    const ExMatrix J = jacobian(k);
+    const std::vector<ex> a = jacobian_dot_qd(B, p, k, sym.qd);
+    const auto tau = cartesian_torque_law(B, spec, d.M, d.b, J, a, sym.xa_dd);
+    ks.push_back(make_kernel("cartesian_torque", "tau_a of eq. (12), K = J^-1 of eq. (8)",
+                             {q, qd, {"xa_dd", sym.xa_dd}}, B, {{"tau_a", tau}}, true));
+  }
+  return ks;
+}
+
+}  // namespace underact::gen

@@ -1,0 +1,17 @@
+// The derivation stage: a robot spec's symbols → the kernels of the C ABI (design §4) as IR.
+#pragma once
+
+#include <vector>
+
+#include "generator/ir.h"
+#include "generator/symbols.h"
+#include "spec/robot_spec.h"
+
+namespace underact::gen {
+
+/// mass_matrix, bias, dynamics (M and b together: an addition to the ABI of design §4), tip,
+/// jacobian, jacobian_dot_qd, joint_torque, braked_torque and, where n <= 3, cartesian_torque,
+/// in that order, derived by the recursive formulation.
+std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym);
+
+}  // namespace underact::gen

@@ -1,0 +1,34 @@
+// The Lagrangian derivation of the planar arm's dynamics (the reference): kinetic energy T and
+// potential V from the link positions, M = ∂²T/∂qd∂qdᵀ, and b from the Euler–Lagrange equations
+// at qdd = 0, so that M qdd + b = tau (eq. 1). Expressions are plain (no temporaries); they swell
+// with n, which is why kernels are emitted from recursive_model.h and proven equal to this.
+#pragma once
+
+#include <vector>
+
+#include "generator/ir.h"
+#include "generator/symbols.h"
+
+namespace underact::gen {
+
+struct LagrangianModel {
+  ex T, V;
+  ExMatrix M;            ///< n x n
+  std::vector<ex> b;     ///< n
+  std::vector<ex> x;     ///< tip (x, y, phi)
+  ExMatrix J;            ///< 3 x n, ∂x/∂q
+  std::vector<ex> Jdot_qd;  ///< 3: sum_jk ∂²x/∂q_j∂q_k qd_j qd_k
+};
+
+LagrangianModel lagrangian_model(const ParamExprs& p, const std::vector<ex>& q,
+                                 const std::vector<ex>& qd);
+
+/// Euler–Lagrange: b_j = sum_k ∂²T/∂qd_j∂q_k qd_k - ∂T/∂q_j + ∂V/∂q_j (qdd = 0).
+std::vector<ex> euler_lagrange_bias(const ex& T, const ex& V, const std::vector<ex>& q,
+                                    const std::vector<ex>& qd);
+
+/// Replaces sin/cos of each distinct angle by symbols and reduces modulo sin² + cos² = 1, giving
+/// a normal form: two trigonometric polynomials are equal exactly when their normal forms are.
+ex trig_normal_form(const ex& e);
+
+}  // namespace underact::gen

@@ -1,0 +1,100 @@
+// underact-gen SPEC... -o DIR [--bake] [--stats]: emit the kernels of each robot spec.
+// Every spec is loaded and generated before anything is written; files are written to
+// temporaries and renamed, so a failure leaves nothing half-written.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "generator/generate.h"
+#include "spec/robot_spec.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct WriteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void write_all(const fs::path& dir, const std::vector<underact::gen::GeneratedFile>& files) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw WriteError(fmt::format("cannot create the output folder '{}': {}", dir.string(),
+                                 ec ? ec.message() : "not a folder"));
+  std::vector<fs::path> temps;
+  auto discard = [&temps] {
+    std::error_code ignore;
+    for (const auto& t : temps) fs::remove(t, ignore);
+  };
+  for (const auto& f : files) {
+    const fs::path tmp = dir / (f.name + ".tmp");
+    std::ofstream out(tmp, std::ios::binary);
+    if (out) out << f.text;
+    out.close();
+    if (!out) {
+      const std::string why = std::strerror(errno);
+      discard();
+      throw WriteError(fmt::format("cannot write '{}': {}", tmp.string(), why));
+    }
+    temps.push_back(tmp);
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    fs::rename(temps[i], dir / files[i].name, ec);
+    if (ec) {
+      discard();
+      throw WriteError(fmt::format("cannot write '{}': {}", (dir / files[i].name).string(),
+                                   ec.message()));
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"underact-gen: derive and emit the dynamics and torque-law kernels of robot specs"};
+  std::vector<std::string> specs;
+  std::string out_dir;
+  bool bake = false, stats = false;
+  app.add_option("SPEC", specs, "robot spec files (YAML)")->required();
+  app.add_option("-o,--out", out_dir, "output folder (created if missing)")->required();
+  app.add_flag("--bake", bake, "fold the spec's parameter values in as constants");
+  app.add_flag("--stats", stats, "print operation counts per kernel and the time of each stage");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "underact-gen: error: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::vector<underact::gen::GeneratedFile> files;
+  try {
+    std::vector<underact::spec::RobotSpec> loaded;
+    for (const auto& path : specs) loaded.push_back(underact::spec::load_robot_spec(path));
+    for (const auto& spec : loaded) {
+      const auto g = underact::gen::generate(spec, {bake});
+      if (stats) std::cout << underact::gen::format_stats(spec, g);
+      files.insert(files.end(), g.files.begin(), g.files.end());
+    }
+  } catch (const underact::spec::SpecError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "underact-gen: failure: " << e.what() << "\n";
+    return 1;
+  }
+  try {
+    write_all(out_dir, files);
+  } catch (const WriteError& e) {
+    std::cerr << "underact-gen: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,289 @@
+#include "generator/optimiser.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "generator/functions.h"
+
+namespace underact::gen {
+
+OpCount& OpCount::operator+=(const OpCount& o) {
+  add += o.add;
+  mul += o.mul;
+  div += o.div;
+  trig += o.trig;
+  other += o.other;
+  return *this;
+}
+
+namespace {
+
+using GiNaC::ex_is_less;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+bool is_leaf(const ex& e) { return is_a<numeric>(e) || is_a<symbol>(e); }
+
+/// Splits a term c * rest (c numeric).
+std::pair<numeric, ex> split_coefficient(const ex& term) {
+  if (is_a<numeric>(term)) return {GiNaC::ex_to<numeric>(term), ex(1)};
+  if (is_a<GiNaC::mul>(term)) {
+    numeric c = 1;
+    ex rest = 1;
+    for (std::size_t i = 0; i < term.nops(); ++i) {
+      if (is_a<numeric>(term.op(i)))
+        c *= GiNaC::ex_to<numeric>(term.op(i));
+      else
+        rest *= term.op(i);
+    }
+    return {c, rest};
+  }
+  return {numeric(1), term};
+}
+
+bool is_integer_exponent(const ex& e) {
+  return is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_integer();
+}
+
+class ValueNumbering {
+ public:
+  std::vector<Statement> body;
+
+  ex number(const ex& e) {
+    if (is_a<numeric>(e)) return e;
+    if (is_a<symbol>(e)) {
+      auto it = binding_.find(e);
+      return it == binding_.end() ? e : it->second;
+    }
+    if (auto it = done_.find(e); it != done_.end()) return it->second;
+    ex node;
+    if (is_a<GiNaC::add>(e)) {
+      node = 0;
+      for (const ex& term : sorted_ops(e)) {
+        auto [c, rest] = split_coefficient(term);
+        node += c * (rest.is_equal(1) ? ex(1) : number(rest));
+      }
+    } else if (is_a<GiNaC::mul>(e)) {
+      node = 1;
+      for (const ex& f : sorted_ops(e)) node *= is_a<numeric>(f) ? f : number_factor(f);
+    } else if (is_a<GiNaC::power>(e)) {
+      node = number_factor(e);
+    } else if (is_a<GiNaC::function>(e)) {
+      const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      if (name != "sin" && name != "cos" && name != "abs" && name != "fmax2")
+        throw std::invalid_argument("cannot emit the function " + name);
+      GiNaC::exvector args;
+      for (std::size_t i = 0; i < e.nops(); ++i) args.push_back(number(e.op(i)));
+      node = GiNaC::function(GiNaC::ex_to<GiNaC::function>(e).get_serial(), args);
+    } else {
+      std::ostringstream os;
+      os << e;
+      throw std::invalid_argument("cannot emit the expression " + os.str());
+    }
+    const ex result = intern(node);
+    done_.emplace(e, result);
+    return result;
+  }
+
+  void bind(const symbol& s, const ex& value) { binding_[s] = value; }
+
+ private:
+  // A factor of a product: b^k with the base numbered; |k| >= 2 gets a power temporary.
+  ex number_factor(const ex& f) {
+    if (!is_a<GiNaC::power>(f)) return number(f);
+    const ex base = f.op(0), e = f.op(1);
+    if (!is_integer_exponent(e)) {
+      std::ostringstream os;
+      os << f;
+      throw std::invalid_argument("cannot emit the non-integer power " + os.str());
+    }
+    const int k = GiNaC::ex_to<numeric>(e).to_int();
+    const ex b = number(base);
+    if (k == 1 || k == -1) return GiNaC::pow(b, k);
+    const ex positive = intern(GiNaC::pow(b, std::abs(k)));
+    return k > 0 ? positive : GiNaC::pow(positive, -1);
+  }
+
+  // A node over leaves → its temporary (a new statement the first time).
+  ex intern(const ex& node) {
+    if (is_leaf(node)) return node;
+    if (auto it = table_.find(node); it != table_.end()) return it->second;
+    // A lone x^-1 or a product whose every operand is a leaf: a statement of its own.
+    const symbol t(fmt::format("t{}", next_++));
+    Statement s;
+    s.target = t;
+    s.value = node;
+    body.push_back(s);
+    table_.emplace(node, t);
+    return t;
+  }
+
+  // Operands in a canonical order: by a key built from names, not from GiNaC's serials.
+  std::vector<ex> sorted_ops(const ex& e) {
+    std::vector<std::pair<std::string, ex>> keyed;
+    for (std::size_t i = 0; i < e.nops(); ++i) keyed.emplace_back(key(e.op(i)), e.op(i));
+    std::stable_sort(keyed.begin(), keyed.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<ex> out;
+    for (auto& [k, x] : keyed) out.push_back(x);
+    return out;
+  }
+
+  const std::string& key(const ex& e) {
+    if (auto it = keys_.find(e); it != keys_.end()) return it->second;
+    std::string k;
+    if (is_leaf(e)) {
+      std::ostringstream os;
+      os << e;
+      k = os.str();
+    } else {
+      std::vector<std::string> parts;
+      for (std::size_t i = 0; i < e.nops(); ++i) parts.push_back(key(e.op(i)));
+      std::sort(parts.begin(), parts.end());
+      k = GiNaC::ex_to<GiNaC::basic>(e).class_name();
+      if (is_a<GiNaC::function>(e)) k += GiNaC::ex_to<GiNaC::function>(e).get_name();
+      k += "(";
+      for (const auto& p : parts) k += p + ",";
+      k += ")";
+    }
+    return keys_.emplace(e, k).first->second;
+  }
+
+  std::map<ex, ex, ex_is_less> binding_;  // IR temporaries → numbered values
+  std::map<ex, ex, ex_is_less> done_;     // numbered expressions (memo)
+  std::map<ex, ex, ex_is_less> table_;    // nodes over leaves → temporaries
+  std::map<ex, std::string, ex_is_less> keys_;
+  int next_ = 0;
+};
+
+void collect_symbols(const ex& e, std::set<std::string>& out) {
+  if (is_a<symbol>(e)) {
+    out.insert(GiNaC::ex_to<symbol>(e).get_name());
+    return;
+  }
+  for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
+}
+
+}  // namespace
+
+Kernel optimise(const Kernel& k) {
+  ValueNumbering vn;
+  std::vector<Statement> guards_in_place;  // guards, positioned by the body length at the time
+  std::vector<std::size_t> guard_at;
+  for (const Statement& s : k.body) {
+    if (s.kind == Statement::Kind::assign) {
+      vn.bind(s.target, vn.number(s.value));
+    } else {
+      Statement g = s;
+      g.value = vn.number(s.value);
+      g.bound = vn.number(s.bound);
+      guard_at.push_back(vn.body.size());
+      guards_in_place.push_back(g);
+    }
+  }
+  Kernel out = k;
+  for (auto& a : out.outputs)
+    for (auto& e : a.elements) e = vn.number(e);
+  // Merge the guards back at their places.
+  std::vector<Statement> body;
+  std::size_t g = 0;
+  for (std::size_t i = 0; i <= vn.body.size(); ++i) {
+    while (g < guard_at.size() && guard_at[g] == i) body.push_back(guards_in_place[g++]);
+    if (i < vn.body.size()) body.push_back(vn.body[i]);
+  }
+  // Dead statements: keep what outputs and guards need, walking backwards.
+  std::set<std::string> live;
+  for (const auto& a : out.outputs)
+    for (const auto& e : a.elements) collect_symbols(e, live);
+  std::vector<Statement> kept;
+  for (auto it = body.rbegin(); it != body.rend(); ++it) {
+    if (it->kind == Statement::Kind::guard) {
+      collect_symbols(it->value, live);
+      collect_symbols(it->bound, live);
+      kept.push_back(*it);
+    } else if (live.count(it->target.get_name())) {
+      collect_symbols(it->value, live);
+      kept.push_back(*it);
+    }
+  }
+  std::reverse(kept.begin(), kept.end());
+  // Renumber the temporaries densely in order of appearance.
+  GiNaC::exmap rename;
+  int next = 0;
+  for (auto& s : kept) {
+    if (s.kind == Statement::Kind::guard) {
+      s.value = s.value.subs(rename);
+      s.bound = s.bound.subs(rename);
+      continue;
+    }
+    s.value = s.value.subs(rename);
+    const symbol t(fmt::format("t{}", next++));
+    rename[s.target] = t;
+    s.target = t;
+  }
+  for (auto& a : out.outputs)
+    for (auto& e : a.elements) e = e.subs(rename);
+  out.body = std::move(kept);
+  return out;
+}
+
+OpCount node_ops(const ex& node) {
+  OpCount c;
+  if (is_leaf(node)) return c;
+  if (is_a<GiNaC::add>(node)) {
+    int terms = 0, negative = 0;
+    for (std::size_t i = 0; i < node.nops(); ++i) {
+      auto [coef, rest] = split_coefficient(node.op(i));
+      ++terms;
+      if (coef.is_negative()) ++negative;
+      if (!rest.is_equal(1) && coef != 1 && coef != -1) ++c.mul;
+    }
+    c.add += terms - 1 + (negative == terms ? 1 : 0);  // all negative: one negation
+    return c;
+  }
+  if (is_a<GiNaC::mul>(node)) {
+    auto [coef, rest] = split_coefficient(node);
+    int num = 0, den = 0;
+    const ex factors = is_a<GiNaC::mul>(rest) ? rest : ex(GiNaC::lst{rest});
+    for (std::size_t i = 0; i < factors.nops(); ++i) {
+      const ex f = factors.op(i);
+      if (is_a<GiNaC::power>(f) && GiNaC::ex_to<numeric>(f.op(1)).is_negative())
+        ++den;
+      else
+        ++num;
+    }
+    if (num > 1) c.mul += num - 1;
+    if (den > 1) c.mul += den - 1;
+    if (den > 0) ++c.div;
+    if (coef == -1) {
+      ++c.add;  // a negation
+    } else if (coef != 1 && num > 0) {
+      ++c.mul;  // (c / x is the division alone)
+    }
+    return c;
+  }
+  if (is_a<GiNaC::power>(node)) {
+    const int k = GiNaC::ex_to<numeric>(node.op(1)).to_int();
+    if (k < 0) ++c.div;
+    c.mul += std::abs(k) - 1;
+    return c;
+  }
+  const std::string name = GiNaC::ex_to<GiNaC::function>(node).get_name();
+  (name == "sin" || name == "cos" ? c.trig : c.other) += 1;
+  return c;
+}
+
+OpCount count_ops(const Kernel& k) {
+  OpCount c;
+  for (const auto& s : k.body) {
+    if (s.kind == Statement::Kind::assign) c += node_ops(s.value);
+    else c.other += 1;  // the guard's fabs and compare
+  }
+  return c;
+}
+
+}  // namespace underact::gen

@@ -1,0 +1,58 @@
+// The recursive formulation of the planar arm's dynamics, built as straight-line statements in
+// GiNaC (the expressions that are emitted): forward kinematics with absolute angles, composite
+// rigid bodies for M, Newton–Euler for b, and the tip kinematics. The Lagrangian derivation
+// (lagrangian.h) is the reference it is proven equal to.
+//
+// Frame and conventions as the runtime's numeric model (runtime/model/numeric_model.h): all
+// vectors in the base frame, theta_i = q_1 + ... + q_i.
+#pragma once
+
+#include <vector>
+
+#include "generator/ir.h"
+#include "generator/symbols.h"
+
+namespace underact::gen {
+
+/// Link angles' cosines and sines, and joint and COM positions, as temporaries, in the base
+/// frame or in link 1's frame.
+struct Kinematics {
+  int n = 0;
+  std::vector<ex> c, s;       ///< cos, sin of theta_i
+  std::vector<ex> px, py;     ///< joint i position; index n is the tip
+  std::vector<ex> pcx, pcy;   ///< COM i position
+};
+
+enum class Frame {
+  base,   ///< angles theta_i = q_1 + ... + q_i
+  link1,  ///< angles theta_i - q_1 = q_2 + ... + q_i: link 1 lies along x
+};
+
+Kinematics forward_kinematics(Builder& B, const ParamExprs& p, const std::vector<ex>& q,
+                              Frame frame = Frame::base);
+
+/// Gravity in link 1's frame: R(-q_1) g. Zero gravity needs no trigonometry.
+std::pair<ex, ex> gravity_in_link1(Builder& B, const ParamExprs& p, const ex& q1);
+
+/// M(q) of eq. (1) by composite rigid bodies: M_ij = S_i^T I^c_j S_j (i <= j), with planar
+/// spatial inertias at the origin and S_j = (1, py_j, -px_j). M does not depend on q_1, so
+/// kinematics in link 1's frame give the same M with one angle fewer.
+ExMatrix mass_matrix(Builder& B, const ParamExprs& p, const Kinematics& k);
+
+/// b(q, qd) of eq. (1) by Newton–Euler at qdd = 0, gravity (gx, gy), in the frame of `k`, as a
+/// base acceleration. Joint torques do not depend on the frame: with link-1 kinematics, pass
+/// gravity_in_link1().
+std::vector<ex> bias(Builder& B, const ParamExprs& p, const Kinematics& k,
+                     const std::vector<ex>& qd, const ex& gx, const ex& gy);
+
+/// The tip (x, y, phi).
+std::vector<ex> tip(const Kinematics& k, const std::vector<ex>& q);
+
+/// J of eq. (7), 3 x n: rotating about joint j moves the tip along z × (tip - p_j).
+ExMatrix jacobian(const Kinematics& k);
+
+/// Jdot qd: the tip's acceleration at qdd = 0 (eq. (8)'s K Jdot qd term).
+std::vector<ex> jacobian_dot_qd(Builder& B, const ParamExprs& p, const Kinematics& k,
+                                const std::vector<ex>& qd);
+
+}  // namespace underact::gen

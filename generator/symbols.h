@@ -1,0 +1,39 @@
+// The symbols of a robot's model: joint coordinates and velocities, the accelerations the torque
+// laws take, and the parameters (symbols, so they stay runtime inputs, or with --bake the spec's
+// numbers). Each symbol knows the C text it is emitted as.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "generator/ir.h"
+#include "spec/robot_spec.h"
+
+namespace underact::gen {
+
+/// Link parameters and gravity: each a symbol, or a number when baked.
+struct ParamExprs {
+  std::vector<ex> mass, inertia, length, com;
+  ex gx, gy;
+};
+
+struct ModelSymbols {
+  int n = 0, r = 0;
+  std::vector<ex> q, qd;        ///< n each
+  std::vector<ex> qc_dd;        ///< r: eq. (19)'s required accelerations, order of q_c
+  std::vector<ex> qa_dd;        ///< r: eq. (21)'s, order of q_a
+  std::vector<ex> xa_dd;        ///< r: eq. (24)'s, order of x_a
+  ParamExprs params;
+  bool baked = false;
+  /// C text of every leaf symbol: "q[0]", "p->mass[1]", ...
+  std::map<ex, std::string, GiNaC::ex_is_less> c_names;
+};
+
+/// Symbols for `spec`; with `bake`, the parameters are the spec's numbers.
+ModelSymbols make_symbols(const spec::RobotSpec& spec, bool bake);
+
+/// A GiNaC number holding exactly the double `v`.
+ex exact_number(double v);
+
+}  // namespace underact::gen

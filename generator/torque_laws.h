@@ -1,0 +1,43 @@
+// The partitioned torque laws of the paper as statements: eq. (17)/(20) in joint space, eq. (21)
+// with the passive joints braked, eq. (8)-(12) in Cartesian space. Each inverse is a closed form
+// (adjugate over determinant, with shared minors) behind a guard: a matrix A (k x k) counts as
+// singular when |det A| <= 1e-12 s^k, s the size of the entries it came from, and then the
+// kernel returns 1 with zero torques. The runtime's numeric laws use the same test.
+#pragma once
+
+#include <vector>
+
+#include "generator/ir.h"
+#include "spec/robot_spec.h"
+
+namespace underact::gen {
+
+inline constexpr double kSingularTolerance = 1e-12;
+
+/// det(A) and adj(A) with every minor computed once, as temporaries.
+struct DetAdj {
+  ex det;
+  ExMatrix adj;
+};
+DetAdj determinant_and_adjugate(Builder& B, const ExMatrix& A, const std::string& hint);
+
+/// X = A^-1 Rhs, guarded: |det A| > 1e-12 scale^k. Rhs: k x m.
+ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const ex& scale,
+                       const std::string& hint);
+
+/// eq. (20) via (17): qd_dd = M_pd^-1 (-M_pc qc_dd - b_p); tau_a = M_ac qc_dd + M_ad qd_dd + b_a.
+std::vector<ex> joint_torque_law(Builder& B, const spec::RobotSpec& spec, const ExMatrix& M,
+                                 const std::vector<ex>& b, const std::vector<ex>& qc_dd);
+
+/// eq. (21): tau_a = M_aa qa_dd + b_a, b with the passive velocities zero (the caller's b).
+std::vector<ex> braked_torque_law(const spec::RobotSpec& spec, const ExMatrix& M,
+                                  const std::vector<ex>& b_locked, const std::vector<ex>& qa_dd);
+
+/// eq. (12) via (8)-(11): K = J^-1 (first n task rows); rhs = K_a xa_dd - K Jdot qd;
+/// xp_dd = (M_p K_p)^-1 (-M_p rhs - b_p); tau_a = M_a (rhs + K_p xp_dd) + b_a.
+std::vector<ex> cartesian_torque_law(Builder& B, const spec::RobotSpec& spec, const ExMatrix& M,
+                                     const std::vector<ex>& b, const ExMatrix& J,
+                                     const std::vector<ex>& Jdot_qd,
+                                     const std::vector<ex>& xa_dd);
+
+}  // namespace underact::gen

@@ -1,0 +1,7 @@
+# Every robot spec here is generated at build time and compiled into the runtime.
+file(GLOB _specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
+list(SORT _specs)
+foreach(spec IN LISTS _specs)
+  get_filename_component(name ${spec} NAME_WE)  # the file is named after the spec's `name`
+  underact_add_robot(${name} ${spec})
+endforeach()

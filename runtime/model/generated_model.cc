@@ -1,0 +1,126 @@
+#include "runtime/model/generated_model.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace underact {
+
+std::string kernel_mismatch(const KernelTable& t, const spec::RobotSpec& spec) {
+  if (spec.name != t.name) return fmt::format("the kernels are for '{}'", t.name);
+  if (spec.dof() != t.dof)
+    return fmt::format("the kernels have n = {}, the spec n = {}", t.dof, spec.dof());
+  const auto act = spec.actuated_joints();
+  if (static_cast<int>(act.size()) != t.actuated)
+    return fmt::format("the kernels have r = {}, the spec r = {}", t.actuated, act.size());
+  for (int i = 0; i < t.actuated; ++i) {
+    if (act[i] != t.actuated_joints[i]) return "the actuated joints differ";
+    if (spec.controlled[i] != t.controlled[i]) return "q_c differs";
+  }
+  if (spec.has_cartesian() != t.has_cartesian) return "the Cartesian law differs";
+  for (int i = 0; spec.has_cartesian() && i < t.actuated; ++i)
+    if (spec.cartesian[i] != t.cartesian[i]) return "x_a differs";
+  return {};
+}
+
+namespace {
+
+class GeneratedArmModel final : public ArmModel {
+ public:
+  GeneratedArmModel(const KernelTable& t, Partition part, const Params& params)
+      : ArmModel(std::move(part), params),
+        t_(t),
+        storage_((t.params_size + sizeof(double) - 1) / sizeof(double)),
+        M_(static_cast<std::size_t>(t.dof * t.dof)),
+        J_(static_cast<std::size_t>(3 * t.dof)) {
+    store(params);
+  }
+
+  void set_params(const Params& p) override {
+    if (p.dof() != dof()) throw std::invalid_argument("set_params: wrong number of joints");
+    params_.mass = p.mass;  // same sizes: Eigen copies without allocating
+    params_.inertia = p.inertia;
+    params_.length = p.length;
+    params_.com = p.com;
+    params_.gravity = p.gravity;
+    store(p);
+  }
+  const char* backend() const override { return "generated"; }
+
+  void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) override {
+    t_.mass_matrix(storage_.data(), q.data(), M_.data());
+    M = Eigen::Map<const RowMajor>(M_.data(), dof(), dof());
+  }
+  void bias(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> b) override {
+    t_.bias(storage_.data(), q.data(), qd.data(), b.data());
+  }
+  void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) override {
+    t_.tip(storage_.data(), q.data(), x.data());
+  }
+  void jacobian(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> J) override {
+    t_.jacobian(storage_.data(), q.data(), J_.data());
+    J = Eigen::Map<const RowMajor>(J_.data(), 3, dof());
+  }
+  void jacobian_dot_qd(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> a) override {
+    t_.jacobian_dot_qd(storage_.data(), q.data(), qd.data(), a.data());
+  }
+  int joint_torque(const VecRef& q, const VecRef& qd, const VecRef& qc_dd,
+                   Eigen::Ref<Eigen::VectorXd> tau_a) override {
+    return t_.joint_torque(storage_.data(), q.data(), qd.data(), qc_dd.data(), tau_a.data());
+  }
+  int braked_torque(const VecRef& q, const VecRef& qd, const VecRef& qa_dd,
+                    Eigen::Ref<Eigen::VectorXd> tau_a) override {
+    return t_.braked_torque(storage_.data(), q.data(), qd.data(), qa_dd.data(), tau_a.data());
+  }
+  int cartesian_torque(const VecRef& q, const VecRef& qd, const VecRef& xa_dd,
+                       Eigen::Ref<Eigen::VectorXd> tau_a) override {
+    if (!t_.cartesian_torque)
+      throw std::logic_error("cartesian_torque: this robot has no Cartesian law (n > 3)");
+    return t_.cartesian_torque(storage_.data(), q.data(), qd.data(), xa_dd.data(), tau_a.data());
+  }
+
+ private:
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+  void store(const Params& p) {
+    t_.set_params(storage_.data(), p.mass.data(), p.inertia.data(), p.length.data(), p.com.data(),
+                  p.gravity.data());
+  }
+
+  const KernelTable& t_;
+  std::vector<double> storage_;  // the NAME_params struct: doubles only
+  std::vector<double> M_, J_;    // row-major results
+};
+
+}  // namespace
+
+std::unique_ptr<ArmModel> make_generated_model(const KernelTable& table,
+                                               const spec::RobotSpec& spec, const Params& params) {
+  if (const std::string why = kernel_mismatch(table, spec); !why.empty())
+    throw std::invalid_argument(fmt::format(
+        "the generated kernels of '{}' do not fit the spec {}: {}", table.name, spec.file, why));
+  if (table.baked)
+    throw std::invalid_argument(fmt::format(
+        "the kernels of '{}' are baked (--bake) and would ignore the parameters", table.name));
+  if (params.dof() != spec.dof())
+    throw std::invalid_argument("parameters and spec differ in the number of joints");
+  return std::make_unique<GeneratedArmModel>(table, Partition::from_spec(spec), params);
+}
+
+std::unique_ptr<ArmModel> make_model(const spec::RobotSpec& spec, const Params& params,
+                                     Backend backend) {
+  if (backend != Backend::numeric) {
+    const KernelTable* t = find_compiled_robot(spec.name);
+    if (backend == Backend::generated) {
+      if (!t)
+        throw std::invalid_argument(
+            fmt::format("no generated kernels are compiled in for robot '{}'", spec.name));
+      return make_generated_model(*t, spec, params);
+    }
+    if (t && !t->baked && kernel_mismatch(*t, spec).empty())
+      return make_generated_model(*t, spec, params);
+  }
+  return make_numeric_model(spec, params);
+}
+
+}  // namespace underact

@@ -1,0 +1,29 @@
+// The generated backend of ArmModel: a robot's compiled-in kernels (through its KernelTable),
+// and the registry of the robots compiled into this runtime (robots/*.yaml).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "runtime/model/arm_model.h"
+#include "runtime/model/kernel_table.h"
+
+namespace underact {
+
+/// Whether `table`'s kernels were generated for this spec's structure: the same joints,
+/// actuated set, q_c and x_a. Empty if so, else the first difference.
+std::string kernel_mismatch(const KernelTable& table, const spec::RobotSpec& spec);
+
+/// An ArmModel over generated kernels. Throws std::invalid_argument if `table` does not match
+/// `spec` (kernel_mismatch) or is baked (its kernels would ignore `params`).
+std::unique_ptr<ArmModel> make_generated_model(const KernelTable& table,
+                                               const spec::RobotSpec& spec, const Params& params);
+
+/// The robots compiled into this runtime.
+const std::vector<const KernelTable*>& compiled_robots();
+/// The compiled-in robot of that name, or null.
+const KernelTable* find_compiled_robot(std::string_view name);
+
+}  // namespace underact
