@@ -25,6 +25,11 @@ include_directories(${PROJECT_SOURCE_DIR})
 add_subdirectory(spec)
 add_subdirectory(runtime)
 
+# The reference peers (KDL, MuJoCo) serve the tests and the benchmarks.
+if(UNDERACT_BUILD_TESTS OR UNDERACT_BUILD_BENCH)
+  add_subdirectory(bench/peers)
+endif()
+
 if(UNDERACT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

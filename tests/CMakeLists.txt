@@ -1,22 +1,16 @@
 find_package(Catch2 2 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-# MuJoCo, the independent multibody engine of the cross-checks. Debian's mujocoConfig.cmake
-# names an include folder (libqhull_r) that the package does not install, so find it by hand.
-find_library(MUJOCO_LIBRARY mujoco REQUIRED)
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
-add_library(underact_mujoco INTERFACE)
-target_link_libraries(underact_mujoco INTERFACE ${MUJOCO_LIBRARY})
-target_include_directories(underact_mujoco SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
 include(Catch)
 
 add_library(underact_test_main OBJECT test_main.cc)
 target_link_libraries(underact_test_main PUBLIC Catch2::Catch2)
 
-# Shared test helpers: random arms, MuJoCo chains, running the programs.
-add_library(underact_test_support STATIC support/mujoco_chain.cc support/run_command.cc)
+# Shared test helpers: random arms, running the programs. The reference peers (MuJoCo and KDL
+# chains) are in bench/peers.
+add_library(underact_test_support STATIC support/run_command.cc)
 # Interposes the allocator: link it (as an object) into binaries that count heap calls.
 add_library(underact_heap_counter OBJECT support/heap_counter.cc)
-target_link_libraries(underact_test_support PUBLIC underact_runtime underact_mujoco fmt::fmt)
+target_link_libraries(underact_test_support PUBLIC underact_runtime fmt::fmt)
 
 # One executable per folder of units; each registers its Catch2 cases with ctest.
 function(underact_add_test NAME)
@@ -36,6 +30,7 @@ underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
-  LIBS underact_test_support)
+  LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
+underact_add_test(test_bench SOURCES bench/kdl_chain_test.cc LIBS underact_peers)

@@ -1,11 +1,12 @@
 // The numeric reference model against MuJoCo on random chains, n = 2..8.
 #include <catch2/catch.hpp>
 
+#include "bench/peers/mujoco_chain.h"
 #include "runtime/model/numeric_model.h"
-#include "tests/support/mujoco_chain.h"
 #include "tests/support/random_arm.h"
 
 using namespace underact;
+using namespace underact::peers;
 using namespace underact::testing;
 
 TEST_CASE("M and b match MuJoCo's mj_fullM and qfrc_bias on random chains, n = 2..8",

@@ -1,4 +1,4 @@
-#include "tests/support/mujoco_chain.h"
+#include "bench/peers/mujoco_chain.h"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
-namespace underact::testing {
+namespace underact::peers {
 
 std::string mjcf_chain(const Params& p) {
   std::string bodies, close;
@@ -64,4 +64,4 @@ Eigen::VectorXd MujocoChain::bias() const {
   return Eigen::Map<const Eigen::VectorXd>(d_->qfrc_bias, m_->nv);
 }
 
-}  // namespace underact::testing
+}  // namespace underact::peers

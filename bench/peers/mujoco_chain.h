@@ -9,7 +9,7 @@
 
 #include "runtime/model/params.h"
 
-namespace underact::testing {
+namespace underact::peers {
 
 /// MJCF text for a planar chain of hinge joints about z. The spec's inertia is about the COM,
 /// which is what MJCF's <inertial> takes; the x and y moments do not enter planar motion and
@@ -37,4 +37,4 @@ class MujocoChain {
   mjData* d_ = nullptr;
 };
 
-}  // namespace underact::testing
+}  // namespace underact::peers

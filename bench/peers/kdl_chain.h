@@ -1,0 +1,46 @@
+// The planar chain in Orocos KDL, a reference peer for tests and benchmarks (design §8):
+// M(q) and b(q, qd) of eq. (1) by KDL::ChainDynParam.
+#pragma once
+
+#include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/jntarray.hpp>
+#include <kdl/jntspaceinertiamatrix.hpp>
+
+#include <Eigen/Core>
+
+#include "runtime/model/params.h"
+
+namespace underact::peers {
+
+/// A KDL chain of n segments, each a RotZ joint at its root and its frame at the link's tip
+/// (Frame(Vector(l_i, 0, 0))). KDL expresses a segment's inertia in its tip frame, so link i's
+/// COM sits at (l_ci - l_i, 0, 0) there; the rotational inertia is about the COM, with Ixx and
+/// Iyy (which planar motion never excites) set equal to Izz.
+KDL::Chain kdl_chain(const Params& p);
+
+/// M(q) and b(q, qd) by KDL's ChainDynParam: b = JntToCoriolis + JntToGravity. The KDL joint
+/// arrays are allocated once, at construction.
+class KdlDynamics {
+ public:
+  explicit KdlDynamics(const Params& p);
+  // ChainDynParam keeps a reference to the chain: the pair must stay where it was built.
+  KdlDynamics(const KdlDynamics&) = delete;
+  KdlDynamics& operator=(const KdlDynamics&) = delete;
+
+  int dof() const { return static_cast<int>(q_.rows()); }
+
+  /// M(q), eq. (1), by JntToMass (Featherstone's composite rigid body algorithm). M: n x n.
+  void mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::MatrixXd> M);
+  /// b(q, qd), eq. (1): Coriolis and centrifugal torques plus gravity torques. b: dim n.
+  void bias(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+            Eigen::Ref<Eigen::VectorXd> b);
+
+ private:
+  KDL::Chain chain_;
+  KDL::ChainDynParam dyn_;
+  KDL::JntArray q_, qd_, coriolis_, gravity_;
+  KDL::JntSpaceInertiaMatrix H_;
+};
+
+}  // namespace underact::peers
