@@ -33,4 +33,5 @@ underact_add_test(test_model
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
-underact_add_test(test_bench SOURCES bench/kdl_chain_test.cc LIBS underact_peers)
+underact_add_test(test_bench SOURCES bench/kdl_chain_test.cc bench/mujoco_step_test.cc
+  LIBS underact_peers)
