@@ -1,0 +1,14 @@
+# Google Benchmark programs (design §2): built by the normal build, never run by ctest (no
+# timing assertions anywhere). The peers they time are in bench/peers (added from the top).
+find_package(benchmark REQUIRED)
+
+add_library(underact_bench_support STATIC bench_robots.cc)
+target_link_libraries(underact_bench_support PUBLIC underact_runtime benchmark::benchmark)
+# The robots are read from the source tree, so the programs run from any folder.
+target_compile_definitions(underact_bench_support PRIVATE
+  UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+foreach(program dynamics_bench step_bench)
+  add_executable(${program} ${program}.cc)
+  target_link_libraries(${program} PRIVATE underact_bench_support underact_peers)
+endforeach()

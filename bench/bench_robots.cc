@@ -1,0 +1,48 @@
+#include "bench/bench_robots.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <exception>
+#include <iostream>
+#include <random>
+
+namespace underact::bench {
+
+BenchRobot bench_robot(const std::string& name) {
+  const std::string folder = name == "chain7" ? "bench" : "robots";
+  BenchRobot r;
+  r.spec = spec::load_robot_spec(std::string(UNDERACT_SOURCE_DIR) + "/" + folder + "/" + name +
+                                 ".yaml");
+  r.params = Params::from_spec(r.spec);
+  return r;
+}
+
+States random_states(int n) {
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-3.0, 3.0);
+  States s;
+  for (std::size_t k = 0; k < States::kCount; ++k) {
+    Eigen::VectorXd q(n), qd(n);
+    for (int i = 0; i < n; ++i) q[i] = angle(rng), qd[i] = rate(rng);
+    s.q.push_back(q);
+    s.qd.push_back(qd);
+  }
+  return s;
+}
+
+int run_benchmarks(int argc, char** argv, void (*register_all)()) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  try {
+    register_all();
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
+
+}  // namespace underact::bench
