@@ -2,7 +2,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
+#include <numbers>
 #include <exception>
 #include <iostream>
 #include <random>
@@ -20,7 +20,8 @@ BenchRobot bench_robot(const std::string& name) {
 
 States random_states(int n) {
   std::mt19937_64 rng(2024);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-3.0, 3.0);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> rate(-3.0, 3.0);
   States s;
   for (std::size_t k = 0; k < States::kCount; ++k) {
     Eigen::VectorXd q(n), qd(n);
