@@ -29,6 +29,14 @@ add_subdirectory(generator)
 add_subdirectory(robots)
 add_subdirectory(runtime)
 
+# The reference peers (KDL, MuJoCo) serve the tests and the benchmarks.
+if(UNDERACT_BUILD_TESTS OR UNDERACT_BUILD_BENCH)
+  add_subdirectory(bench/peers)
+endif()
+if(UNDERACT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
 if(UNDERACT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
