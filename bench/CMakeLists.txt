@@ -8,7 +8,11 @@ target_link_libraries(underact_bench_support PUBLIC underact_runtime benchmark::
 target_compile_definitions(underact_bench_support PRIVATE
   UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The 7-link chain is generated for the benchmarks only (robots/ ones come with the runtime).
+underact_add_robot(chain7 ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml)
+
 foreach(program dynamics_bench step_bench)
   add_executable(${program} ${program}.cc)
   target_link_libraries(${program} PRIVATE underact_bench_support underact_peers)
 endforeach()
+target_link_libraries(dynamics_bench PRIVATE underact_robot_chain7)

@@ -35,3 +35,20 @@ underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc LIBS underact_test_s
 add_dependencies(test_cli underact)
 underact_add_test(test_bench SOURCES bench/kdl_chain_test.cc bench/mujoco_step_test.cc
   LIBS underact_peers)
+
+# Test robots: generated at build time like robots/, linked into the kernel tests only.
+file(GLOB _test_specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/*.yaml)
+set(_test_robot_libs "")
+foreach(spec IN LISTS _test_specs)
+  get_filename_component(name ${spec} NAME_WE)
+  if(name MATCHES "^tbaked")
+    underact_add_robot(${name} ${spec} BAKE)
+  else()
+    underact_add_robot(${name} ${spec})
+  endif()
+  list(APPEND _test_robot_libs underact_robot_${name})
+endforeach()
+
+underact_add_test(test_generated
+  SOURCES runtime/model/generated_model_test.cc $<TARGET_OBJECTS:underact_heap_counter>
+  LIBS underact_test_support underact_peers ${_test_robot_libs})

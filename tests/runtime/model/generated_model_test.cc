@@ -1,0 +1,257 @@
+// The generated kernels against the numeric reference model and MuJoCo, at random states and
+// parameter sets, for the robots of robots/ and the test robots of tests/specs/ (n = 2..8, with
+// varied passive sets, q_c and x_a); the torque laws by their defining properties; and no heap
+// call in any kernel.
+#include "runtime/model/generated_model.h"
+
+#include <Eigen/Cholesky>
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include "bench/peers/mujoco_chain.h"
+#include "runtime/model/torque_laws.h"
+#include "tests/support/heap_counter.h"
+#include "tests/support/random_arm.h"
+
+#define UNDERACT_TEST_ROBOTS(X) X(tchain2) X(tchain3) X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tbaked2)
+#define UNDERACT_DECLARE(NAME) namespace underact { const KernelTable& kernel_table_##NAME(); }
+UNDERACT_TEST_ROBOTS(UNDERACT_DECLARE)
+
+using namespace underact;
+using underact::testing::RandomArm;
+
+namespace {
+
+struct Robot {
+  const KernelTable* table;
+  spec::RobotSpec spec;
+};
+
+// The compiled-in robots of robots/ and the non-baked test robots.
+std::vector<Robot> robots_under_test() {
+  std::vector<Robot> out;
+  for (const char* name : {"uarm2", "arm3"})
+    out.push_back({find_compiled_robot(name),
+                   spec::load_robot_spec(fmt::format("{}/robots/{}.yaml", UNDERACT_SOURCE_DIR, name))});
+#define UNDERACT_ADD(NAME)                                                                  \
+  if (!kernel_table_##NAME().baked)                                                         \
+    out.push_back({&kernel_table_##NAME(),                                                  \
+                   spec::load_robot_spec(UNDERACT_SOURCE_DIR "/tests/specs/" #NAME ".yaml")});
+  UNDERACT_TEST_ROBOTS(UNDERACT_ADD)
+#undef UNDERACT_ADD
+  return out;
+}
+
+double max_abs(const Eigen::MatrixXd& m) { return m.size() ? m.cwiseAbs().maxCoeff() : 0.0; }
+
+// |a - b| <= tol * (1 + max|b|): relative where b is large, absolute near zero.
+bool close(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tol) {
+  return max_abs(a - b) <= tol * (1.0 + max_abs(b));
+}
+
+Eigen::VectorXd embed(const Partition& part, const Eigen::VectorXd& tau_a) {
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(part.n);
+  for (int i = 0; i < part.r(); ++i) tau[part.actuated[i]] = tau_a[i];
+  return tau;
+}
+
+}  // namespace
+
+TEST_CASE("every robot of robots/ is compiled in, matches its spec and is the default backend",
+          "[generated]") {
+  for (const auto& r : robots_under_test()) {
+    REQUIRE(r.table != nullptr);
+    CHECK(kernel_mismatch(*r.table, r.spec).empty());
+  }
+  CHECK(compiled_robots().size() == 2);
+  for (const KernelTable* t : compiled_robots()) {
+    const auto s = spec::load_robot_spec(fmt::format("{}/robots/{}.yaml", UNDERACT_SOURCE_DIR, t->name));
+    CHECK(make_model(s, Params::from_spec(s))->backend() == std::string("generated"));
+    CHECK(make_model(s, Params::from_spec(s), Backend::numeric)->backend() == std::string("numeric"));
+  }
+  // A spec whose structure differs from the compiled robot of its name falls back (best) or
+  // is refused (generated).
+  auto s = spec::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
+  std::swap(s.joints[0].actuated, s.joints[1].actuated);
+  s.controlled = {0};
+  CHECK(make_model(s, Params::from_spec(s))->backend() == std::string("numeric"));
+  CHECK_THROWS_WITH(make_model(s, Params::from_spec(s), Backend::generated),
+                    Catch::Contains("do not fit the spec") && Catch::Contains("actuated joints differ"));
+}
+
+TEST_CASE("generated kernels equal the numeric model at 1000 states and parameter sets each",
+          "[generated]") {
+  RandomArm rnd(41);
+  for (const auto& r : robots_under_test()) {
+    const int n = r.spec.dof(), nr = r.spec.actuated_count();
+    auto gen = make_generated_model(*r.table, r.spec, Params::from_spec(r.spec));
+    auto num = make_numeric_model(r.spec, Params::from_spec(r.spec));
+    Eigen::MatrixXd Mg(n, n), Mn(n, n), Jg(3, n), Jn(3, n);
+    Eigen::VectorXd bg(n), bn(n), xg(3), xn(3), ag(3), an(3), tg(nr), tn(nr);
+    int mismatches = 0, singular = 0;
+    for (int k = 0; k < 1000; ++k) {
+      const Params p = rnd.params(n);
+      gen->set_params(p);
+      num->set_params(p);
+      const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(nr, 5);
+      gen->mass_matrix(q, Mg), num->mass_matrix(q, Mn);
+      gen->bias(q, qd, bg), num->bias(q, qd, bn);
+      gen->tip(q, xg), num->tip(q, xn);
+      gen->jacobian(q, Jg), num->jacobian(q, Jn);
+      gen->jacobian_dot_qd(q, qd, ag), num->jacobian_dot_qd(q, qd, an);
+      bool ok = close(Mg, Mn, 1e-10) && close(bg, bn, 1e-10) && close(xg, xn, 1e-10) &&
+                close(Jg, Jn, 1e-10) && close(ag, an, 1e-10);
+      const int sj = gen->joint_torque(q, qd, acc, tg);
+      ok = ok && sj == num->joint_torque(q, qd, acc, tn) && close(tg, tn, 1e-10);
+      ok = ok && gen->braked_torque(q, qd, acc, tg) == 0 && num->braked_torque(q, qd, acc, tn) == 0 &&
+           close(tg, tn, 1e-10);
+      if (r.spec.has_cartesian()) {
+        const int sc = gen->cartesian_torque(q, qd, acc, tg);
+        singular += sc;
+        // Near a singular M_p K_p the law divides by a small determinant: compare relative to
+        // the torque's own size (rounding grows with the condition number).
+        ok = ok && sc == num->cartesian_torque(q, qd, acc, tn) && close(tg, tn, 1e-9);
+      }
+      if (!ok) {
+        ++mismatches;
+        UNSCOPED_INFO(r.spec.name << " sample " << k);
+      }
+    }
+    INFO(r.spec.name);
+    CHECK(mismatches == 0);
+    CHECK(singular < 20);
+  }
+}
+
+TEST_CASE("generated M and b equal MuJoCo's at random states", "[generated][mujoco]") {
+  RandomArm rnd(42);
+  for (const auto& r : robots_under_test()) {
+    const int n = r.spec.dof();
+    for (int set = 0; set < 5; ++set) {
+      const Params p = rnd.params(n);
+      auto gen = make_generated_model(*r.table, r.spec, p);
+      peers::MujocoChain mj(p);
+      Eigen::MatrixXd M(n, n);
+      Eigen::VectorXd b(n);
+      for (int k = 0; k < 40; ++k) {
+        const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n);
+        mj.evaluate(q, qd);
+        gen->mass_matrix(q, M);
+        gen->bias(q, qd, b);
+        INFO(r.spec.name << " set " << set << " state " << k);
+        CHECK(close(M, mj.mass_matrix(), 1e-10));
+        CHECK(close(b, mj.bias(), 1e-10));
+      }
+    }
+  }
+}
+
+TEST_CASE("generated torque laws by their defining properties", "[generated][laws]") {
+  RandomArm rnd(43);
+  for (const auto& r : robots_under_test()) {
+    const int n = r.spec.dof(), nr = r.spec.actuated_count();
+    auto m = make_generated_model(*r.table, r.spec, Params::from_spec(r.spec));
+    const Partition& part = m->partition();
+    Eigen::MatrixXd M(n, n), J(3, n);
+    Eigen::VectorXd b(n), tau_a(nr), a(3);
+    for (int k = 0; k < 100; ++k) {
+      m->set_params(rnd.params(n));
+      const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(nr, 5);
+      m->mass_matrix(q, M);
+      INFO(r.spec.name << " sample " << k);
+      // eq. (20): the forward dynamics under tau give the asked qc_dd.
+      REQUIRE(m->joint_torque(q, qd, acc, tau_a) == 0);
+      m->bias(q, qd, b);
+      Eigen::VectorXd qdd = M.llt().solve(embed(part, tau_a) - b);
+      for (int i = 0; i < nr; ++i)
+        CHECK(qdd[part.controlled[i]] == Approx(acc[i]).margin(1e-7 * (1 + max_abs(tau_a))));
+      // eq. (21): passive joints locked, the reduced dynamics give the asked qa_dd.
+      REQUIRE(m->braked_torque(q, qd, acc, tau_a) == 0);
+      Eigen::VectorXd qd_locked = qd;
+      for (int j : part.passive) qd_locked[j] = 0;
+      m->bias(q, qd_locked, b);
+      Eigen::MatrixXd Maa(nr, nr);
+      Eigen::VectorXd ba(nr);
+      for (int i = 0; i < nr; ++i) {
+        ba[i] = b[part.actuated[i]];
+        for (int j = 0; j < nr; ++j) Maa(i, j) = M(part.actuated[i], part.actuated[j]);
+      }
+      CHECK(close(Maa.llt().solve(tau_a - ba), acc, 1e-8));
+      // eq. (12): the asked xa_dd.
+      if (part.has_cartesian() && m->cartesian_torque(q, qd, acc, tau_a) == 0) {
+        m->bias(q, qd, b);
+        qdd = M.llt().solve(embed(part, tau_a) - b);
+        m->jacobian(q, J);
+        m->jacobian_dot_qd(q, qd, a);
+        const Eigen::VectorXd xdd = J * qdd + a;
+        for (int i = 0; i < nr; ++i)
+          CHECK(xdd[part.cartesian[i]] == Approx(acc[i]).margin(1e-6 * (1 + max_abs(tau_a))));
+      }
+    }
+  }
+}
+
+TEST_CASE("singular matrices: status 1 and zero torques from the generated laws", "[generated]") {
+  const spec::RobotSpec s = spec::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
+  auto m = make_model(s, Params::from_spec(s), Backend::generated);
+  Eigen::VectorXd tau_a = Eigen::VectorXd::Constant(1, 42.0);
+  // A stretched arm (q2 = 0): J is singular.
+  CHECK(m->cartesian_torque(Eigen::Vector2d(0.4, 0.0), Eigen::Vector2d(0.1, 0.2),
+                            Eigen::VectorXd::Constant(1, 1.0), tau_a) == 1);
+  CHECK(tau_a[0] == 0.0);
+}
+
+TEST_CASE("baked kernels equal the parametric ones at the spec's values", "[generated][bake]") {
+  const KernelTable& baked = kernel_table_tbaked2();
+  const KernelTable* plain = find_compiled_robot("uarm2");
+  REQUIRE(baked.baked);
+  REQUIRE(plain);
+  REQUIRE(!plain->baked);
+  std::vector<double> pb(baked.params_size / sizeof(double)), pp(plain->params_size / sizeof(double));
+  baked.default_params(pb.data());
+  plain->default_params(pp.data());
+  CHECK(pb == pp);
+  std::vector<double> zero(pb.size(), 0.0);  // the baked kernels must not read p
+  RandomArm rnd(44);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::VectorXd q = rnd.angles(2), qd = rnd.velocities(2), acc = rnd.vector(1, 5);
+    Eigen::Vector4d Mb, Mp;
+    Eigen::Vector2d bb, bp;
+    Eigen::VectorXd tb(1), tp(1);
+    baked.mass_matrix(zero.data(), q.data(), Mb.data());
+    plain->mass_matrix(pp.data(), q.data(), Mp.data());
+    baked.bias(zero.data(), q.data(), qd.data(), bb.data());
+    plain->bias(pp.data(), q.data(), qd.data(), bp.data());
+    baked.joint_torque(zero.data(), q.data(), qd.data(), acc.data(), tb.data());
+    plain->joint_torque(pp.data(), q.data(), qd.data(), acc.data(), tp.data());
+    CHECK(close(Mb, Mp, 1e-12));
+    CHECK(close(bb, bp, 1e-12));
+    CHECK(close(tb, tp, 1e-12));
+  }
+}
+
+TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
+  RandomArm rnd(45);
+  std::vector<const KernelTable*> tables = compiled_robots();
+#define UNDERACT_TABLE(NAME) tables.push_back(&kernel_table_##NAME());
+  UNDERACT_TEST_ROBOTS(UNDERACT_TABLE)
+#undef UNDERACT_TABLE
+  for (const KernelTable* t : tables) {
+    const int n = t->dof;
+    std::vector<double> p(t->params_size / sizeof(double)), out(64), tau(8);
+    t->default_params(p.data());
+    const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(t->actuated, 5);
+    underact::testing::HeapCounter heap;
+    t->mass_matrix(p.data(), q.data(), out.data());
+    t->bias(p.data(), q.data(), qd.data(), out.data());
+    t->tip(p.data(), q.data(), out.data());
+    t->jacobian(p.data(), q.data(), out.data());
+    t->jacobian_dot_qd(p.data(), q.data(), qd.data(), out.data());
+    t->joint_torque(p.data(), q.data(), qd.data(), acc.data(), tau.data());
+    t->braked_torque(p.data(), q.data(), qd.data(), acc.data(), tau.data());
+    if (t->cartesian_torque) t->cartesian_torque(p.data(), q.data(), qd.data(), acc.data(), tau.data());
+    const std::size_t calls = heap.calls();
+    INFO(t->name);
+    CHECK(calls == 0);
+  }
+}
