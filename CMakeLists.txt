@@ -41,3 +41,12 @@ if(UNDERACT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Refresh the checked-in generated/ from robots/ (the drift test compares them with the build).
+file(GLOB _robot_specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
+set(_update_commands "")
+foreach(spec IN LISTS _robot_specs)
+  get_filename_component(robot ${spec} NAME_WE)
+  list(APPEND _update_commands COMMAND underact-gen ${spec} -o ${PROJECT_SOURCE_DIR}/generated/${robot})
+endforeach()
+add_custom_target(update_generated ${_update_commands} COMMENT "Refreshing generated/" VERBATIM)

@@ -20,4 +20,11 @@ void Builder::guard(const ex& value, const ex& bound) {
   body_.push_back(s);
 }
 
+ex substitute_temporaries(const std::vector<Statement>& body, const ex& e) {
+  GiNaC::exmap values;
+  for (const auto& s : body)
+    if (s.kind == Statement::Kind::assign) values[s.target] = s.value.subs(values);
+  return e.subs(values);
+}
+
 }  // namespace underact::gen

@@ -64,4 +64,8 @@ class Builder {
   int counter_ = 0;
 };
 
+/// `e` with every temporary of `body` replaced by its value, recursively: the plain expression
+/// a straight-line program computes (for proofs in tests; it swells with n).
+ex substitute_temporaries(const std::vector<Statement>& body, const ex& e);
+
 }  // namespace underact::gen

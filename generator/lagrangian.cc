@@ -1,6 +1,8 @@
 #include "generator/lagrangian.h"
 
 #include <map>
+#include <sstream>
+#include <stdexcept>
 
 namespace underact::gen {
 
@@ -64,37 +66,81 @@ LagrangianModel lagrangian_model(const ParamExprs& p, const std::vector<ex>& q,
   return L;
 }
 
-ex trig_normal_form(const ex& e) {
-  // Collect the distinct angles, name their sines and cosines.
-  GiNaC::exset trig;
-  e.find(GiNaC::sin(GiNaC::wild()), trig);
-  e.find(GiNaC::cos(GiNaC::wild()), trig);
-  std::map<ex, std::pair<symbol, symbol>, GiNaC::ex_is_less> angle;
-  GiNaC::exmap to_symbols;
-  for (const auto& t : trig) {
-    const ex arg = t.op(0);
-    auto it = angle.find(arg);
-    if (it == angle.end()) it = angle.emplace(arg, std::make_pair(symbol("S"), symbol("C"))).first;
-    to_symbols[GiNaC::sin(arg)] = it->second.first;
-    to_symbols[GiNaC::cos(arg)] = it->second.second;
+namespace {
+
+// sin and cos of an integer combination of the angles, as polynomials in their S_i and C_i.
+class TrigExpansion {
+ public:
+  explicit TrigExpansion(const std::vector<ex>& angles) {
+    for (const auto& a : angles) {
+      const symbol S("S"), C("C");
+      atoms_[a] = {S, C};
+      sc_.push_back({S, C});
+    }
   }
-  ex r = e.subs(to_symbols).expand();
-  // S² -> 1 - C² for each angle: {S² + C² - 1} is a Gröbner basis (pairwise coprime leading
-  // terms), so the remainder, linear in every S, is a normal form.
-  for (const auto& [arg, sc] : angle) {
-    const symbol& S = sc.first;
-    const symbol& C = sc.second;
-    r = r.expand();
+
+  std::pair<ex, ex> of(const ex& arg) {
+    if (auto it = atoms_.find(arg); it != atoms_.end()) return it->second;
+    if (GiNaC::is_a<GiNaC::add>(arg)) {
+      const ex first = arg.op(0), rest = arg - arg.op(0);
+      const auto [sa, ca] = of(first);
+      const auto [sb, cb] = of(rest);
+      return {(sa * cb + ca * sb).expand(), (ca * cb - sa * sb).expand()};
+    }
+    if (GiNaC::is_a<GiNaC::mul>(arg) && arg.nops() == 2 && GiNaC::is_a<GiNaC::numeric>(arg.op(1))) {
+      const GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(arg.op(1));
+      if (k.is_integer()) {
+        const int m = k.to_int();
+        std::pair<ex, ex> acc{0, 1};
+        const auto one = of(arg.op(0));
+        for (int i = 0; i < std::abs(m); ++i)
+          acc = {(acc.first * one.second + acc.second * one.first).expand(),
+                 (acc.second * one.second - acc.first * one.first).expand()};
+        return m < 0 ? std::make_pair(ex(-acc.first), acc.second) : acc;
+      }
+    }
+    if (arg.is_zero()) return {0, 1};
+    std::ostringstream os;
+    os << arg;
+    throw std::invalid_argument("trig_normal_form: not an integer combination of angles: " + os.str());
+  }
+
+  const std::vector<std::pair<symbol, symbol>>& atoms() const { return sc_; }
+
+ private:
+  std::map<ex, std::pair<ex, ex>, GiNaC::ex_is_less> atoms_;
+  std::vector<std::pair<symbol, symbol>> sc_;
+};
+
+struct ExpandTrig : GiNaC::map_function {
+  explicit ExpandTrig(TrigExpansion& t) : t(t) {}
+  ex operator()(const ex& e) override {
+    if (GiNaC::is_a<GiNaC::function>(e)) {
+      const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      if (name == "sin") return t.of(e.op(0)).first;
+      if (name == "cos") return t.of(e.op(0)).second;
+    }
+    return e.map(*this);
+  }
+  TrigExpansion& t;
+};
+
+}  // namespace
+
+ex trig_normal_form(const ex& e, const std::vector<ex>& angles) {
+  TrigExpansion t(angles);
+  ExpandTrig expand(t);
+  ex r = expand(e).expand();
+  // S² -> 1 - C² for each angle: {S_i² + C_i² - 1} is a Gröbner basis (pairwise coprime leading
+  // terms), so the remainder, linear in every S_i, is a normal form.
+  for (const auto& [S, C] : t.atoms()) {
     const int deg = r.degree(S);
     ex out = 0;
-    for (int d = 0; d <= deg; ++d) {
-      const ex coeff = r.coeff(S, d);
-      // S^d = S^(d mod 2) (1 - C²)^(d / 2)
-      out += coeff * GiNaC::pow(S, d % 2) * GiNaC::pow(1 - C * C, d / 2);
-    }
-    r = out;
+    for (int d = 0; d <= deg; ++d)  // S^d = S^(d mod 2) (1 - C²)^(d / 2)
+      out += r.coeff(S, d) * GiNaC::pow(S, d % 2) * GiNaC::pow(1 - C * C, d / 2);
+    r = out.expand();
   }
-  return r.expand();
+  return r;
 }
 
 }  // namespace underact::gen

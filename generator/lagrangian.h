@@ -27,8 +27,10 @@ LagrangianModel lagrangian_model(const ParamExprs& p, const std::vector<ex>& q,
 std::vector<ex> euler_lagrange_bias(const ex& T, const ex& V, const std::vector<ex>& q,
                                     const std::vector<ex>& qd);
 
-/// Replaces sin/cos of each distinct angle by symbols and reduces modulo sin² + cos² = 1, giving
-/// a normal form: two trigonometric polynomials are equal exactly when their normal forms are.
-ex trig_normal_form(const ex& e);
+/// A normal form of a polynomial in sines and cosines of sums of the symbols `angles` (with
+/// integer coefficients): sin/cos of sums are expanded by the addition formulas into sin q_i and
+/// cos q_i, which are replaced by symbols and reduced modulo sin² + cos² = 1. Two such
+/// expressions are equal as functions exactly when their normal forms are equal.
+ex trig_normal_form(const ex& e, const std::vector<ex>& angles);
 
 }  // namespace underact::gen

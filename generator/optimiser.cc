@@ -49,10 +49,16 @@ bool is_integer_exponent(const ex& e) {
   return is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_integer();
 }
 
+// Value numbering. Every node is numbered over leaves (numbers, inputs, temporaries) and kept
+// free of its numeric coefficient, and a sum is kept with its first term (in the canonical
+// order) positive: so x*y and -2*x*y share one temporary, and the output does not depend on the
+// signs GiNaC happens to choose for sums inside products (which follow its hash values, and so
+// the addresses of its type objects).
 class ValueNumbering {
  public:
   std::vector<Statement> body;
 
+  /// The numbered form of `e`: a number, or c * leaf.
   ex number(const ex& e) {
     if (is_a<numeric>(e)) return e;
     if (is_a<symbol>(e)) {
@@ -60,31 +66,32 @@ class ValueNumbering {
       return it == binding_.end() ? e : it->second;
     }
     if (auto it = done_.find(e); it != done_.end()) return it->second;
-    ex node;
+    ex result;
     if (is_a<GiNaC::add>(e)) {
-      node = 0;
+      ex node = 0;
       for (const ex& term : sorted_ops(e)) {
         auto [c, rest] = split_coefficient(term);
         node += c * (rest.is_equal(1) ? ex(1) : number(rest));
       }
+      result = intern_sum(node);
     } else if (is_a<GiNaC::mul>(e)) {
-      node = 1;
+      ex node = 1;
       for (const ex& f : sorted_ops(e)) node *= is_a<numeric>(f) ? f : number_factor(f);
+      result = intern(node);
     } else if (is_a<GiNaC::power>(e)) {
-      node = number_factor(e);
+      result = intern(number_factor(e));
     } else if (is_a<GiNaC::function>(e)) {
       const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
       if (name != "sin" && name != "cos" && name != "abs" && name != "fmax2")
         throw std::invalid_argument("cannot emit the function " + name);
       GiNaC::exvector args;
       for (std::size_t i = 0; i < e.nops(); ++i) args.push_back(number(e.op(i)));
-      node = GiNaC::function(GiNaC::ex_to<GiNaC::function>(e).get_serial(), args);
+      result = intern(GiNaC::function(GiNaC::ex_to<GiNaC::function>(e).get_serial(), args));
     } else {
       std::ostringstream os;
       os << e;
       throw std::invalid_argument("cannot emit the expression " + os.str());
     }
-    const ex result = intern(node);
     done_.emplace(e, result);
     return result;
   }
@@ -95,34 +102,46 @@ class ValueNumbering {
   // A factor of a product: b^k with the base numbered; |k| >= 2 gets a power temporary.
   ex number_factor(const ex& f) {
     if (!is_a<GiNaC::power>(f)) return number(f);
-    const ex base = f.op(0), e = f.op(1);
+    const ex e = f.op(1);
     if (!is_integer_exponent(e)) {
       std::ostringstream os;
       os << f;
       throw std::invalid_argument("cannot emit the non-integer power " + os.str());
     }
     const int k = GiNaC::ex_to<numeric>(e).to_int();
-    const ex b = number(base);
-    if (k == 1 || k == -1) return GiNaC::pow(b, k);
-    const ex positive = intern(GiNaC::pow(b, std::abs(k)));
-    return k > 0 ? positive : GiNaC::pow(positive, -1);
+    auto [c, b] = split_coefficient(number(f.op(0)));  // (c b)^k = c^k b^k
+    const ex bk = (k == 1 || k == -1) ? GiNaC::pow(b, k)
+                                      : (k > 0 ? intern(GiNaC::pow(b, k))
+                                               : GiNaC::pow(intern(GiNaC::pow(b, -k)), -1));
+    return GiNaC::pow(c, k) * bk;
   }
 
-  // A node over leaves → its temporary (a new statement the first time).
+  // A sum over leaves: its first term made positive, then interned.
+  ex intern_sum(const ex& node) {
+    if (!is_a<GiNaC::add>(node)) return intern(node);
+    const auto terms = sorted_ops(node);
+    std::size_t first = 0;  // the first term that is not a number
+    while (first < terms.size() && is_a<numeric>(terms[first])) ++first;
+    if (first < terms.size() && split_coefficient(terms[first]).first.is_negative())
+      return -intern(-node);
+    return intern(node);
+  }
+
+  // c * node over leaves → c * its temporary (a new statement the first time).
   ex intern(const ex& node) {
-    if (is_leaf(node)) return node;
-    if (auto it = table_.find(node); it != table_.end()) return it->second;
-    // A lone x^-1 or a product whose every operand is a leaf: a statement of its own.
+    auto [c, unit] = split_coefficient(node);
+    if (is_leaf(unit)) return node;
+    if (auto it = table_.find(unit); it != table_.end()) return c * it->second;
     const symbol t(fmt::format("t{}", next_++));
     Statement s;
     s.target = t;
-    s.value = node;
+    s.value = unit;
     body.push_back(s);
-    table_.emplace(node, t);
-    return t;
+    table_.emplace(unit, t);
+    return c * t;
   }
 
-  // Operands in a canonical order: by a key built from names, not from GiNaC's serials.
+  // Operands in a canonical order, by a key built from names and independent of signs.
   std::vector<ex> sorted_ops(const ex& e) {
     std::vector<std::pair<std::string, ex>> keyed;
     for (std::size_t i = 0; i < e.nops(); ++i) keyed.emplace_back(key(e.op(i)), e.op(i));
@@ -133,29 +152,61 @@ class ValueNumbering {
     return out;
   }
 
+  // The same for e and -e, and for every way GiNaC may distribute signs inside e.
   const std::string& key(const ex& e) {
     if (auto it = keys_.find(e); it != keys_.end()) return it->second;
     std::string k;
-    if (is_leaf(e)) {
+    if (is_a<numeric>(e)) {
       std::ostringstream os;
-      os << e;
-      k = os.str();
-    } else {
-      std::vector<std::string> parts;
-      for (std::size_t i = 0; i < e.nops(); ++i) parts.push_back(key(e.op(i)));
-      std::sort(parts.begin(), parts.end());
-      k = GiNaC::ex_to<GiNaC::basic>(e).class_name();
-      if (is_a<GiNaC::function>(e)) k += GiNaC::ex_to<GiNaC::function>(e).get_name();
-      k += "(";
-      for (const auto& p : parts) k += p + ",";
+      os << GiNaC::abs(e);
+      k = "#" + os.str();
+    } else if (is_a<symbol>(e)) {
+      k = GiNaC::ex_to<symbol>(e).get_name();
+    } else if (is_a<GiNaC::add>(e)) {
+      // Terms |c|*key(rest) sorted, with their signs relative to the first.
+      std::vector<std::pair<std::string, bool>> terms;
+      for (std::size_t i = 0; i < e.nops(); ++i) {
+        auto [c, rest] = split_coefficient(e.op(i));
+        std::ostringstream os;
+        os << GiNaC::abs(c);
+        terms.emplace_back(os.str() + "*" + key(rest), c.is_negative());
+      }
+      std::sort(terms.begin(), terms.end());
+      k = "add(";
+      for (const auto& [t, negative] : terms)
+        k += (negative == terms.front().second ? "+" : "-") + t + ",";
       k += ")";
+    } else {
+      auto [c, rest] = split_coefficient(e);
+      std::vector<std::string> parts;
+      const ex body = is_a<numeric>(e) ? ex(1) : rest;
+      if (is_a<GiNaC::mul>(body)) {
+        for (std::size_t i = 0; i < body.nops(); ++i) parts.push_back(key(body.op(i)));
+        std::sort(parts.begin(), parts.end());
+        std::ostringstream os;
+        os << GiNaC::abs(c);
+        k = "mul" + os.str() + "(";
+      } else if (is_a<GiNaC::power>(body)) {
+        std::ostringstream os;
+        os << body.op(1);
+        k = "pow" + os.str() + "(" + key(body.op(0));
+      } else if (is_a<GiNaC::function>(body)) {
+        k = GiNaC::ex_to<GiNaC::function>(body).get_name() + "(";
+        for (std::size_t i = 0; i < body.nops(); ++i) parts.push_back(key(body.op(i)));
+      }
+      if (is_leaf(body)) {
+        k = key(body);  // c * leaf: the leaf's key (signs do not count)
+      } else {
+        for (const auto& p : parts) k += p + ",";
+        k += ")";
+      }
     }
     return keys_.emplace(e, k).first->second;
   }
 
   std::map<ex, ex, ex_is_less> binding_;  // IR temporaries → numbered values
   std::map<ex, ex, ex_is_less> done_;     // numbered expressions (memo)
-  std::map<ex, ex, ex_is_less> table_;    // nodes over leaves → temporaries
+  std::map<ex, ex, ex_is_less> table_;    // coefficient-free nodes over leaves → temporaries
   std::map<ex, std::string, ex_is_less> keys_;
   int next_ = 0;
 };

@@ -52,3 +52,15 @@ endforeach()
 underact_add_test(test_generated
   SOURCES runtime/model/generated_model_test.cc $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers ${_test_robot_libs})
+
+underact_add_test(test_generator
+  SOURCES generator/derivation_test.cc generator/c_printer_test.cc generator/optimiser_test.cc
+          generator/underact_gen_test.cc
+  LIBS underact_generator underact_test_support)
+add_dependencies(test_generator underact-gen)
+
+# The generated implementation compiles as C++ too: build the checked-in uarm2.c as C++ (alone,
+# so its symbols do not meet the C build's in the runtime).
+configure_file(${PROJECT_SOURCE_DIR}/generated/uarm2/uarm2.c ${CMAKE_CURRENT_BINARY_DIR}/uarm2_as_cxx.cc COPYONLY)
+underact_add_test(test_generated_cxx SOURCES generated_cxx_test.cc ${CMAKE_CURRENT_BINARY_DIR}/uarm2_as_cxx.cc LIBS "")
+target_include_directories(test_generated_cxx PRIVATE ${PROJECT_SOURCE_DIR}/generated/uarm2)
