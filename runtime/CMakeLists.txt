@@ -6,8 +6,19 @@ add_library(underact_runtime STATIC
   model/torque_laws.cc
   model/arm_model.cc
   report/json.cc
+  control/references.cc
+  control/vsc.cc
+  control/pid.cc
+  control/braking_sequence.cc
+  control/joint_controller.cc
+  control/cartesian_controller.cc
+  sim/plant.cc
+  sim/scenario.cc
+  sim/simulation.cc
+  sim/gain_matching.cc
   cli/cli_error.cc
   cli/eval_command.cc
+  cli/simulate_command.cc
 )
 target_link_libraries(underact_runtime PUBLIC underact_spec Eigen3::Eigen fmt::fmt)
 

@@ -41,17 +41,8 @@ std::vector<int> RobotSpec::driving_joints() const {
 
 namespace {
 
-double positive(const Node& n) {
-  const double v = n.as_double();
-  if (!(v > 0.0)) n.fail(fmt::format("must be positive, got {}", n.describe()));
-  return v;
-}
-
-double non_negative(const Node& n) {
-  const double v = n.as_double();
-  if (v < 0.0) n.fail(fmt::format("must not be negative, got {}", n.describe()));
-  return v;
-}
+double positive(const Node& n) { return n.as_positive(); }
+double non_negative(const Node& n) { return n.as_non_negative(); }
 
 LinkSpec read_link(const Node& n) {
   n.expect_map({"mass", "inertia", "length", "com"}, {});

@@ -121,6 +121,18 @@ double Node::as_double() const {
   return v;
 }
 
+double Node::as_positive() const {
+  const double v = as_double();
+  if (!(v > 0.0)) fail(fmt::format("must be positive, got {}", describe()));
+  return v;
+}
+
+double Node::as_non_negative() const {
+  const double v = as_double();
+  if (v < 0.0) fail(fmt::format("must not be negative, got {}", describe()));
+  return v;
+}
+
 bool Node::as_bool() const {
   if (node_.IsScalar() && node_.Tag() != "!") {
     if (node_.Scalar() == "true") return true;

@@ -69,6 +69,10 @@ class Node {
 
   /// A finite number written as a plain scalar.
   double as_double() const;
+  /// A finite number > 0; the message names the value otherwise.
+  double as_positive() const;
+  /// A finite number >= 0; the message names the value otherwise.
+  double as_non_negative() const;
   /// `true` or `false`.
   bool as_bool() const;
   /// Any scalar's text.

@@ -6,6 +6,7 @@
 
 #include "runtime/cli/cli_error.h"
 #include "runtime/cli/eval_command.h"
+#include "runtime/cli/simulate_command.h"
 #include "spec/yaml_node.h"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,12 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--qd", eval.qd, "joint velocities, rad/s: a,b,...")->required();
   eval_cmd->add_option("--backend", eval.backend, "numeric or generated (default: best available)");
 
+  cli::SimulateOptions simulate;
+  auto* simulate_cmd =
+      app.add_subcommand("simulate", "Run one scenario; write trajectory.csv and summary.json");
+  simulate_cmd->add_option("SCENARIO", simulate.scenario_path, "scenario (YAML)")->required();
+  simulate_cmd->add_option("--out", simulate.out_dir, "output folder (default: runs/NAME)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -33,6 +40,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
+    if (*simulate_cmd) cli::run_simulate(simulate, std::cout);
   } catch (const spec::SpecError& e) {
     std::cerr << e.what() << "\n";
     return cli::kExitBadInput;

@@ -1,0 +1,34 @@
+// Cartesian-space control of an underactuated arm (§4.3): the r active task coordinates x_a
+// follow time-varying references through eq. (12). With a VscLaw outer law this is the VSC of
+// §4.3 (surface (23), required acceleration (24) as read in the README); with a PidLaw it is
+// the PID scheme of Arai et al. (1993). The passive coordinates x_p and the passive joints move
+// freely; there are no brakes in this mode.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "runtime/control/controller.h"
+#include "runtime/control/references.h"
+
+namespace underact::control {
+
+class CartesianController final : public Controller {
+ public:
+  /// `references`: x_a^d, one per active task coordinate (partition().cartesian order); `law` of
+  /// size r. Throws std::invalid_argument on a size mismatch or a robot without a Cartesian law.
+  CartesianController(std::unique_ptr<ArmModel> model, std::vector<Reference> references,
+                      std::unique_ptr<AccelerationLaw> law);
+
+  void step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept override;
+  bool cartesian() const override { return true; }
+
+ private:
+  std::vector<Reference> references_;
+  std::unique_ptr<AccelerationLaw> law_;
+  Eigen::VectorXd x_, xd_;   // 3: tip and its rate, eq. (7)
+  Eigen::MatrixXd J_;        // 3 x n
+  Eigen::VectorXd e_dot_, xdd_d_, xdd_r_;  // r
+};
+
+}  // namespace underact::control

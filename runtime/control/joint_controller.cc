@@ -1,0 +1,64 @@
+#include "runtime/control/joint_controller.h"
+
+#include <stdexcept>
+
+namespace underact::control {
+
+JointController::JointController(std::unique_ptr<ArmModel> model,
+                                 std::vector<Reference> references,
+                                 std::unique_ptr<AccelerationLaw> controlled_law,
+                                 std::unique_ptr<AccelerationLaw> braked_law,
+                                 BrakeThresholds thresholds)
+    : Controller(std::move(model), 0),
+      references_(std::move(references)),
+      controlled_law_(std::move(controlled_law)),
+      braked_law_(std::move(braked_law)),
+      braking_(model_->partition().passive, thresholds) {
+  const int n = model_->dof(), r = model_->partition().r();
+  if (static_cast<int>(references_.size()) != n)
+    throw std::invalid_argument("JointController: one reference per joint is needed");
+  if (controlled_law_->size() != r || braked_law_->size() != r)
+    throw std::invalid_argument("JointController: the outer laws must have size r");
+  error_ = reference_ = error_rate_ = acc_d_ = Eigen::VectorXd::Zero(n);
+  e_ = e_dot_ = xdd_d_ = xdd_r_ = Eigen::VectorXd::Zero(r);
+}
+
+void JointController::gather(const std::vector<int>& joints) noexcept {
+  for (int k = 0; k < static_cast<int>(joints.size()); ++k) {
+    const int j = joints[k];
+    e_[k] = error_[j];
+    e_dot_[k] = error_rate_[j];
+    xdd_d_[k] = acc_d_[j];
+  }
+}
+
+void JointController::step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept {
+  const Partition& part = model_->partition();
+  const int n = model_->dof();
+  for (int i = 0; i < n; ++i) {
+    const ReferenceSample d = references_[i].evaluate(t);
+    reference_[i] = d.value;
+    error_[i] = d.value - q[i];  // q~ = q^d - q
+    error_rate_[i] = d.rate - qd[i];
+    acc_d_[i] = d.acceleration;
+  }
+  braking_.update(t, error_, qd);
+  for (int k = 0; k < braking_.size(); ++k) brakes_[k] = braking_.braked(k);
+
+  if (!braking_.all_braked()) {
+    // q_c: eq. (18) and (19) through the outer law, then eq. (20).
+    gather(part.controlled);
+    controlled_law_->required_acceleration(e_, e_dot_, xdd_d_, dt, xdd_r_, s_);
+    record_status(model_->joint_torque(q, qd, xdd_r_, tau_));  // eq. (20)
+    return;
+  }
+  if (!braked_stage_) {  // every passive joint has just been braked: switch to eq. (21)
+    braked_stage_ = true;
+    braked_law_->reset();
+  }
+  gather(part.actuated);  // s_a = Gamma_a q~_a + q~dot_a (§4.2, after (21))
+  braked_law_->required_acceleration(e_, e_dot_, xdd_d_, dt, xdd_r_, s_);
+  record_status(model_->braked_torque(q, qd, xdd_r_, tau_));  // eq. (21)
+}
+
+}  // namespace underact::control

@@ -1,0 +1,35 @@
+// Disturbances of the plant that the controllers do not know: a constant joint torque, a
+// sinusoidal joint torque, and (applied to the plant's gravity when it is built) a tilt of the
+// plane of motion, such as the slightly tilted table of the experiments (§6).
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace underact::sim {
+
+struct Disturbance {
+  Eigen::VectorXd constant;        ///< N·m per joint (dim n)
+  Eigen::VectorXd sine_amplitude;  ///< N·m per joint (dim n)
+  double sine_period = 1.0;        ///< s
+  double sine_phase = 0.0;         ///< rad
+
+  /// The disturbance torque at time t: constant + amplitude sin(2 pi t / period + phase).
+  void torque(double t, Eigen::Ref<Eigen::VectorXd> d) const noexcept {
+    d = constant + std::sin(2.0 * M_PI * t / sine_period + sine_phase) * sine_amplitude;
+  }
+
+  static Disturbance none(int n) {
+    return {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), 1.0, 0.0};
+  }
+};
+
+/// The in-plane gravity of a plane tilted by `angle` (rad) about an in-plane axis, the fall
+/// line pointing along `direction` (rad from the base x axis): g sin(angle) along it, added to
+/// the in-plane gravity the robot already has.
+inline Eigen::Vector2d tilted_gravity(const Eigen::Vector2d& g, double angle, double direction,
+                                      double g0 = 9.81) {
+  return g + g0 * std::sin(angle) * Eigen::Vector2d(std::cos(direction), std::sin(direction));
+}
+
+}  // namespace underact::sim

@@ -1,0 +1,115 @@
+// One simulation run of a scenario: the plant (plant.h) under a controller (control/), stepped
+// once per control period, with a preallocated trajectory log and running metrics (brake times,
+// settle time, peak torques, task errors). A step allocates nothing and does no I/O, so a whole
+// run can be timed from a benchmark:
+//
+//   const auto sc = underact::sim::load_scenario("scenarios/J1.yaml");
+//   underact::sim::Simulation sim(sc);
+//   sim.run();                       // or: sim.reset(); while (!sim.done()) sim.step(); sim.finish();
+//   const underact::sim::RunSummary s = sim.summary();
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "runtime/control/controller.h"
+#include "runtime/sim/plant.h"
+#include "runtime/sim/scenario.h"
+
+namespace underact::sim {
+
+/// The numbers of summary.json (design §5). NaN stands for null.
+struct RunSummary {
+  std::string scenario, controller, backend;
+  double delta = 1.0;
+  bool converged = false;
+  std::vector<double> brake_times_s;  ///< one per passive joint, NaN if never braked
+  double settle_time_s = std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd final_error_deg;    ///< q^d - q at the end (dim n); joint space only
+  Eigen::VectorXd final_task_error_m; ///< x_a^d - x_a at the end (dim r); Cartesian only
+  Eigen::VectorXd max_abs_torque;     ///< N·m per actuated joint (dim r), as applied
+  double max_task_error_m = std::numeric_limits<double>::quiet_NaN();  ///< Cartesian only
+  double duration_s = 0.0;
+  double gain_scale = std::numeric_limits<double>::quiet_NaN();  ///< PID only
+  double matched_peak_torque = std::numeric_limits<double>::quiet_NaN();  ///< PID matched only
+  long singular_steps = 0;
+  Eigen::VectorXd max_abs_holding_torque;  ///< N·m per passive joint (dim p)
+
+  double peak_torque() const { return max_abs_torque.size() ? max_abs_torque.maxCoeff() : 0.0; }
+};
+
+/// The trajectory: preallocated rows (t, q, qdot, tau, s, brakes, holding torques, tip,
+/// references), filled one row per logged step.
+struct TrajectoryLog {
+  std::vector<std::string> columns;
+  Eigen::MatrixXd rows;  ///< capacity x columns (row-wise fill; only the first `count` are used)
+  int count = 0;
+  Eigen::Ref<const Eigen::MatrixXd> used() const { return rows.topRows(count); }
+  int column(const std::string& name) const;  ///< -1 if there is none
+};
+
+class Simulation {
+ public:
+  /// Builds the plant (true parameters, tilt, friction, limits) and the controller (parameters
+  /// delta x the truth) of `scenario`; a PID uses `gain_scale` if given, else the scenario's.
+  explicit Simulation(const Scenario& scenario,
+                      double gain_scale = std::numeric_limits<double>::quiet_NaN());
+
+  /// Back to t = 0 at the scenario's initial state; clears the log and the metrics.
+  void reset();
+  /// True once all control periods are done.
+  bool done() const { return step_ >= steps_; }
+  /// One control period: control at t_k, brakes, the plant over [t_k, t_k + T], the log row and
+  /// the metrics. Allocates nothing.
+  void step() noexcept;
+  /// Evaluates the controller at the final time, logs the last row and closes the metrics.
+  void finish() noexcept;
+  /// reset(), every step(), finish().
+  void run();
+
+  RunSummary summary() const;
+  const TrajectoryLog& trajectory() const { return log_; }
+  Plant& plant() { return *plant_; }
+  control::Controller& controller() { return *controller_; }
+  const Scenario& scenario() const { return scenario_; }
+  long steps() const { return steps_; }
+  double gain_scale() const { return gain_scale_; }
+  /// Records the VSC peak torque the gain scale was matched to (for the summary).
+  void set_matched_peak_torque(double target) { matched_peak_torque_ = target; }
+
+ private:
+  void control_at(double t) noexcept;
+  void log_row(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) noexcept;
+  void update_metrics(double t) noexcept;
+
+  Scenario scenario_;
+  double gain_scale_;
+  double matched_peak_torque_ = std::numeric_limits<double>::quiet_NaN();
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<control::Controller> controller_;
+  long steps_ = 0, step_ = 0;
+  TrajectoryLog log_;
+  // Metrics.
+  double last_unsettled_ = 0.0;
+  bool ever_unsettled_ = false, finished_ = false;
+  std::vector<double> brake_times_;
+  Eigen::VectorXd max_tau_, max_hold_;
+  double max_task_error_ = 0.0;
+  // Workspace.
+  Eigen::VectorXd q_, qd_, x_;
+};
+
+/// Runs a scenario; a PID scenario with match_peak_torque first runs the named VSC scenario and
+/// searches the gain scale whose peak torque matches it (gain_matching.h).
+std::unique_ptr<Simulation> run_scenario(const Scenario& scenario);
+
+/// The CSV text of a trajectory: a header, then one row per logged step (17 digits).
+void write_trajectory_csv(std::ostream& out, const TrajectoryLog& log);
+/// summary.json (design §5), one object; NaN as null.
+void write_summary_json(std::ostream& out, const RunSummary& s);
+
+}  // namespace underact::sim
