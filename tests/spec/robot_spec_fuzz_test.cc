@@ -4,6 +4,8 @@
 #include <random>
 #include <string>
 
+#include "tests/support/mutate.h"
+
 #include "spec/robot_spec.h"
 #include "spec/yaml_node.h"
 
@@ -30,22 +32,7 @@ TEST_CASE("mutated specs load or fail with a SpecError, 20000 cases", "[spec][fu
   std::mt19937 rng(20261213);
   int loaded = 0, rejected = 0;
   for (int k = 0; k < 20000; ++k) {
-    std::string text = kSeed;
-    const int edits = 1 + static_cast<int>(rng() % 4);
-    for (int e = 0; e < edits; ++e) {
-      const std::size_t at = rng() % (text.size() + 1);
-      const char c = kAlphabet[rng() % kAlphabet.size()];
-      switch (rng() % 4) {
-        case 0: if (at < text.size()) text[at] = c; break;
-        case 1: text.insert(at, 1, c); break;
-        case 2: if (at < text.size()) text.erase(at, 1 + rng() % 8); break;
-        case 3: {  // duplicate a slice
-          const std::size_t from = rng() % text.size();
-          text.insert(at, text.substr(from, 1 + rng() % 20));
-          break;
-        }
-      }
-    }
+    const std::string text = underact::testing::mutate(kSeed, rng, 4, kAlphabet);
     try {
       const auto spec = underact::spec::parse_robot_spec(text, "fuzz.yaml");
       REQUIRE(spec.dof() >= 2);

@@ -1,0 +1,74 @@
+// `underact simulate`: the files it writes, and exit code 2 with FILE:LINE:COL and nothing
+// written on bad input.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "tests/support/run_command.h"
+
+using underact::testing::read_file;
+using underact::testing::run_command;
+using underact::testing::temp_dir;
+using underact::testing::write_file;
+
+namespace {
+const std::string kUnderact = UNDERACT_BINARY_DIR "/runtime/underact";
+const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+}  // namespace
+
+TEST_CASE("simulate J1 writes trajectory.csv and summary.json", "[cli][simulate]") {
+  const std::string out = temp_dir() + "/j1";
+  const auto r = run_command(kUnderact + " simulate " + kScenarios + "J1.yaml --out " + out);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(read_file(out + "/summary.json"));
+  CHECK(nlohmann::json::parse(r.out) == j);
+  for (const char* key : {"scenario", "controller", "delta", "converged", "brake_times_s",
+                          "settle_time_s", "final_error_deg", "max_abs_torque", "max_task_error_m",
+                          "duration_s"})
+    CHECK(j.contains(key));
+  CHECK(j["scenario"] == "J1");
+  CHECK(j["controller"] == "joint_vsc");
+  CHECK(j["converged"] == true);
+  CHECK(j["brake_times_s"].size() == 1);
+  CHECK(j["final_error_deg"].size() == 2);
+  CHECK(j["max_abs_torque"].size() == 1);
+  CHECK(j["max_task_error_m"].is_null());
+  CHECK(j["duration_s"].get<double>() == Approx(10.0));
+  const std::string csv = read_file(out + "/trajectory.csv");
+  CHECK(csv.rfind("t,q1,q2,qdot_q1,qdot_q2,tau_q1,s1,brake_q2,hold_q2,x,y,phi,ref_q1,ref_q2\n", 0) == 0);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 1 + 10001);
+  CHECK(!std::filesystem::exists(out + "/summary.json.tmp"));
+}
+
+TEST_CASE("simulate C1 reports the task error", "[cli][simulate]") {
+  const std::string out = temp_dir() + "/c1";
+  const auto r = run_command(kUnderact + " simulate " + kScenarios + "C1.yaml --out " + out);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(read_file(out + "/summary.json"));
+  CHECK(j["max_task_error_m"].get<double>() < 0.005);
+  CHECK(j["final_error_deg"].is_null());
+  CHECK(j["brake_times_s"][0].is_null());
+}
+
+TEST_CASE("simulate on a bad scenario is exit 2 with FILE:LINE:COL and writes nothing",
+          "[cli][simulate]") {
+  const std::string dir = temp_dir();
+  const std::string bad = dir + "/bad.yaml";
+  write_file(bad, "robot: " UNDERACT_SOURCE_DIR "/robots/uarm2.yaml\n"
+                  "duration_s: 1\n"
+                  "initial_deg: [0, 0]\n"
+                  "controller: {type: joint_vsc, setpoint_deg: [0, 0],\n"
+                  "  controlled: {gamma: 1, P: 1, eps: 0.1}, braked: {gamma: 1, P: 1, eps: zero}}\n");
+  const std::string out = dir + "/out";
+  auto r = run_command(kUnderact + " simulate " + bad + " --out " + out);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == bad + ":5:73: error: controller.braked.eps: expected a number, got 'zero'\n");
+  CHECK(r.out.empty());
+  CHECK(!std::filesystem::exists(out));
+  r = run_command(kUnderact + " simulate " + dir + "/missing.yaml --out " + out);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == dir + "/missing.yaml: error: cannot open file\n");
+  CHECK(!std::filesystem::exists(out));
+}

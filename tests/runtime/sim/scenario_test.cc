@@ -1,0 +1,142 @@
+// The scenario loader: every shipped scenario loads with the values of Tables 2 and 4; every
+// mistake is a SpecError naming the file, line, column, key and value.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "runtime/sim/scenario.h"
+
+using namespace underact::sim;
+using underact::spec::SpecError;
+
+namespace {
+
+const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+const std::string kUarm2 = UNDERACT_SOURCE_DIR "/robots/uarm2.yaml";
+
+// A valid joint-space scenario; line numbers matter to the messages below.
+std::string base() {
+  return "robot: " + kUarm2 + "\n"            // 1
+         "delta: 1.3\n"                        // 2
+         "duration_s: 1.0\n"                   // 3
+         "initial_deg: [-45, 90]\n"            // 4
+         "controller:\n"                       // 5
+         "  type: joint_vsc\n"                 // 6
+         "  setpoint_deg: [90, 0]\n"           // 7
+         "  controlled: {gamma: 12, P: 25, eps: 0.1}\n"  // 8
+         "  braked: {gamma: 12, P: 25, eps: 0.1}\n";     // 9
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "/tmp/s.yaml");
+  } catch (const SpecError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("the shipped scenarios load with the paper's gains", "[sim][scenario]") {
+  const Scenario j1 = load_scenario(kScenarios + "J1.yaml");
+  CHECK(j1.name == "J1");
+  CHECK(j1.controller == ControllerType::joint_vsc);
+  CHECK(j1.delta == 1.0);
+  CHECK(j1.q0[0] == Approx(-M_PI / 4));
+  CHECK(j1.references[0].evaluate(0.0).value == Approx(M_PI / 2));
+  CHECK(j1.vsc.gamma(0, 0) == 12.0);
+  CHECK(j1.vsc.P(0, 0) == 25.0);
+  CHECK(j1.vsc.eps[0] == 0.1);
+  CHECK(j1.brake.position == 0.0015);
+  CHECK(j1.friction.joints[1].coulomb == 0.02);
+  CHECK(load_scenario(kScenarios + "J2.yaml").delta == 1.3);
+  const Scenario j3 = load_scenario(kScenarios + "J3.yaml");
+  CHECK(j3.robot.dof() == 3);
+  CHECK(j3.vsc.gamma(1, 1) == 10.0);
+  CHECK(j3.vsc.P(1, 1) == 90.0);
+  CHECK(j3.vsc_braked.P(1, 1) == 120.0);
+  CHECK(j3.vsc.P(0, 1) == 0.0);
+  const Scenario c2 = load_scenario(kScenarios + "C2.yaml");
+  CHECK(c2.controller == ControllerType::cartesian_vsc);
+  CHECK(c2.params.gravity.norm() == 0.0);
+  CHECK(c2.delta == 1.3);
+  CHECK(c2.vsc.gamma(0, 0) == 50.0);
+  for (const char* pid : {"J1-PID", "J2-PID", "C1-PID", "C2-PID"}) {
+    const Scenario s = load_scenario(kScenarios + pid + ".yaml");
+    INFO(pid);
+    CHECK(is_pid(s.controller));
+    REQUIRE(s.match_peak_torque);
+    CHECK(s.match_peak_torque->name + "-PID" == s.name);
+  }
+}
+
+TEST_CASE("scenario errors name the file, line, column, key and value", "[sim][scenario]") {
+  CHECK(error_of(base() + "dleta: 1.0\n").rfind(
+            "/tmp/s.yaml:10:1: error: dleta: unknown key 'dleta' (allowed: robot, duration_s,", 0) == 0);
+  CHECK(error_of(replace(base(), "delta: 1.3", "delta: fast")) ==
+        "/tmp/s.yaml:2:8: error: delta: expected a number, got 'fast'");
+  CHECK(error_of(replace(base(), "delta: 1.3", "delta: -1")) ==
+        "/tmp/s.yaml:2:8: error: delta: must be positive, got '-1'");
+  CHECK(error_of(replace(base(), "[-45, 90]", "[-45]")) ==
+        "/tmp/s.yaml:4:14: error: initial_deg: expected 2 values, got 1");
+  CHECK(error_of(replace(base(), "joint_vsc", "joint_magic")) ==
+        "/tmp/s.yaml:6:9: error: controller.type: unknown controller 'joint_magic' (one of: "
+        "joint_vsc, joint_pid, cartesian_vsc, cartesian_pid)");
+  CHECK(error_of(replace(base(), "eps: 0.1}\n  braked", "eps: -0.1}\n  braked")) ==
+        "/tmp/s.yaml:8:39: error: controller.controlled.eps: must be positive, got '-0.1'");
+  CHECK(error_of(replace(base(), "P: 25, eps: 0.1}\n  braked", "eps: 0.1}\n  braked")) ==
+        "/tmp/s.yaml:8:15: error: controller.controlled: missing key 'P'");
+  CHECK(error_of(replace(base(), "duration_s: 1.0", "duration_s: 0.0001")) ==
+        "/tmp/s.yaml:3:13: error: duration_s: must be at least one control period (0.001 s), got "
+        "'0.0001'");
+  CHECK(error_of(replace(base(), kUarm2, "nowhere.yaml")) ==
+        "/tmp/s.yaml:1:8: error: robot: cannot read the robot spec 'nowhere.yaml' "
+        "(/tmp/nowhere.yaml)");
+  CHECK(error_of(base() + "substeps: 2.5\n") ==
+        "/tmp/s.yaml:10:11: error: substeps: must be a positive integer, got '2.5'");
+  CHECK(error_of(base() + "torque_limit: [1, 2]\n") ==
+        "/tmp/s.yaml:10:15: error: torque_limit: expected 1 values, got 2");
+  CHECK(error_of(replace(base(), "  setpoint_deg: [90, 0]\n", "")) ==
+        "/tmp/s.yaml:6:3: error: controller: give exactly one of 'setpoint_deg' and 'reference'");
+  // PID keys are errors on a VSC; a PID may only match a VSC scenario.
+  CHECK(error_of(base() + "  gain_scale: 2\n").rfind(
+            "/tmp/s.yaml:10:3: error: controller.gain_scale: unknown key 'gain_scale'", 0) == 0);
+  const std::string pid = replace(
+      replace(replace(base(), "joint_vsc", "joint_pid"), "{gamma: 12, P: 25, eps: 0.1}\n  braked",
+              "{kp: 1, kd: 1, ki: 0}\n  braked"),
+      "braked: {gamma: 12, P: 25, eps: 0.1}", "braked: {kp: 1, kd: 1, ki: 0}");
+  CHECK(error_of(pid) == "no error");
+  CHECK(error_of(pid + "  match_peak_torque: " + kScenarios + "C1.yaml\n") ==
+        "/tmp/s.yaml:10:22: error: controller.match_peak_torque: must name a joint-space VSC "
+        "scenario, '" + kScenarios + "C1.yaml' is cartesian_vsc");
+  CHECK(error_of(pid + "  match_peak_torque: " + kScenarios + "J1-PID.yaml\n")
+            .find("error: controller.match_peak_torque: a scenario named by match_peak_torque "
+                  "cannot itself match another") != std::string::npos);
+  // A Cartesian controller on an arm without a Cartesian law, and a YAML syntax error.
+  CHECK(error_of("robot: [\n") .rfind("/tmp/s.yaml:", 0) == 0);
+}
+
+TEST_CASE("references, friction lists, disturbances and tilt are read", "[sim][scenario]") {
+  std::string t = replace(base(), "  setpoint_deg: [90, 0]\n",
+                          "  reference:\n"
+                          "    - {step: {to: 90, at_s: 0.5}}\n"
+                          "    - {polynomial: {coefficients: [0, 10], duration_s: 2}}\n");
+  t += "friction: [{viscous: 0.1}, {coulomb: 0.3}]\n"
+       "disturbance: {torque: [0.1, 0], tilt: {angle_deg: 1, direction_deg: -90}}\n";
+  const Scenario s = parse_scenario(t, "/tmp/s.yaml");
+  CHECK(s.references[0].kind() == underact::control::Reference::Kind::step);
+  CHECK(s.references[1].evaluate(1.0).value == Approx(10 * M_PI / 180));
+  CHECK(s.friction.joints[0].viscous == 0.1);
+  CHECK(s.friction.joints[1].coulomb == 0.3);
+  CHECK(s.disturbance.constant[0] == 0.1);
+  CHECK(s.plant_gravity[1] == Approx(-9.81 - 9.81 * std::sin(M_PI / 180)));
+  CHECK(s.params.gravity[1] == -9.81);  // the controller's gravity does not tilt
+}
