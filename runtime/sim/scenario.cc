@@ -179,6 +179,10 @@ Scenario read_scenario(const Node& root, bool allow_match) {
                                         root["duration_s"].describe()));
   if (root.has("substeps")) sc.substeps = positive_int(root["substeps"]);
   if (root.has("log_every")) sc.log_every = positive_int(root["log_every"]);
+  if (sc.duration / sc.period / sc.log_every > 2e7)  // the log is preallocated: 2e7 rows at most
+    root["duration_s"].fail(fmt::format(
+        "would log more than 2e7 trajectory rows, got {}; raise log_every",
+        root["duration_s"].describe()));
   sc.q0 = read_vector(root["initial_deg"], n, kDeg);
   sc.qd0 = root.has("initial_velocity_deg_s") ? read_vector(root["initial_velocity_deg_s"], n, kDeg)
                                               : Eigen::VectorXd::Zero(n);

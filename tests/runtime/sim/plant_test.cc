@@ -2,6 +2,8 @@
 // that hold, actuator saturation, and no heap allocation in a step.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Cholesky>
+
 #include <cmath>
 #include <limits>
 
@@ -43,7 +45,7 @@ double energy(const Plant& plant) {
 
 TEST_CASE("without friction or torque the energy is conserved over 10 s at 1 kHz", "[sim][plant]") {
   for (const char* name : {"uarm2.yaml", "arm3.yaml"}) {
-    for (const Eigen::Vector2d g : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.0, -9.81)}) {
+    for (const Eigen::Vector2d& g : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.0, -9.81)}) {
       const auto s = robot(name);
       Plant plant = make_plant(s, frictionless(s), g);
       const int n = s.dof();
@@ -168,6 +170,31 @@ TEST_CASE("the zero-order hold integrates one period in substeps", "[sim][plant]
   for (int k = 0; k < 4; ++k) b.step(tau, 0.25e-3);
   CHECK((a.q() - b.q()).norm() < 1e-15);
   CHECK((a.qd() - b.qd()).norm() < 1e-14);
+}
+
+TEST_CASE("disturbances act on the plant: a constant and a sinusoidal torque", "[sim][plant]") {
+  // A passive joint in the horizontal plane, at rest, with no actuator torque: only the
+  // disturbance can move it. Over 1 ms the velocity is qdd * dt with qdd = M^-1 d.
+  const auto s = robot("uarm2.yaml");
+  PlantConfig c = frictionless(s);
+  c.disturbance.constant = Eigen::Vector2d(0.0, 0.05);
+  c.disturbance.sine_amplitude = Eigen::Vector2d(0.02, 0.0);
+  c.disturbance.sine_period = 0.004;  // at t = 1 ms the sine is at its peak
+  Plant plant = make_plant(s, c, Eigen::Vector2d::Zero());
+  plant.reset(0.0, Eigen::Vector2d(0.3, 0.4), Eigen::Vector2d::Zero());
+  Eigen::MatrixXd M(2, 2);
+  NumericData d(2);
+  mass_matrix(plant.model().params(), d, plant.q(), M);
+  const Eigen::Vector2d qdd0 = M.ldlt().solve(Eigen::Vector2d(0.0, 0.05));
+  const Eigen::Vector2d qdd1 = M.ldlt().solve(Eigen::Vector2d(0.02, 0.05));
+  plant.step(Eigen::VectorXd::Zero(1), 1e-3);
+  // The mean acceleration over [0, 1 ms] lies between the two (the sine rises from 0 to 0.02).
+  for (int i = 0; i < 2; ++i) {
+    const double a = plant.qd()[i] / 1e-3;
+    CHECK(a >= std::min(qdd0[i], qdd1[i]) - 1e-6);
+    CHECK(a <= std::max(qdd0[i], qdd1[i]) + 1e-6);
+  }
+  CHECK(plant.qd()[0] != Approx(qdd0[0] * 1e-3).epsilon(1e-3));  // the sine did act
 }
 
 TEST_CASE("a plant step allocates nothing", "[sim][plant][alloc]") {
