@@ -2,8 +2,11 @@
 // others:
 //
 //   BM_Step/ROBOT/mujoco_rk4  MuJoCo's mj_step with its RK4 integrator (bench/peers/mujoco_step.h)
-//   BM_Step/ROBOT/plant       (to come, the lead) the runtime plant's RK4 step, registered in
-//                             register_all() beside mujoco_rk4
+//   BM_Step/ROBOT/plant       the runtime plant's step (runtime/sim/plant.h): one RK4 step of
+//                             dt through ArmModel (generated kernels for uarm2 and chain7),
+//                             no friction, no brake engaged
+//
+// and BM_Run/J1: the whole 10 s J1 scenario at 1 kHz (4 RK4 substeps, controller, log).
 //
 // for ROBOT = uarm2 (Table 1) and chain7 (7 links). The MuJoCo step is proven to be classical
 // RK4 of the numeric model in tests/bench/mujoco_step_test.cc. The arm swings freely under
@@ -16,9 +19,23 @@
 
 #include "bench/bench_robots.h"
 #include "bench/peers/mujoco_step.h"
+#include "runtime/model/generated_model.h"
+#include "runtime/sim/plant.h"
+#include "runtime/sim/scenario.h"
+#include "runtime/sim/simulation.h"
+
+namespace underact {
+const KernelTable& kernel_table_chain7();  // bench/chain7.yaml, generated for the benchmarks
+}
 
 namespace underact::bench {
 namespace {
+
+// The generated kernels: compiled into the runtime (uarm2) or for the benchmarks (chain7).
+std::unique_ptr<ArmModel> generated_model(const BenchRobot& r) {
+  if (r.name() == "chain7") return make_generated_model(kernel_table_chain7(), r.spec, r.params);
+  return make_model(r.spec, r.params, Backend::generated);
+}
 
 constexpr double kDt = 0.001;  // s: the plant's 1 kHz
 
@@ -37,8 +54,32 @@ void register_all() {
         benchmark::ClobberMemory();
       }
     });
-    // BM_Step/NAME/plant: the lead registers the plant's step here.
+    const std::string bp = "BM_Step/" + r.name() + "/plant";
+    benchmark::RegisterBenchmark(bp.c_str(), [r](benchmark::State& st) {
+      const States s = random_states(r.dof());
+      sim::PlantConfig config;
+      config.friction.joints.resize(static_cast<std::size_t>(r.dof()));  // zero friction
+      config.disturbance = sim::Disturbance::none(r.dof());
+      config.torque_limit = Eigen::VectorXd::Constant(r.spec.actuated_count(),
+                                                      std::numeric_limits<double>::infinity());
+      config.substeps = 1;
+      sim::Plant plant(generated_model(r), config);
+      plant.reset(0.0, s.q_at(0), s.qd_at(0));
+      const Eigen::VectorXd tau = Eigen::VectorXd::Zero(r.spec.actuated_count());
+      for (auto _ : st) {
+        plant.step(tau, kDt);
+        benchmark::DoNotOptimize(plant.q().data());
+        benchmark::ClobberMemory();
+      }
+    });
   }
+  benchmark::RegisterBenchmark("BM_Run/J1", [](benchmark::State& st) {
+    sim::Simulation simulation(sim::load_scenario(std::string(UNDERACT_SOURCE_DIR) + "/scenarios/J1.yaml"));
+    for (auto _ : st) {
+      simulation.run();
+      benchmark::DoNotOptimize(simulation.plant().q().data());
+    }
+  })->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace

@@ -66,6 +66,14 @@ std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbo
   }
   {
     Builder B;
+    const Dynamics d = dynamics(B, sym, sym.qd, true, true);
+    ks.push_back(make_kernel("forward_dynamics",
+                             "qdd = M^-1 (tau - b) of eq. (1), by an LDL^T factorisation of M",
+                             {q, qd, {"tau", sym.tau}}, B,
+                             {{"qdd", forward_dynamics_law(B, d.M, d.b, sym.tau)}}, false));
+  }
+  {
+    Builder B;
     const Kinematics k = forward_kinematics(B, p, sym.q);
     ks.push_back(make_kernel("tip", "the tip's task coordinates (x, y, phi)", {q}, B,
                              {{"x", tip(k, sym.q)}}, false));

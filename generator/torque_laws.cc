@@ -82,6 +82,36 @@ ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const
   return X;
 }
 
+std::vector<ex> forward_dynamics_law(Builder& B, const ExMatrix& M, const std::vector<ex>& b,
+                                     const std::vector<ex>& tau) {
+  const int n = M.rows;
+  ExMatrix L(n, n);
+  std::vector<ex> D(n), Dinv(n);
+  for (int j = 0; j < n; ++j) {
+    ex d = M(j, j);
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D[k];
+    D[j] = B.let("ldl_d", d);
+    Dinv[j] = B.let("ldl_dinv", 1 / D[j]);
+    for (int i = j + 1; i < n; ++i) {
+      ex s = M(i, j);
+      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k) * D[k];
+      L(i, j) = B.let("ldl_l", s * Dinv[j]);
+    }
+  }
+  std::vector<ex> y(n), x(n);
+  for (int i = 0; i < n; ++i) {  // L y = tau - b
+    ex s = tau[i] - b[i];
+    for (int k = 0; k < i; ++k) s -= L(i, k) * y[k];
+    y[i] = B.let("ldl_y", s);
+  }
+  for (int i = n - 1; i >= 0; --i) {  // D L^T x = y
+    ex s = y[i] * Dinv[i];
+    for (int k = i + 1; k < n; ++k) s -= L(k, i) * x[k];
+    x[i] = B.let("ldl_x", s);
+  }
+  return x;
+}
+
 std::vector<ex> joint_torque_law(Builder& B, const spec::RobotSpec& spec, const ExMatrix& M,
                                  const std::vector<ex>& b, const std::vector<ex>& qc_dd) {
   const auto act = spec.actuated_joints(), pas = spec.passive_joints();

@@ -25,6 +25,11 @@ DetAdj determinant_and_adjugate(Builder& B, const ExMatrix& A, const std::string
 ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const ex& scale,
                        const std::string& hint);
 
+/// qdd = M^-1 (tau - b), eq. (1) solved, by M = L D L^T (M is positive definite: no pivoting
+/// and no guard are needed; each D_j is one division).
+std::vector<ex> forward_dynamics_law(Builder& B, const ExMatrix& M, const std::vector<ex>& b,
+                                     const std::vector<ex>& tau);
+
 /// eq. (20) via (17): qd_dd = M_pd^-1 (-M_pc qc_dd - b_p); tau_a = M_ac qc_dd + M_ad qd_dd + b_a.
 std::vector<ex> joint_torque_law(Builder& B, const spec::RobotSpec& spec, const ExMatrix& M,
                                  const std::vector<ex>& b, const std::vector<ex>& qc_dd);

@@ -148,6 +148,73 @@ void uarm2_dynamics(const uarm2_params* p, const double* q, const double* qd, do
   b[1] = -t42;
 }
 
+/* qdd = M^-1 (tau - b) of eq. (1), by an LDL^T factorisation of M.
+ * 22 additions, 36 multiplications, 2 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
+void uarm2_forward_dynamics(const uarm2_params* p, const double* q, const double* qd, const double* tau, double* qdd) UNDERACT_NOEXCEPT {
+  const double t0 = cos(q[1]);
+  const double t1 = sin(q[1]);
+  const double t2 = p->com[1] * t0;
+  const double t3 = p->length[0] + t2;
+  const double t4 = p->com[1] * t1;
+  const double t5 = p->mass[1] * t3;
+  const double t6 = p->mass[1] * t4;
+  const double t7 = t3 * t5;
+  const double t8 = t4 * t6;
+  const double t9 = p->inertia[1] + t7 + t8;
+  const double t10 = p->length[0] * t5;
+  const double t11 = -t10 + t9;
+  const double t12 = p->length[0] * p->mass[1];
+  const double t13 = t12 - t5;
+  const double t14 = p->length[0] * t13;
+  const double t15 = t11 + t14;
+  const double t16 = p->com[0] * p->mass[0];
+  const double t17 = p->com[0] * t16;
+  const double t18 = p->inertia[0] + t17 + t9;
+  const double t19 = cos(q[0]);
+  const double t20 = sin(q[0]);
+  const double t21 = p->gravity[0] * t19;
+  const double t22 = p->gravity[1] * t20;
+  const double t23 = t21 + t22;
+  const double t24 = p->gravity[1] * t19;
+  const double t25 = p->gravity[0] * t20;
+  const double t26 = t24 - t25;
+  const double t27 = qd[0] * qd[0];
+  const double t28 = p->length[0] * t27;
+  const double t29 = t23 + t28;
+  const double t30 = qd[0] + qd[1];
+  const double t31 = t30 * t30;
+  const double t32 = p->com[1] * t31;
+  const double t33 = t0 * t32;
+  const double t34 = t29 + t33;
+  const double t35 = t1 * t32;
+  const double t36 = t26 + t35;
+  const double t37 = p->mass[1] * t34;
+  const double t38 = p->mass[1] * t36;
+  const double t39 = t0 * t38;
+  const double t40 = t1 * t37;
+  const double t41 = t39 - t40;
+  const double t42 = p->com[1] * t41;
+  const double t43 = p->mass[0] * t26;
+  const double t44 = p->com[0] * t43;
+  const double t45 = p->length[0] * t38;
+  const double t46 = t42 + t44 + t45;
+  const double t47 = 1.0 / t18;
+  const double t48 = t11 * t47;
+  const double t49 = t48 * t48;
+  const double t50 = t18 * t49;
+  const double t51 = t15 - t50;
+  const double t52 = 1.0 / t51;
+  const double t53 = t46 + tau[0];
+  const double t54 = t48 * t53;
+  const double t55 = t42 - t54 + tau[1];
+  const double t56 = t52 * t55;
+  const double t57 = t47 * t53;
+  const double t58 = t48 * t56;
+  const double t59 = t57 - t58;
+  qdd[0] = t59;
+  qdd[1] = t56;
+}
+
 /* the tip's task coordinates (x, y, phi).
  * 3 additions, 4 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
 void uarm2_tip(const uarm2_params* p, const double* q, double* x) UNDERACT_NOEXCEPT {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "runtime/model/numeric_model.h"
+#include "runtime/model/small_solve.h"
 #include "runtime/model/torque_laws.h"
 
 namespace underact {
@@ -31,6 +32,14 @@ class NumericArmModel final : public ArmModel {
   }
   void bias(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> b) override {
     underact::bias(params_, laws_.model, q, qd, b);
+  }
+  void forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau,
+                        Eigen::Ref<Eigen::VectorXd> qdd) override {
+    TorqueLawData& d = laws_;
+    underact::mass_matrix(params_, d.model, q, d.M);
+    underact::bias(params_, d.model, q, qd, d.b);
+    qdd = tau - d.b;
+    cholesky_solve_in_place(d.M, qdd);  // M is positive definite
   }
   void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) override {
     underact::tip(params_, laws_.model, q, x);

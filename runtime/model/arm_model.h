@@ -29,6 +29,15 @@ class ArmModel {
 
   virtual void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) = 0;    ///< eq. (1)
   virtual void bias(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> b) = 0;
+  /// M and b together (the generated backend shares their work in one kernel).
+  virtual void dynamics(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::MatrixXd> M,
+                        Eigen::Ref<Eigen::VectorXd> b) {
+    mass_matrix(q, M);
+    bias(q, qd, b);
+  }
+  /// qdd = M^-1 (tau - b): the forward dynamics with every joint free. tau: dim n.
+  virtual void forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau,
+                                Eigen::Ref<Eigen::VectorXd> qdd) = 0;
   virtual void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) = 0;            ///< (x, y, phi)
   virtual void jacobian(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> J) = 0;       ///< 3 x n, eq. (7)
   virtual void jacobian_dot_qd(const VecRef& q, const VecRef& qd,

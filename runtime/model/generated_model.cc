@@ -54,6 +54,15 @@ class GeneratedArmModel final : public ArmModel {
   void bias(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> b) override {
     t_.bias(storage_.data(), q.data(), qd.data(), b.data());
   }
+  void dynamics(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::MatrixXd> M,
+                Eigen::Ref<Eigen::VectorXd> b) override {
+    t_.dynamics(storage_.data(), q.data(), qd.data(), M_.data(), b.data());
+    M = Eigen::Map<const RowMajor>(M_.data(), dof(), dof());
+  }
+  void forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau,
+                        Eigen::Ref<Eigen::VectorXd> qdd) override {
+    t_.forward_dynamics(storage_.data(), q.data(), qd.data(), tau.data(), qdd.data());
+  }
   void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) override {
     t_.tip(storage_.data(), q.data(), x.data());
   }

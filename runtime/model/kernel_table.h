@@ -22,6 +22,9 @@ struct KernelTable {
                      const double* com, const double* gravity);
   void (*mass_matrix)(const void* p, const double* q, double* M);
   void (*bias)(const void* p, const double* q, const double* qd, double* b);
+  void (*dynamics)(const void* p, const double* q, const double* qd, double* M, double* b);
+  void (*forward_dynamics)(const void* p, const double* q, const double* qd, const double* tau,
+                           double* qdd);
   void (*tip)(const void* p, const double* q, double* x);
   void (*jacobian)(const void* p, const double* q, double* J);
   void (*jacobian_dot_qd)(const void* p, const double* q, const double* qd, double* a);

@@ -41,4 +41,35 @@ bool solve_in_place(MatA& A, MatB& B, double scale) {
   return true;
 }
 
+/// Solves A x = b for a symmetric positive definite A (k x k, lower triangle read) by Cholesky,
+/// overwriting A with its factor and b with x. Returns false if A is not positive definite.
+/// Cheaper than solve_in_place for mass matrices. Allocation-free.
+template <typename MatA, typename VecB>
+bool cholesky_solve_in_place(MatA& A, VecB& b) {
+  const Eigen::Index k = A.rows();
+  for (Eigen::Index j = 0; j < k; ++j) {
+    double d = A(j, j);
+    for (Eigen::Index m = 0; m < j; ++m) d -= A(j, m) * A(j, m);
+    if (!(d > 0.0)) return false;
+    const double l = std::sqrt(d);
+    A(j, j) = l;
+    for (Eigen::Index i = j + 1; i < k; ++i) {
+      double s = A(i, j);
+      for (Eigen::Index m = 0; m < j; ++m) s -= A(i, m) * A(j, m);
+      A(i, j) = s / l;
+    }
+  }
+  for (Eigen::Index i = 0; i < k; ++i) {  // L y = b
+    double s = b(i, 0);
+    for (Eigen::Index m = 0; m < i; ++m) s -= A(i, m) * b(m, 0);
+    b(i, 0) = s / A(i, i);
+  }
+  for (Eigen::Index i = k - 1; i >= 0; --i) {  // L^T x = y
+    double s = b(i, 0);
+    for (Eigen::Index m = i + 1; m < k; ++m) s -= A(m, i) * b(m, 0);
+    b(i, 0) = s / A(i, i);
+  }
+  return true;
+}
+
 }  // namespace underact

@@ -16,7 +16,10 @@ struct Disturbance {
 
   /// The disturbance torque at time t: constant + amplitude sin(2 pi t / period + phase).
   void torque(double t, Eigen::Ref<Eigen::VectorXd> d) const noexcept {
-    d = constant + std::sin(2.0 * M_PI * t / sine_period + sine_phase) * sine_amplitude;
+    if (sine_amplitude.isZero(0.0))
+      d = constant;
+    else
+      d = constant + std::sin(2.0 * M_PI * t / sine_period + sine_phase) * sine_amplitude;
   }
 
   static Disturbance none(int n) {

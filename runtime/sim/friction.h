@@ -24,7 +24,8 @@ struct FrictionModel {
   /// f_i(qdot_i), N·m.
   double torque(int i, double qdot) const noexcept {
     const JointFriction& f = joints[i];
-    return f.viscous * qdot + f.coulomb * std::tanh(qdot / smoothing);
+    return f.coulomb == 0.0 ? f.viscous * qdot
+                            : f.viscous * qdot + f.coulomb * std::tanh(qdot / smoothing);
   }
 };
 

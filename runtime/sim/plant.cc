@@ -79,7 +79,7 @@ void Plant::set_brakes(const std::vector<char>& engage) noexcept {
       B_(kj, 0) = 1.0;
       Eigen::Block<Eigen::MatrixXd> A = A_.topLeftCorner(free_count_, free_count_);
       Eigen::Block<Eigen::MatrixXd> x = B_.topRows(free_count_);
-      if (solve_in_place(A, x, M_.cwiseAbs().maxCoeff())) {
+      if (cholesky_solve_in_place(A, x)) {
         const double lambda = -y_[n + j] / x(kj, 0);
         for (int a = 0; a < free_count_; ++a) y_[n + free_[a]] += lambda * x(a, 0);
       }
@@ -95,22 +95,29 @@ void Plant::acceleration(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                          Eigen::Ref<Eigen::VectorXd> qdd) noexcept {
   const Partition& part = truth_->partition();
   const int n = dof();
-  truth_->mass_matrix(q, M_);  // eq. (1)
-  truth_->bias(q, qd, b_);
   config_.disturbance.torque(t, dist_);
   // Generalised force besides the brakes: tau (tau_p = 0, eq. (2)) - f + d.
   for (int i = 0; i < n; ++i) tau_[i] = dist_[i] - config_.friction.torque(i, qd[i]);
   for (int k = 0; k < part.r(); ++k) tau_[part.actuated[k]] += tau_a_[k];
-  // Reduced dynamics of the free joints: M_FF qdd_F = (tau - b)_F, qdd of held joints = 0.
-  for (int a = 0; a < free_count_; ++a) {
-    for (int c = 0; c < free_count_; ++c) A_(a, c) = M_(free_[a], free_[c]);
-    B_(a, 0) = tau_[free_[a]] - b_[free_[a]];
+  if (free_count_ == n) {  // no brake engaged: the generated forward dynamics, eq. (1)
+    truth_->forward_dynamics(q, qd, tau_, qdd);
+    if (record_holding_) holding_.setZero();
+    record_holding_ = false;
+    return;
   }
-  Eigen::Block<Eigen::MatrixXd> A = A_.topLeftCorner(free_count_, free_count_);
-  Eigen::Block<Eigen::MatrixXd> x = B_.topRows(free_count_);
-  qdd.setZero();
-  if (solve_in_place(A, x, M_.cwiseAbs().maxCoeff()))  // M is positive definite: never fails
-    for (int a = 0; a < free_count_; ++a) qdd[free_[a]] = x(a, 0);
+  truth_->dynamics(q, qd, M_, b_);  // M and b of eq. (1)
+  // Reduced dynamics of the free joints: M_FF qdd_F = (tau - b)_F, qdd of held joints = 0.
+  const int m = free_count_;
+  for (int a = 0; a < m; ++a) {
+    const int i = free_[a];
+    for (int c = 0; c <= a; ++c) A_(a, c) = M_(i, free_[c]);  // the lower triangle is read
+    B_(a, 0) = tau_[i] - b_[i];
+  }
+  Eigen::Block<Eigen::MatrixXd> A = A_.topLeftCorner(m, m);
+  Eigen::Block<Eigen::MatrixXd> x = B_.topRows(m);
+  for (int i = 0; i < n; ++i) qdd[i] = 0.0;
+  if (cholesky_solve_in_place(A, x))  // M_FF is positive definite: never fails
+    for (int a = 0; a < m; ++a) qdd[free_[a]] = x(a, 0);
   if (record_holding_) {
     record_holding_ = false;
     for (int k = 0; k < part.p(); ++k) {

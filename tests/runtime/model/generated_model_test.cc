@@ -90,16 +90,26 @@ TEST_CASE("generated kernels equal the numeric model at 1000 states and paramete
     Eigen::VectorXd bg(n), bn(n), xg(3), xn(3), ag(3), an(3), tg(nr), tn(nr);
     int mismatches = 0, singular = 0;
     for (int k = 0; k < 1000; ++k) {
+      bool ok = true;
       const Params p = rnd.params(n);
       gen->set_params(p);
       num->set_params(p);
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(nr, 5);
       gen->mass_matrix(q, Mg), num->mass_matrix(q, Mn);
       gen->bias(q, qd, bg), num->bias(q, qd, bn);
+      Eigen::MatrixXd Md(n, n);
+      Eigen::VectorXd bd(n);
+      gen->dynamics(q, qd, Md, bd);  // the combined kernel equals the two apart
+      ok = ok && close(Md, Mn, 1e-10) && close(bd, bn, 1e-10);
+      // Forward dynamics (LDL^T in the kernel) against a Cholesky solve of the numeric M, b.
+      const Eigen::VectorXd tau = rnd.vector(n, 5);
+      Eigen::VectorXd qdd(n);
+      gen->forward_dynamics(q, qd, tau, qdd);
+      ok = ok && close(qdd, Mn.llt().solve(tau - bn), 1e-9);
       gen->tip(q, xg), num->tip(q, xn);
       gen->jacobian(q, Jg), num->jacobian(q, Jn);
       gen->jacobian_dot_qd(q, qd, ag), num->jacobian_dot_qd(q, qd, an);
-      bool ok = close(Mg, Mn, 1e-10) && close(bg, bn, 1e-10) && close(xg, xn, 1e-10) &&
+      ok = ok && close(Mg, Mn, 1e-10) && close(bg, bn, 1e-10) && close(xg, xn, 1e-10) &&
                 close(Jg, Jn, 1e-10) && close(ag, an, 1e-10);
       const int sj = gen->joint_torque(q, qd, acc, tg);
       ok = ok && sj == num->joint_torque(q, qd, acc, tn) && close(tg, tn, 1e-10);
@@ -238,12 +248,14 @@ TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
 #undef UNDERACT_TABLE
   for (const KernelTable* t : tables) {
     const int n = t->dof;
-    std::vector<double> p(t->params_size / sizeof(double)), out(64), tau(8);
+    std::vector<double> p(t->params_size / sizeof(double)), out(64), b(8), tau(8);
     t->default_params(p.data());
     const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(t->actuated, 5);
     underact::testing::HeapCounter heap;
     t->mass_matrix(p.data(), q.data(), out.data());
     t->bias(p.data(), q.data(), qd.data(), out.data());
+    t->dynamics(p.data(), q.data(), qd.data(), out.data(), b.data());
+    t->forward_dynamics(p.data(), q.data(), qd.data(), b.data(), tau.data());
     t->tip(p.data(), q.data(), out.data());
     t->jacobian(p.data(), q.data(), out.data());
     t->jacobian_dot_qd(p.data(), q.data(), qd.data(), out.data());
