@@ -18,7 +18,13 @@ Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options) 
   Generated g;
   auto t0 = std::chrono::steady_clock::now();
   const ModelSymbols sym = make_symbols(spec, options.bake);
-  const std::vector<Kernel> kernels = derive_kernels(spec, sym);
+  std::vector<Kernel> kernels = derive_kernels(spec, sym);
+  if (options.lagrangian) {
+    std::vector<Kernel> textbook = derive_lagrangian_kernels(sym);
+    for (auto& k : kernels)
+      for (auto& t : textbook)
+        if (t.name == k.name) k = std::move(t);
+  }
   g.derive_s = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();

@@ -11,7 +11,8 @@
 namespace underact::gen {
 
 struct GenerateOptions {
-  bool bake = false;  ///< fold the spec's parameter values in as constants
+  bool bake = false;        ///< fold the spec's parameter values in as constants
+  bool lagrangian = false;  ///< M, b and dynamics from the Lagrangian formula (for comparison)
 };
 
 struct KernelStats {

@@ -1,5 +1,6 @@
 #include "generator/kernels.h"
 
+#include "generator/lagrangian.h"
 #include "generator/recursive_model.h"
 #include "generator/torque_laws.h"
 
@@ -117,6 +118,20 @@ std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbo
                              {q, qd, {"xa_dd", sym.xa_dd}}, B, {{"tau_a", tau}}, true));
   }
   return ks;
+}
+
+std::vector<Kernel> derive_lagrangian_kernels(const ModelSymbols& sym) {
+  const LagrangianModel L = lagrangian_model(sym.params, sym.q, sym.qd);
+  std::vector<ex> b(L.b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = L.b[i].expand();
+  const Array q{"q", sym.q}, qd{"qd", sym.qd};
+  Builder none;
+  return {make_kernel("mass_matrix", "M(q), eq. (1): Lagrangian, M = d²T/dqd²", {q}, none,
+                      {{"M", flatten(L.M)}}, false),
+          make_kernel("bias", "b(q, qd) of eq. (1): Lagrangian, Euler-Lagrange at qdd = 0",
+                      {q, qd}, none, {{"b", b}}, false),
+          make_kernel("dynamics", "M(q) and b(q, qd) of eq. (1): Lagrangian", {q, qd}, none,
+                      {{"M", flatten(L.M)}, {"b", b}}, false)};
 }
 
 }  // namespace underact::gen

@@ -15,4 +15,9 @@ namespace underact::gen {
 /// in that order, derived by the recursive formulation.
 std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym);
 
+/// The mass_matrix, bias and dynamics kernels from the Lagrangian formula instead (lagrangian.h):
+/// the textbook derivation, for comparing operation counts (`underact-gen --lagrangian`). It
+/// swells with n; the recursive kernels are what underact emits by default.
+std::vector<Kernel> derive_lagrangian_kernels(const ModelSymbols& sym);
+
 }  // namespace underact::gen

@@ -60,11 +60,13 @@ int main(int argc, char** argv) {
   CLI::App app{"underact-gen: derive and emit the dynamics and torque-law kernels of robot specs"};
   std::vector<std::string> specs;
   std::string out_dir;
-  bool bake = false, stats = false;
+  bool bake = false, stats = false, lagrangian = false;
   app.add_option("SPEC", specs, "robot spec files (YAML)")->required();
   app.add_option("-o,--out", out_dir, "output folder (created if missing)")->required();
   app.add_flag("--bake", bake, "fold the spec's parameter values in as constants");
   app.add_flag("--stats", stats, "print operation counts per kernel and the time of each stage");
+  app.add_flag("--lagrangian", lagrangian,
+               "emit M, b and dynamics from the Lagrangian formula (to compare; slower, larger)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -79,7 +81,7 @@ int main(int argc, char** argv) {
     std::vector<underact::spec::RobotSpec> loaded;
     for (const auto& path : specs) loaded.push_back(underact::spec::load_robot_spec(path));
     for (const auto& spec : loaded) {
-      const auto g = underact::gen::generate(spec, {bake});
+      const auto g = underact::gen::generate(spec, {bake, lagrangian});
       if (stats) std::cout << underact::gen::format_stats(spec, g);
       files.insert(files.end(), g.files.begin(), g.files.end());
     }

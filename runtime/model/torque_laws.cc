@@ -27,9 +27,14 @@ double max_abs(const Eigen::Ref<const Eigen::MatrixXd>& m) {
 
 int joint_torque(const Params& prm, const Partition& part, TorqueLawData& d, const VecRef& q,
                  const VecRef& qd, const VecRef& qc_dd, Eigen::Ref<Eigen::VectorXd> tau_a) {
-  const int r = part.r(), p = part.p();
   mass_matrix(prm, d.model, q, d.M);
   bias(prm, d.model, q, qd, d.b);
+  return joint_torque_law(part, d, qc_dd, tau_a);
+}
+
+int joint_torque_law(const Partition& part, TorqueLawData& d, const VecRef& qc_dd,
+                     Eigen::Ref<Eigen::VectorXd> tau_a) {
+  const int r = part.r(), p = part.p();
   // Second line of eq. (5): M_pd qd_dd = -(M_pc qc_dd + b_p), eq. (17). Solve for qd_dd.
   for (int i = 0; i < p; ++i) {
     const int row = part.passive[i];
@@ -56,11 +61,16 @@ int joint_torque(const Params& prm, const Partition& part, TorqueLawData& d, con
 
 int braked_torque(const Params& prm, const Partition& part, TorqueLawData& d, const VecRef& q,
                   const VecRef& qd, const VecRef& qa_dd, Eigen::Ref<Eigen::VectorXd> tau_a) {
-  const int r = part.r();
   d.qd_locked = qd;
   for (int j : part.passive) d.qd_locked[j] = 0.0;
   mass_matrix(prm, d.model, q, d.M);
   bias(prm, d.model, q, d.qd_locked, d.b);
+  return braked_torque_law(part, d, qa_dd, tau_a);
+}
+
+int braked_torque_law(const Partition& part, TorqueLawData& d, const VecRef& qa_dd,
+                      Eigen::Ref<Eigen::VectorXd> tau_a) {
+  const int r = part.r();
   for (int i = 0; i < r; ++i) {  // eq. (21)
     const int row = part.actuated[i];
     double s = d.b[row];
@@ -72,11 +82,16 @@ int braked_torque(const Params& prm, const Partition& part, TorqueLawData& d, co
 
 int cartesian_torque(const Params& prm, const Partition& part, TorqueLawData& d, const VecRef& q,
                      const VecRef& qd, const VecRef& xa_dd, Eigen::Ref<Eigen::VectorXd> tau_a) {
-  const int n = part.n, r = part.r(), p = part.p();
   mass_matrix(prm, d.model, q, d.M);
   bias(prm, d.model, q, qd, d.b);
   jacobian(prm, d.model, q, d.J);
   jacobian_dot_qd(prm, d.model, q, qd, d.a);
+  return cartesian_torque_law(part, d, xa_dd, tau_a);
+}
+
+int cartesian_torque_law(const Partition& part, TorqueLawData& d, const VecRef& xa_dd,
+                         Eigen::Ref<Eigen::VectorXd> tau_a) {
+  const int n = part.n, r = part.r(), p = part.p();
   // K = J^-1 over the first n task coordinates, eq. (8).
   d.Jn = d.J.topRows(n);
   d.K.setIdentity();

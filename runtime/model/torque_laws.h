@@ -41,4 +41,14 @@ int braked_torque(const Params& p, const Partition& part, TorqueLawData& d, cons
 int cartesian_torque(const Params& p, const Partition& part, TorqueLawData& d, const VecRef& q,
                      const VecRef& qd, const VecRef& xa_dd, Eigen::Ref<Eigen::VectorXd> tau_a);
 
+/// The laws alone, from the M, b (and for eq. (12) J, Jdot qd) already in `d` (d.M, d.b, d.J,
+/// d.a): for M and b from another source, e.g. a peer library in bench/. b must be taken at the
+/// locked velocities for eq. (21).
+int joint_torque_law(const Partition& part, TorqueLawData& d, const VecRef& qc_dd,
+                     Eigen::Ref<Eigen::VectorXd> tau_a);
+int braked_torque_law(const Partition& part, TorqueLawData& d, const VecRef& qa_dd,
+                      Eigen::Ref<Eigen::VectorXd> tau_a);
+int cartesian_torque_law(const Partition& part, TorqueLawData& d, const VecRef& xa_dd,
+                         Eigen::Ref<Eigen::VectorXd> tau_a);
+
 }  // namespace underact
