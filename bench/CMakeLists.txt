@@ -19,3 +19,7 @@ target_link_libraries(dynamics_bench PRIVATE underact_robot_chain7)
 target_link_libraries(step_bench PRIVATE underact_robot_chain7)
 target_link_libraries(torque_law_bench PRIVATE underact_robot_chain7)
 target_compile_definitions(step_bench PRIVATE UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Generation speed and operation counts (links the generator, so GiNaC).
+add_executable(generate_bench generate_bench.cc)
+target_link_libraries(generate_bench PRIVATE underact_generator benchmark::benchmark)
