@@ -30,8 +30,9 @@ cmake --build "$build" -j "$(nproc)"
 
 case "$job" in
   main)
-    # Until `underact reproduce` lands: the dynamics of the U-ARM at one state.
-    "$build/runtime/underact" eval robots/uarm2.yaml --q 0.3,0.7 --qd 1.1,-0.4
+    # The paper's simulations: Tables 3 and 4, the PID comparisons and Figures 3-9.
+    "$build/runtime/underact" reproduce --out out
+    echo "The report is in out/report.md (figures in out/figures/, numbers in out/summary.json)."
     ;;
   test)
     ctest --test-dir "$build" --output-on-failure -j "$(nproc)"

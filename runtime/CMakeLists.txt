@@ -8,6 +8,13 @@ add_library(underact_runtime STATIC
   model/generated_model.cc
   model/compiled_robots.cc
   report/json.cc
+  report/write_file.cc
+  report/markdown_table.cc
+  report/gnuplot.cc
+  report/reproduction.cc
+  report/claims.cc
+  report/figures.cc
+  report/report_markdown.cc
   control/references.cc
   control/vsc.cc
   control/pid.cc
@@ -21,6 +28,7 @@ add_library(underact_runtime STATIC
   cli/cli_error.cc
   cli/eval_command.cc
   cli/simulate_command.cc
+  cli/reproduce_command.cc
 )
 target_link_libraries(underact_runtime PUBLIC underact_spec Eigen3::Eigen fmt::fmt)
 
@@ -36,3 +44,5 @@ target_include_directories(underact_runtime PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 
 add_executable(underact cli/main.cc)
 target_link_libraries(underact PRIVATE underact_runtime CLI11::CLI11)
+# `underact reproduce` finds the scenarios in the source tree unless --scenarios says otherwise.
+target_compile_definitions(underact PRIVATE UNDERACT_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -72,3 +72,9 @@ add_dependencies(test_generator underact-gen)
 configure_file(${PROJECT_SOURCE_DIR}/generated/uarm2/uarm2.c ${CMAKE_CURRENT_BINARY_DIR}/uarm2_as_cxx.cc COPYONLY)
 underact_add_test(test_generated_cxx SOURCES generated_cxx_test.cc ${CMAKE_CURRENT_BINARY_DIR}/uarm2_as_cxx.cc LIBS "")
 target_include_directories(test_generated_cxx PRIVATE ${PROJECT_SOURCE_DIR}/generated/uarm2)
+
+underact_add_test(test_report
+  SOURCES runtime/report/reproduce_test.cc runtime/report/markdown_table_test.cc
+          runtime/report/gnuplot_test.cc
+  LIBS underact_test_support nlohmann_json::nlohmann_json)
+add_dependencies(test_report underact)

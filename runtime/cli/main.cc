@@ -6,6 +6,7 @@
 
 #include "runtime/cli/cli_error.h"
 #include "runtime/cli/eval_command.h"
+#include "runtime/cli/reproduce_command.h"
 #include "runtime/cli/simulate_command.h"
 #include "spec/yaml_node.h"
 
@@ -27,6 +28,15 @@ int main(int argc, char** argv) {
   simulate_cmd->add_option("SCENARIO", simulate.scenario_path, "scenario (YAML)")->required();
   simulate_cmd->add_option("--out", simulate.out_dir, "output folder (default: runs/NAME)");
 
+  cli::ReproduceOptions reproduce;
+  reproduce.scenarios_dir = UNDERACT_SCENARIOS_DIR;
+  auto* reproduce_cmd = app.add_subcommand(
+      "reproduce", "Run the paper's simulations; write report.md, summary.json and figures/");
+  reproduce_cmd->add_option("--out", reproduce.out_dir, "output folder (default: out)");
+  reproduce_cmd->add_option("--scenarios", reproduce.scenarios_dir,
+                            "folder of J1.yaml ... C2-PID.yaml (default: the source tree's)");
+  reproduce_cmd->add_option("--gnuplot", reproduce.gnuplot, "the gnuplot program (default: gnuplot)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -41,6 +51,7 @@ int main(int argc, char** argv) {
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
     if (*simulate_cmd) cli::run_simulate(simulate, std::cout);
+    if (*reproduce_cmd) cli::run_reproduce(reproduce, std::cout);
   } catch (const spec::SpecError& e) {
     std::cerr << e.what() << "\n";
     return cli::kExitBadInput;

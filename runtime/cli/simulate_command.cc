@@ -1,39 +1,15 @@
 #include "runtime/cli/simulate_command.h"
 
-#include <fmt/format.h>
-
 #include <filesystem>
-#include <fstream>
-#include <functional>
-#include <stdexcept>
 
+#include "runtime/report/write_file.h"
 #include "runtime/sim/scenario.h"
 #include "runtime/sim/simulation.h"
 
 namespace underact::cli {
 
-namespace {
-
 namespace fs = std::filesystem;
-
-/// Writes `path` through `path.tmp` and a rename, so that it is either whole or absent.
-void write_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
-    write(f);
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
-    }
-  }
-  fs::rename(tmp, path);
-}
-
-}  // namespace
+using report::write_atomically;
 
 void run_simulate(const SimulateOptions& o, std::ostream& out) {
   const sim::Scenario sc = sim::load_scenario(o.scenario_path);

@@ -1,0 +1,99 @@
+#include "runtime/cli/reproduce_command.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "runtime/cli/cli_error.h"
+#include "runtime/report/figures.h"
+#include "runtime/report/gnuplot.h"
+#include "runtime/report/report_markdown.h"
+#include "runtime/report/reproduction.h"
+#include "runtime/report/write_file.h"
+
+namespace underact::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using report::write_atomically;
+
+/// DIR must be a folder or creatable as one: its nearest existing ancestor a writable folder.
+fs::path check_out_dir(const std::string& out) {
+  if (out.empty()) throw UsageError("--out: empty path");
+  const fs::path dir = fs::absolute(out).lexically_normal();
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw UsageError(fmt::format("--out: '{}' exists and is not a folder", out));
+  fs::path p = dir.has_filename() ? dir.parent_path() : dir.parent_path().parent_path();
+  while (!fs::exists(p, ec)) p = p.parent_path();
+  if (!fs::is_directory(p, ec))
+    throw UsageError(fmt::format("--out: '{}' cannot be created: '{}' is not a folder", out, p.string()));
+  if (::access(p.c_str(), W_OK) != 0)
+    throw UsageError(fmt::format("--out: '{}' cannot be created: '{}' is not writable", out, p.string()));
+  return dir.has_filename() ? dir : dir.parent_path();
+}
+
+void write_outputs(const report::Reproduction& rep, const fs::path& dir, const std::string& gnuplot) {
+  write_atomically(dir / "summary.json", [&](std::ostream& f) {
+    f << "{\"runs\": [\n";
+    for (std::size_t k = 0; k < rep.runs.size(); ++k) {
+      if (k) f << ",\n";
+      sim::write_summary_json(f, rep.runs[k].summary);
+    }
+    f << "]}\n";
+  });
+  write_atomically(dir / "report.md",
+                   [&](std::ostream& f) { f << report::reproduction_report(rep, "figures"); });
+  const fs::path figures = dir / "figures";
+  fs::create_directories(figures);
+  report::write_figure_data(rep, figures);
+  std::vector<std::string> scripts;
+  for (const report::Figure& fig : report::reproduction_figures(rep)) {
+    scripts.push_back(fig.name + ".gp");
+    write_atomically(figures / scripts.back(),
+                     [&](std::ostream& f) { f << report::gnuplot_script(fig); });
+  }
+  report::run_gnuplot(figures, scripts, gnuplot);  // one process draws them all
+}
+
+}  // namespace
+
+void run_reproduce(const ReproduceOptions& o, std::ostream& out) {
+  const fs::path dir = check_out_dir(o.out_dir);
+  std::error_code ec;
+  if (o.scenarios_dir.empty() || !fs::is_directory(o.scenarios_dir, ec))
+    throw UsageError(fmt::format("--scenarios: '{}' is not a folder", o.scenarios_dir));
+  if (report::find_program(o.gnuplot).empty())  // before minutes of work, not after
+    throw report::GnuplotMissing(fmt::format(
+        "'{}' was not found on PATH: the figures need gnuplot (Debian: apt-get install gnuplot-nox)",
+        o.gnuplot));
+
+  const report::Reproduction rep = report::reproduce(o.scenarios_dir);
+
+  // Stage everything beside DIR, then swap it in.
+  fs::create_directories(dir.parent_path());
+  const std::string tag = fmt::format(".{}.tmp-{}", dir.filename().string(), ::getpid());
+  const fs::path stage = dir.parent_path() / tag;
+  fs::remove_all(stage, ec);
+  try {
+    fs::create_directories(stage);
+    write_outputs(rep, stage, o.gnuplot);
+    if (fs::exists(dir)) {
+      const fs::path old = dir.parent_path() / (tag + "-old");
+      fs::rename(dir, old);
+      fs::rename(stage, dir);
+      fs::remove_all(old, ec);
+    } else {
+      fs::rename(stage, dir);
+    }
+  } catch (...) {
+    fs::remove_all(stage, ec);
+    throw;
+  }
+  out << fmt::format("underact reproduce: {} runs; report: {}\n", rep.runs.size(),
+                     (fs::path(o.out_dir) / "report.md").string());
+}
+
+}  // namespace underact::cli

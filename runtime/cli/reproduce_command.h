@@ -1,0 +1,23 @@
+// `underact reproduce [--out DIR] [--scenarios DIR]` (design §6): the paper's simulations
+// (report/reproduction.h). Writes DIR/summary.json ({"runs": [summary, ...]}, design §5 keys),
+// DIR/report.md and DIR/figures/ (PNG, gnuplot scripts, data). Everything is written into a
+// temporary folder beside DIR and renamed into place at the end, so a failure leaves DIR as it
+// was: a bad --out or --scenarios, or a broken scenario, is bad input (exit 2); a failed run or
+// a missing gnuplot is a failure (exit 1).
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace underact::cli {
+
+struct ReproduceOptions {
+  std::string out_dir = "out";
+  std::string scenarios_dir;       ///< the source tree's scenarios/ by default (main.cc)
+  std::string gnuplot = "gnuplot";  ///< the program that draws the figures
+};
+
+/// Runs the command and prints where the report is to `out`.
+void run_reproduce(const ReproduceOptions& options, std::ostream& out);
+
+}  // namespace underact::cli

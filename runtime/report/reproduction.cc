@@ -1,0 +1,110 @@
+#include "runtime/report/reproduction.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace underact::report {
+
+namespace {
+
+// The grid of the sensitivity section: around the scenarios' values (delta 1, friction x1,
+// 1 ms), far enough to show where the results turn.
+const std::vector<double> kDeltas{0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};
+const std::vector<double> kFrictionScales{0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
+const std::vector<double> kPeriodsMs{0.5, 1.0, 2.0, 5.0, 10.0};
+// The PID gain scales of the sweep (lambda = the triple pole in rad/s, pid.h).
+const std::vector<double> kSweepScales{5.0, 10.0, 15.0, 20.0, 30.0};
+
+sim::RunSummary simulate(const sim::Scenario& sc, double gain_scale = NAN) {
+  sim::Simulation s(sc, gain_scale);
+  s.run();
+  return s.summary();
+}
+
+SensitivityPoint measure(double value, const sim::Scenario& j1, const sim::Scenario& c1) {
+  const sim::RunSummary j = simulate(j1), c = simulate(c1);
+  SensitivityPoint p;
+  p.value = value;
+  p.j1_brake_s = j.brake_times_s.empty() ? NAN : j.brake_times_s[0];
+  p.j1_final_error_deg = j.final_error_deg.cwiseAbs().maxCoeff();
+  p.j1_converged = j.converged;
+  p.c1_max_error_m = c.max_task_error_m;
+  return p;
+}
+
+void scale_friction(sim::Scenario& sc, double k) {
+  for (sim::JointFriction& f : sc.friction.joints) {
+    f.viscous *= k;
+    f.coulomb *= k;
+  }
+}
+
+std::vector<SensitivityAxis> sensitivity(const sim::Scenario& j1, const sim::Scenario& c1) {
+  SensitivityAxis delta{"delta", "δ (controller masses and inertias / true)", {}};
+  for (double d : kDeltas) {
+    sim::Scenario j = j1, c = c1;
+    j.delta = c.delta = d;  // §5: estimated parameters = delta x the true ones
+    delta.points.push_back(measure(d, j, c));
+  }
+  SensitivityAxis friction{"friction_scale", "friction × the scenarios' (viscous and Coulomb)", {}};
+  for (double k : kFrictionScales) {
+    sim::Scenario j = j1, c = c1;
+    scale_friction(j, k);
+    scale_friction(c, k);
+    friction.points.push_back(measure(k, j, c));
+  }
+  SensitivityAxis period{"period_ms", "control period (ms)", {}};
+  for (double ms : kPeriodsMs) {
+    sim::Scenario j = j1, c = c1;
+    j.period = c.period = 1e-3 * ms;
+    period.points.push_back(measure(ms, j, c));
+  }
+  return {delta, friction, period};
+}
+
+}  // namespace
+
+const std::vector<std::string>& reproduction_runs() {
+  static const std::vector<std::string> names{"J1",     "J2",     "J3",     "C1",    "C2",
+                                              "J1-PID", "J2-PID", "C1-PID", "C2-PID"};
+  return names;
+}
+
+const ReproducedRun& Reproduction::run(const std::string& name) const {
+  for (const ReproducedRun& r : runs)
+    if (r.scenario.name == name) return r;
+  throw std::out_of_range(fmt::format("reproduction: no run named '{}'", name));
+}
+
+Reproduction reproduce(const std::filesystem::path& scenarios_dir) {
+  Reproduction rep;
+  rep.scenarios_dir = scenarios_dir;
+  // Every file is read and checked before anything runs.
+  for (const std::string& name : reproduction_runs()) {
+    ReproducedRun r;
+    r.scenario = sim::load_scenario((scenarios_dir / (name + ".yaml")).string());
+    r.scenario.name = name;  // the name summary.json and the report use
+    rep.runs.push_back(std::move(r));
+  }
+  for (ReproducedRun& r : rep.runs) {
+    r.simulation = sim::run_scenario(r.scenario);
+    r.summary = r.simulation->summary();
+  }
+  // The PID under "the same saturation levels for the torque" (§5.1): the torque limit is the
+  // VSC's peak, the gains a sweep of lambda.
+  for (const auto& [name, vsc] : {std::pair{"J1-PID", "J1"}, std::pair{"J2-PID", "J2"}}) {
+    const ReproducedRun& pid = rep.run(name);
+    const double limit = rep.run(vsc).summary.peak_torque();
+    sim::Scenario sc = pid.scenario;
+    sc.match_peak_torque.reset();
+    sc.torque_limit.setConstant(limit);
+    for (double lambda : kSweepScales)
+      rep.pid_sweep.push_back({name, lambda, limit, simulate(sc, lambda)});
+  }
+  rep.sensitivity = sensitivity(rep.run("J1").scenario, rep.run("C1").scenario);
+  return rep;
+}
+
+}  // namespace underact::report

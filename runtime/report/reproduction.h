@@ -1,0 +1,65 @@
+// The paper's simulations (§5) run as one job: the scenarios J1 J2 J3 C1 C2 and the PID
+// comparisons J1-PID J2-PID C1-PID C2-PID from a scenarios folder, a PID gain sweep under the
+// VSC's torque level as the saturation, and a sensitivity grid (delta, friction, control
+// period). The runs keep their trajectories for the figures (figures.h); report_markdown.h
+// turns the whole into report.md. No I/O here besides reading the scenario files.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/sim/scenario.h"
+#include "runtime/sim/simulation.h"
+
+namespace underact::report {
+
+/// The scenario names, in the order of summary.json's "runs".
+const std::vector<std::string>& reproduction_runs();
+
+struct ReproducedRun {
+  sim::Scenario scenario;
+  std::unique_ptr<sim::Simulation> simulation;  ///< holds the trajectory
+  sim::RunSummary summary;
+};
+
+/// One PID run of the sweep: gain scale lambda, with the torque limit set to the VSC's peak.
+struct PidSweepPoint {
+  std::string scenario;   ///< J1-PID or J2-PID
+  double gain_scale = 0.0;
+  double torque_limit = 0.0;  ///< N·m: the matched VSC's peak |tau|
+  sim::RunSummary summary;
+};
+
+/// One point of a sensitivity axis: J1's brake time and largest final error, C1's max |x~|.
+struct SensitivityPoint {
+  double value = 0.0;
+  double j1_brake_s = 0.0;         ///< NaN: never braked
+  double j1_final_error_deg = 0.0; ///< max_i |q~_i| at the end
+  bool j1_converged = false;
+  double c1_max_error_m = 0.0;
+};
+
+struct SensitivityAxis {
+  std::string key;    ///< file stem and column name: "delta", "friction_scale", "period_ms"
+  std::string label;  ///< for tables and plots
+  std::vector<SensitivityPoint> points;
+};
+
+struct Reproduction {
+  std::filesystem::path scenarios_dir;
+  std::vector<ReproducedRun> runs;  ///< in reproduction_runs() order
+  std::vector<PidSweepPoint> pid_sweep;
+  std::vector<SensitivityAxis> sensitivity;  ///< delta, friction, control period
+
+  /// The run named `name`; throws std::out_of_range if there is none.
+  const ReproducedRun& run(const std::string& name) const;
+};
+
+/// Loads every scenario first (a bad one is a spec::SpecError, before any run), then runs them
+/// all, the sweep and the grid. Throws std::runtime_error when a run fails (a PID gain that
+/// cannot be matched).
+Reproduction reproduce(const std::filesystem::path& scenarios_dir);
+
+}  // namespace underact::report

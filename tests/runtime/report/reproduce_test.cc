@@ -1,0 +1,187 @@
+// `underact reproduce` end to end (into a temporary folder), the paper's claims on what it
+// measures, and its bad-input behaviour (exit 2 or 1, nothing written).
+//
+// The claims are asserted as they come out, including the two that do not hold here (README,
+// "Reproduction"): J1-PID at the VSC's peak torque never brakes, and the Cartesian PID tracks
+// about as well as the VSC instead of 5 times worse.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "runtime/report/claims.h"
+#include "runtime/report/reproduction.h"
+#include "tests/support/run_command.h"
+
+namespace fs = std::filesystem;
+using underact::testing::read_file;
+using underact::testing::run_command;
+using underact::testing::temp_dir;
+using underact::testing::write_file;
+
+namespace {
+
+const std::string kUnderact = UNDERACT_BINARY_DIR "/runtime/underact";
+const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios";
+
+const nlohmann::json& run_named(const nlohmann::json& runs, const std::string& name) {
+  for (const auto& r : runs)
+    if (r["scenario"] == name) return r;
+  FAIL("no run " << name);
+  return runs;
+}
+
+double max_abs(const nlohmann::json& v) {
+  double m = 0.0;
+  for (const auto& x : v) m = std::max(m, std::abs(x.get<double>()));
+  return m;
+}
+
+/// One reproduction in process, shared by the claim tests.
+const underact::report::Reproduction& reproduction() {
+  static const underact::report::Reproduction rep = underact::report::reproduce(kScenarios);
+  return rep;
+}
+
+}  // namespace
+
+TEST_CASE("reproduce writes summary.json, report.md and the figures", "[cli][reproduce]") {
+  const std::string parent = temp_dir();
+  const std::string out = parent + "/out";
+  const auto r = run_command(kUnderact + " reproduce --out " + out);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find(out + "/report.md") != std::string::npos);
+
+  const auto j = nlohmann::json::parse(read_file(out + "/summary.json"));
+  const auto& runs = j.at("runs");
+  const std::vector<std::string> names{"J1", "J2", "J3", "C1", "C2",
+                                       "J1-PID", "J2-PID", "C1-PID", "C2-PID"};
+  REQUIRE(runs.size() == names.size());
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    CHECK(runs[k]["scenario"] == names[k]);
+    for (const char* key : {"scenario", "controller", "delta", "converged", "brake_times_s",
+                            "settle_time_s", "final_error_deg", "max_abs_torque",
+                            "max_task_error_m", "duration_s"})
+      CHECK(runs[k].contains(key));
+  }
+
+  // The paper's claims, on the numbers summary.json holds.
+  for (const char* name : {"J1", "J2", "J3"}) {  // the VSC converges, errors < 0.1 deg
+    INFO(name);
+    const auto& s = run_named(runs, name);
+    CHECK(s["converged"] == true);
+    CHECK(!s["brake_times_s"][0].is_null());
+    CHECK(max_abs(s["final_error_deg"]) < 0.1);
+  }
+  // J1-PID: the paper's PID converges at delta = 1.0; ours, at the VSC's peak torque, never
+  // brakes (q2 keeps oscillating by about 0.5 deg, outside the 0.086 deg brake window).
+  const auto& j1pid = run_named(runs, "J1-PID");
+  CHECK(j1pid["converged"] == false);
+  CHECK(j1pid["brake_times_s"][0].is_null());
+  CHECK(std::abs(j1pid["final_error_deg"][1].get<double>()) < 1.0);  // near, not at, its set-point
+  // J2-PID: the PID does not bring the passive joint to its set-point (as in the paper).
+  const auto& j2pid = run_named(runs, "J2-PID");
+  CHECK(j2pid["converged"] == false);
+  CHECK(j2pid["brake_times_s"][0].is_null());
+  CHECK(std::abs(j2pid["final_error_deg"][1].get<double>()) > 0.086);
+  for (const char* name : {"C1", "C2"}) {  // the Cartesian VSC tracks within 0.01 m
+    INFO(name);
+    CHECK(run_named(runs, name)["max_task_error_m"].get<double>() < 0.01);
+    // The paper: the PID's error is about 5 times the VSC's at the same torque. Ours: about
+    // the same (0.8-0.9), since the matched PID is as stiff as the VSC's boundary layer.
+    const auto& pid = run_named(runs, std::string(name) + "-PID");
+    const double ratio = pid["max_task_error_m"].get<double>() /
+                         run_named(runs, name)["max_task_error_m"].get<double>();
+    CHECK(ratio < 3.0);
+    CHECK(ratio > 0.5);
+    CHECK(pid["max_abs_torque"][0].get<double>() ==
+          Approx(run_named(runs, name)["max_abs_torque"][0].get<double>()).epsilon(2e-3));
+  }
+
+  const std::string report = read_file(out + "/report.md");
+  for (const char* text : {"## Table 3", "## Table 4", "## PID comparisons", "## Choices the paper",
+                           "## Sensitivity", "## Where we differ", "| J3 |", "| C2-PID |"})
+    CHECK(report.find(text) != std::string::npos);
+  for (const char* fig : {"fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "sensitivity"}) {
+    INFO(fig);
+    const fs::path png = fs::path(out) / "figures" / (std::string(fig) + ".png");
+    REQUIRE(fs::exists(png));
+    CHECK(fs::file_size(png) > 10000);
+    CHECK(read_file(png.string()).rfind("\x89PNG", 0) == 0);
+    CHECK(fs::exists(fs::path(out) / "figures" / (std::string(fig) + ".gp")));
+    CHECK(report.find("figures/" + std::string(fig) + ".png") != std::string::npos);
+  }
+  // Nothing is left beside the output folder; a second run replaces it.
+  CHECK(std::distance(fs::directory_iterator(parent), fs::directory_iterator()) == 1);
+  REQUIRE(run_command(kUnderact + " reproduce --out " + out).exit_code == 0);
+  CHECK(std::distance(fs::directory_iterator(parent), fs::directory_iterator()) == 1);
+}
+
+TEST_CASE("the claims of the paper, checked on the reproduction", "[report][reproduce]") {
+  using underact::report::check_claims;
+  const auto claims = check_claims(reproduction());
+  auto holds = [&](const std::string& key) {
+    for (const auto& c : claims)
+      if (c.key == key) return c.holds;
+    FAIL("no claim " << key);
+    return false;
+  };
+  CHECK(holds("vsc_joint_converges"));
+  CHECK_FALSE(holds("pid_j1_converges"));  // a gap: see the README
+  CHECK(holds("pid_j2_fails"));
+  CHECK(holds("pid_same_saturation"));     // the paper's reading "same saturation levels"
+  CHECK(holds("vsc_tracks"));
+  CHECK_FALSE(holds("pid_error_ratio"));   // a gap: see the README
+  // The sensitivity grid: J1 brakes earlier without friction (1.406 s, the paper's 1.39 s).
+  const auto& friction = reproduction().sensitivity.at(1);
+  REQUIRE(friction.key == "friction_scale");
+  CHECK(friction.points.front().value == 0.0);
+  CHECK(friction.points.front().j1_brake_s == Approx(1.406).margin(0.01));
+}
+
+TEST_CASE("reproduce rejects bad input with exit 2 and writes nothing", "[cli][reproduce]") {
+  const std::string dir = temp_dir();
+  SECTION("--out names a file") {
+    write_file(dir + "/file", "x");
+    const auto r = run_command(kUnderact + " reproduce --out " + dir + "/file");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("--out") != std::string::npos);
+    CHECK(r.err.find("is not a folder") != std::string::npos);
+  }
+  SECTION("--out under a file") {
+    write_file(dir + "/file", "x");
+    const auto r = run_command(kUnderact + " reproduce --out " + dir + "/file/out");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("--out") != std::string::npos);
+  }
+  SECTION("--scenarios is not a folder") {
+    const auto r = run_command(kUnderact + " reproduce --out " + dir + "/out --scenarios " + dir + "/none");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("--scenarios") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir + "/out"));
+  }
+  SECTION("a broken scenario names its file and line") {
+    const std::string sc = dir + "/scenarios";
+    fs::create_directories(sc);
+    for (const auto& e : fs::directory_iterator(kScenarios))
+      write_file(sc + "/" + e.path().filename().string(), read_file(e.path().string()));
+    fs::create_directories(dir + "/robots");
+    for (const char* robot : {"uarm2.yaml", "arm3.yaml"})
+      write_file(dir + "/robots/" + robot, read_file(UNDERACT_SOURCE_DIR "/robots/" + std::string(robot)));
+    write_file(sc + "/J2.yaml", read_file(sc + "/J2.yaml") + "bogus: 1\n");
+    const auto r = run_command(kUnderact + " reproduce --out " + dir + "/out --scenarios " + sc);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("J2.yaml:") != std::string::npos);
+    CHECK(r.err.find("bogus") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir + "/out"));
+  }
+  SECTION("without gnuplot it fails (exit 1) before running anything") {
+    const auto r = run_command(kUnderact + " reproduce --out " + dir + "/out --gnuplot no-such-gnuplot");
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("gnuplot") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir + "/out"));
+  }
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) <= 3);
+}
