@@ -19,20 +19,6 @@ std::string describe(const ex& e) {
   return os.str();
 }
 
-std::pair<numeric, ex> coefficient_and_rest(const ex& term) {
-  if (is_a<numeric>(term)) return {GiNaC::ex_to<numeric>(term), ex(1)};
-  if (is_a<GiNaC::mul>(term)) {
-    numeric c = 1;
-    ex rest = 1;
-    for (std::size_t i = 0; i < term.nops(); ++i)
-      if (is_a<numeric>(term.op(i)))
-        c *= GiNaC::ex_to<numeric>(term.op(i));
-      else
-        rest *= term.op(i);
-    return {c, rest};
-  }
-  return {numeric(1), term};
-}
 
 int integer_exponent(const ex& power) {
   const ex e = power.op(1);
@@ -77,7 +63,7 @@ std::string CPrinter::print_add(const ex& e, Precedence context) const {
   std::string constant;
   numeric constant_value = 0;
   for (std::size_t i = 0; i < e.nops(); ++i) {
-    auto cr = coefficient_and_rest(e.op(i));
+    auto cr = split_coefficient(e.op(i));
     if (cr.second.is_equal(1)) {
       constant_value += cr.first;
       continue;
@@ -122,7 +108,7 @@ std::string CPrinter::print_product_of(const std::vector<ex>& factors) const {
 }
 
 std::string CPrinter::print_mul(const ex& e, Precedence context) const {
-  auto [c, rest] = coefficient_and_rest(e);
+  auto [c, rest] = split_coefficient(e);
   std::vector<ex> num, den;
   const std::size_t count = is_a<GiNaC::mul>(rest) ? rest.nops() : 1;
   for (std::size_t i = 0; i < count; ++i) {

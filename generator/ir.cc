@@ -20,6 +20,23 @@ void Builder::guard(const ex& value, const ex& bound) {
   body_.push_back(s);
 }
 
+std::pair<GiNaC::numeric, ex> split_coefficient(const ex& term) {
+  using GiNaC::numeric;
+  if (GiNaC::is_a<numeric>(term)) return {GiNaC::ex_to<numeric>(term), ex(1)};
+  if (GiNaC::is_a<GiNaC::mul>(term)) {
+    numeric c = 1;
+    ex rest = 1;
+    for (std::size_t i = 0; i < term.nops(); ++i) {
+      if (GiNaC::is_a<numeric>(term.op(i)))
+        c *= GiNaC::ex_to<numeric>(term.op(i));
+      else
+        rest *= term.op(i);
+    }
+    return {c, rest};
+  }
+  return {numeric(1), term};
+}
+
 ex substitute_temporaries(const std::vector<Statement>& body, const ex& e) {
   GiNaC::exmap values;
   for (const auto& s : body)

@@ -64,6 +64,10 @@ class Builder {
   int counter_ = 0;
 };
 
+/// A term c * rest with its numeric coefficient c split off (c = 1 where there is none; a number
+/// is c * 1).
+std::pair<GiNaC::numeric, ex> split_coefficient(const ex& term);
+
 /// `e` with every temporary of `body` replaced by its value, recursively: the plain expression
 /// a straight-line program computes (for proofs in tests; it swells with n).
 ex substitute_temporaries(const std::vector<Statement>& body, const ex& e);

@@ -29,21 +29,6 @@ using GiNaC::numeric;
 bool is_leaf(const ex& e) { return is_a<numeric>(e) || is_a<symbol>(e); }
 
 /// Splits a term c * rest (c numeric).
-std::pair<numeric, ex> split_coefficient(const ex& term) {
-  if (is_a<numeric>(term)) return {GiNaC::ex_to<numeric>(term), ex(1)};
-  if (is_a<GiNaC::mul>(term)) {
-    numeric c = 1;
-    ex rest = 1;
-    for (std::size_t i = 0; i < term.nops(); ++i) {
-      if (is_a<numeric>(term.op(i)))
-        c *= GiNaC::ex_to<numeric>(term.op(i));
-      else
-        rest *= term.op(i);
-    }
-    return {c, rest};
-  }
-  return {numeric(1), term};
-}
 
 bool is_integer_exponent(const ex& e) {
   return is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_integer();

@@ -17,14 +17,6 @@ class NumericArmModel final : public ArmModel {
   NumericArmModel(Partition part, Params params)
       : ArmModel(std::move(part), std::move(params)), laws_(partition_) {}
 
-  void set_params(const Params& p) override {
-    if (p.dof() != dof()) throw std::invalid_argument("set_params: wrong number of joints");
-    params_.mass = p.mass;  // same sizes: Eigen copies without allocating
-    params_.inertia = p.inertia;
-    params_.length = p.length;
-    params_.com = p.com;
-    params_.gravity = p.gravity;
-  }
   const char* backend() const override { return "numeric"; }
 
   void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) override {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "runtime/model/params.h"
@@ -22,8 +23,17 @@ class ArmModel {
   int dof() const { return partition_.n; }
   const Partition& partition() const { return partition_; }
   const Params& params() const { return params_; }
-  /// Replaces the parameters (same n); copies into storage sized at construction.
-  virtual void set_params(const Params& p) = 0;
+  /// Replaces the parameters (same n); copies into storage sized at construction, so it
+  /// allocates nothing. Throws std::invalid_argument for another n.
+  void set_params(const Params& p) {
+    if (p.dof() != dof()) throw std::invalid_argument("set_params: wrong number of joints");
+    params_.mass = p.mass;  // same sizes: Eigen copies without allocating
+    params_.inertia = p.inertia;
+    params_.length = p.length;
+    params_.com = p.com;
+    params_.gravity = p.gravity;
+    params_changed();
+  }
   /// "numeric" or "generated".
   virtual const char* backend() const = 0;
 
@@ -53,6 +63,8 @@ class ArmModel {
                                Eigen::Ref<Eigen::VectorXd> tau_a) = 0;
 
  protected:
+  /// Called after set_params() replaced params_ (a backend that keeps its own copy updates it).
+  virtual void params_changed() {}
   ArmModel(Partition part, Params params) : partition_(std::move(part)), params_(std::move(params)) {}
   Partition partition_;
   Params params_;

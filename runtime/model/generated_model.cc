@@ -33,18 +33,9 @@ class GeneratedArmModel final : public ArmModel {
         storage_((t.params_size + sizeof(double) - 1) / sizeof(double)),
         M_(static_cast<std::size_t>(t.dof * t.dof)),
         J_(static_cast<std::size_t>(3 * t.dof)) {
-    store(params);
+    params_changed();
   }
 
-  void set_params(const Params& p) override {
-    if (p.dof() != dof()) throw std::invalid_argument("set_params: wrong number of joints");
-    params_.mass = p.mass;  // same sizes: Eigen copies without allocating
-    params_.inertia = p.inertia;
-    params_.length = p.length;
-    params_.com = p.com;
-    params_.gravity = p.gravity;
-    store(p);
-  }
   const char* backend() const override { return "generated"; }
 
   void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) override {
@@ -91,9 +82,9 @@ class GeneratedArmModel final : public ArmModel {
  private:
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-  void store(const Params& p) {
-    t_.set_params(storage_.data(), p.mass.data(), p.inertia.data(), p.length.data(), p.com.data(),
-                  p.gravity.data());
+  void params_changed() override {
+    t_.set_params(storage_.data(), params_.mass.data(), params_.inertia.data(),
+                  params_.length.data(), params_.com.data(), params_.gravity.data());
   }
 
   const KernelTable& t_;
