@@ -21,8 +21,25 @@ add_library(underact_runtime STATIC
   cli/cli_error.cc
   cli/eval_command.cc
   cli/simulate_command.cc
+  cli/uarm_command.cc
+  rt/state_table.cc
+  rt/rt_privileges.cc
+  rt/timing_stats.cc
+  rt/executive.cc
+  rt/safety_gate.cc
+  rt/encoder_module.cc
+  rt/arm_module.cc
+  rt/actuator_module.cc
+  rt/watchdog_module.cc
+  rt/logger_module.cc
+  rt/experiment_config.cc
+  rt/uarm_experiment.cc
+  hw/virtual_uarm.cc
 )
-target_link_libraries(underact_runtime PUBLIC underact_spec Eigen3::Eigen fmt::fmt)
+find_package(Threads REQUIRED)
+target_link_libraries(underact_runtime PUBLIC underact_spec Eigen3::Eigen fmt::fmt Threads::Threads)
+set_source_files_properties(cli/uarm_command.cc PROPERTIES
+  COMPILE_DEFINITIONS UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The robots of robots/ are compiled in: a kernel table each, listed for the registry.
 get_property(_robots GLOBAL PROPERTY UNDERACT_ROBOTS)

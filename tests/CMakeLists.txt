@@ -31,13 +31,19 @@ underact_add_test(test_model
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
-underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
+underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
+  runtime/cli/uarm_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
   SOURCES runtime/sim/plant_test.cc runtime/sim/scenario_test.cc runtime/sim/scenario_fuzz_test.cc
           runtime/sim/simulation_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
+underact_add_test(test_rt
+  SOURCES runtime/rt/state_table_test.cc runtime/rt/executive_test.cc
+          runtime/rt/uarm_experiment_test.cc $<TARGET_OBJECTS:underact_heap_counter>
+  LIBS underact_test_support)
+underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_test_support)
 underact_add_test(test_control
   SOURCES runtime/control/references_test.cc runtime/control/vsc_test.cc
   LIBS underact_runtime)

@@ -7,6 +7,7 @@
 #include "runtime/cli/cli_error.h"
 #include "runtime/cli/eval_command.h"
 #include "runtime/cli/simulate_command.h"
+#include "runtime/cli/uarm_command.h"
 #include "spec/yaml_node.h"
 
 int main(int argc, char** argv) {
@@ -27,6 +28,17 @@ int main(int argc, char** argv) {
   simulate_cmd->add_option("SCENARIO", simulate.scenario_path, "scenario (YAML)")->required();
   simulate_cmd->add_option("--out", simulate.out_dir, "output folder (default: runs/NAME)");
 
+  cli::UarmOptions uarm;
+  auto* uarm_cmd = app.add_subcommand(
+      "uarm", "Run a U-ARM experiment on the real-time controller; write log.csv and summary.json");
+  uarm_cmd->add_option("--experiment", uarm.experiment, "EJ1, EJ2, EJ3 (experiments/) or a file")
+      ->required();
+  uarm_cmd->add_option("--hardware", uarm.hardware, "the arm: virtual (default)");
+  uarm_cmd->add_option("--duration", uarm.duration, "controlled phase, s (default: the experiment's)");
+  uarm_cmd->add_option("--out", uarm.out_dir, "output folder (default: runs/NAME)");
+  uarm_cmd->add_option("--clock", uarm.clock,
+                       "real (default: threads on CLOCK_MONOTONIC) or simulated (deterministic)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -41,6 +53,7 @@ int main(int argc, char** argv) {
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
     if (*simulate_cmd) cli::run_simulate(simulate, std::cout);
+    if (*uarm_cmd) return cli::run_uarm(uarm, cli::install_stop_handlers(), std::cout);
   } catch (const spec::SpecError& e) {
     std::cerr << e.what() << "\n";
     return cli::kExitBadInput;

@@ -30,6 +30,9 @@ Plant::Plant(std::unique_ptr<ArmModel> truth, PlantConfig config)
     throw std::invalid_argument("Plant: one friction entry per joint is needed");
   if (!(config_.friction.smoothing > 0.0))
     throw std::invalid_argument("Plant: the friction smoothing velocity must be positive");
+  for (const JointFriction& f : config_.friction.joints)
+    if (!(f.stribeck > 0.0))
+      throw std::invalid_argument("Plant: the Stribeck velocity must be positive");
   if (config_.torque_limit.size() != r)
     throw std::invalid_argument("Plant: one torque limit per actuated joint is needed");
   if (config_.disturbance.constant.size() != n || config_.disturbance.sine_amplitude.size() != n)

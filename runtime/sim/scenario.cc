@@ -114,10 +114,17 @@ control::Reference read_reference(const Node& n, double scale) {
 }
 
 JointFriction read_friction(const Node& n) {
-  n.expect_map({}, {"viscous", "coulomb"});
+  n.expect_map({}, {"viscous", "coulomb", "static", "stribeck_rad_s"});
   JointFriction f;
   if (n.has("viscous")) f.viscous = non_negative(n["viscous"]);
   if (n.has("coulomb")) f.coulomb = non_negative(n["coulomb"]);
+  if (n.has("static")) {
+    const Node s = n["static"];
+    f.breakaway = non_negative(s);
+    if (f.breakaway < f.coulomb)
+      s.fail(fmt::format("must be at least the Coulomb friction {}, got {}", f.coulomb, s.describe()));
+  }
+  if (n.has("stribeck_rad_s")) f.stribeck = positive(n["stribeck_rad_s"]);
   return f;
 }
 
@@ -189,7 +196,7 @@ Scenario read_scenario(const Node& root, bool allow_match) {
 
   // Friction: the spec's per joint, unless the scenario gives one map (all joints) or n maps.
   for (const auto& j : sc.robot.joints)
-    sc.friction.joints.push_back({j.friction.viscous, j.friction.coulomb});
+    sc.friction.joints.push_back({j.friction.viscous, j.friction.coulomb, 0.0, 0.01});
   if (root.has("friction")) {
     const Node f = root["friction"];
     if (f.is_sequence()) {

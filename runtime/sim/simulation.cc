@@ -18,13 +18,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::unique_ptr<Plant> make_plant(const Scenario& sc) {
-  Params truth = sc.params;
-  truth.gravity = sc.plant_gravity;  // the tilt is the plant's; the controller does not know it
-  PlantConfig cfg{sc.friction, sc.torque_limit, sc.disturbance, sc.substeps};
-  return std::make_unique<Plant>(make_model(sc.robot, truth), std::move(cfg));
-}
-
 std::unique_ptr<control::AccelerationLaw> make_law(const Scenario& sc, bool braked,
                                                    double gain_scale) {
   if (is_pid(sc.controller))
@@ -32,7 +25,17 @@ std::unique_ptr<control::AccelerationLaw> make_law(const Scenario& sc, bool brak
   return std::make_unique<control::VscLaw>(braked ? sc.vsc_braked : sc.vsc);
 }
 
+}  // namespace
+
+std::unique_ptr<Plant> make_plant(const Scenario& sc, int substeps) {
+  Params truth = sc.params;
+  truth.gravity = sc.plant_gravity;  // the tilt is the plant's; the controller does not know it
+  PlantConfig cfg{sc.friction, sc.torque_limit, sc.disturbance, substeps > 0 ? substeps : sc.substeps};
+  return std::make_unique<Plant>(make_model(sc.robot, truth), std::move(cfg));
+}
+
 std::unique_ptr<control::Controller> make_controller(const Scenario& sc, double gain_scale) {
+  if (std::isnan(gain_scale)) gain_scale = sc.gain_scale;
   // Uncertainty (§5): the controller's masses and inertias are delta times the true ones.
   std::unique_ptr<ArmModel> model = make_model(sc.robot, sc.params.scaled(sc.delta));
   std::vector<control::Reference> refs = sc.references;
@@ -49,8 +52,6 @@ std::unique_ptr<control::Controller> make_controller(const Scenario& sc, double 
                                                     make_law(sc, false, gain_scale),
                                                     make_law(sc, true, gain_scale), sc.brake);
 }
-
-}  // namespace
 
 int TrajectoryLog::column(const std::string& name) const {
   for (int c = 0; c < static_cast<int>(columns.size()); ++c)

@@ -103,6 +103,14 @@ class Simulation {
   Eigen::VectorXd q_, qd_, x_;
 };
 
+/// The true arm of a scenario: true parameters, the plant's gravity (tilt included), friction,
+/// limits, disturbances; `substeps` > 0 overrides the scenario's RK4 substeps.
+std::unique_ptr<Plant> make_plant(const Scenario& scenario, int substeps = 0);
+/// The scenario's controller on the model delta x the truth (§5), its references anchored at
+/// the initial state; a PID uses `gain_scale` (NaN: the scenario's).
+std::unique_ptr<control::Controller> make_controller(
+    const Scenario& scenario, double gain_scale = std::numeric_limits<double>::quiet_NaN());
+
 /// Runs a scenario; a PID scenario with match_peak_torque first runs the named VSC scenario and
 /// searches the gain scale whose peak torque matches it (gain_matching.h).
 std::unique_ptr<Simulation> run_scenario(const Scenario& scenario);

@@ -1,0 +1,119 @@
+#include "runtime/rt/arm_module.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace underact::rt {
+
+ArmModule::ArmModule(std::unique_ptr<control::JointController> controller, SafetyGate& gate,
+                     StateTable& table, SafetyLimits limits, LogRing& log, double period,
+                     double tolerance, double brake_settle)
+    : controller_(std::move(controller)),
+      gate_(gate),
+      limits_(std::move(limits)),
+      log_(log),
+      period_(period),
+      tolerance_(tolerance),
+      brake_settle_(brake_settle) {
+  const Partition& part = controller_->model().partition();
+  n_ = part.n;
+  r_ = part.r();
+  p_ = part.p();
+  if (n_ > kMax) throw std::invalid_argument("arm: at most 8 joints");
+  if (limits_.lower.size() != n_ || limits_.upper.size() != n_ || limits_.velocity.size() != n_)
+    throw std::invalid_argument("arm: the safety limits need n values each");
+  if (1 + 2 * n_ + 3 * r_ + p_ + 1 > LogRecord::kMaxValues)
+    throw std::invalid_argument("arm: too many joints for a log record");
+  q_ = Eigen::VectorXd::Zero(n_);
+  qd_ = Eigen::VectorXd::Zero(n_);
+  metrics_.brake_times.assign(p_, std::numeric_limits<double>::quiet_NaN());
+  metrics_.final_error = Eigen::VectorXd::Zero(n_);
+  out_ = table.declare(kArmCommand, 2 * r_ + p_);
+}
+
+void ArmModule::connect(const StateTable& table) {
+  joint_state_ = table.reader("joint_state");
+  actuator_output_ = table.reader("actuator_output");
+}
+
+std::vector<std::string> ArmModule::log_columns(const std::vector<std::string>& names) const {
+  const Partition& part = controller_->model().partition();
+  std::vector<std::string> c{"t"};
+  for (int i = 0; i < n_; ++i) c.push_back(names[i]);
+  for (int i = 0; i < n_; ++i) c.push_back("qdot_" + names[i]);
+  for (int k : part.actuated) c.push_back("tau_" + names[k]);
+  for (int k : part.actuated) c.push_back("applied_" + names[k]);
+  for (int k = 0; k < r_; ++k) c.push_back("s" + std::to_string(k + 1));
+  for (int k : part.passive) c.push_back("brake_" + names[k]);
+  c.push_back("safe");
+  return c;
+}
+
+void ArmModule::cycle(double t) noexcept {
+  // Read at the start of the cycle.
+  joint_state_.read(x_.data());
+  actuator_output_.read(applied_.data());
+  for (int i = 0; i < n_; ++i) {
+    q_[i] = x_[i];
+    qd_[i] = x_[n_ + i];
+  }
+  // Guards.
+  if (!gate_.safe()) {
+    bool finite = true;
+    for (int i = 0; i < n_; ++i) finite = finite && std::isfinite(q_[i]) && std::isfinite(qd_[i]);
+    if (!finite) gate_.trip(Fault::non_finite, 0, t);
+    for (int i = 0; i < n_ && finite; ++i) {
+      if (q_[i] < limits_.lower[i] || q_[i] > limits_.upper[i]) gate_.trip(Fault::position_limit, i, t);
+      if (std::abs(qd_[i]) > limits_.velocity[i]) gate_.trip(Fault::velocity_limit, i, t);
+    }
+  }
+  if (gate_.safe()) {
+    for (int k = 0; k < r_; ++k) cmd_[k] = 0.0;
+    for (int k = 0; k < p_; ++k) cmd_[r_ + k] = 1.0;
+    for (int k = 0; k < r_; ++k) cmd_[r_ + p_ + k] = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    controller_->step(t, q_, qd_, period_);
+    const auto& tau = controller_->tau();
+    const auto& brakes = controller_->brakes();
+    const auto& s = controller_->surface();
+    if (controller_->in_braked_stage() && all_braked_at_ < 0.0) all_braked_at_ = t;
+    const bool settling = all_braked_at_ >= 0.0 && t - all_braked_at_ < brake_settle_;
+    for (int k = 0; k < r_; ++k) {
+      if (!controller_->in_braked_stage()) held_tau_[k] = tau[k];
+      cmd_[k] = settling ? held_tau_[k] : tau[k];
+    }
+    for (int k = 0; k < p_; ++k) cmd_[r_ + k] = brakes[k] ? 1.0 : 0.0;
+    for (int k = 0; k < r_; ++k) cmd_[r_ + p_ + k] = s[k];
+    // Metrics.
+    const control::BrakingSequence& seq = controller_->braking();
+    for (int k = 0; k < p_; ++k) metrics_.brake_times[k] = seq.brake_time(k);
+    const Eigen::VectorXd& e = controller_->error();
+    metrics_.final_error = e;
+    if (!(e.cwiseAbs().maxCoeff() < tolerance_)) {
+      metrics_.last_unsettled = t;
+      metrics_.ever_unsettled = true;
+    }
+    metrics_.last_t = t;
+    ++metrics_.cycles;
+  }
+  // Write at the end.
+  out_.write(t, cmd_.data());
+  push_log(t);
+}
+
+void ArmModule::push_log(double t) noexcept {
+  double* v = record_.value;
+  int c = 0;
+  v[c++] = t;
+  for (int i = 0; i < 2 * n_; ++i) v[c++] = x_[i];
+  for (int k = 0; k < r_; ++k) v[c++] = cmd_[k];
+  for (int k = 0; k < r_; ++k) v[c++] = applied_[k];
+  for (int k = 0; k < r_; ++k) v[c++] = cmd_[r_ + p_ + k];
+  for (int k = 0; k < p_; ++k) v[c++] = cmd_[r_ + k];
+  v[c++] = gate_.safe() ? 1.0 : 0.0;
+  record_.count = c;
+  log_.push(record_);
+}
+
+}  // namespace underact::rt

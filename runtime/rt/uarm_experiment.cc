@@ -1,0 +1,205 @@
+#include "runtime/rt/uarm_experiment.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "runtime/control/joint_controller.h"
+#include "runtime/hw/virtual_uarm.h"
+#include "runtime/report/json.h"
+#include "runtime/rt/actuator_module.h"
+#include "runtime/rt/arm_module.h"
+#include "runtime/rt/encoder_module.h"
+#include "runtime/rt/log_ring.h"
+#include "runtime/rt/logger_module.h"
+#include "runtime/rt/rt_privileges.h"
+#include "runtime/rt/state_table.h"
+#include "runtime/rt/watchdog_module.h"
+#include "runtime/sim/simulation.h"
+
+namespace underact::rt {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr std::size_t kLogCapacity = 1 << 14;  // records: 16 s of the arm at 1 kHz
+
+std::unique_ptr<control::JointController> make_joint_controller(const sim::Scenario& sc) {
+  std::unique_ptr<control::Controller> c = sim::make_controller(sc);
+  auto* joint = dynamic_cast<control::JointController*>(c.get());
+  if (!joint) throw std::invalid_argument("the U-ARM controller needs a joint-space controller");
+  c.release();
+  return std::unique_ptr<control::JointController>(joint);
+}
+
+std::string describe_fault(Fault f, int detail, const Executive& exec,
+                           const std::vector<std::string>& names) {
+  switch (f) {
+    case Fault::stall: return fmt::format("module '{}' stalled", exec.timing()[detail].name);
+    case Fault::position_limit: return fmt::format("joint {} beyond its position limit", names[detail]);
+    case Fault::velocity_limit: return fmt::format("joint {} beyond its velocity limit", names[detail]);
+    case Fault::non_finite: return detail ? "non-finite torque command" : "non-finite measurement";
+    case Fault::signal: return fmt::format("signal {}", detail);
+    case Fault::stale_encoder: return "encoder data stale";
+    case Fault::shutdown: return "end of the run";
+    case Fault::none: return "";
+  }
+  return "";
+}
+
+}  // namespace
+
+UarmRig::UarmRig(const ExperimentConfig& cfg, double duration, std::FILE* log,
+                 const std::atomic<int>& stop)
+    : cfg_(cfg), duration_(duration), ring_(kLogCapacity) {
+  const sim::Scenario& sc = cfg.scenario;
+  for (const auto& j : sc.robot.joints) names_.push_back(j.name);
+  hw_ = std::make_unique<hw::VirtualUarm>(sim::make_plant(sc, sc.substeps), sc.q0, cfg.virtual_arm);
+  gate_ = std::make_unique<SafetyGate>(*hw_);
+  encoder_ = std::make_unique<EncoderModule>(*hw_, table_, cfg.velocity_cutoff_hz);
+  arm_ = std::make_unique<ArmModule>(make_joint_controller(sc), *gate_, table_, cfg.limits, ring_,
+                                     1.0 / cfg.arm.rate_hz, sc.angle_tolerance, cfg.brake_settle);
+  actuator_ = std::make_unique<ActuatorModule>(*hw_, *gate_, table_, sc.torque_limit);
+  arm_->connect(table_);
+  logger_ = std::make_unique<LoggerModule>(ring_, log, arm_->log_columns(names_));
+  encoder_->cycle(0.0);  // a first joint state before any module reads it
+
+  // Added in the order the simulated clock runs simultaneous releases: world, sense, think, act.
+  exec_.add(*hw_, 1.0 / cfg.plant.rate_hz, cfg.plant.priority);
+  const int i_encoder = exec_.add(*encoder_, 1.0 / cfg.encoder.rate_hz, cfg.encoder.priority);
+  const int i_arm = exec_.add(*arm_, 1.0 / cfg.arm.rate_hz, cfg.arm.priority);
+  const int i_actuator = exec_.add(*actuator_, 1.0 / cfg.actuator.rate_hz, cfg.actuator.priority);
+  WatchdogConfig wd = cfg.supervision;
+  wd.end_time = duration;
+  watchdog_ = std::make_unique<WatchdogModule>(exec_, std::vector<int>{i_encoder, i_arm, i_actuator},
+                                               *gate_, table_, stop, wd);
+  exec_.add(*watchdog_, 1.0 / cfg.watchdog.rate_hz, cfg.watchdog.priority);
+  exec_.add(*logger_, 1.0 / cfg.logger.rate_hz, cfg.logger.priority);
+  if (!cfg.stall_task.empty()) {
+    const int i = cfg.stall_task == "encoder" ? i_encoder
+                  : cfg.stall_task == "arm"   ? i_arm
+                                              : i_actuator;
+    exec_.inject_stall(i, cfg.stall_at, cfg.stall_for);
+  }
+}
+
+ExperimentResult UarmRig::run(ClockMode clock) {
+  ExperimentResult res;
+  if (clock == ClockMode::real) res.mlockall = lock_memory();
+  SafetyGate& gate = *gate_;
+  // The controlled phase, then the safe state held for safe_hold (so the brakes' delay has
+  // passed and the log shows it). A backstop in the main thread latches the gate if the
+  // watchdog itself never did.
+  const double backstop = duration_ + 0.5;
+  exec_.run(clock, [&](double t) {
+    if (!gate.safe() && t > backstop) gate.trip(Fault::shutdown, 0, t);
+    return !(gate.safe() && t >= gate.at() + cfg_.safe_hold);
+  });
+  gate.hold_safe();
+  if (!logger_->flush()) throw std::runtime_error("cannot write the log");
+
+  // The report.
+  const sim::Scenario& sc = cfg_.scenario;
+  const ArmMetrics& m = arm_->metrics();
+  const Partition& part = arm_->controller().model().partition();
+  res.scenario = cfg_.name;
+  res.controller = sim::controller_name(sc.controller);
+  res.backend = arm_->controller().model().backend();
+  res.clock = clock == ClockMode::real ? "real" : "simulated";
+  res.delta = sc.delta;
+  res.brake_times_s = m.brake_times;
+  res.brake_engaged_s = hw_->brake_engaged_at();
+  res.duration_s = m.last_t;
+  const bool settled = !m.ever_unsettled || m.last_unsettled < m.last_t;
+  res.settle_time_s = !m.ever_unsettled ? 0.0
+                      : settled        ? m.last_unsettled + 1.0 / cfg_.arm.rate_hz
+                                       : std::numeric_limits<double>::quiet_NaN();
+  res.final_error_deg = m.final_error * kRadToDeg;
+  const hw::VirtualArmState truth = hw_->state();
+  const Eigen::VectorXd& ref = arm_->controller().reference();
+  res.true_final_error_deg.resize(part.n);
+  for (int i = 0; i < part.n; ++i) res.true_final_error_deg[i] = (ref[i] - truth.q[i]) * kRadToDeg;
+  res.max_abs_torque.resize(part.r());
+  res.final_torque.resize(part.r());
+  bool zero = true, braked = true;
+  for (int k = 0; k < part.r(); ++k) {
+    res.max_abs_torque[k] = actuator_->max_abs_torque()[k];
+    res.final_torque[k] = truth.tau[k];
+    zero = zero && truth.tau[k] == 0.0;
+  }
+  for (int k = 0; k < part.p(); ++k) {
+    res.final_brakes.push_back(truth.brakes[k]);
+    braked = braked && truth.brakes[k] == 1.0;
+  }
+  res.safe_state = zero && braked;
+  res.fault = gate.fault();
+  res.fault_detail = describe_fault(res.fault, gate.detail(), exec_, names_);
+  res.safe_at_s = gate.at();
+  bool all_braked = true;
+  for (double b : m.brake_times) all_braked = all_braked && !std::isnan(b);
+  res.converged = res.fault == Fault::shutdown && settled && all_braked && m.cycles > 0;
+  res.timing = exec_.timing();
+  res.log_rows = logger_->rows();
+  res.log_dropped = ring_.dropped();
+  return res;
+}
+
+ExperimentResult run_experiment(const ExperimentConfig& cfg, const ExperimentOptions& opt,
+                                std::FILE* log) {
+  static const std::atomic<int> kNoSignal{0};
+  UarmRig rig(cfg, opt.duration > 0.0 ? opt.duration : cfg.duration, log,
+              opt.stop_signal ? *opt.stop_signal : kNoSignal);
+  return rig.run(opt.clock);
+}
+
+void write_experiment_summary_json(std::ostream& out, const ExperimentResult& r) {
+  using json::number;
+  auto list = [](const std::vector<double>& v) {
+    std::string s = "[";
+    for (std::size_t k = 0; k < v.size(); ++k) s += (k ? "," : "") + number(v[k]);
+    return s + "]";
+  };
+  std::string timing = "{";
+  for (std::size_t i = 0; i < r.timing.size(); ++i) {
+    const TaskTiming& t = r.timing[i];
+    timing += fmt::format(
+        "{}\n    {}: {{\"period_s\": {}, \"priority\": {}, \"sched_fifo\": {}, \"cycles\": {}, "
+        "\"overruns\": {}, \"missed\": {}, \"jitter_p50_us\": {}, \"jitter_p99_us\": {}, "
+        "\"jitter_max_us\": {}}}",
+        i ? "," : "", json::string(t.name), number(t.period_s), t.priority,
+        t.fifo ? "true" : "false", t.cycles, t.overruns, t.missed, number(t.jitter_p50_us),
+        number(t.jitter_p99_us), number(t.jitter_max_us));
+  }
+  timing += "\n  }";
+  const bool fault = r.fault != Fault::shutdown && r.fault != Fault::none;
+  out << "{\n"
+      << "  \"scenario\": " << json::string(r.scenario) << ",\n"
+      << "  \"controller\": " << json::string(r.controller) << ",\n"
+      << "  \"backend\": " << json::string(r.backend) << ",\n"
+      << "  \"hardware\": " << json::string(r.hardware) << ",\n"
+      << "  \"clock\": " << json::string(r.clock) << ",\n"
+      << "  \"delta\": " << number(r.delta) << ",\n"
+      << "  \"converged\": " << (r.converged ? "true" : "false") << ",\n"
+      << "  \"brake_times_s\": " << list(r.brake_times_s) << ",\n"
+      << "  \"brake_engaged_s\": " << list(r.brake_engaged_s) << ",\n"
+      << "  \"settle_time_s\": " << number(r.settle_time_s) << ",\n"
+      << "  \"final_error_deg\": " << json::vector(r.final_error_deg) << ",\n"
+      << "  \"true_final_error_deg\": " << json::vector(r.true_final_error_deg) << ",\n"
+      << "  \"max_abs_torque\": " << json::vector(r.max_abs_torque) << ",\n"
+      << "  \"duration_s\": " << number(r.duration_s) << ",\n"
+      << "  \"safety\": {\"tripped\": " << (fault ? "true" : "false")
+      << ", \"fault\": " << json::string(fault_name(r.fault))
+      << ", \"detail\": " << json::string(r.fault_detail) << ", \"at_s\": " << number(r.safe_at_s)
+      << ", \"safe_state\": " << (r.safe_state ? "true" : "false")
+      << ", \"final_torque\": " << json::vector(r.final_torque)
+      << ", \"final_brakes\": " << list(r.final_brakes) << "},\n"
+      << "  \"mlockall\": " << (r.mlockall ? "true" : "false") << ",\n"
+      << "  \"log_rows\": " << r.log_rows << ",\n"
+      << "  \"log_dropped\": " << r.log_dropped << ",\n"
+      << "  \"timing\": " << timing << "\n"
+      << "}\n";
+}
+
+}  // namespace underact::rt
