@@ -8,6 +8,7 @@
 #include "runtime/cli/eval_command.h"
 #include "runtime/cli/reproduce_command.h"
 #include "runtime/cli/simulate_command.h"
+#include "runtime/cli/uarm_command.h"
 #include "spec/yaml_node.h"
 
 int main(int argc, char** argv) {
@@ -36,6 +37,16 @@ int main(int argc, char** argv) {
   reproduce_cmd->add_option("--scenarios", reproduce.scenarios_dir,
                             "folder of J1.yaml ... C2-PID.yaml (default: the source tree's)");
   reproduce_cmd->add_option("--gnuplot", reproduce.gnuplot, "the gnuplot program (default: gnuplot)");
+  cli::UarmOptions uarm;
+  auto* uarm_cmd = app.add_subcommand(
+      "uarm", "Run a U-ARM experiment on the real-time controller; write log.csv and summary.json");
+  uarm_cmd->add_option("--experiment", uarm.experiment, "EJ1, EJ2, EJ3 (experiments/) or a file")
+      ->required();
+  uarm_cmd->add_option("--hardware", uarm.hardware, "the arm: virtual (default)");
+  uarm_cmd->add_option("--duration", uarm.duration, "controlled phase, s (default: the experiment's)");
+  uarm_cmd->add_option("--out", uarm.out_dir, "output folder (default: runs/NAME)");
+  uarm_cmd->add_option("--clock", uarm.clock,
+                       "real (default: threads on CLOCK_MONOTONIC) or simulated (deterministic)");
 
   try {
     app.parse(argc, argv);
@@ -52,6 +63,7 @@ int main(int argc, char** argv) {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
     if (*simulate_cmd) cli::run_simulate(simulate, std::cout);
     if (*reproduce_cmd) cli::run_reproduce(reproduce, std::cout);
+    if (*uarm_cmd) return cli::run_uarm(uarm, cli::install_stop_handlers(), std::cout);
   } catch (const spec::SpecError& e) {
     std::cerr << e.what() << "\n";
     return cli::kExitBadInput;
