@@ -75,6 +75,25 @@ std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbo
   }
   {
     Builder B;
+    std::vector<ex> qd_locked = sym.qd;  // every passive joint braked: at rest
+    for (int j : spec.passive_joints()) qd_locked[static_cast<std::size_t>(j)] = 0;
+    const Dynamics d = dynamics(B, sym, qd_locked, true, true);
+    const auto act = spec.actuated_joints();
+    const int r = static_cast<int>(act.size());
+    ExMatrix Maa(r, r);
+    std::vector<ex> ba(r);
+    for (int i = 0; i < r; ++i) {
+      ba[i] = d.b[act[i]];
+      for (int j = 0; j < r; ++j) Maa(i, j) = d.M(act[i], act[j]);
+    }
+    ks.push_back(make_kernel("braked_forward_dynamics",
+                             "qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved: the arm with every "
+                             "passive joint braked",
+                             {q, qd, {"tau_a", sym.tau_a}}, B,
+                             {{"qa_dd", forward_dynamics_law(B, Maa, ba, sym.tau_a)}}, false));
+  }
+  {
+    Builder B;
     const Kinematics k = forward_kinematics(B, p, sym.q);
     ks.push_back(make_kernel("tip", "the tip's task coordinates (x, y, phi)", {q}, B,
                              {{"x", tip(k, sym.q)}}, false));

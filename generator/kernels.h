@@ -9,8 +9,9 @@
 
 namespace underact::gen {
 
-/// mass_matrix, bias, dynamics (M and b together) and forward_dynamics (M^-1 (tau - b)) (these
-/// two are additions to the ABI of design §4), tip,
+/// mass_matrix, bias, dynamics (M and b together), forward_dynamics (M^-1 (tau - b)) and
+/// braked_forward_dynamics (eq. (21) solved for qa_dd) (these three are additions to the ABI of
+/// design §4), tip,
 /// jacobian, jacobian_dot_qd, joint_torque, braked_torque and, where n <= 3, cartesian_torque,
 /// in that order, derived by the recursive formulation.
 std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym);

@@ -33,6 +33,20 @@ class NumericArmModel final : public ArmModel {
     qdd = tau - d.b;
     cholesky_solve_in_place(d.M, qdd);  // M is positive definite
   }
+  void braked_forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau_a,
+                               Eigen::Ref<Eigen::VectorXd> qa_dd) override {
+    TorqueLawData& d = laws_;
+    const Partition& part = partition_;
+    d.qd_locked = qd;
+    for (int j : part.passive) d.qd_locked[j] = 0.0;
+    underact::mass_matrix(params_, d.model, q, d.M);
+    underact::bias(params_, d.model, q, d.qd_locked, d.b);
+    for (int i = 0; i < part.r(); ++i) {
+      qa_dd[i] = tau_a[i] - d.b[part.actuated[i]];
+      for (int j = 0; j < part.r(); ++j) d.A_aa(i, j) = d.M(part.actuated[i], part.actuated[j]);
+    }
+    cholesky_solve_in_place(d.A_aa, qa_dd);  // M_aa is positive definite
+  }
   void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) override {
     underact::tip(params_, laws_.model, q, x);
   }

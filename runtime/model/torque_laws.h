@@ -20,6 +20,7 @@ struct TorqueLawData {
   Eigen::VectorXd b, qd_locked, a, rhs, xdd;
   Eigen::MatrixXd A, B;   // p x p system and its right-hand sides
   Eigen::MatrixXd MaKp;   // r x p
+  Eigen::MatrixXd A_aa;   // r x r
 };
 
 enum TorqueStatus : int { kTorqueOk = 0, kTorqueSingular = 1 };

@@ -31,6 +31,7 @@ struct FrictionModel {
 
   /// f_i(qdot_i), N·m.
   double torque(int i, double qdot) const noexcept {
+    if (qdot == 0.0) return 0.0;  // at rest (a held joint): every term vanishes
     const JointFriction& f = joints[i];
     double dry = f.coulomb;
     if (f.breakaway > f.coulomb) {  // Stribeck: static friction above Coulomb near rest

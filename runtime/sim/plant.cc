@@ -24,6 +24,8 @@ Plant::Plant(std::unique_ptr<ArmModel> truth, PlantConfig config)
       tau_(truth_->dof()),
       dist_(truth_->dof()),
       qdd_(truth_->dof()),
+      tau_r_(truth_->partition().r()),
+      qdd_r_(truth_->partition().r()),
       free_(truth_->dof()) {
   const int n = dof(), r = truth_->partition().r();
   if (static_cast<int>(config_.friction.joints.size()) != n)
@@ -38,6 +40,8 @@ Plant::Plant(std::unique_ptr<ArmModel> truth, PlantConfig config)
   if (config_.disturbance.constant.size() != n || config_.disturbance.sine_amplitude.size() != n)
     throw std::invalid_argument("Plant: disturbances need one value per joint");
   if (config_.substeps < 1) throw std::invalid_argument("Plant: substeps must be at least 1");
+  has_disturbance_ = !config_.disturbance.constant.isZero(0.0) ||
+                     !config_.disturbance.sine_amplitude.isZero(0.0);
   update_held();
 }
 
@@ -98,14 +102,27 @@ void Plant::acceleration(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                          Eigen::Ref<Eigen::VectorXd> qdd) noexcept {
   const Partition& part = truth_->partition();
   const int n = dof();
-  config_.disturbance.torque(t, dist_);
   // Generalised force besides the brakes: tau (tau_p = 0, eq. (2)) - f + d.
-  for (int i = 0; i < n; ++i) tau_[i] = dist_[i] - config_.friction.torque(i, qd[i]);
-  for (int k = 0; k < part.r(); ++k) tau_[part.actuated[k]] += tau_a_[k];
+  double* force = tau_.data();
+  if (has_disturbance_) {
+    config_.disturbance.torque(t, dist_);
+    for (int i = 0; i < n; ++i) force[i] = dist_[i] - config_.friction.torque(i, qd[i]);
+  } else {
+    for (int i = 0; i < n; ++i) force[i] = -config_.friction.torque(i, qd[i]);
+  }
+  const int* act = part.actuated.data();
+  for (int k = 0; k < part.r(); ++k) force[act[k]] += tau_a_[k];
   if (free_count_ == n) {  // no brake engaged: the generated forward dynamics, eq. (1)
     truth_->forward_dynamics(q, qd, tau_, qdd);
     if (record_holding_) holding_.setZero();
     record_holding_ = false;
+    return;
+  }
+  if (free_count_ == part.r() && !record_holding_) {  // every passive joint braked: eq. (21)
+    for (int k = 0; k < part.r(); ++k) tau_r_[k] = tau_[part.actuated[k]];
+    truth_->braked_forward_dynamics(q, qd, tau_r_, qdd_r_);
+    for (int i = 0; i < n; ++i) qdd[i] = 0.0;
+    for (int k = 0; k < part.r(); ++k) qdd[part.actuated[k]] = qdd_r_[k];
     return;
   }
   truth_->dynamics(q, qd, M_, b_);  // M and b of eq. (1)
@@ -116,11 +133,15 @@ void Plant::acceleration(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
     for (int c = 0; c <= a; ++c) A_(a, c) = M_(i, free_[c]);  // the lower triangle is read
     B_(a, 0) = tau_[i] - b_[i];
   }
-  Eigen::Block<Eigen::MatrixXd> A = A_.topLeftCorner(m, m);
-  Eigen::Block<Eigen::MatrixXd> x = B_.topRows(m);
   for (int i = 0; i < n; ++i) qdd[i] = 0.0;
-  if (cholesky_solve_in_place(A, x))  // M_FF is positive definite: never fails
-    for (int a = 0; a < m; ++a) qdd[free_[a]] = x(a, 0);
+  if (m == 1) {  // one free joint (a braked two-link arm): a division
+    qdd[free_[0]] = B_(0, 0) / A_(0, 0);
+  } else {
+    Eigen::Block<Eigen::MatrixXd> A = A_.topLeftCorner(m, m);
+    Eigen::Block<Eigen::MatrixXd> x = B_.topRows(m);
+    if (cholesky_solve_in_place(A, x))  // M_FF is positive definite: never fails
+      for (int a = 0; a < m; ++a) qdd[free_[a]] = x(a, 0);
+  }
   if (record_holding_) {
     record_holding_ = false;
     for (int k = 0; k < part.p(); ++k) {

@@ -81,9 +81,11 @@ class Plant {
   std::vector<char> held_;             // n: the joint is braked
   Eigen::VectorXd tau_a_, holding_;    // r, p
   bool record_holding_ = false;
+  bool has_disturbance_ = false;
   // Workspace.
   Eigen::MatrixXd M_, A_, B_;
   Eigen::VectorXd b_, tau_, dist_, qdd_;
+  Eigen::VectorXd tau_r_, qdd_r_;  // r: the braked arm's generalised force and accelerations
   std::vector<int> free_;
   int free_count_ = 0;
 };

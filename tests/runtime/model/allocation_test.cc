@@ -26,6 +26,7 @@ TEST_CASE("ArmModel (numeric) calls allocate nothing", "[model][alloc]") {
     m->jacobian(q, J);
     m->jacobian_dot_qd(q, qd, a);
     m->forward_dynamics(q, qd, b, qdd);
+    m->braked_forward_dynamics(q, qd, acc, tau);
     m->joint_torque(q, qd, acc, tau);
     m->braked_torque(q, qd, acc, tau);
     if (m->partition().has_cartesian()) m->cartesian_torque(q, qd, acc, tau);

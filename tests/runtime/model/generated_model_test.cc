@@ -106,6 +106,14 @@ TEST_CASE("generated kernels equal the numeric model at 1000 states and paramete
       Eigen::VectorXd qdd(n);
       gen->forward_dynamics(q, qd, tau, qdd);
       ok = ok && close(qdd, Mn.llt().solve(tau - bn), 1e-9);
+      // Braked forward dynamics against the numeric backend's.
+      Eigen::VectorXd qa_g(nr), qa_n(nr);
+      gen->braked_forward_dynamics(q, qd, tau.head(nr), qa_g);
+      num->braked_forward_dynamics(q, qd, tau.head(nr), qa_n);
+      ok = ok && close(qa_g, qa_n, 1e-9);
+      // ... which inverts eq. (21): the braked torque law gives back tau_a.
+      num->braked_torque(q, qd, qa_n, tn);
+      ok = ok && close(tn, tau.head(nr), 1e-9);
       gen->tip(q, xg), num->tip(q, xn);
       gen->jacobian(q, Jg), num->jacobian(q, Jn);
       gen->jacobian_dot_qd(q, qd, ag), num->jacobian_dot_qd(q, qd, an);
@@ -256,6 +264,7 @@ TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
     t->bias(p.data(), q.data(), qd.data(), out.data());
     t->dynamics(p.data(), q.data(), qd.data(), out.data(), b.data());
     t->forward_dynamics(p.data(), q.data(), qd.data(), b.data(), tau.data());
+    t->braked_forward_dynamics(p.data(), q.data(), qd.data(), b.data(), tau.data());
     t->tip(p.data(), q.data(), out.data());
     t->jacobian(p.data(), q.data(), out.data());
     t->jacobian_dot_qd(p.data(), q.data(), qd.data(), out.data());
