@@ -151,6 +151,42 @@ std::string sensitivity_tables(const Reproduction& rep) {
 }
 
 /// Where our numbers differ from the paper's, and why we think so.
+std::string convention_table(const Reproduction& rep) {
+  MarkdownTable t({"Simulation", "friction", "brake at (s), paper", "ours, angles clockwise",
+                   "ours, as specified", "errors (°), paper", "ours, angles clockwise",
+                   "settled (s), angles clockwise", "peak τ (N·m), angles clockwise"},
+                  "llrrrllrr");
+  for (const ConventionRun& m : rep.mirrored) {
+    const PaperJointRun* paper = nullptr;
+    for (const PaperJointRun& p : paper_table3())
+      if (m.scenario == p.name) paper = &p;
+    if (!paper) continue;
+    const sim::RunSummary& s = m.summary;
+    t.add_row({m.scenario, m.friction ? "as in the scenario" : "none",
+               fmt::format("{:.2f}", paper->brake_s), first_brake(s),
+               m.friction ? first_brake(rep.run(m.scenario).summary) : "—",
+               column(paper->steady_state_error_deg, 3), column(s.final_error_deg, 3),
+               seconds(s.settle_time_s), fmt::format("{:.2f}", s.peak_torque())});
+  }
+  return t.render();
+}
+
+std::string convention_note(const Reproduction& rep) {
+  for (const ConventionRun& m : rep.mirrored) {
+    if (m.scenario != "J1" || m.friction) continue;
+    const sim::RunSummary& s = m.summary;
+    return fmt::format(
+        "\nRead clockwise and without friction, J1 brakes at {} s (paper: 1.39 s) with q2's "
+        "steady-state error {:.3f}° (paper: −0.005°), and q1's angle first rises past its "
+        "set-point before settling (the paper: the active joint \"moves up\"); as specified, q1 "
+        "first falls and turns more than a revolution. With our friction the clockwise reading "
+        "brakes later. The paper's J1 had friction, so this is a hint about its convention, not "
+        "a proof; every other table keeps design §3's.\n",
+        first_brake(s), s.final_error_deg.size() > 1 ? s.final_error_deg[1] : NAN);
+  }
+  return {};
+}
+
 std::string differences(const Reproduction& rep) {
   const sim::RunSummary &j1 = rep.run("J1").summary, &j2 = rep.run("J2").summary,
                         &j3 = rep.run("J3").summary, &c1 = rep.run("C1").summary,
@@ -233,6 +269,10 @@ std::string reproduction_report(const Reproduction& rep, const std::string& figu
        "its gains free), a sweep of the PID's λ:\n\n" + sweep_table(rep);
   s += "\n## The paper's claims, checked\n\n" + claims_table(rep);
   s += "\n## Where we differ, and why we think so\n\n" + differences(rep);
+  s += "\n## The angle convention\n\nDesign §3 measures q1 counter-clockwise from the base x "
+       "axis with gravity along −y. The paper does not say; read clockwise (the same as mirroring "
+       "gravity to +y here), J1–J3 give:\n\n" + convention_table(rep) +
+       convention_note(rep);
   s += "\n## Choices the paper leaves open\n\n" + choices_table(rep);
   s += "\n## Sensitivity\n\nJ1 and C1 rerun with one choice changed at a time (everything else "
        "as in the scenarios).\n" + sensitivity_tables(rep);

@@ -104,6 +104,16 @@ Reproduction reproduce(const std::filesystem::path& scenarios_dir) {
       rep.pid_sweep.push_back({name, lambda, limit, simulate(sc, lambda)});
   }
   rep.sensitivity = sensitivity(rep.run("J1").scenario, rep.run("C1").scenario);
+  // The other reading of the angles: a reflection y -> -y turns every angle's sign, so reading
+  // the paper's angles clockwise is the same as keeping them and mirroring gravity.
+  for (const char* name : {"J1", "J2", "J3"})
+    for (bool with_friction : {true, false}) {
+      sim::Scenario sc = rep.run(name).scenario;
+      sc.params.gravity.y() = -sc.params.gravity.y();
+      sc.plant_gravity.y() = -sc.plant_gravity.y();
+      if (!with_friction) scale_friction(sc, 0.0);
+      rep.mirrored.push_back({name, with_friction, simulate(sc)});
+    }
   return rep;
 }
 

@@ -47,11 +47,20 @@ struct SensitivityAxis {
   std::vector<SensitivityPoint> points;
 };
 
+/// J1-J3 rerun under the other reading of the paper's angles: measured clockwise (the same as
+/// gravity mirrored to +y in design §3's frame), with and without the plant's friction.
+struct ConventionRun {
+  std::string scenario;   ///< J1, J2, J3
+  bool friction = true;   ///< the scenario's friction, or none
+  sim::RunSummary summary;
+};
+
 struct Reproduction {
   std::filesystem::path scenarios_dir;
   std::vector<ReproducedRun> runs;  ///< in reproduction_runs() order
   std::vector<PidSweepPoint> pid_sweep;
   std::vector<SensitivityAxis> sensitivity;  ///< delta, friction, control period
+  std::vector<ConventionRun> mirrored;       ///< J1-J3 with angles read clockwise
 
   /// The run named `name`; throws std::out_of_range if there is none.
   const ReproducedRun& run(const std::string& name) const;

@@ -141,6 +141,22 @@ TEST_CASE("the claims of the paper, checked on the reproduction", "[report][repr
   CHECK(friction.points.front().j1_brake_s == Approx(1.406).margin(0.01));
 }
 
+TEST_CASE("the angle-convention check: J1-J3 with the angles read clockwise", "[report][reproduce]") {
+  const auto& mirrored = reproduction().mirrored;
+  REQUIRE(mirrored.size() == 6);  // J1, J2, J3, each with and without friction
+  for (const auto& m : mirrored) {
+    INFO(m.scenario << (m.friction ? " with friction" : " without friction"));
+    CHECK(m.summary.converged);
+  }
+  // Read clockwise, without friction, J1 brakes within 10 ms of the paper's 1.39 s and its q2
+  // error is within 0.002 degrees of the paper's -0.005 (README, "Reproduction").
+  const auto& j1 = mirrored.at(1);
+  REQUIRE(j1.scenario == "J1");
+  REQUIRE_FALSE(j1.friction);
+  CHECK(j1.summary.brake_times_s.at(0) == Approx(1.39).margin(0.01));
+  CHECK(j1.summary.final_error_deg[1] == Approx(-0.005).margin(0.002));
+}
+
 TEST_CASE("reproduce rejects bad input with exit 2 and writes nothing", "[cli][reproduce]") {
   const std::string dir = temp_dir();
   SECTION("--out names a file") {
