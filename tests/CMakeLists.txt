@@ -41,7 +41,8 @@ underact_add_test(test_sim
   LIBS underact_test_support)
 underact_add_test(test_rt
   SOURCES runtime/rt/state_table_test.cc runtime/rt/executive_test.cc
-          runtime/rt/uarm_experiment_test.cc $<TARGET_OBJECTS:underact_heap_counter>
+          runtime/rt/uarm_experiment_test.cc runtime/rt/experiment_config_fuzz_test.cc
+          $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_test_support)
 underact_add_test(test_control
@@ -69,7 +70,7 @@ underact_add_test(test_generated
 
 underact_add_test(test_generator
   SOURCES generator/derivation_test.cc generator/c_printer_test.cc generator/optimiser_test.cc
-          generator/underact_gen_test.cc
+          generator/underact_gen_test.cc generator/generate_test.cc
   LIBS underact_generator underact_test_support)
 add_dependencies(test_generator underact-gen)
 

@@ -1,0 +1,24 @@
+// The whole pipeline on random valid specs: every one generates, with every kernel of the ABI,
+// and the text is the same twice.
+#include <catch2/catch.hpp>
+
+#include "generator/generate.h"
+#include "tests/support/random_spec.h"
+
+TEST_CASE("random valid specs generate, n = 2..8, varied passive sets", "[generator]") {
+  underact::testing::RandomArm rnd(51);
+  for (int k = 0; k < 28; ++k) {
+    const int n = 2 + k % 7;
+    const auto spec = underact::testing::random_spec(rnd, n, 0);
+    INFO("n = " << n << ", p = " << spec.passive_count());
+    const auto g = underact::gen::generate(spec);
+    REQUIRE(g.files.size() == 2);
+    for (const char* kernel : {"_mass_matrix(", "_bias(", "_dynamics(", "_forward_dynamics(",
+                               "_braked_forward_dynamics(", "_tip(", "_jacobian(",
+                               "_jacobian_dot_qd(", "_joint_torque(", "_braked_torque("})
+      CHECK(g.files[0].text.find(spec.name + kernel) != std::string::npos);
+    CHECK((g.files[0].text.find(spec.name + "_cartesian_torque(") != std::string::npos) ==
+          (n <= 3));
+    CHECK(underact::gen::generate(spec).files[1].text == g.files[1].text);
+  }
+}
