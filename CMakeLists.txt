@@ -18,6 +18,11 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 warns of overlapping memcpy inside std::string's own headers at -O3: a false positive
+# (GCC bug 105329), silenced so that real warnings stand out.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
+endif()
 
 # Sources include each other from the top: "spec/robot_spec.h", "runtime/model/params.h".
 include_directories(${PROJECT_SOURCE_DIR})
