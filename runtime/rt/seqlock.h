@@ -1,16 +1,20 @@
 // A sequence lock over a fixed payload of doubles: one writer, any number of lock-free readers,
 // every read a consistent snapshot (never half of one write and half of another).
 //
-// The standard pattern (Boehm, "Can seqlocks get along with programming language memory
-// models?", 2012) with the payload in relaxed atomics, so there is no data race in the C++
-// memory model (and none for TSan):
+// The latch form of the seqlock (two copies of the payload, as Linux's seqcount_latch), with the
+// payload in relaxed atomics and the fences of Boehm ("Can seqlocks get along with programming
+// language memory models?", 2012), so there is no data race in the C++ memory model:
 //
-//   write: seq = s + 1 (odd: busy); release fence; payload (relaxed); seq = s + 2 (release)
-//   read:  s1 = seq (acquire); payload (relaxed); acquire fence; s2 = seq (relaxed);
-//          retry while s1 is odd or s1 != s2
+//   write: seq = s + 1 (release; odd: readers use copy 1); release fence; copy 0 (relaxed);
+//          seq = s + 2 (release; even: readers use copy 0); release fence; copy 1 (relaxed)
+//   read:  s1 = seq (acquire); copy s1 & 1 (relaxed); acquire fence; s2 = seq (relaxed);
+//          retry while s1 != s2
 //
-// std::atomic<double> is lock-free on every target we build for (checked below), so a read or a
-// write never blocks nor allocates; a reader retries only while a write is under way.
+// A reader never waits for a write in progress: it reads the copy the writer is not touching,
+// and retries only if the writer moved on while it read, which needs the writer to be running.
+// So a high-priority reader that preempts the writer on the same core (SCHED_FIFO) cannot spin
+// on it: with the plain seqlock it would, until the writer ran elsewhere. std::atomic<double> is
+// lock-free on every target we build for (checked below): no read or write blocks or allocates.
 #pragma once
 
 #include <atomic>
