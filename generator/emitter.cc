@@ -24,17 +24,38 @@ std::string join(const std::vector<int>& v) {
   return s;
 }
 
+constexpr std::size_t kColumns = 100;  // .clang-format's ColumnLimit
+
 std::string plural(int count, const char* one, const char* many) {
   return fmt::format("{} {}", count, count == 1 ? one : many);
 }
 
 }  // namespace
 
-std::string kernel_declaration(const std::string& robot, const Kernel& k) {
-  std::string args = fmt::format("const {}_params* p", robot);
-  for (const auto& in : k.inputs) args += fmt::format(", const double* {}", in.name);
-  for (const auto& out : k.outputs) args += fmt::format(", double* {}", out.name);
-  return fmt::format("{} {}_{}({})", k.returns_status ? "int" : "void", robot, k.name, args);
+std::string kernel_declaration(const std::string& robot, const Kernel& k,
+                               const std::string& suffix) {
+  std::vector<std::string> args{fmt::format("const {}_params* p", robot)};
+  for (const auto& in : k.inputs) args.push_back(fmt::format("const double* {}", in.name));
+  for (const auto& out : k.outputs) args.push_back(fmt::format("double* {}", out.name));
+  // Parameters packed into lines of at most kColumns, continuations aligned after the '(', as
+  // clang-format does with the checked-in .clang-format.
+  std::string text = fmt::format("{} {}_{}(", k.returns_status ? "int" : "void", robot, k.name);
+  const std::size_t indent = text.size();
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const bool last = i + 1 == args.size();
+    const std::string piece = args[i] + (last ? ")" + suffix : ",");
+    const bool first_on_line = text.size() - line_start == indent;  // nothing after the indent
+    if (!first_on_line && text.size() - line_start + 1 + piece.size() > kColumns) {
+      text += "\n";
+      line_start = text.size();
+      text += std::string(indent, ' ');
+    } else if (!first_on_line) {
+      text += " ";
+    }
+    text += piece;
+  }
+  return text;
 }
 
 std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym) {
@@ -90,9 +111,9 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
                                                     : mustache::data::type::bool_false);
   d.set("baked_flag", sym.baked ? "1" : "0");
   d.set("baked", sym.baked ? mustache::data::type::bool_true : mustache::data::type::bool_false);
-  d.set("controlled", join(spec.controlled));
-  d.set("actuated_joints", join(spec.actuated_joints()));
-  d.set("cartesian", join(spec.cartesian));
+  d.set("controlled", "{" + join(spec.controlled) + "}");
+  d.set("actuated_joints", "{" + join(spec.actuated_joints()) + "}");
+  d.set("cartesian", "{" + join(spec.cartesian) + "}");
 
   mustache::data defaults{mustache::data::type::list};
   auto add_default = [&](const char* field, int index, double value) {
@@ -114,7 +135,8 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
   for (const auto& k : optimised) {
     mustache::data kd;
     kd.set("summary", k.summary);
-    kd.set("declaration", kernel_declaration(spec.name, k));
+    kd.set("declaration", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT;"));
+    kd.set("definition", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT {"));
     const OpCount c = count_ops(k);
     kd.set("ops", fmt::format("{}, {}, {}, {}, {} fabs/fmax/guards.",
                               plural(c.add, "addition", "additions"),

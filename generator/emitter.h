@@ -20,8 +20,9 @@ struct GeneratedFile {
 /// The C statements of one optimised kernel's body (without the braces).
 std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym);
 
-/// `NAME_kernel(args)` with its return type.
-std::string kernel_declaration(const std::string& robot, const Kernel& k);
+/// `int NAME_kernel(args)` + suffix, wrapped at 100 columns as clang-format would.
+std::string kernel_declaration(const std::string& robot, const Kernel& k,
+                               const std::string& suffix);
 
 std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols& sym,
                                 const std::vector<Kernel>& optimised);

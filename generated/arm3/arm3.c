@@ -8,10 +8,9 @@
 
 #include <math.h>
 
-const int arm3_controlled[2] = { 0, 2 };
-const int arm3_actuated_joints[2] = { 0, 1 };
-const int arm3_cartesian[2] = { 0, 1 };
-
+const int arm3_controlled[2] = {0, 2};
+const int arm3_actuated_joints[2] = {0, 1};
+const int arm3_cartesian[2] = {0, 1};
 void arm3_default_params(arm3_params* p) UNDERACT_NOEXCEPT {
   p->mass[0] = 1.0600000000000001;
   p->mass[1] = 1.0600000000000001;
@@ -93,7 +92,8 @@ void arm3_mass_matrix(const arm3_params* p, const double* q, double* M) UNDERACT
 
 /* b(q, qd) of eq. (1): Coriolis, centrifugal and gravity torques (Newton-Euler at qdd = 0).
  * 20 additions, 33 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
-void arm3_bias(const arm3_params* p, const double* q, const double* qd, double* b) UNDERACT_NOEXCEPT {
+void arm3_bias(const arm3_params* p, const double* q, const double* qd,
+               double* b) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = q[1] + q[2];
@@ -158,7 +158,8 @@ void arm3_bias(const arm3_params* p, const double* q, const double* qd, double* 
 
 /* M(q) and b(q, qd) of eq. (1) together, sharing their work.
  * 43 additions, 59 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
-void arm3_dynamics(const arm3_params* p, const double* q, const double* qd, double* M, double* b) UNDERACT_NOEXCEPT {
+void arm3_dynamics(const arm3_params* p, const double* q, const double* qd, double* M,
+                   double* b) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -275,7 +276,8 @@ void arm3_dynamics(const arm3_params* p, const double* q, const double* qd, doub
 
 /* qdd = M^-1 (tau - b) of eq. (1), by an LDL^T factorisation of M.
  * 56 additions, 79 multiplications, 3 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
-void arm3_forward_dynamics(const arm3_params* p, const double* q, const double* qd, const double* tau, double* qdd) UNDERACT_NOEXCEPT {
+void arm3_forward_dynamics(const arm3_params* p, const double* q, const double* qd,
+                           const double* tau, double* qdd) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -413,7 +415,8 @@ void arm3_forward_dynamics(const arm3_params* p, const double* q, const double* 
 
 /* qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved: the arm with every passive joint braked.
  * 40 additions, 58 multiplications, 2 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
-void arm3_braked_forward_dynamics(const arm3_params* p, const double* q, const double* qd, const double* tau_a, double* qa_dd) UNDERACT_NOEXCEPT {
+void arm3_braked_forward_dynamics(const arm3_params* p, const double* q, const double* qd,
+                                  const double* tau_a, double* qa_dd) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -582,7 +585,8 @@ void arm3_jacobian(const arm3_params* p, const double* q, double* J) UNDERACT_NO
 
 /* Jdot(q, qd) qd, the velocity term of eq. (8).
  * 8 additions, 12 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
-void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* qd, double* a) UNDERACT_NOEXCEPT {
+void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* qd,
+                          double* a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
   const double t1 = sin(q[0]);
   const double t2 = q[0] + q[1];
@@ -616,7 +620,8 @@ void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* q
 
 /* tau_a of eq. (20), qd_dd from eq. (17).
  * 51 additions, 68 multiplications, 1 division, 6 sin/cos, 12 fabs/fmax/guards. */
-int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, const double* qc_dd, double* tau_a) UNDERACT_NOEXCEPT {
+int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, const double* qc_dd,
+                      double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -753,7 +758,8 @@ int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, c
 
 /* tau_a of eq. (21), passive joints braked.
  * 39 additions, 55 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
-int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, const double* qa_dd, double* tau_a) UNDERACT_NOEXCEPT {
+int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, const double* qa_dd,
+                       double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -853,7 +859,8 @@ int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, 
 
 /* tau_a of eq. (12), K = J^-1 of eq. (8).
  * 91 additions, 121 multiplications, 2 divisions, 10 sin/cos, 32 fabs/fmax/guards. */
-int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* qd, const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT {
+int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* qd,
+                          const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;

@@ -33,25 +33,33 @@ void arm3_default_params(arm3_params* p) UNDERACT_NOEXCEPT;
 /* M(q), eq. (1): composite rigid bodies. */
 void arm3_mass_matrix(const arm3_params* p, const double* q, double* M) UNDERACT_NOEXCEPT;
 /* b(q, qd) of eq. (1): Coriolis, centrifugal and gravity torques (Newton-Euler at qdd = 0). */
-void arm3_bias(const arm3_params* p, const double* q, const double* qd, double* b) UNDERACT_NOEXCEPT;
+void arm3_bias(const arm3_params* p, const double* q, const double* qd,
+               double* b) UNDERACT_NOEXCEPT;
 /* M(q) and b(q, qd) of eq. (1) together, sharing their work. */
-void arm3_dynamics(const arm3_params* p, const double* q, const double* qd, double* M, double* b) UNDERACT_NOEXCEPT;
+void arm3_dynamics(const arm3_params* p, const double* q, const double* qd, double* M,
+                   double* b) UNDERACT_NOEXCEPT;
 /* qdd = M^-1 (tau - b) of eq. (1), by an LDL^T factorisation of M. */
-void arm3_forward_dynamics(const arm3_params* p, const double* q, const double* qd, const double* tau, double* qdd) UNDERACT_NOEXCEPT;
+void arm3_forward_dynamics(const arm3_params* p, const double* q, const double* qd,
+                           const double* tau, double* qdd) UNDERACT_NOEXCEPT;
 /* qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved: the arm with every passive joint braked. */
-void arm3_braked_forward_dynamics(const arm3_params* p, const double* q, const double* qd, const double* tau_a, double* qa_dd) UNDERACT_NOEXCEPT;
+void arm3_braked_forward_dynamics(const arm3_params* p, const double* q, const double* qd,
+                                  const double* tau_a, double* qa_dd) UNDERACT_NOEXCEPT;
 /* the tip's task coordinates (x, y, phi). */
 void arm3_tip(const arm3_params* p, const double* q, double* x) UNDERACT_NOEXCEPT;
 /* J(q), eq. (7): xd = J qd, rows (x, y, phi). */
 void arm3_jacobian(const arm3_params* p, const double* q, double* J) UNDERACT_NOEXCEPT;
 /* Jdot(q, qd) qd, the velocity term of eq. (8). */
-void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* qd, double* a) UNDERACT_NOEXCEPT;
+void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* qd,
+                          double* a) UNDERACT_NOEXCEPT;
 /* tau_a of eq. (20), qd_dd from eq. (17). */
-int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, const double* qc_dd, double* tau_a) UNDERACT_NOEXCEPT;
+int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, const double* qc_dd,
+                      double* tau_a) UNDERACT_NOEXCEPT;
 /* tau_a of eq. (21), passive joints braked. */
-int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, const double* qa_dd, double* tau_a) UNDERACT_NOEXCEPT;
+int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, const double* qa_dd,
+                       double* tau_a) UNDERACT_NOEXCEPT;
 /* tau_a of eq. (12), K = J^-1 of eq. (8). */
-int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* qd, const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT;
+int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* qd,
+                          const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT;
 
 /* r joint indices of q_c, in the order qc_dd uses (eq. 18). */
 extern const int arm3_controlled[2];
@@ -59,7 +67,6 @@ extern const int arm3_controlled[2];
 extern const int arm3_actuated_joints[2];
 /* r indices into (x, y, phi) of x_a, in the order xa_dd uses (eq. 23). */
 extern const int arm3_cartesian[2];
-
 #ifdef __cplusplus
 }
 #endif

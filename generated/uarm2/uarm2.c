@@ -8,10 +8,9 @@
 
 #include <math.h>
 
-const int uarm2_controlled[1] = { 1 };
-const int uarm2_actuated_joints[1] = { 0 };
-const int uarm2_cartesian[1] = { 0 };
-
+const int uarm2_controlled[1] = {1};
+const int uarm2_actuated_joints[1] = {0};
+const int uarm2_cartesian[1] = {0};
 void uarm2_default_params(uarm2_params* p) UNDERACT_NOEXCEPT {
   p->mass[0] = 1.0600000000000001;
   p->mass[1] = 0.28999999999999998;
@@ -55,7 +54,8 @@ void uarm2_mass_matrix(const uarm2_params* p, const double* q, double* M) UNDERA
 
 /* b(q, qd) of eq. (1): Coriolis, centrifugal and gravity torques (Newton-Euler at qdd = 0).
  * 9 additions, 18 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
-void uarm2_bias(const uarm2_params* p, const double* q, const double* qd, double* b) UNDERACT_NOEXCEPT {
+void uarm2_bias(const uarm2_params* p, const double* q, const double* qd,
+                double* b) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = cos(q[0]);
@@ -92,7 +92,8 @@ void uarm2_bias(const uarm2_params* p, const double* q, const double* qd, double
 
 /* M(q) and b(q, qd) of eq. (1) together, sharing their work.
  * 17 additions, 29 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
-void uarm2_dynamics(const uarm2_params* p, const double* q, const double* qd, double* M, double* b) UNDERACT_NOEXCEPT {
+void uarm2_dynamics(const uarm2_params* p, const double* q, const double* qd, double* M,
+                    double* b) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -150,7 +151,8 @@ void uarm2_dynamics(const uarm2_params* p, const double* q, const double* qd, do
 
 /* qdd = M^-1 (tau - b) of eq. (1), by an LDL^T factorisation of M.
  * 22 additions, 36 multiplications, 2 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
-void uarm2_forward_dynamics(const uarm2_params* p, const double* q, const double* qd, const double* tau, double* qdd) UNDERACT_NOEXCEPT {
+void uarm2_forward_dynamics(const uarm2_params* p, const double* q, const double* qd,
+                            const double* tau, double* qdd) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -217,7 +219,8 @@ void uarm2_forward_dynamics(const uarm2_params* p, const double* q, const double
 
 /* qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved: the arm with every passive joint braked.
  * 14 additions, 26 multiplications, 1 division, 4 sin/cos, 0 fabs/fmax/guards. */
-void uarm2_braked_forward_dynamics(const uarm2_params* p, const double* q, const double* qd, const double* tau_a, double* qa_dd) UNDERACT_NOEXCEPT {
+void uarm2_braked_forward_dynamics(const uarm2_params* p, const double* q, const double* qd,
+                                   const double* tau_a, double* qa_dd) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -308,7 +311,8 @@ void uarm2_jacobian(const uarm2_params* p, const double* q, double* J) UNDERACT_
 
 /* Jdot(q, qd) qd, the velocity term of eq. (8).
  * 4 additions, 8 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
-void uarm2_jacobian_dot_qd(const uarm2_params* p, const double* q, const double* qd, double* a) UNDERACT_NOEXCEPT {
+void uarm2_jacobian_dot_qd(const uarm2_params* p, const double* q, const double* qd,
+                           double* a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
   const double t1 = sin(q[0]);
   const double t2 = q[0] + q[1];
@@ -332,7 +336,8 @@ void uarm2_jacobian_dot_qd(const uarm2_params* p, const double* q, const double*
 
 /* tau_a of eq. (20), qd_dd from eq. (17).
  * 20 additions, 33 multiplications, 1 division, 4 sin/cos, 6 fabs/fmax/guards. */
-int uarm2_joint_torque(const uarm2_params* p, const double* q, const double* qd, const double* qc_dd, double* tau_a) UNDERACT_NOEXCEPT {
+int uarm2_joint_torque(const uarm2_params* p, const double* q, const double* qd,
+                       const double* qc_dd, double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -402,7 +407,8 @@ int uarm2_joint_torque(const uarm2_params* p, const double* q, const double* qd,
 
 /* tau_a of eq. (21), passive joints braked.
  * 14 additions, 26 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
-int uarm2_braked_torque(const uarm2_params* p, const double* q, const double* qd, const double* qa_dd, double* tau_a) UNDERACT_NOEXCEPT {
+int uarm2_braked_torque(const uarm2_params* p, const double* q, const double* qd,
+                        const double* qa_dd, double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -450,7 +456,8 @@ int uarm2_braked_torque(const uarm2_params* p, const double* q, const double* qd
 
 /* tau_a of eq. (12), K = J^-1 of eq. (8).
  * 36 additions, 61 multiplications, 2 divisions, 6 sin/cos, 17 fabs/fmax/guards. */
-int uarm2_cartesian_torque(const uarm2_params* p, const double* q, const double* qd, const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT {
+int uarm2_cartesian_torque(const uarm2_params* p, const double* q, const double* qd,
+                           const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;

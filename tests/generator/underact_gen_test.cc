@@ -81,3 +81,22 @@ TEST_CASE("several specs in one run give the same files as one at a time", "[gen
   REQUIRE(run_command(kGen + " " + kSrc + "/robots/arm3.yaml -o " + alone).exit_code == 0);
   CHECK(read_file(both + "/arm3.c") == read_file(alone + "/arm3.c"));
 }
+
+TEST_CASE("generated code is formatted as the checked-in .clang-format says", "[generator][format]") {
+  // The generated/ files and every test robot the build generated.
+  std::vector<std::string> files;
+  for (const char* robot : {"uarm2", "arm3"})
+    for (const char* ext : {".h", ".c"}) files.push_back(kSrc + "/generated/" + robot + "/" + robot + ext);
+  for (const auto& entry : fs::directory_iterator(std::string(UNDERACT_BINARY_DIR) + "/generated"))
+    for (const char* ext : {".h", ".c"}) {
+      const fs::path f = entry.path() / (entry.path().filename().string() + ext);
+      if (fs::exists(f)) files.push_back(f.string());
+    }
+  REQUIRE(files.size() >= 10);
+  for (const auto& f : files) {
+    const auto r = run_command("clang-format --style=file:" + kSrc + "/.clang-format " + f);
+    INFO(f);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out == read_file(f));
+  }
+}
