@@ -1,5 +1,6 @@
 #include "runtime/control/joint_controller.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace underact::control {
@@ -8,12 +9,13 @@ JointController::JointController(std::unique_ptr<ArmModel> model,
                                  std::vector<Reference> references,
                                  std::unique_ptr<AccelerationLaw> controlled_law,
                                  std::unique_ptr<AccelerationLaw> braked_law,
-                                 BrakeThresholds thresholds)
+                                 BrakeThresholds thresholds, bool wrap_after_brake)
     : Controller(std::move(model), 0),
       references_(std::move(references)),
       controlled_law_(std::move(controlled_law)),
       braked_law_(std::move(braked_law)),
-      braking_(model_->partition().passive, thresholds) {
+      braking_(model_->partition().passive, thresholds),
+      wrap_after_brake_(wrap_after_brake) {
   const int n = model_->dof(), r = model_->partition().r();
   if (static_cast<int>(references_.size()) != n)
     throw std::invalid_argument("JointController: one reference per joint is needed");
@@ -56,6 +58,8 @@ void JointController::step(double t, const VecRef& q, const VecRef& qd, double d
     braked_stage_ = true;
     braked_law_->reset();
   }
+  if (wrap_after_brake_)  // the short way round: q~ in (-pi, pi]
+    for (int j : part.actuated) error_[j] = std::remainder(error_[j], 2.0 * M_PI);
   gather(part.actuated);  // s_a = Gamma_a q~_a + q~dot_a (§4.2, after (21))
   braked_law_->required_acceleration(e_, e_dot_, xdd_d_, dt, xdd_r_, s_);
   record_status(model_->braked_torque(q, qd, xdd_r_, tau_));  // eq. (21)

@@ -19,10 +19,14 @@ class JointController final : public Controller {
  public:
   /// `model`: the controller's estimate; `references`: q^d of all n joints; `controlled_law` on
   /// q_c (partition().controlled order), `braked_law` on q_a (partition().actuated order), both
-  /// of size r. Throws std::invalid_argument on a size mismatch.
+  /// of size r. With `wrap_after_brake`, once eq. (21) takes over the active joints' errors are
+  /// wrapped to (-pi, pi] (a revolute joint reaches its set-point the short way round; the
+  /// paper's q~ = q^d - q is not wrapped, the default). Throws std::invalid_argument on a size
+  /// mismatch.
   JointController(std::unique_ptr<ArmModel> model, std::vector<Reference> references,
                   std::unique_ptr<AccelerationLaw> controlled_law,
-                  std::unique_ptr<AccelerationLaw> braked_law, BrakeThresholds thresholds);
+                  std::unique_ptr<AccelerationLaw> braked_law, BrakeThresholds thresholds,
+                  bool wrap_after_brake = false);
 
   void step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept override;
   bool cartesian() const override { return false; }
@@ -39,6 +43,7 @@ class JointController final : public Controller {
   std::unique_ptr<AccelerationLaw> controlled_law_, braked_law_;
   BrakingSequence braking_;
   bool braked_stage_ = false;
+  bool wrap_after_brake_ = false;
   Eigen::VectorXd error_rate_, acc_d_;          // n
   Eigen::VectorXd e_, e_dot_, xdd_d_, xdd_r_;  // r, gathered for the active stage
 };

@@ -171,6 +171,20 @@ std::string convention_table(const Reproduction& rep) {
   return t.render();
 }
 
+std::string wrapped_table(const Reproduction& rep) {
+  MarkdownTable t({"Simulation", "settled (s), paper", "ours, q~ as the paper", "ours, q~_a wrapped",
+                   "errors (°), wrapped", "peak τ (N·m): as the paper", "wrapped"},
+                  "lrrrlrr");
+  for (const ConventionRun& w : rep.wrapped) {
+    const sim::RunSummary& plain = rep.run(w.scenario).summary;
+    t.add_row({w.scenario, w.scenario == "J1" ? "3.51" : "—", seconds(plain.settle_time_s),
+               seconds(w.summary.settle_time_s), column(w.summary.final_error_deg, 3),
+               fmt::format("{:.2f}", plain.peak_torque()),
+               fmt::format("{:.2f}", w.summary.peak_torque())});
+  }
+  return t.render();
+}
+
 std::string convention_note(const Reproduction& rep) {
   for (const ConventionRun& m : rep.mirrored) {
     if (m.scenario != "J1" || m.friction) continue;
@@ -273,6 +287,10 @@ std::string reproduction_report(const Reproduction& rep, const std::string& figu
        "axis with gravity along −y. The paper does not say; read clockwise (the same as mirroring "
        "gravity to +y here), J1–J3 give:\n\n" + convention_table(rep) +
        convention_note(rep);
+  s += "\n## Wrapped errors after the brake\n\nThe paper's q̃ = q^d − q is not wrapped, so after "
+       "the brake (21) unwinds every turn the driving joint made. With the active joints' errors "
+       "wrapped to (−180°, 180°] once (21) takes over (scenario key `wrap_after_brake`), the same "
+       "runs give:\n\n" + wrapped_table(rep);
   s += "\n## Choices the paper leaves open\n\n" + choices_table(rep);
   s += "\n## Sensitivity\n\nJ1 and C1 rerun with one choice changed at a time (everything else "
        "as in the scenarios).\n" + sensitivity_tables(rep);

@@ -114,6 +114,13 @@ Reproduction reproduce(const std::filesystem::path& scenarios_dir) {
       if (!with_friction) scale_friction(sc, 0.0);
       rep.mirrored.push_back({name, with_friction, simulate(sc)});
     }
+  // A revolute joint's set-point reached the short way round after the brake (not the paper's
+  // q~ = q^d - q, which J1's turning driving joint has to unwind).
+  for (const char* name : {"J1", "J2"}) {
+    sim::Scenario sc = rep.run(name).scenario;
+    sc.wrap_after_brake = true;
+    rep.wrapped.push_back({name, true, simulate(sc)});
+  }
   return rep;
 }
 

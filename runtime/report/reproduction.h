@@ -61,6 +61,7 @@ struct Reproduction {
   std::vector<PidSweepPoint> pid_sweep;
   std::vector<SensitivityAxis> sensitivity;  ///< delta, friction, control period
   std::vector<ConventionRun> mirrored;       ///< J1-J3 with angles read clockwise
+  std::vector<ConventionRun> wrapped;        ///< J1, J2 with q~_a wrapped once (21) takes over
 
   /// The run named `name`; throws std::out_of_range if there is none.
   const ReproducedRun& run(const std::string& name) const;

@@ -279,8 +279,10 @@ Scenario read_scenario(const Node& root, bool allow_match) {
   } else {
     c.expect_map({"type", "controlled", "braked"},
                  pid ? std::initializer_list<std::string_view>{"setpoint_deg", "reference", "brake",
-                                                               "gain_scale", "match_peak_torque"}
-                     : std::initializer_list<std::string_view>{"setpoint_deg", "reference", "brake"});
+                                                               "wrap_after_brake", "gain_scale",
+                                                               "match_peak_torque"}
+                     : std::initializer_list<std::string_view>{"setpoint_deg", "reference", "brake",
+                                                               "wrap_after_brake"});
     if (c.has("setpoint_deg") == c.has("reference"))
       c.fail("give exactly one of 'setpoint_deg' and 'reference'");
     if (c.has("setpoint_deg")) {
@@ -298,6 +300,7 @@ Scenario read_scenario(const Node& root, bool allow_match) {
       sc.vsc = read_vsc_gains(c["controlled"], r);
       sc.vsc_braked = read_vsc_gains(c["braked"], r);
     }
+    if (c.has("wrap_after_brake")) sc.wrap_after_brake = c["wrap_after_brake"].as_bool();
     if (c.has("brake")) {
       const Node b = c["brake"];
       b.expect_map({}, {"position_rad", "velocity_rad_s"});

@@ -51,6 +51,7 @@ struct Scenario {
   control::VscGains vsc, vsc_braked;  ///< VSC: on q_c / x_a, and on q_a once braked
   control::PidGains pid, pid_braked;  ///< PID: likewise, before the gain scale
   control::BrakeThresholds brake;
+  bool wrap_after_brake = false;  ///< joint space: wrap the active errors once (21) takes over
   double gain_scale = 1.0;  ///< PID: lambda of PidGains::scaled
   /// PID: the VSC scenario whose peak torque the gain scale is searched to match (or null).
   std::shared_ptr<const Scenario> match_peak_torque;

@@ -50,7 +50,8 @@ std::unique_ptr<control::Controller> make_controller(const Scenario& sc, double 
   for (int i = 0; i < static_cast<int>(refs.size()); ++i) refs[i].anchor(sc.q0[i]);
   return std::make_unique<control::JointController>(std::move(model), std::move(refs),
                                                     make_law(sc, false, gain_scale),
-                                                    make_law(sc, true, gain_scale), sc.brake);
+                                                    make_law(sc, true, gain_scale), sc.brake,
+                                                    sc.wrap_after_brake);
 }
 
 int TrajectoryLog::column(const std::string& name) const {

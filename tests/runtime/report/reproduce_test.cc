@@ -201,3 +201,17 @@ TEST_CASE("reproduce rejects bad input with exit 2 and writes nothing", "[cli][r
   }
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) <= 3);
 }
+
+TEST_CASE("wrapped errors after the brake: J1 and J2 settle sooner", "[report][reproduce]") {
+  const auto& wrapped = reproduction().wrapped;
+  REQUIRE(wrapped.size() == 2);
+  for (const auto& w : wrapped) {
+    INFO(w.scenario);
+    const auto& plain = reproduction().run(w.scenario).summary;
+    CHECK(w.summary.converged);
+    CHECK(w.summary.final_error_deg.cwiseAbs().maxCoeff() < 0.1);
+    // The brake instant does not change (the wrap acts after it); the settling does.
+    CHECK(w.summary.brake_times_s.at(0) == plain.brake_times_s.at(0));
+    CHECK(w.summary.settle_time_s < plain.settle_time_s - 1.0);
+  }
+}
