@@ -26,6 +26,34 @@ std::string join(const std::vector<int>& v) {
 
 constexpr std::size_t kColumns = 100;  // .clang-format's ColumnLimit
 
+// A C block comment of `paragraphs` (each starts on a new line), words wrapped at kColumns.
+std::string block_comment(const std::vector<std::string>& paragraphs) {
+  std::string out = "/*";
+  std::size_t line_start = 0;
+  for (std::size_t p = 0; p < paragraphs.size(); ++p) {
+    if (p > 0) {
+      out += "\n *";
+      line_start = out.size() - 2;
+    }
+    std::size_t i = 0;
+    const std::string& text = paragraphs[p];
+    while (i < text.size()) {
+      std::size_t j = text.find(' ', i);
+      if (j == std::string::npos) j = text.size();
+      const std::string word = text.substr(i, j - i);
+      const bool last = p + 1 == paragraphs.size() && j >= text.size();
+      const std::size_t needed = 1 + word.size() + (last ? 3 : 0);  // " word" and " */"
+      if (out.size() - line_start + needed > kColumns && out.size() - line_start > 2) {
+        out += "\n *";
+        line_start = out.size() - 2;
+      }
+      out += " " + word;
+      i = j + 1;
+    }
+  }
+  return out + " */";
+}
+
 std::string plural(int count, const char* one, const char* many) {
   return fmt::format("{} {}", count, count == 1 ? one : many);
 }
@@ -134,15 +162,15 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
   mustache::data kernels{mustache::data::type::list};
   for (const auto& k : optimised) {
     mustache::data kd;
-    kd.set("summary", k.summary);
     kd.set("declaration", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT;"));
     kd.set("definition", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT {"));
     const OpCount c = count_ops(k);
-    kd.set("ops", fmt::format("{}, {}, {}, {}, {} fabs/fmax/guards.",
-                              plural(c.add, "addition", "additions"),
-                              plural(c.mul, "multiplication", "multiplications"),
-                              plural(c.div, "division", "divisions"),
-                              plural(c.trig, "sin/cos", "sin/cos"), c.other));
+    const std::string ops = fmt::format(
+        "{}, {}, {}, {}, {} fabs/fmax/guards.", plural(c.add, "addition", "additions"),
+        plural(c.mul, "multiplication", "multiplications"), plural(c.div, "division", "divisions"),
+        plural(c.trig, "sin/cos", "sin/cos"), c.other);
+    kd.set("header_comment", block_comment({k.summary + "."}));
+    kd.set("source_comment", block_comment({k.summary + ".", ops}));
     mustache::data lines{mustache::data::type::list};
     for (const auto& l : kernel_body(k, sym)) {
       mustache::data ld;

@@ -78,19 +78,29 @@ std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbo
     std::vector<ex> qd_locked = sym.qd;  // every passive joint braked: at rest
     for (int j : spec.passive_joints()) qd_locked[static_cast<std::size_t>(j)] = 0;
     const Dynamics d = dynamics(B, sym, qd_locked, true, true);
-    const auto act = spec.actuated_joints();
-    const int r = static_cast<int>(act.size());
+    const auto act = spec.actuated_joints(), pas = spec.passive_joints();
+    const int r = static_cast<int>(act.size()), np = static_cast<int>(pas.size());
     ExMatrix Maa(r, r);
-    std::vector<ex> ba(r);
+    std::vector<ex> ba(r), tau_a(r);
     for (int i = 0; i < r; ++i) {
       ba[i] = d.b[act[i]];
+      tau_a[i] = sym.tau[act[i]];
       for (int j = 0; j < r; ++j) Maa(i, j) = d.M(act[i], act[j]);
     }
+    const std::vector<ex> qa_dd = forward_dynamics_law(B, Maa, ba, tau_a);
+    // The brakes' holding torques: the second line of eq. (2) with qp_dd = 0,
+    // hold = M_pa qa_dd + b_p - tau_p.
+    std::vector<ex> hold(np);
+    for (int k = 0; k < np; ++k) {
+      ex s = d.b[pas[k]] - sym.tau[pas[k]];
+      for (int j = 0; j < r; ++j) s += d.M(pas[k], act[j]) * qa_dd[j];
+      hold[k] = s;
+    }
     ks.push_back(make_kernel("braked_forward_dynamics",
-                             "qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved: the arm with every "
-                             "passive joint braked",
-                             {q, qd, {"tau_a", sym.tau_a}}, B,
-                             {{"qa_dd", forward_dynamics_law(B, Maa, ba, sym.tau_a)}}, false));
+                             "qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved, and the brakes' "
+                             "holding torques: the arm with every passive joint braked",
+                             {q, qd, {"tau", sym.tau}}, B, {{"qa_dd", qa_dd}, {"hold", hold}},
+                             false));
   }
   {
     Builder B;

@@ -10,7 +10,7 @@
 namespace underact::gen {
 
 /// mass_matrix, bias, dynamics (M and b together), forward_dynamics (M^-1 (tau - b)) and
-/// braked_forward_dynamics (eq. (21) solved for qa_dd) (these three are additions to the ABI of
+/// braked_forward_dynamics (eq. (21) solved for qa_dd, with the brakes' holding torques) (these three are additions to the ABI of
 /// design §4), tip,
 /// jacobian, jacobian_dot_qd, joint_torque, braked_torque and, where n <= 3, cartesian_torque,
 /// in that order, derived by the recursive formulation.

@@ -31,8 +31,6 @@ ModelSymbols make_symbols(const spec::RobotSpec& spec, bool bake) {
     s.qd.push_back(leaf(fmt::format("qd{}", i), fmt::format("qd[{}]", i)));
   for (int i = 0; i < s.n; ++i)
     s.tau.push_back(leaf(fmt::format("tau{}", i), fmt::format("tau[{}]", i)));
-  for (int i = 0; i < s.r; ++i)
-    s.tau_a.push_back(leaf(fmt::format("taua{}", i), fmt::format("tau_a[{}]", i)));
   for (int i = 0; i < s.r; ++i) {
     s.qc_dd.push_back(leaf(fmt::format("qcdd{}", i), fmt::format("qc_dd[{}]", i)));
     s.qa_dd.push_back(leaf(fmt::format("qadd{}", i), fmt::format("qa_dd[{}]", i)));

@@ -25,7 +25,6 @@ struct ModelSymbols {
   std::vector<ex> qa_dd;        ///< r: eq. (21)'s, order of q_a
   std::vector<ex> xa_dd;        ///< r: eq. (24)'s, order of x_a
   std::vector<ex> tau;          ///< n: joint torques of the forward dynamics
-  std::vector<ex> tau_a;        ///< r: actuated torques of the braked forward dynamics
   ParamExprs params;
   bool baked = false;
   /// C text of every leaf symbol: "q[0]", "p->mass[1]", ...

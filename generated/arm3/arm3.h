@@ -41,9 +41,10 @@ void arm3_dynamics(const arm3_params* p, const double* q, const double* qd, doub
 /* qdd = M^-1 (tau - b) of eq. (1), by an LDL^T factorisation of M. */
 void arm3_forward_dynamics(const arm3_params* p, const double* q, const double* qd,
                            const double* tau, double* qdd) UNDERACT_NOEXCEPT;
-/* qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved: the arm with every passive joint braked. */
+/* qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved, and the brakes' holding torques: the arm with
+ * every passive joint braked. */
 void arm3_braked_forward_dynamics(const arm3_params* p, const double* q, const double* qd,
-                                  const double* tau_a, double* qa_dd) UNDERACT_NOEXCEPT;
+                                  const double* tau, double* qa_dd, double* hold) UNDERACT_NOEXCEPT;
 /* the tip's task coordinates (x, y, phi). */
 void arm3_tip(const arm3_params* p, const double* q, double* x) UNDERACT_NOEXCEPT;
 /* J(q), eq. (7): xd = J qd, rows (x, y, phi). */

@@ -217,10 +217,12 @@ void uarm2_forward_dynamics(const uarm2_params* p, const double* q, const double
   qdd[1] = t56;
 }
 
-/* qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved: the arm with every passive joint braked.
- * 14 additions, 26 multiplications, 1 division, 4 sin/cos, 0 fabs/fmax/guards. */
+/* qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved, and the brakes' holding torques: the arm with
+ * every passive joint braked.
+ * 17 additions, 28 multiplications, 1 division, 4 sin/cos, 0 fabs/fmax/guards. */
 void uarm2_braked_forward_dynamics(const uarm2_params* p, const double* q, const double* qd,
-                                   const double* tau_a, double* qa_dd) UNDERACT_NOEXCEPT {
+                                   const double* tau, double* qa_dd,
+                                   double* hold) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
   const double t2 = p->com[1] * t0;
@@ -231,39 +233,44 @@ void uarm2_braked_forward_dynamics(const uarm2_params* p, const double* q, const
   const double t7 = t3 * t5;
   const double t8 = t4 * t6;
   const double t9 = p->inertia[1] + t7 + t8;
-  const double t10 = p->com[0] * p->mass[0];
-  const double t11 = p->com[0] * t10;
-  const double t12 = p->inertia[0] + t11 + t9;
-  const double t13 = cos(q[0]);
-  const double t14 = sin(q[0]);
-  const double t15 = p->gravity[0] * t13;
-  const double t16 = p->gravity[1] * t14;
-  const double t17 = t15 + t16;
-  const double t18 = p->gravity[1] * t13;
-  const double t19 = p->gravity[0] * t14;
-  const double t20 = t18 - t19;
-  const double t21 = qd[0] * qd[0];
-  const double t22 = p->length[0] * t21;
-  const double t23 = t17 + t22;
-  const double t24 = p->com[1] * t21;
-  const double t25 = t0 * t24;
-  const double t26 = t23 + t25;
-  const double t27 = t1 * t24;
-  const double t28 = t20 + t27;
-  const double t29 = p->mass[1] * t26;
-  const double t30 = p->mass[1] * t28;
-  const double t31 = t0 * t30;
-  const double t32 = t1 * t29;
-  const double t33 = t31 - t32;
-  const double t34 = p->com[1] * t33;
-  const double t35 = p->mass[0] * t20;
-  const double t36 = p->com[0] * t35;
-  const double t37 = p->length[0] * t30;
-  const double t38 = t34 + t36 + t37;
-  const double t39 = 1.0 / t12;
-  const double t40 = t38 + tau_a[0];
-  const double t41 = t39 * t40;
-  qa_dd[0] = t41;
+  const double t10 = p->length[0] * t5;
+  const double t11 = -t10 + t9;
+  const double t12 = p->com[0] * p->mass[0];
+  const double t13 = p->com[0] * t12;
+  const double t14 = p->inertia[0] + t13 + t9;
+  const double t15 = cos(q[0]);
+  const double t16 = sin(q[0]);
+  const double t17 = p->gravity[0] * t15;
+  const double t18 = p->gravity[1] * t16;
+  const double t19 = t17 + t18;
+  const double t20 = p->gravity[1] * t15;
+  const double t21 = p->gravity[0] * t16;
+  const double t22 = t20 - t21;
+  const double t23 = qd[0] * qd[0];
+  const double t24 = p->length[0] * t23;
+  const double t25 = t19 + t24;
+  const double t26 = p->com[1] * t23;
+  const double t27 = t0 * t26;
+  const double t28 = t25 + t27;
+  const double t29 = t1 * t26;
+  const double t30 = t22 + t29;
+  const double t31 = p->mass[1] * t28;
+  const double t32 = p->mass[1] * t30;
+  const double t33 = t0 * t32;
+  const double t34 = t1 * t31;
+  const double t35 = t33 - t34;
+  const double t36 = p->com[1] * t35;
+  const double t37 = p->mass[0] * t22;
+  const double t38 = p->com[0] * t37;
+  const double t39 = p->length[0] * t32;
+  const double t40 = t36 + t38 + t39;
+  const double t41 = 1.0 / t14;
+  const double t42 = t40 + tau[0];
+  const double t43 = t41 * t42;
+  const double t44 = t11 * t43;
+  const double t45 = t36 - t44 + tau[1];
+  qa_dd[0] = t43;
+  hold[0] = -t45;
 }
 
 /* the tip's task coordinates (x, y, phi).

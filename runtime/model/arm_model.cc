@@ -33,8 +33,9 @@ class NumericArmModel final : public ArmModel {
     qdd = tau - d.b;
     cholesky_solve_in_place(d.M, qdd);  // M is positive definite
   }
-  void braked_forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau_a,
-                               Eigen::Ref<Eigen::VectorXd> qa_dd) override {
+  void braked_forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau,
+                               Eigen::Ref<Eigen::VectorXd> qa_dd,
+                               Eigen::Ref<Eigen::VectorXd> hold) override {
     TorqueLawData& d = laws_;
     const Partition& part = partition_;
     d.qd_locked = qd;
@@ -42,10 +43,16 @@ class NumericArmModel final : public ArmModel {
     underact::mass_matrix(params_, d.model, q, d.M);
     underact::bias(params_, d.model, q, d.qd_locked, d.b);
     for (int i = 0; i < part.r(); ++i) {
-      qa_dd[i] = tau_a[i] - d.b[part.actuated[i]];
+      qa_dd[i] = tau[part.actuated[i]] - d.b[part.actuated[i]];
       for (int j = 0; j < part.r(); ++j) d.A_aa(i, j) = d.M(part.actuated[i], part.actuated[j]);
     }
     cholesky_solve_in_place(d.A_aa, qa_dd);  // M_aa is positive definite
+    for (int k = 0; k < part.p(); ++k) {
+      const int j = part.passive[k];
+      double s = d.b[j] - tau[j];
+      for (int i = 0; i < part.r(); ++i) s += d.M(j, part.actuated[i]) * qa_dd[i];
+      hold[k] = s;
+    }
   }
   void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) override {
     underact::tip(params_, laws_.model, q, x);

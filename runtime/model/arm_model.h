@@ -48,10 +48,13 @@ class ArmModel {
   /// qdd = M^-1 (tau - b): the forward dynamics with every joint free. tau: dim n.
   virtual void forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau,
                                 Eigen::Ref<Eigen::VectorXd> qdd) = 0;
-  /// qa_dd = M_aa^-1 (tau_a - b_a) with every passive joint braked (eq. (21) solved; the passive
-  /// velocities in qd are taken as zero). tau_a, qa_dd: dim r, spec order.
-  virtual void braked_forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau_a,
-                                       Eigen::Ref<Eigen::VectorXd> qa_dd) = 0;
+  /// The arm with every passive joint braked (the passive velocities in qd taken as zero):
+  /// qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved, and the brakes' holding torques
+  /// hold = M_pa qa_dd + b_p - tau_p (eq. (2), second line, with qp_dd = 0). tau: the generalised
+  /// force on all n joints; qa_dd: dim r, hold: dim p, spec order.
+  virtual void braked_forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau,
+                                       Eigen::Ref<Eigen::VectorXd> qa_dd,
+                                       Eigen::Ref<Eigen::VectorXd> hold) = 0;
   virtual void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) = 0;            ///< (x, y, phi)
   virtual void jacobian(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> J) = 0;       ///< 3 x n, eq. (7)
   virtual void jacobian_dot_qd(const VecRef& q, const VecRef& qd,

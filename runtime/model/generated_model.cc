@@ -54,9 +54,11 @@ class GeneratedArmModel final : public ArmModel {
                         Eigen::Ref<Eigen::VectorXd> qdd) override {
     t_.forward_dynamics(storage_.data(), q.data(), qd.data(), tau.data(), qdd.data());
   }
-  void braked_forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau_a,
-                               Eigen::Ref<Eigen::VectorXd> qa_dd) override {
-    t_.braked_forward_dynamics(storage_.data(), q.data(), qd.data(), tau_a.data(), qa_dd.data());
+  void braked_forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau,
+                               Eigen::Ref<Eigen::VectorXd> qa_dd,
+                               Eigen::Ref<Eigen::VectorXd> hold) override {
+    t_.braked_forward_dynamics(storage_.data(), q.data(), qd.data(), tau.data(), qa_dd.data(),
+                               hold.data());
   }
   void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) override {
     t_.tip(storage_.data(), q.data(), x.data());

@@ -26,7 +26,7 @@ struct KernelTable {
   void (*forward_dynamics)(const void* p, const double* q, const double* qd, const double* tau,
                            double* qdd);
   void (*braked_forward_dynamics)(const void* p, const double* q, const double* qd,
-                                  const double* tau_a, double* qa_dd);
+                                  const double* tau, double* qa_dd, double* hold);
   void (*tip)(const void* p, const double* q, double* x);
   void (*jacobian)(const void* p, const double* q, double* J);
   void (*jacobian_dot_qd)(const void* p, const double* q, const double* qd, double* a);

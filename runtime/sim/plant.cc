@@ -24,8 +24,8 @@ Plant::Plant(std::unique_ptr<ArmModel> truth, PlantConfig config)
       tau_(truth_->dof()),
       dist_(truth_->dof()),
       qdd_(truth_->dof()),
-      tau_r_(truth_->partition().r()),
       qdd_r_(truth_->partition().r()),
+      hold_(truth_->partition().p()),
       free_(truth_->dof()) {
   const int n = dof(), r = truth_->partition().r();
   if (static_cast<int>(config_.friction.joints.size()) != n)
@@ -118,11 +118,12 @@ void Plant::acceleration(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
     record_holding_ = false;
     return;
   }
-  if (free_count_ == part.r() && !record_holding_) {  // every passive joint braked: eq. (21)
-    for (int k = 0; k < part.r(); ++k) tau_r_[k] = tau_[part.actuated[k]];
-    truth_->braked_forward_dynamics(q, qd, tau_r_, qdd_r_);
+  if (free_count_ == part.r()) {  // every passive joint braked: eq. (21) and the holding torque
+    truth_->braked_forward_dynamics(q, qd, tau_, qdd_r_, hold_);
     for (int i = 0; i < n; ++i) qdd[i] = 0.0;
     for (int k = 0; k < part.r(); ++k) qdd[part.actuated[k]] = qdd_r_[k];
+    if (record_holding_) holding_ = hold_;
+    record_holding_ = false;
     return;
   }
   truth_->dynamics(q, qd, M_, b_);  // M and b of eq. (1)

@@ -85,7 +85,7 @@ class Plant {
   // Workspace.
   Eigen::MatrixXd M_, A_, B_;
   Eigen::VectorXd b_, tau_, dist_, qdd_;
-  Eigen::VectorXd tau_r_, qdd_r_;  // r: the braked arm's generalised force and accelerations
+  Eigen::VectorXd qdd_r_, hold_;  // the braked arm's accelerations (r) and holding torques (p)
   std::vector<int> free_;
   int free_count_ = 0;
 };

@@ -17,7 +17,7 @@ TEST_CASE("ArmModel (numeric) calls allocate nothing", "[model][alloc]") {
     const int r = m->partition().r();
     Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(r, 1);
     Eigen::MatrixXd M(n, n), J(3, n);
-    Eigen::VectorXd b(n), x(3), a(3), tau(r), qdd(n);
+    Eigen::VectorXd b(n), x(3), a(3), tau(r), qdd(n), hold(m->partition().p());
     const Params other = rnd.params(n);
     HeapCounter heap;
     m->mass_matrix(q, M);
@@ -26,7 +26,7 @@ TEST_CASE("ArmModel (numeric) calls allocate nothing", "[model][alloc]") {
     m->jacobian(q, J);
     m->jacobian_dot_qd(q, qd, a);
     m->forward_dynamics(q, qd, b, qdd);
-    m->braked_forward_dynamics(q, qd, acc, tau);
+    m->braked_forward_dynamics(q, qd, b, tau, hold);
     m->joint_torque(q, qd, acc, tau);
     m->braked_torque(q, qd, acc, tau);
     if (m->partition().has_cartesian()) m->cartesian_torque(q, qd, acc, tau);

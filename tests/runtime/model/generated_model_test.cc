@@ -106,14 +106,24 @@ TEST_CASE("generated kernels equal the numeric model at 1000 states and paramete
       Eigen::VectorXd qdd(n);
       gen->forward_dynamics(q, qd, tau, qdd);
       ok = ok && close(qdd, Mn.llt().solve(tau - bn), 1e-9);
-      // Braked forward dynamics against the numeric backend's.
-      Eigen::VectorXd qa_g(nr), qa_n(nr);
-      gen->braked_forward_dynamics(q, qd, tau.head(nr), qa_g);
-      num->braked_forward_dynamics(q, qd, tau.head(nr), qa_n);
-      ok = ok && close(qa_g, qa_n, 1e-9);
-      // ... which inverts eq. (21): the braked torque law gives back tau_a.
+      // Braked forward dynamics against the numeric backend's ...
+      const Partition& part = gen->partition();
+      Eigen::VectorXd qa_g(nr), qa_n(nr), hold_g(part.p()), hold_n(part.p()), tau_a(nr);
+      gen->braked_forward_dynamics(q, qd, tau, qa_g, hold_g);
+      num->braked_forward_dynamics(q, qd, tau, qa_n, hold_n);
+      ok = ok && close(qa_g, qa_n, 1e-9) && close(hold_g, hold_n, 1e-9);
+      // ... which inverts eq. (21): the braked torque law gives back tau_a; and the holding
+      // torques balance the passive rows of eq. (2) with the passive joints at rest.
+      for (int i = 0; i < nr; ++i) tau_a[i] = tau[part.actuated[i]];
       num->braked_torque(q, qd, qa_n, tn);
-      ok = ok && close(tn, tau.head(nr), 1e-9);
+      ok = ok && close(tn, tau_a, 1e-9);
+      Eigen::VectorXd qd_locked = qd, qdd_full = Eigen::VectorXd::Zero(n), b_locked(n);
+      for (int j : part.passive) qd_locked[j] = 0.0;
+      for (int i = 0; i < nr; ++i) qdd_full[part.actuated[i]] = qa_n[i];
+      num->bias(q, qd_locked, b_locked);
+      const Eigen::VectorXd residual = Mn * qdd_full + b_locked - tau;
+      for (int k = 0; k < part.p(); ++k)
+        ok = ok && std::abs(residual[part.passive[k]] - hold_g[k]) <= 1e-9 * (1 + std::abs(hold_g[k]));
       gen->tip(q, xg), num->tip(q, xn);
       gen->jacobian(q, Jg), num->jacobian(q, Jn);
       gen->jacobian_dot_qd(q, qd, ag), num->jacobian_dot_qd(q, qd, an);
@@ -264,7 +274,7 @@ TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
     t->bias(p.data(), q.data(), qd.data(), out.data());
     t->dynamics(p.data(), q.data(), qd.data(), out.data(), b.data());
     t->forward_dynamics(p.data(), q.data(), qd.data(), b.data(), tau.data());
-    t->braked_forward_dynamics(p.data(), q.data(), qd.data(), b.data(), tau.data());
+    t->braked_forward_dynamics(p.data(), q.data(), qd.data(), b.data(), tau.data(), out.data());
     t->tip(p.data(), q.data(), out.data());
     t->jacobian(p.data(), q.data(), out.data());
     t->jacobian_dot_qd(p.data(), q.data(), qd.data(), out.data());
