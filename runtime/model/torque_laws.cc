@@ -17,7 +17,6 @@ TorqueLawData::TorqueLawData(const Partition& part)
       xdd(part.n),
       A(part.p(), part.p()),
       B(part.p(), part.r() + 1),
-      MaKp(part.r(), part.p()),
       A_aa(part.r(), part.r()) {}
 
 namespace {

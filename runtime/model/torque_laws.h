@@ -19,7 +19,6 @@ struct TorqueLawData {
   Eigen::MatrixXd M, J, K, Jn;
   Eigen::VectorXd b, qd_locked, a, rhs, xdd;
   Eigen::MatrixXd A, B;   // p x p system and its right-hand sides
-  Eigen::MatrixXd MaKp;   // r x p
   Eigen::MatrixXd A_aa;   // r x r
 };
 

@@ -23,7 +23,6 @@ Plant::Plant(std::unique_ptr<ArmModel> truth, PlantConfig config)
       b_(truth_->dof()),
       tau_(truth_->dof()),
       dist_(truth_->dof()),
-      qdd_(truth_->dof()),
       qdd_r_(truth_->partition().r()),
       hold_(truth_->partition().p()),
       free_(truth_->dof()) {

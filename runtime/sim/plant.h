@@ -84,7 +84,7 @@ class Plant {
   bool has_disturbance_ = false;
   // Workspace.
   Eigen::MatrixXd M_, A_, B_;
-  Eigen::VectorXd b_, tau_, dist_, qdd_;
+  Eigen::VectorXd b_, tau_, dist_;
   Eigen::VectorXd qdd_r_, hold_;  // the braked arm's accelerations (r) and holding torques (p)
   std::vector<int> free_;
   int free_count_ = 0;

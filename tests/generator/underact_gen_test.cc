@@ -12,7 +12,7 @@ using underact::testing::write_file;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kGen = UNDERACT_BINARY_DIR "/generator/underact-gen";
+const std::string kGen = underact::testing::kGeneratorProgram;
 const std::string kSrc = UNDERACT_SOURCE_DIR;
 }  // namespace
 

@@ -5,6 +5,12 @@
 
 namespace underact::testing {
 
+#ifdef UNDERACT_BINARY_DIR
+/// The programs under test, in the build tree (every test target defines UNDERACT_BINARY_DIR).
+inline const std::string kUnderactProgram = UNDERACT_BINARY_DIR "/runtime/underact";
+inline const std::string kGeneratorProgram = UNDERACT_BINARY_DIR "/generator/underact-gen";
+#endif
+
 struct CommandResult {
   int exit_code = -1;
   std::string out, err;

@@ -11,7 +11,7 @@
 using underact::testing::run_command;
 
 namespace {
-const std::string kUnderact = UNDERACT_BINARY_DIR "/runtime/underact";
+const std::string kUnderact = underact::testing::kUnderactProgram;
 const std::string kUarm2 = UNDERACT_SOURCE_DIR "/robots/uarm2.yaml";
 }  // namespace
 

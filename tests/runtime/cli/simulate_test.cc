@@ -14,7 +14,7 @@ using underact::testing::temp_dir;
 using underact::testing::write_file;
 
 namespace {
-const std::string kUnderact = UNDERACT_BINARY_DIR "/runtime/underact";
+const std::string kUnderact = underact::testing::kUnderactProgram;
 const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
 }  // namespace
 

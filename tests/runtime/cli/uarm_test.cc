@@ -20,7 +20,7 @@ using underact::testing::write_file;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kUnderact = UNDERACT_BINARY_DIR "/runtime/underact";
+const std::string kUnderact = underact::testing::kUnderactProgram;
 const std::string kSource = UNDERACT_SOURCE_DIR;
 }  // namespace
 

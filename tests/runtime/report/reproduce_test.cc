@@ -22,7 +22,7 @@ using underact::testing::write_file;
 
 namespace {
 
-const std::string kUnderact = UNDERACT_BINARY_DIR "/runtime/underact";
+const std::string kUnderact = underact::testing::kUnderactProgram;
 const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios";
 
 const nlohmann::json& run_named(const nlohmann::json& runs, const std::string& name) {
