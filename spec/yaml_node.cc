@@ -58,7 +58,8 @@ void Node::expect_map(std::initializer_list<std::string_view> required,
   if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe()));
   std::vector<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const YAML::Node& k = it->first;
+    // A copy: the iterator hands out a temporary proxy, and a reference to it would dangle.
+    const YAML::Node k = it->first;
     const std::string key = k.IsScalar() ? k.Scalar() : std::string("<complex key>");
     Node key_node(k, file_, child_path(path_, key), k.Mark());
     if (!contains(required, key) && !contains(optional, key)) {

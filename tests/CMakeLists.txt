@@ -25,7 +25,8 @@ endfunction()
 
 underact_add_test(test_support SOURCES support/heap_counter_test.cc
   $<TARGET_OBJECTS:underact_heap_counter> LIBS Eigen3::Eigen)
-underact_add_test(test_spec SOURCES spec/robot_spec_test.cc spec/robot_spec_fuzz_test.cc LIBS underact_spec)
+underact_add_test(test_spec SOURCES spec/yaml_node_test.cc spec/robot_spec_test.cc
+  spec/robot_spec_fuzz_test.cc LIBS underact_spec)
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc

@@ -1,0 +1,36 @@
+// The checked YAML reader (spec/yaml_node.h).
+#include "spec/yaml_node.h"
+
+#include <catch2/catch.hpp>
+
+using underact::spec::Node;
+using underact::spec::parse_yaml;
+using underact::spec::SpecError;
+
+// expect_map walks the keys of a map. It once bound a reference to the temporary proxy that
+// yaml-cpp's iterator returns, so every key it read came from dead storage: the AddressSanitizer
+// build stops here with stack-use-after-scope, and the release build read the right bytes by luck.
+TEST_CASE("expect_map reads every key of a map, and names the line of a bad one", "[yaml]") {
+  const Node root = parse_yaml("a: 1\nb: {c: 2, d: 3}\n", "t.yaml");
+  root.expect_map({"a", "b"}, {});
+  root["b"].expect_map({"c"}, {"d"});
+  CHECK(root["b"]["d"].as_double() == 3.0);
+
+  const Node bad = parse_yaml("a: 1\nzz: 2\n", "t.yaml");
+  try {
+    bad.expect_map({"a"}, {"b"});
+    FAIL("an unknown key was accepted");
+  } catch (const SpecError& e) {
+    CHECK(std::string(e.what()) == "t.yaml:2:1: error: zz: unknown key 'zz' (allowed: a, b)");
+  }
+}
+
+TEST_CASE("expect_map: a repeated key is an error at its second place", "[yaml]") {
+  const Node root = parse_yaml("a: 1\nb: 2\na: 3\n", "t.yaml");
+  try {
+    root.expect_map({"a", "b"}, {});
+    FAIL("a repeated key was accepted");
+  } catch (const SpecError& e) {
+    CHECK(std::string(e.what()) == "t.yaml:3:1: error: a: key 'a' appears twice");
+  }
+}
