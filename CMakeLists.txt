@@ -11,11 +11,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(UNDERACT_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(UNDERACT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(UNDERACT_LAYER_CHECK "Link each runtime layer alone with --no-undefined" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 warns of overlapping memcpy inside std::string's own headers at -O3: a false positive
@@ -28,6 +30,7 @@ endif()
 include_directories(${PROJECT_SOURCE_DIR})
 
 include(cmake/UnderactRobot.cmake)
+include(cmake/UnderactLayer.cmake)
 
 add_subdirectory(spec)
 add_subdirectory(generator)

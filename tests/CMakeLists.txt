@@ -86,3 +86,5 @@ underact_add_test(test_report
           runtime/report/gnuplot_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_report underact)
+
+underact_add_test(test_layers SOURCES layers_test.cc LIBS fmt::fmt)

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "runtime/cli/cli_error.h"
-#include "runtime/report/json.h"
+#include "runtime/io/json.h"
 #include "spec/robot_spec.h"
 
 namespace underact::cli {
@@ -20,10 +20,13 @@ EvalResult evaluate(ArmModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd
 }
 
 void write_eval_json(std::ostream& out, const EvalResult& r) {
-  out << fmt::format(R"({{"M":{},"b":{},"x":{},"J":{},"Jdot_qd":{}}})", json::matrix(r.M),
-                     json::vector(r.b), json::vector(r.x), json::matrix(r.J),
-                     json::vector(r.Jdot_qd))
-      << '\n';
+  io::Json j;
+  j["M"] = io::matrix(r.M);
+  j["b"] = io::vector(r.b);
+  j["x"] = io::vector(r.x);
+  j["J"] = io::matrix(r.J);
+  j["Jdot_qd"] = io::vector(r.Jdot_qd);
+  out << io::dump(j, -1) << '\n';
 }
 
 void run_eval(const EvalOptions& o, std::ostream& out) {

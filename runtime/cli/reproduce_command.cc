@@ -10,14 +10,15 @@
 #include "runtime/report/gnuplot.h"
 #include "runtime/report/report_markdown.h"
 #include "runtime/report/reproduction.h"
-#include "runtime/report/write_file.h"
+#include "runtime/io/json.h"
+#include "runtime/io/write_file.h"
 
 namespace underact::cli {
 
 namespace {
 
 namespace fs = std::filesystem;
-using report::write_atomically;
+using io::write_atomically;
 
 /// DIR must be a folder or creatable as one: its nearest existing ancestor a writable folder.
 fs::path check_out_dir(const std::string& out) {
@@ -36,14 +37,11 @@ fs::path check_out_dir(const std::string& out) {
 }
 
 void write_outputs(const report::Reproduction& rep, const fs::path& dir, const std::string& gnuplot) {
-  write_atomically(dir / "summary.json", [&](std::ostream& f) {
-    f << "{\"runs\": [\n";
-    for (std::size_t k = 0; k < rep.runs.size(); ++k) {
-      if (k) f << ",\n";
-      sim::write_summary_json(f, rep.runs[k].summary);
-    }
-    f << "]}\n";
-  });
+  io::Json runs = io::Json::array();
+  for (const report::ReproducedRun& r : rep.runs) runs.push_back(sim::to_json(r.summary));
+  io::Json summary;
+  summary["runs"] = std::move(runs);
+  write_atomically(dir / "summary.json", [&](std::ostream& f) { f << io::dump(summary) << '\n'; });
   write_atomically(dir / "report.md",
                    [&](std::ostream& f) { f << report::reproduction_report(rep, "figures"); });
   const fs::path figures = dir / "figures";

@@ -2,14 +2,15 @@
 
 #include <filesystem>
 
-#include "runtime/report/write_file.h"
+#include "runtime/io/json.h"
+#include "runtime/io/write_file.h"
 #include "runtime/sim/scenario.h"
 #include "runtime/sim/simulation.h"
 
 namespace underact::cli {
 
 namespace fs = std::filesystem;
-using report::write_atomically;
+using io::write_atomically;
 
 void run_simulate(const SimulateOptions& o, std::ostream& out) {
   const sim::Scenario sc = sim::load_scenario(o.scenario_path);
@@ -20,9 +21,9 @@ void run_simulate(const SimulateOptions& o, std::ostream& out) {
   fs::create_directories(dir);
   write_atomically(dir / "trajectory.csv",
                    [&](std::ostream& f) { sim::write_trajectory_csv(f, run->trajectory()); });
-  write_atomically(dir / "summary.json",
-                   [&](std::ostream& f) { sim::write_summary_json(f, summary); });
-  sim::write_summary_json(out, summary);
+  const std::string json = io::dump(sim::to_json(summary)) + '\n';
+  write_atomically(dir / "summary.json", [&](std::ostream& f) { f << json; });
+  out << json;
 }
 
 }  // namespace underact::cli

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "runtime/cli/cli_error.h"
+#include "runtime/io/json.h"
 #include "runtime/rt/experiment_config.h"
 #include "runtime/rt/uarm_experiment.h"
 
@@ -82,7 +83,7 @@ int run_uarm(const UarmOptions& o, const std::atomic<int>& stop_signal, std::ost
     log = nullptr;
     {
       std::ofstream f(sum_tmp, std::ios::binary | std::ios::trunc);
-      rt::write_experiment_summary_json(f, res);
+      f << io::dump(rt::to_json(res)) << '\n';
       f.flush();
       if (!f) throw std::runtime_error(fmt::format("cannot write '{}'", sum_tmp.string()));
     }
@@ -95,7 +96,7 @@ int run_uarm(const UarmOptions& o, const std::atomic<int>& stop_signal, std::ost
   }
   finish_file(log_tmp, log_path);
   finish_file(sum_tmp, sum_path);
-  rt::write_experiment_summary_json(out, res);
+  out << io::dump(rt::to_json(res)) << '\n';
   if (res.fault == rt::Fault::signal) return 128 + stop_signal.load();
   if (res.fault != rt::Fault::shutdown) return kExitFailure;
   return kExitOk;

@@ -15,6 +15,10 @@
 
 namespace underact::hw {
 
+/// The most joints the real-time controller and the virtual arm take: their buffers are fixed
+/// arrays of this size, so that no cycle allocates.
+inline constexpr int kMaxJoints = 8;
+
 /// What the controller needs to know of the hardware; fixed for the hardware's lifetime.
 struct HardwareInfo {
   std::string name;                        ///< "virtual", or the board's name

@@ -1,5 +1,7 @@
 #include "runtime/hw/virtual_uarm.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -17,7 +19,7 @@ VirtualUarm::VirtualUarm(std::unique_ptr<sim::Plant> plant, const Eigen::VectorX
   n_ = part.n;
   r_ = part.r();
   p_ = part.p();
-  if (n_ > kMax) throw std::invalid_argument("virtual arm: at most 8 joints");
+  if (n_ > kMax) throw std::invalid_argument(fmt::format("virtual arm: at most {} joints", kMax));
   if (q0.size() != n_) throw std::invalid_argument("virtual arm: q0 needs n values");
   if (static_cast<int>(config_.counts_per_rev.size()) != n_)
     throw std::invalid_argument("virtual arm: one encoder resolution per joint is needed");
@@ -71,7 +73,7 @@ void VirtualUarm::write_brakes(std::span<const std::uint8_t> engage) noexcept {
   for (int k = 0; k < p_; ++k) brake_cmd_[k].store(engage[k] ? 1 : 0, std::memory_order_seq_cst);
 }
 
-void VirtualUarm::cycle(double t) noexcept {
+void VirtualUarm::advance(double t) noexcept {
   const double h = config_.plant_period_s;
   for (int steps = 0; plant_->time() + 0.5 * h <= t && steps < kMaxCatchUpSteps; ++steps) {
     const double now = plant_->time();

@@ -1,7 +1,7 @@
 // The virtual U-ARM: the hardware interface (hardware_interface.h) of a simulated arm, so the
 // real-time controller can be run and tested without the real one. Its physics is runtime/sim's
 // Plant (true parameters, friction with the breakaway torque of joint 1, the table's tilt,
-// actuator saturation, brakes, RK4) stepped by its own periodic task (cycle(), >= 10 kHz), and
+// actuator saturation, brakes, RK4) stepped by its own periodic task (advance(), >= 10 kHz), and
 // around it what a real board adds:
 //  - encoders quantised to counts (q = counts x 2 pi / counts_per_rev, rounded to nearest);
 //  - a DAC: the amplifier command in counts of a `dac_bits` converter, torque = counts x
@@ -18,8 +18,7 @@
 #include <vector>
 
 #include "runtime/hw/hardware_interface.h"
-#include "runtime/rt/module.h"
-#include "runtime/rt/seqlock.h"
+#include "runtime/hw/seqlock.h"
 #include "runtime/sim/plant.h"
 
 namespace underact::hw {
@@ -34,14 +33,14 @@ struct VirtualArmConfig {
 
 /// The arm's true state, for reports and tests (a real arm has no such thing).
 struct VirtualArmState {
-  static constexpr int kMax = 8;
+  static constexpr int kMax = kMaxJoints;
   double t = 0.0;
   double q[kMax] = {}, qd[kMax] = {}, tau[kMax] = {}, brakes[kMax] = {};
 };
 
-class VirtualUarm final : public HardwareInterface, public rt::Module {
+class VirtualUarm final : public HardwareInterface {
  public:
-  static constexpr int kMax = VirtualArmState::kMax;
+  static constexpr int kMax = kMaxJoints;
 
   /// `plant`: built with the true parameters (sim::make_plant). Starts at rest at q0, brakes
   /// released. Throws std::invalid_argument on bad sizes or values.
@@ -54,9 +53,9 @@ class VirtualUarm final : public HardwareInterface, public rt::Module {
   void write_amplifiers(std::span<const std::int32_t> dac) noexcept override;
   void write_brakes(std::span<const std::uint8_t> engage) noexcept override;
 
-  // rt::Module: integrates the plant up to t in steps of plant_period_s.
-  const char* name() const noexcept override { return "plant"; }
-  void cycle(double t) noexcept override;
+  /// Integrates the plant up to t in steps of plant_period_s (the real-time controller runs this
+  /// as its "plant" module, rt/plant_module.h). Allocates nothing.
+  void advance(double t) noexcept;
 
   VirtualArmState state() const noexcept;
   /// When each brake actually engaged (NaN if never), s. Read after the run.
@@ -71,10 +70,10 @@ class VirtualUarm final : public HardwareInterface, public rt::Module {
   HardwareInfo info_;
   int n_, r_, p_;
   // Shared with the controller's threads.
-  rt::Seqlock<kMax> counts_;
+  Seqlock<kMax> counts_;
   std::atomic<std::int32_t> dac_[kMax];
   std::atomic<std::uint8_t> brake_cmd_[kMax];
-  rt::Seqlock<1 + 4 * kMax> state_;
+  Seqlock<1 + 4 * kMax> state_;
   // The plant task's own.
   Eigen::VectorXd tau_;
   std::vector<char> brakes_, target_;

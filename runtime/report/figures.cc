@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "runtime/report/paper_values.h"
-#include "runtime/report/write_file.h"
+#include "runtime/io/write_file.h"
 
 namespace underact::report {
 
@@ -23,7 +23,7 @@ std::string deg(const std::string& column) { return fmt::format("(column(\"{}\")
 const char* kTaskErrorUm = "((column(\"ref_x\")-column(\"x\"))*1e6)";
 
 void write_log(const fs::path& path, const sim::TrajectoryLog& log) {
-  write_atomically(path, [&](std::ostream& f) { sim::write_trajectory_csv(f, log); });
+  io::write_atomically(path, [&](std::ostream& f) { sim::write_trajectory_csv(f, log); });
 }
 
 /// Every `stride`-th row of `log`, and its last.

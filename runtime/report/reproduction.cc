@@ -18,7 +18,7 @@ const std::vector<double> kPeriodsMs{0.5, 1.0, 2.0, 5.0, 10.0};
 const std::vector<double> kSweepScales{5.0, 10.0, 15.0, 20.0, 30.0};
 
 sim::RunSummary simulate(const sim::Scenario& sc, double gain_scale = NAN) {
-  sim::Simulation s(sc, gain_scale);
+  sim::Simulation s(sc, sim::PidTuning{gain_scale});
   s.run();
   return s.summary();
 }
@@ -98,7 +98,6 @@ Reproduction reproduce(const std::filesystem::path& scenarios_dir) {
     const ReproducedRun& pid = rep.run(name);
     const double limit = rep.run(vsc).summary.peak_torque();
     sim::Scenario sc = pid.scenario;
-    sc.match_peak_torque.reset();
     sc.torque_limit.setConstant(limit);
     for (double lambda : kSweepScales)
       rep.pid_sweep.push_back({name, lambda, limit, simulate(sc, lambda)});
@@ -118,7 +117,7 @@ Reproduction reproduce(const std::filesystem::path& scenarios_dir) {
   // q~ = q^d - q, which J1's turning driving joint has to unwind).
   for (const char* name : {"J1", "J2"}) {
     sim::Scenario sc = rep.run(name).scenario;
-    sc.wrap_after_brake = true;
+    sc.controller.wrap_after_brake = true;
     rep.wrapped.push_back({name, true, simulate(sc)});
   }
   return rep;

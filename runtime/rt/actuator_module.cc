@@ -1,5 +1,7 @@
 #include "runtime/rt/actuator_module.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -14,7 +16,7 @@ ActuatorModule::ActuatorModule(hw::HardwareInterface& hardware, SafetyGate& gate
       command_(table.reader(ArmModule::kArmCommand)),
       r_(hardware.info().actuated),
       p_(hardware.info().passive) {
-  if (r_ > kMax || p_ > kMax) throw std::invalid_argument("actuator: at most 8 joints");
+  if (r_ > kMax || p_ > kMax) throw std::invalid_argument(fmt::format("actuator: at most {} joints", kMax));
   if (torque_limit.size() != r_)
     throw std::invalid_argument("actuator: one torque limit per actuated joint is needed");
   for (int k = 0; k < r_; ++k) limit_[k] = torque_limit[k];

@@ -18,7 +18,7 @@ namespace underact::rt {
 class ActuatorModule final : public Module {
  public:
   static constexpr const char* kActuatorOutput = "actuator_output";
-  static constexpr int kMax = 8;
+  static constexpr int kMax = hw::kMaxJoints;
 
   /// `torque_limit`: r values, N·m. Reads "arm_command", declares "actuator_output".
   ActuatorModule(hw::HardwareInterface& hardware, SafetyGate& gate, StateTable& table,

@@ -1,5 +1,9 @@
 #include "runtime/rt/arm_module.h"
 
+#include "runtime/sim/log_columns.h"
+
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -20,14 +24,14 @@ ArmModule::ArmModule(std::unique_ptr<control::JointController> controller, Safet
   n_ = part.n;
   r_ = part.r();
   p_ = part.p();
-  if (n_ > kMax) throw std::invalid_argument("arm: at most 8 joints");
+  if (n_ > kMax) throw std::invalid_argument(fmt::format("arm: at most {} joints", kMax));
   if (limits_.lower.size() != n_ || limits_.upper.size() != n_ || limits_.velocity.size() != n_)
     throw std::invalid_argument("arm: the safety limits need n values each");
   if (1 + 2 * n_ + 3 * r_ + p_ + 1 > LogRecord::kMaxValues)
     throw std::invalid_argument("arm: too many joints for a log record");
   q_ = Eigen::VectorXd::Zero(n_);
   qd_ = Eigen::VectorXd::Zero(n_);
-  metrics_.brake_times.assign(p_, std::numeric_limits<double>::quiet_NaN());
+  metrics_.run.reset(r_, p_);
   metrics_.final_error = Eigen::VectorXd::Zero(n_);
   out_ = table.declare(kArmCommand, 2 * r_ + p_);
 }
@@ -38,16 +42,9 @@ void ArmModule::connect(const StateTable& table) {
 }
 
 std::vector<std::string> ArmModule::log_columns(const std::vector<std::string>& names) const {
-  const Partition& part = controller_->model().partition();
-  std::vector<std::string> c{"t"};
-  for (int i = 0; i < n_; ++i) c.push_back(names[i]);
-  for (int i = 0; i < n_; ++i) c.push_back("qdot_" + names[i]);
-  for (int k : part.actuated) c.push_back("tau_" + names[k]);
-  for (int k : part.actuated) c.push_back("applied_" + names[k]);
-  for (int k = 0; k < r_; ++k) c.push_back("s" + std::to_string(k + 1));
-  for (int k : part.passive) c.push_back("brake_" + names[k]);
-  c.push_back("safe");
-  return c;
+  sim::LogColumns c(names, controller_->model().partition());
+  return c.time_and_state().actuated("tau_").actuated("applied_").surfaces().passive("brake_")
+      .add("safe").names();
 }
 
 void ArmModule::cycle(double t) noexcept {
@@ -86,14 +83,10 @@ void ArmModule::cycle(double t) noexcept {
     for (int k = 0; k < p_; ++k) cmd_[r_ + k] = brakes[k] ? 1.0 : 0.0;
     for (int k = 0; k < r_; ++k) cmd_[r_ + p_ + k] = s[k];
     // Metrics.
-    const control::BrakingSequence& seq = controller_->braking();
-    for (int k = 0; k < p_; ++k) metrics_.brake_times[k] = seq.brake_time(k);
+    metrics_.run.observe_brakes(t, brakes);
     const Eigen::VectorXd& e = controller_->error();
     metrics_.final_error = e;
-    if (!(e.cwiseAbs().maxCoeff() < tolerance_)) {
-      metrics_.last_unsettled = t;
-      metrics_.ever_unsettled = true;
-    }
+    metrics_.run.observe_error(t, e.cwiseAbs().maxCoeff(), tolerance_, false);
     metrics_.last_t = t;
     ++metrics_.cycles;
   }

@@ -19,28 +19,28 @@
 
 #include "runtime/control/controller.h"
 #include "runtime/control/joint_controller.h"
+#include "runtime/hw/hardware_interface.h"
 #include "runtime/rt/log_ring.h"
 #include "runtime/rt/module.h"
 #include "runtime/rt/safety_gate.h"
 #include "runtime/rt/safety_limits.h"
 #include "runtime/rt/state_table.h"
+#include "runtime/sim/run_metrics.h"
 
 namespace underact::rt {
 
 /// The arm module's metrics (summary.json): read after the run.
 struct ArmMetrics {
-  std::vector<double> brake_times;  ///< per passive joint: when the brake was commanded, or NaN
-  Eigen::VectorXd final_error;      ///< q^d - q at the last controlled cycle, rad (dim n)
-  double last_unsettled = 0.0;      ///< the last cycle time with max |q~| >= tolerance
-  bool ever_unsettled = false;
-  double last_t = 0.0;              ///< the last controlled cycle
+  sim::RunMetrics run;          ///< brake instants and settling, as the simulator keeps them
+  Eigen::VectorXd final_error;  ///< q^d - q at the last controlled cycle, rad (dim n)
+  double last_t = 0.0;          ///< the last controlled cycle
   long cycles = 0;
 };
 
 class ArmModule final : public Module {
  public:
   static constexpr const char* kArmCommand = "arm_command";
-  static constexpr int kMax = 8;
+  static constexpr int kMax = hw::kMaxJoints;
 
   /// Reads "joint_state" and "actuator_output" (declared by then, or at the first cycle: see
   /// connect()), declares "arm_command". `period`: the arm's period (dt of the law);
@@ -55,7 +55,7 @@ class ArmModule final : public Module {
 
   const ArmMetrics& metrics() const { return metrics_; }
   const control::JointController& controller() const { return *controller_; }
-  /// The log columns: t, q, qdot_*, tau_*, applied_*, s*, brake_*, safe.
+  /// The log columns (sim/log_columns.h): t, q, qdot_*, tau_*, applied_*, s*, brake_*, safe.
   std::vector<std::string> log_columns(const std::vector<std::string>& joint_names) const;
 
  private:

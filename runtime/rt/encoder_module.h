@@ -17,7 +17,7 @@ namespace underact::rt {
 class EncoderModule final : public Module {
  public:
   static constexpr const char* kJointState = "joint_state";
-  static constexpr int kMax = 8;
+  static constexpr int kMax = hw::kMaxJoints;
 
   /// Declares "joint_state" in `table`. Throws std::invalid_argument on a bad cut-off or n > 8.
   EncoderModule(hw::HardwareInterface& hardware, StateTable& table, double cutoff_hz);

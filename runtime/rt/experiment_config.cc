@@ -5,104 +5,61 @@
 #include <cmath>
 #include <filesystem>
 
+#include "runtime/io/units.h"
+#include "runtime/sim/yaml_values.h"
 #include "spec/yaml_node.h"
 
 namespace underact::rt {
 
 namespace {
 
-using spec::Node;
-constexpr double kDeg = M_PI / 180.0;
-
-int read_priority(const Node& n) {
-  const double v = n.as_double();
-  if (!(v >= 0.0 && v <= 99.0) || v != std::floor(v))
-    n.fail(fmt::format("must be an integer in 0..99, got {}", n.describe()));
-  return static_cast<int>(v);
-}
-
-/// One number for all (times scale), or `size` of them.
-Eigen::VectorXd read_values(const Node& n, int size, double scale) {
-  if (n.is_scalar()) return Eigen::VectorXd::Constant(size, scale * n.as_positive());
-  n.expect_sequence(size);
-  Eigen::VectorXd v(size);
-  for (int i = 0; i < size; ++i) v[i] = scale * n.at(i).as_positive();
-  return v;
-}
+using io::kRadPerDeg;
+using sim::Node;
 
 std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 sim::Scenario load_scenario_at(const Node& n) {
-  const std::string rel = n.as_string();
-  namespace fs = std::filesystem;
-  const fs::path p(rel);
-  const std::string path =
-      p.is_absolute() ? rel : (fs::path(n.file()).parent_path() / p).lexically_normal().string();
-  std::string text;
-  try {
-    text = spec::read_text_file(path);
-  } catch (const spec::SpecError&) {
-    n.fail(fmt::format("cannot read the scenario '{}' ({})", rel, path));
-  }
+  std::string path;
+  const std::string text = sim::read_named_file(n, "scenario", path);
   return sim::parse_scenario(text, path);  // its own errors name its own lines
 }
 
-ExperimentConfig read_experiment(const Node& root) {
-  root.expect_map({"scenario"}, {"name", "duration_s", "rates_hz", "priorities", "encoder",
-                                 "safety", "virtual_arm", "fault",
-                                 "brake_settle_s"});
-  ExperimentConfig x;
-  x.file = root.file();
-  x.name = root.has("name") ? root["name"].as_string()
-                            : std::filesystem::path(x.file).stem().string();
-  const Node sn = root["scenario"];
-  x.scenario = load_scenario_at(sn);
-  const sim::Scenario& sc = x.scenario;
-  if (sim::is_cartesian(sc.controller))
-    sn.fail(fmt::format("the U-ARM controller runs joint-space laws; '{}' is {}", sn.as_string(),
-                        sim::controller_name(sc.controller)));
-  const int n = sc.robot.dof(), r = sc.robot.actuated_count();
-  if (n > hw::VirtualUarm::kMax)
-    sn.fail(fmt::format("the real-time controller takes at most {} joints, got {}",
-                        hw::VirtualUarm::kMax, n));
-  x.duration = root.has("duration_s") ? root["duration_s"].as_positive() : sc.duration;
+struct NamedTask {
+  const char* key;
+  TaskSchedule* task;
+};
 
-  struct Named {
-    const char* key;
-    TaskSchedule* task;
-  };
-  const Named tasks[] = {{"plant", &x.plant},       {"encoder", &x.encoder},
-                         {"arm", &x.arm},           {"actuator", &x.actuator},
-                         {"watchdog", &x.watchdog}, {"logger", &x.logger}};
+/// rates_hz and priorities: per module.
+void read_schedule(const Node& root, ExperimentConfig& x) {
+  const NamedTask tasks[] = {{"plant", &x.plant},       {"encoder", &x.encoder},
+                             {"arm", &x.arm},           {"actuator", &x.actuator},
+                             {"watchdog", &x.watchdog}, {"logger", &x.logger}};
   if (root.has("rates_hz")) {
     const Node rates = root["rates_hz"];
     rates.expect_map({}, {"plant", "encoder", "arm", "actuator", "watchdog", "logger"});
-    for (const Named& t : tasks)
+    for (const NamedTask& t : tasks)
       if (rates.has(t.key)) {
         const Node v = rates[t.key];
         t.task->rate_hz = v.as_positive();
         if (t.task->rate_hz > 100000.0 || t.task->rate_hz < 1.0)
           v.fail(fmt::format("must be within 1..100000 Hz, got {}", v.describe()));
       }
+    if (rates.has("plant") && x.plant.rate_hz < 10000.0)
+      rates["plant"].fail(fmt::format("the virtual arm runs at 10000 Hz or more, got {}",
+                                      rates["plant"].describe()));
   }
-  if (x.plant.rate_hz < 10000.0 && root.has("rates_hz") && root["rates_hz"].has("plant"))
-    root["rates_hz"]["plant"].fail(fmt::format(
-        "the virtual arm runs at 10000 Hz or more, got {}", root["rates_hz"]["plant"].describe()));
   if (root.has("priorities")) {
     const Node pr = root["priorities"];
     pr.expect_map({}, {"plant", "encoder", "arm", "actuator", "watchdog", "logger"});
-    for (const Named& t : tasks)
-      if (pr.has(t.key)) t.task->priority = read_priority(pr[t.key]);
+    for (const NamedTask& t : tasks)
+      if (pr.has(t.key)) t.task->priority = sim::integer_in(pr[t.key], 0, 99);
   }
-  if (root.has("encoder")) {
-    const Node e = root["encoder"];
-    e.expect_map({}, {"velocity_cutoff_hz"});
-    if (e.has("velocity_cutoff_hz")) x.velocity_cutoff_hz = e["velocity_cutoff_hz"].as_positive();
-  }
+}
 
-  if (root.has("brake_settle_s")) x.brake_settle = root["brake_settle_s"].as_non_negative();
-
-  // Safety.
+/// safety: the watchdog's limits and the joints' position and velocity limits.
+void read_safety(const Node& root, ExperimentConfig& x) {
+  const sim::Scenario& sc = x.scenario;
+  const int n = sc.robot.dof();
   x.limits.lower = Eigen::VectorXd::Constant(n, -M_PI);
   x.limits.upper = Eigen::VectorXd::Constant(n, M_PI);
   x.limits.velocity = Eigen::VectorXd::Constant(n, 4.0 * M_PI);
@@ -114,21 +71,23 @@ ExperimentConfig read_experiment(const Node& root) {
     if (s.has("stale_encoder_s")) x.supervision.stale = s["stale_encoder_s"].as_positive();
     if (s.has("safe_hold_s")) x.safe_hold = s["safe_hold_s"].as_positive();
     if (s.has("velocity_limit_deg_s"))
-      x.limits.velocity = read_values(s["velocity_limit_deg_s"], n, kDeg);
+      x.limits.velocity = sim::read_scalar_or_vector(s["velocity_limit_deg_s"], n, sim::positive,
+                                                     kRadPerDeg);
     if (s.has("position_limit_deg")) {
       const Node pl = s["position_limit_deg"];
       pl.expect_sequence(n);
       for (int i = 0; i < n; ++i) {
         const Node pair = pl.at(i);
         pair.expect_sequence(2);
-        x.limits.lower[i] = kDeg * pair.at(0).as_double();
-        x.limits.upper[i] = kDeg * pair.at(1).as_double();
+        x.limits.lower[i] = kRadPerDeg * pair.at(0).as_double();
+        x.limits.upper[i] = kRadPerDeg * pair.at(1).as_double();
         if (!(x.limits.lower[i] < x.limits.upper[i]))
           pair.fail(fmt::format("needs lower < upper, got [{}, {}]", pair.at(0).describe(),
                                 pair.at(1).describe()));
         if (!(sc.q0[i] > x.limits.lower[i] && sc.q0[i] < x.limits.upper[i]))
-          pair.fail(fmt::format("the initial angle {}° is outside [{}, {}]", sc.q0[i] / kDeg,
-                                pair.at(0).describe(), pair.at(1).describe()));
+          pair.fail(fmt::format("the initial angle {}° is outside [{}, {}]",
+                                sc.q0[i] * io::kDegPerRad, pair.at(0).describe(),
+                                pair.at(1).describe()));
       }
     }
   }
@@ -146,8 +105,12 @@ ExperimentConfig read_experiment(const Node& root) {
     safety_node("stale_encoder_s")
         .fail(fmt::format("stale_encoder_s {} s must exceed two encoder periods ({} s)",
                           x.supervision.stale, 2.0 / x.encoder.rate_hz));
+}
 
-  // The virtual arm.
+/// virtual_arm: the simulated board's encoders, DAC, brakes and physics steps.
+void read_virtual_arm(const Node& root, ExperimentConfig& x) {
+  const sim::Scenario& sc = x.scenario;
+  const int n = sc.robot.dof(), r = sc.robot.actuated_count();
   hw::VirtualArmConfig& va = x.virtual_arm;
   va.plant_period_s = 1.0 / x.plant.rate_hz;
   va.counts_per_rev = std::vector<double>(n, 6283.0);
@@ -160,41 +123,62 @@ ExperimentConfig read_experiment(const Node& root) {
     v.expect_map({}, {"counts_per_rev", "dac_bits", "full_scale_torque", "brake_delay_s",
                       "substeps"});
     if (v.has("counts_per_rev")) {
-      va.counts_per_rev = to_std(read_values(v["counts_per_rev"], n, 1.0));
+      va.counts_per_rev = to_std(sim::read_scalar_or_vector(v["counts_per_rev"], n, sim::positive));
       for (double c : va.counts_per_rev)
         if (c < 4.0 || c != std::floor(c))
           v["counts_per_rev"].fail(fmt::format("must be whole counts >= 4, got {}",
                                                v["counts_per_rev"].describe()));
     }
-    if (v.has("dac_bits")) {
-      const Node b = v["dac_bits"];
-      const double bits = b.as_double();
-      if (!(bits >= 2 && bits <= 24) || bits != std::floor(bits))
-        b.fail(fmt::format("must be an integer in 2..24, got {}", b.describe()));
-      va.dac_bits = static_cast<int>(bits);
-    }
-    if (v.has("full_scale_torque")) va.full_scale_torque = to_std(read_values(v["full_scale_torque"], r, 1.0));
+    if (v.has("dac_bits")) va.dac_bits = sim::integer_in(v["dac_bits"], 2, 24);
+    if (v.has("full_scale_torque"))
+      va.full_scale_torque = to_std(sim::read_scalar_or_vector(v["full_scale_torque"], r, sim::positive));
     if (v.has("brake_delay_s")) va.brake_delay_s = v["brake_delay_s"].as_non_negative();
-    if (v.has("substeps")) {
-      const Node s = v["substeps"];
-      const double k = s.as_double();
-      if (!(k >= 1 && k <= 100) || k != std::floor(k))
-        s.fail(fmt::format("must be an integer in 1..100, got {}", s.describe()));
-      substeps = static_cast<int>(k);
-    }
+    if (v.has("substeps")) substeps = sim::integer_in(v["substeps"], 1, 100);
   }
   x.scenario.substeps = substeps;  // the virtual arm's RK4 steps per plant period
+}
 
-  if (root.has("fault")) {
-    const Node f = root["fault"];
-    f.expect_map({"stall", "at_s", "for_s"}, {});
-    const Node s = f["stall"];
-    x.stall_task = s.as_string();
-    if (x.stall_task != "encoder" && x.stall_task != "arm" && x.stall_task != "actuator")
-      s.fail(fmt::format("unknown module '{}' (one of: encoder, arm, actuator)", x.stall_task));
-    x.stall_at = f["at_s"].as_non_negative();
-    x.stall_for = f["for_s"].as_positive();
+/// fault: {stall, at_s, for_s}, a drill.
+void read_fault(const Node& root, ExperimentConfig& x) {
+  if (!root.has("fault")) return;
+  const Node f = root["fault"];
+  f.expect_map({"stall", "at_s", "for_s"}, {});
+  const Node s = f["stall"];
+  x.stall_task = s.as_string();
+  if (x.stall_task != "encoder" && x.stall_task != "arm" && x.stall_task != "actuator")
+    s.fail(fmt::format("unknown module '{}' (one of: encoder, arm, actuator)", x.stall_task));
+  x.stall_at = f["at_s"].as_non_negative();
+  x.stall_for = f["for_s"].as_positive();
+}
+
+ExperimentConfig read_experiment(const Node& root) {
+  root.expect_map({"scenario"}, {"name", "duration_s", "rates_hz", "priorities", "encoder",
+                                 "safety", "virtual_arm", "fault", "brake_settle_s"});
+  ExperimentConfig x;
+  x.file = root.file();
+  x.name = root.has("name") ? root["name"].as_string()
+                            : std::filesystem::path(x.file).stem().string();
+  const Node sn = root["scenario"];
+  x.scenario = load_scenario_at(sn);
+  const sim::Scenario& sc = x.scenario;
+  if (sc.controller.cartesian())
+    sn.fail(fmt::format("the U-ARM controller runs joint-space laws; '{}' is {}", sn.as_string(),
+                        sim::controller_name(sc.controller.type)));
+  const int n = sc.robot.dof();
+  if (n > hw::kMaxJoints)
+    sn.fail(fmt::format("the real-time controller takes at most {} joints, got {}",
+                        hw::kMaxJoints, n));
+  x.duration = root.has("duration_s") ? root["duration_s"].as_positive() : sc.duration;
+  read_schedule(root, x);
+  if (root.has("encoder")) {
+    const Node e = root["encoder"];
+    e.expect_map({}, {"velocity_cutoff_hz"});
+    if (e.has("velocity_cutoff_hz")) x.velocity_cutoff_hz = e["velocity_cutoff_hz"].as_positive();
   }
+  if (root.has("brake_settle_s")) x.brake_settle = root["brake_settle_s"].as_non_negative();
+  read_safety(root, x);
+  read_virtual_arm(root, x);
+  read_fault(root, x);
   return x;
 }
 

@@ -1,14 +1,14 @@
 #include "runtime/rt/logger_module.h"
 
+#include "runtime/io/csv.h"
+
 #include <iterator>
 
 namespace underact::rt {
 
 LoggerModule::LoggerModule(LogRing& ring, std::FILE* file, const std::vector<std::string>& columns)
     : ring_(ring), file_(file) {
-  std::string header;
-  for (std::size_t c = 0; c < columns.size(); ++c) header += (c ? "," : "") + columns[c];
-  header += '\n';
+  const std::string header = io::csv_header(columns);
   ok_ = std::fwrite(header.data(), 1, header.size(), file_) == header.size();
   buf_.reserve(1 << 16);
 }
@@ -17,9 +17,7 @@ void LoggerModule::cycle(double) noexcept {
   try {
     while (ring_.pop(record_)) {
       buf_.clear();
-      for (int c = 0; c < record_.count; ++c)
-        fmt::format_to(std::back_inserter(buf_), "{}{:.17g}", c ? "," : "", record_.value[c]);
-      buf_.push_back('\n');
+      io::append_csv_row(buf_, record_.value, record_.count);
       ok_ = ok_ && std::fwrite(buf_.data(), 1, buf_.size(), file_) == buf_.size();
       ++rows_;
     }

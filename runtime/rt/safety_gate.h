@@ -32,7 +32,7 @@ const char* fault_name(Fault f);
 
 class SafetyGate {
  public:
-  static constexpr int kMax = 8;
+  static constexpr int kMax = hw::kMaxJoints;
   explicit SafetyGate(hw::HardwareInterface& hardware);
 
   /// Latches the safe state (the first call wins and records why and when) and commands it.

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/rt/seqlock.h"
+#include "runtime/hw/seqlock.h"
 
 namespace underact::rt {
 
@@ -33,7 +33,7 @@ class StateTable {
   struct Slot {
     std::string name;
     int width = 0;
-    Seqlock<kMaxWidth + 1> lock;  // word 0: the stamp (the writer's cycle time, s)
+    hw::Seqlock<kMaxWidth + 1> lock;  // word 0: the stamp (the writer's cycle time, s)
   };
 
  public:

@@ -6,9 +6,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "runtime/control/joint_controller.h"
+#include "runtime/control/controller_factory.h"
 #include "runtime/hw/virtual_uarm.h"
-#include "runtime/report/json.h"
+#include "runtime/io/units.h"
 #include "runtime/rt/actuator_module.h"
 #include "runtime/rt/arm_module.h"
 #include "runtime/rt/encoder_module.h"
@@ -23,16 +23,8 @@ namespace underact::rt {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kLogCapacity = 1 << 14;  // records: 16 s of the arm at 1 kHz
-
-std::unique_ptr<control::JointController> make_joint_controller(const sim::Scenario& sc) {
-  std::unique_ptr<control::Controller> c = sim::make_controller(sc);
-  auto* joint = dynamic_cast<control::JointController*>(c.get());
-  if (!joint) throw std::invalid_argument("the U-ARM controller needs a joint-space controller");
-  c.release();
-  return std::unique_ptr<control::JointController>(joint);
-}
 
 std::string describe_fault(Fault f, int detail, const Executive& exec,
                            const std::vector<std::string>& names) {
@@ -57,9 +49,13 @@ UarmRig::UarmRig(const ExperimentConfig& cfg, double duration, std::FILE* log,
   const sim::Scenario& sc = cfg.scenario;
   for (const auto& j : sc.robot.joints) names_.push_back(j.name);
   hw_ = std::make_unique<hw::VirtualUarm>(sim::make_plant(sc, sc.substeps), sc.q0, cfg.virtual_arm);
+  plant_ = std::make_unique<PlantModule>(*hw_);
   gate_ = std::make_unique<SafetyGate>(*hw_);
   encoder_ = std::make_unique<EncoderModule>(*hw_, table_, cfg.velocity_cutoff_hz);
-  arm_ = std::make_unique<ArmModule>(make_joint_controller(sc), *gate_, table_, cfg.limits, ring_,
+  arm_ = std::make_unique<ArmModule>(control::make_joint_controller(sc.controller,
+                                                                    sim::make_controller_model(sc),
+                                                                    sc.q0, sc.controller.gain_scale),
+                                     *gate_, table_, cfg.limits, ring_,
                                      1.0 / cfg.arm.rate_hz, sc.angle_tolerance, cfg.brake_settle);
   actuator_ = std::make_unique<ActuatorModule>(*hw_, *gate_, table_, sc.torque_limit);
   arm_->connect(table_);
@@ -67,7 +63,7 @@ UarmRig::UarmRig(const ExperimentConfig& cfg, double duration, std::FILE* log,
   encoder_->cycle(0.0);  // a first joint state before any module reads it
 
   // Added in the order the simulated clock runs simultaneous releases: world, sense, think, act.
-  exec_.add(*hw_, 1.0 / cfg.plant.rate_hz, cfg.plant.priority);
+  exec_.add(*plant_, 1.0 / cfg.plant.rate_hz, cfg.plant.priority);
   const int i_encoder = exec_.add(*encoder_, 1.0 / cfg.encoder.rate_hz, cfg.encoder.priority);
   const int i_arm = exec_.add(*arm_, 1.0 / cfg.arm.rate_hz, cfg.arm.priority);
   const int i_actuator = exec_.add(*actuator_, 1.0 / cfg.actuator.rate_hz, cfg.actuator.priority);
@@ -104,28 +100,30 @@ ExperimentResult UarmRig::run(ClockMode clock) {
   const sim::Scenario& sc = cfg_.scenario;
   const ArmMetrics& m = arm_->metrics();
   const Partition& part = arm_->controller().model().partition();
-  res.scenario = cfg_.name;
-  res.controller = sim::controller_name(sc.controller);
-  res.backend = arm_->controller().model().backend();
+  const double arm_period = 1.0 / cfg_.arm.rate_hz;
+  sim::RunSummary& s = res.summary;
+  s.scenario = cfg_.name;
+  s.controller = sim::controller_name(sc.controller.type);
+  s.backend = arm_->controller().model().backend();
+  s.delta = sc.delta;
+  s.brake_times_s = m.run.brake_times();
+  s.duration_s = m.last_t;
+  s.settle_time_s = m.run.settle_time(m.last_t, arm_period);
+  s.final_error_deg = m.final_error * io::kDegPerRad;
+  s.max_abs_torque.resize(part.r());
+  for (int k = 0; k < part.r(); ++k) s.max_abs_torque[k] = actuator_->max_abs_torque()[k];
+  s.max_abs_holding_torque = Eigen::VectorXd::Constant(part.p(), kNaN);  // not measured
+  s.singular_steps = arm_->controller().singular_steps();
   res.clock = clock == ClockMode::real ? "real" : "simulated";
-  res.delta = sc.delta;
-  res.brake_times_s = m.brake_times;
   res.brake_engaged_s = hw_->brake_engaged_at();
-  res.duration_s = m.last_t;
-  const bool settled = !m.ever_unsettled || m.last_unsettled < m.last_t;
-  res.settle_time_s = !m.ever_unsettled ? 0.0
-                      : settled        ? m.last_unsettled + 1.0 / cfg_.arm.rate_hz
-                                       : std::numeric_limits<double>::quiet_NaN();
-  res.final_error_deg = m.final_error * kRadToDeg;
   const hw::VirtualArmState truth = hw_->state();
   const Eigen::VectorXd& ref = arm_->controller().reference();
   res.true_final_error_deg.resize(part.n);
-  for (int i = 0; i < part.n; ++i) res.true_final_error_deg[i] = (ref[i] - truth.q[i]) * kRadToDeg;
-  res.max_abs_torque.resize(part.r());
+  for (int i = 0; i < part.n; ++i)
+    res.true_final_error_deg[i] = (ref[i] - truth.q[i]) * io::kDegPerRad;
   res.final_torque.resize(part.r());
   bool zero = true, braked = true;
   for (int k = 0; k < part.r(); ++k) {
-    res.max_abs_torque[k] = actuator_->max_abs_torque()[k];
     res.final_torque[k] = truth.tau[k];
     zero = zero && truth.tau[k] == 0.0;
   }
@@ -137,9 +135,8 @@ ExperimentResult UarmRig::run(ClockMode clock) {
   res.fault = gate.fault();
   res.fault_detail = describe_fault(res.fault, gate.detail(), exec_, names_);
   res.safe_at_s = gate.at();
-  bool all_braked = true;
-  for (double b : m.brake_times) all_braked = all_braked && !std::isnan(b);
-  res.converged = res.fault == Fault::shutdown && settled && all_braked && m.cycles > 0;
+  s.converged = res.fault == Fault::shutdown && m.run.settled(m.last_t) && m.run.all_braked() &&
+                m.cycles > 0;
   res.timing = exec_.timing();
   res.log_rows = logger_->rows();
   res.log_dropped = ring_.dropped();
@@ -154,52 +151,44 @@ ExperimentResult run_experiment(const ExperimentConfig& cfg, const ExperimentOpt
   return rig.run(opt.clock);
 }
 
-void write_experiment_summary_json(std::ostream& out, const ExperimentResult& r) {
-  using json::number;
+io::Json to_json(const ExperimentResult& r) {
+  io::Json j = sim::to_json(r.summary);
   auto list = [](const std::vector<double>& v) {
-    std::string s = "[";
-    for (std::size_t k = 0; k < v.size(); ++k) s += (k ? "," : "") + number(v[k]);
-    return s + "]";
+    io::Json a = io::Json::array();
+    for (double x : v) a.push_back(io::number(x));
+    return a;
   };
-  std::string timing = "{";
-  for (std::size_t i = 0; i < r.timing.size(); ++i) {
-    const TaskTiming& t = r.timing[i];
-    timing += fmt::format(
-        "{}\n    {}: {{\"period_s\": {}, \"priority\": {}, \"sched_fifo\": {}, \"cycles\": {}, "
-        "\"overruns\": {}, \"missed\": {}, \"jitter_p50_us\": {}, \"jitter_p99_us\": {}, "
-        "\"jitter_max_us\": {}}}",
-        i ? "," : "", json::string(t.name), number(t.period_s), t.priority,
-        t.fifo ? "true" : "false", t.cycles, t.overruns, t.missed, number(t.jitter_p50_us),
-        number(t.jitter_p99_us), number(t.jitter_max_us));
-  }
-  timing += "\n  }";
+  j["hardware"] = r.hardware;
+  j["clock"] = r.clock;
+  j["brake_engaged_s"] = list(r.brake_engaged_s);
+  j["true_final_error_deg"] = io::vector(r.true_final_error_deg);
   const bool fault = r.fault != Fault::shutdown && r.fault != Fault::none;
-  out << "{\n"
-      << "  \"scenario\": " << json::string(r.scenario) << ",\n"
-      << "  \"controller\": " << json::string(r.controller) << ",\n"
-      << "  \"backend\": " << json::string(r.backend) << ",\n"
-      << "  \"hardware\": " << json::string(r.hardware) << ",\n"
-      << "  \"clock\": " << json::string(r.clock) << ",\n"
-      << "  \"delta\": " << number(r.delta) << ",\n"
-      << "  \"converged\": " << (r.converged ? "true" : "false") << ",\n"
-      << "  \"brake_times_s\": " << list(r.brake_times_s) << ",\n"
-      << "  \"brake_engaged_s\": " << list(r.brake_engaged_s) << ",\n"
-      << "  \"settle_time_s\": " << number(r.settle_time_s) << ",\n"
-      << "  \"final_error_deg\": " << json::vector(r.final_error_deg) << ",\n"
-      << "  \"true_final_error_deg\": " << json::vector(r.true_final_error_deg) << ",\n"
-      << "  \"max_abs_torque\": " << json::vector(r.max_abs_torque) << ",\n"
-      << "  \"duration_s\": " << number(r.duration_s) << ",\n"
-      << "  \"safety\": {\"tripped\": " << (fault ? "true" : "false")
-      << ", \"fault\": " << json::string(fault_name(r.fault))
-      << ", \"detail\": " << json::string(r.fault_detail) << ", \"at_s\": " << number(r.safe_at_s)
-      << ", \"safe_state\": " << (r.safe_state ? "true" : "false")
-      << ", \"final_torque\": " << json::vector(r.final_torque)
-      << ", \"final_brakes\": " << list(r.final_brakes) << "},\n"
-      << "  \"mlockall\": " << (r.mlockall ? "true" : "false") << ",\n"
-      << "  \"log_rows\": " << r.log_rows << ",\n"
-      << "  \"log_dropped\": " << r.log_dropped << ",\n"
-      << "  \"timing\": " << timing << "\n"
-      << "}\n";
+  io::Json& safety = j["safety"];
+  safety["tripped"] = fault;
+  safety["fault"] = fault_name(r.fault);
+  safety["detail"] = r.fault_detail;
+  safety["at_s"] = io::number(r.safe_at_s);
+  safety["safe_state"] = r.safe_state;
+  safety["final_torque"] = io::vector(r.final_torque);
+  safety["final_brakes"] = list(r.final_brakes);
+  j["mlockall"] = r.mlockall;
+  j["log_rows"] = r.log_rows;
+  j["log_dropped"] = r.log_dropped;
+  io::Json& timing = j["timing"];
+  timing = io::Json::object();
+  for (const TaskTiming& t : r.timing) {
+    io::Json& e = timing[t.name];
+    e["period_s"] = io::number(t.period_s);
+    e["priority"] = t.priority;
+    e["sched_fifo"] = t.fifo;
+    e["cycles"] = t.cycles;
+    e["overruns"] = t.overruns;
+    e["missed"] = t.missed;
+    e["jitter_p50_us"] = io::number(t.jitter_p50_us);
+    e["jitter_p99_us"] = io::number(t.jitter_p99_us);
+    e["jitter_max_us"] = io::number(t.jitter_max_us);
+  }
+  return j;
 }
 
 }  // namespace underact::rt

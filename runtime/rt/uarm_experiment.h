@@ -15,13 +15,12 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdio>
-#include <ostream>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include <memory>
-
 #include "runtime/hw/virtual_uarm.h"
+#include "runtime/io/json.h"
 #include "runtime/rt/actuator_module.h"
 #include "runtime/rt/arm_module.h"
 #include "runtime/rt/encoder_module.h"
@@ -29,23 +28,22 @@
 #include "runtime/rt/experiment_config.h"
 #include "runtime/rt/log_ring.h"
 #include "runtime/rt/logger_module.h"
+#include "runtime/rt/plant_module.h"
 #include "runtime/rt/safety_gate.h"
 #include "runtime/rt/state_table.h"
 #include "runtime/rt/watchdog_module.h"
+#include "runtime/sim/run_metrics.h"
 
 namespace underact::rt {
 
 struct ExperimentResult {
-  std::string scenario, controller, backend, hardware = "virtual", clock;
-  double delta = 1.0;
-  bool converged = false;
-  std::vector<double> brake_times_s;       ///< commanded (arm module), per passive joint
+  /// What the simulator reports too (sim/run_metrics.h): brake times as commanded by the arm
+  /// module, settling, the final error as measured by the encoders, the peak torques as sent to
+  /// the amplifiers, the controlled phase's length.
+  sim::RunSummary summary;
+  std::string hardware = "virtual", clock;
   std::vector<double> brake_engaged_s;     ///< when the virtual brake actually held
-  double settle_time_s = 0.0;
-  Eigen::VectorXd final_error_deg;         ///< q^d - q as measured (encoders) at the end
   Eigen::VectorXd true_final_error_deg;    ///< q^d - q of the virtual arm's true state
-  Eigen::VectorXd max_abs_torque;          ///< N·m as sent to the amplifiers (r)
-  double duration_s = 0.0;                 ///< the controlled phase
   Fault fault = Fault::none;               ///< why the safe state was latched
   std::string fault_detail;
   double safe_at_s = 0.0;
@@ -90,6 +88,7 @@ class UarmRig {
   double duration_;
   std::vector<std::string> names_;
   std::unique_ptr<hw::VirtualUarm> hw_;
+  std::unique_ptr<PlantModule> plant_;
   StateTable table_;
   std::unique_ptr<SafetyGate> gate_;
   LogRing ring_;
@@ -106,7 +105,7 @@ class UarmRig {
 ExperimentResult run_experiment(const ExperimentConfig& config, const ExperimentOptions& options,
                                 std::FILE* log);
 
-/// summary.json of a run.
-void write_experiment_summary_json(std::ostream& out, const ExperimentResult& r);
+/// summary.json of a run: the simulator's keys (sim::to_json), then the real-time ones.
+io::Json to_json(const ExperimentResult& r);
 
 }  // namespace underact::rt

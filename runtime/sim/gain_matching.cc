@@ -8,16 +8,16 @@
 namespace underact::sim {
 
 GainMatch match_peak_torque(const Scenario& pid, double target, double rel_tol) {
-  if (!is_pid(pid.controller)) throw std::invalid_argument("match_peak_torque: not a PID scenario");
+  if (!pid.controller.pid_law()) throw std::invalid_argument("match_peak_torque: not a PID scenario");
   GainMatch m;
   auto peak = [&](double lambda) {
-    Simulation sim(pid, lambda);
+    Simulation sim(pid, PidTuning{lambda});
     sim.run();
     ++m.runs;
     return sim.summary().peak_torque();
   };
   auto done = [&](double f) { return std::abs(f - target) <= rel_tol * target; };
-  double lo = pid.gain_scale, hi = pid.gain_scale;
+  double lo = pid.controller.gain_scale, hi = pid.controller.gain_scale;
   double f_lo = peak(lo), f_hi = f_lo;
   // Bracket: peak(lo) <= target <= peak(hi).
   for (int k = 0; k < 40 && f_hi < target; ++k) {

@@ -6,75 +6,26 @@
 #include <filesystem>
 #include <limits>
 
+#include "runtime/sim/yaml_values.h"
 #include "spec/yaml_node.h"
 
 namespace underact::sim {
 
-const char* controller_name(ControllerType t) {
-  switch (t) {
-    case ControllerType::joint_vsc: return "joint_vsc";
-    case ControllerType::joint_pid: return "joint_pid";
-    case ControllerType::cartesian_vsc: return "cartesian_vsc";
-    case ControllerType::cartesian_pid: return "cartesian_pid";
-  }
-  return "?";
-}
-
 namespace {
 
-using spec::Node;
-constexpr double kDeg = M_PI / 180.0;
+using io::kRadPerDeg;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double positive(const Node& n) { return n.as_positive(); }
-double non_negative(const Node& n) { return n.as_non_negative(); }
-
-int positive_int(const Node& n) {
-  const double v = n.as_double();
-  if (!(v >= 1.0) || v != std::floor(v) || v > 1e9)
-    n.fail(fmt::format("must be a positive integer, got {}", n.describe()));
-  return static_cast<int>(v);
-}
-
-/// `size` numbers, times `scale`.
-Eigen::VectorXd read_vector(const Node& n, int size, double scale = 1.0) {
-  n.expect_sequence(size);
-  Eigen::VectorXd v(size);
-  for (int i = 0; i < size; ++i) v[i] = scale * n.at(i).as_double();
-  return v;
-}
-
-/// A scalar (the same value for all), or `size` values.
-Eigen::VectorXd read_scalar_or_vector(const Node& n, int size, double (*check)(const Node&)) {
-  if (n.is_scalar()) return Eigen::VectorXd::Constant(size, check(n));
-  n.expect_sequence(size);
-  Eigen::VectorXd v(size);
-  for (int i = 0; i < size; ++i) v[i] = check(n.at(i));
-  return v;
-}
-
-/// An r x r gain: a scalar g (g I), a list of r numbers (diagonal) or r lists of r (full).
-Eigen::MatrixXd read_gain(const Node& n, int r) {
-  if (n.is_scalar()) return n.as_double() * Eigen::MatrixXd::Identity(r, r);
-  n.expect_sequence(r);
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(r, r);
-  if (r > 0 && n.at(0).is_sequence()) {
-    for (int i = 0; i < r; ++i) m.row(i) = read_vector(n.at(i), r).transpose();
-  } else {
-    for (int i = 0; i < r; ++i) m(i, i) = n.at(i).as_double();
-  }
-  return m;
-}
 
 control::VscGains read_vsc_gains(const Node& n, int r) {
   n.expect_map({"gamma", "P", "eps"}, {});
-  return {read_gain(n["gamma"], r), read_gain(n["P"], r),
+  return {read_gain(n["gamma"], r, any_number), read_gain(n["P"], r, any_number),
           read_scalar_or_vector(n["eps"], r, positive)};
 }
 
 control::PidGains read_pid_gains(const Node& n, int r) {
   n.expect_map({"kp", "kd", "ki"}, {});
-  return {read_gain(n["kp"], r), read_gain(n["kd"], r), read_gain(n["ki"], r)};
+  return {read_gain(n["kp"], r, any_number), read_gain(n["kd"], r, any_number),
+          read_gain(n["ki"], r, any_number)};
 }
 
 /// One reference; `scale` converts the coordinate's YAML unit to SI (degrees to rad, or 1).
@@ -90,7 +41,7 @@ control::Reference read_reference(const Node& n, double scale) {
     const bool anchored = !s.has("offset");
     return Reference::sine(anchored ? 0.0 : scale * s["offset"].as_double(),
                            scale * s["amplitude"].as_double(), positive(s["period_s"]),
-                           s.has("phase_deg") ? kDeg * s["phase_deg"].as_double() : 0.0,
+                           s.has("phase_deg") ? kRadPerDeg * s["phase_deg"].as_double() : 0.0,
                            anchored);
   }
   if (n.has("step")) {
@@ -113,7 +64,7 @@ control::Reference read_reference(const Node& n, double scale) {
                                s.has("duration_s") ? positive(s["duration_s"]) : kInf);
 }
 
-JointFriction read_friction(const Node& n) {
+JointFriction read_joint_friction(const Node& n) {
   n.expect_map({}, {"viscous", "coulomb", "static", "stribeck_rad_s"});
   JointFriction f;
   if (n.has("viscous")) f.viscous = non_negative(n["viscous"]);
@@ -126,25 +77,6 @@ JointFriction read_friction(const Node& n) {
   }
   if (n.has("stribeck_rad_s")) f.stribeck = positive(n["stribeck_rad_s"]);
   return f;
-}
-
-std::string resolve(const std::string& scenario_file, const std::string& relative) {
-  namespace fs = std::filesystem;
-  const fs::path p(relative);
-  if (p.is_absolute()) return p.string();
-  return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
-}
-
-/// The text of the file that `n` names relative to its own file; path receives the full path.
-std::string read_named_file(const Node& n, const char* what, std::string& path) {
-  const std::string rel = n.as_string();
-  if (rel.empty()) n.fail(fmt::format("must name a {} file", what));
-  path = resolve(n.file(), rel);
-  try {
-    return spec::read_text_file(path);
-  } catch (const spec::SpecError&) {
-    n.fail(fmt::format("cannot read the {} '{}' ({})", what, rel, path));
-  }
 }
 
 spec::RobotSpec load_robot(const Node& n) {
@@ -161,21 +93,8 @@ std::shared_ptr<const Scenario> load_matched(const Node& n) {
   return std::make_shared<const Scenario>(read_scenario(spec::parse_yaml(text, path), false));
 }
 
-Scenario read_scenario(const Node& root, bool allow_match) {
-  root.expect_map({"robot", "duration_s", "initial_deg", "controller"},
-                  {"name", "gravity", "delta", "control_period_s", "substeps", "log_every",
-                   "initial_velocity_deg_s", "friction", "friction_smoothing_rad_s",
-                   "torque_limit", "disturbance", "tolerance"});
-  Scenario sc;
-  sc.file = root.file();
-  sc.name = root.has("name") ? root["name"].as_string()
-                             : std::filesystem::path(sc.file).stem().string();
-  sc.robot = load_robot(root["robot"]);
-  const int n = sc.robot.dof(), r = sc.robot.actuated_count();
-  sc.params = Params::from_spec(sc.robot);
-  if (root.has("gravity")) sc.params.gravity = read_vector(root["gravity"], 2);
-  sc.plant_gravity = sc.params.gravity;
-  if (root.has("delta")) sc.delta = positive(root["delta"]);
+/// duration_s, control_period_s, substeps, log_every: the run's length and its work.
+void read_timing(const Node& root, Scenario& sc) {
   sc.duration = positive(root["duration_s"]);
   if (root.has("control_period_s")) sc.period = positive(root["control_period_s"]);
   if (sc.duration < sc.period)
@@ -190,138 +109,195 @@ Scenario read_scenario(const Node& root, bool allow_match) {
     root["duration_s"].fail(fmt::format(
         "would log more than 2e7 trajectory rows, got {}; raise log_every",
         root["duration_s"].describe()));
-  sc.q0 = read_vector(root["initial_deg"], n, kDeg);
-  sc.qd0 = root.has("initial_velocity_deg_s") ? read_vector(root["initial_velocity_deg_s"], n, kDeg)
-                                              : Eigen::VectorXd::Zero(n);
+}
 
-  // Friction: the spec's per joint, unless the scenario gives one map (all joints) or n maps.
+/// friction, friction_smoothing_rad_s: the spec's per joint, unless the scenario gives one map
+/// (all joints) or n maps.
+void read_friction(const Node& root, Scenario& sc) {
+  const int n = sc.robot.dof();
   for (const auto& j : sc.robot.joints)
     sc.friction.joints.push_back({j.friction.viscous, j.friction.coulomb, 0.0, 0.01});
   if (root.has("friction")) {
     const Node f = root["friction"];
     if (f.is_sequence()) {
       f.expect_sequence(n);
-      for (int i = 0; i < n; ++i) sc.friction.joints[i] = read_friction(f.at(i));
+      for (int i = 0; i < n; ++i) sc.friction.joints[i] = read_joint_friction(f.at(i));
     } else {
-      const JointFriction all = read_friction(f);
+      const JointFriction all = read_joint_friction(f);
       for (auto& j : sc.friction.joints) j = all;
     }
   }
   if (root.has("friction_smoothing_rad_s"))
     sc.friction.smoothing = positive(root["friction_smoothing_rad_s"]);
+}
 
+/// torque_limit: the spec's per actuated joint unless the scenario gives one.
+void read_torque_limit(const Node& root, Scenario& sc) {
+  const int r = sc.robot.actuated_count();
   sc.torque_limit = Eigen::VectorXd::Constant(r, kInf);
-  {
-    const std::vector<int> act = sc.robot.actuated_joints();
-    for (int k = 0; k < r; ++k)
-      if (sc.robot.joints[act[k]].torque_limit) sc.torque_limit[k] = *sc.robot.joints[act[k]].torque_limit;
-  }
+  const std::vector<int> act = sc.robot.actuated_joints();
+  for (int k = 0; k < r; ++k)
+    if (sc.robot.joints[act[k]].torque_limit) sc.torque_limit[k] = *sc.robot.joints[act[k]].torque_limit;
   if (root.has("torque_limit")) sc.torque_limit = read_scalar_or_vector(root["torque_limit"], r, positive);
+}
 
+/// disturbance: {torque, sine, tilt}.
+void read_disturbance(const Node& root, Scenario& sc) {
+  const int n = sc.robot.dof();
   sc.disturbance = Disturbance::none(n);
-  if (root.has("disturbance")) {
-    const Node d = root["disturbance"];
-    d.expect_map({}, {"torque", "sine", "tilt"});
-    if (d.has("torque")) sc.disturbance.constant = read_vector(d["torque"], n);
-    if (d.has("sine")) {
-      const Node s = d["sine"];
-      s.expect_map({"amplitude", "period_s"}, {"phase_deg"});
-      sc.disturbance.sine_amplitude = read_vector(s["amplitude"], n);
-      sc.disturbance.sine_period = positive(s["period_s"]);
-      if (s.has("phase_deg")) sc.disturbance.sine_phase = kDeg * s["phase_deg"].as_double();
-    }
-    if (d.has("tilt")) {
-      const Node t = d["tilt"];
-      t.expect_map({"angle_deg", "direction_deg"}, {});
-      const Node a = t["angle_deg"];
-      const double angle = a.as_double();
-      if (std::abs(angle) > 90.0) a.fail(fmt::format("must be within ±90, got {}", a.describe()));
-      sc.plant_gravity = tilted_gravity(sc.params.gravity, kDeg * angle,
-                                        kDeg * t["direction_deg"].as_double());
-    }
+  if (!root.has("disturbance")) return;
+  const Node d = root["disturbance"];
+  d.expect_map({}, {"torque", "sine", "tilt"});
+  if (d.has("torque")) sc.disturbance.constant = read_vector(d["torque"], n);
+  if (d.has("sine")) {
+    const Node s = d["sine"];
+    s.expect_map({"amplitude", "period_s"}, {"phase_deg"});
+    sc.disturbance.sine_amplitude = read_vector(s["amplitude"], n);
+    sc.disturbance.sine_period = positive(s["period_s"]);
+    if (s.has("phase_deg")) sc.disturbance.sine_phase = kRadPerDeg * s["phase_deg"].as_double();
   }
-
-  if (root.has("tolerance")) {
-    const Node t = root["tolerance"];
-    t.expect_map({}, {"angle_deg", "task_m"});
-    if (t.has("angle_deg")) sc.angle_tolerance = kDeg * positive(t["angle_deg"]);
-    if (t.has("task_m")) sc.task_tolerance = positive(t["task_m"]);
+  if (d.has("tilt")) {
+    const Node t = d["tilt"];
+    t.expect_map({"angle_deg", "direction_deg"}, {});
+    const Node a = t["angle_deg"];
+    const double angle = a.as_double();
+    if (std::abs(angle) > 90.0) a.fail(fmt::format("must be within ±90, got {}", a.describe()));
+    sc.plant_gravity = tilted_gravity(sc.params.gravity, kRadPerDeg * angle,
+                                      kRadPerDeg * t["direction_deg"].as_double());
   }
+}
 
-  // The controller.
-  const Node c = root["controller"];
+/// tolerance: {angle_deg, task_m}.
+void read_tolerance(const Node& root, Scenario& sc) {
+  if (!root.has("tolerance")) return;
+  const Node t = root["tolerance"];
+  t.expect_map({}, {"angle_deg", "task_m"});
+  if (t.has("angle_deg")) sc.angle_tolerance = kRadPerDeg * positive(t["angle_deg"]);
+  if (t.has("task_m")) sc.task_tolerance = positive(t["task_m"]);
+}
+
+ControllerType read_controller_type(const Node& c, const Scenario& sc) {
   if (!c.is_map()) c.fail(fmt::format("expected a map, got {}", c.describe()));
   if (!c.has("type")) c.fail("missing key 'type'");
   const Node type = c["type"];
   const std::string ts = type.as_string();
-  if (ts == "joint_vsc") sc.controller = ControllerType::joint_vsc;
-  else if (ts == "joint_pid") sc.controller = ControllerType::joint_pid;
-  else if (ts == "cartesian_vsc") sc.controller = ControllerType::cartesian_vsc;
-  else if (ts == "cartesian_pid") sc.controller = ControllerType::cartesian_pid;
+  ControllerType t;
+  if (ts == "joint_vsc") t = ControllerType::joint_vsc;
+  else if (ts == "joint_pid") t = ControllerType::joint_pid;
+  else if (ts == "cartesian_vsc") t = ControllerType::cartesian_vsc;
+  else if (ts == "cartesian_pid") t = ControllerType::cartesian_pid;
   else
     type.fail(fmt::format(
         "unknown controller '{}' (one of: joint_vsc, joint_pid, cartesian_vsc, cartesian_pid)", ts));
-  const bool pid = is_pid(sc.controller), cart = is_cartesian(sc.controller);
-  if (cart && !sc.robot.has_cartesian())
-    type.fail(fmt::format("robot '{}' has no Cartesian law (n = {} > 3)", sc.robot.name, n));
+  if (is_cartesian(t) && !sc.robot.has_cartesian())
+    type.fail(fmt::format("robot '{}' has no Cartesian law (n = {} > 3)", sc.robot.name,
+                          sc.robot.dof()));
+  return t;
+}
 
-  if (cart) {
-    c.expect_map({"type", "reference", "gains"},
-                 pid ? std::initializer_list<std::string_view>{"gain_scale", "match_peak_torque"}
-                     : std::initializer_list<std::string_view>{});
-    const Node refs = c["reference"];
-    refs.expect_sequence(r);
-    for (int k = 0; k < r; ++k)  // x and y in metres, phi in degrees
-      sc.references.push_back(
-          read_reference(refs.at(k), sc.robot.cartesian[k] == spec::kTaskPhi ? kDeg : 1.0));
-    if (pid) sc.pid = read_pid_gains(c["gains"], r);
-    else sc.vsc = read_vsc_gains(c["gains"], r);
+/// controller: {type: cartesian_*, reference, gains, ...}.
+void read_cartesian_controller(const Node& c, Scenario& sc) {
+  const int r = sc.robot.actuated_count();
+  control::ControllerSpec& cs = sc.controller;
+  c.expect_map({"type", "reference", "gains"},
+               cs.pid_law() ? std::initializer_list<std::string_view>{"gain_scale", "match_peak_torque"}
+                            : std::initializer_list<std::string_view>{});
+  const Node refs = c["reference"];
+  refs.expect_sequence(r);
+  for (int k = 0; k < r; ++k)  // x and y in metres, phi in degrees
+    cs.references.push_back(
+        read_reference(refs.at(k), sc.robot.cartesian[k] == spec::kTaskPhi ? kRadPerDeg : 1.0));
+  if (cs.pid_law()) cs.pid = read_pid_gains(c["gains"], r);
+  else cs.vsc = read_vsc_gains(c["gains"], r);
+}
+
+/// controller: {type: joint_*, controlled, braked, setpoint_deg | reference, brake, ...}.
+void read_joint_controller(const Node& c, Scenario& sc) {
+  const int n = sc.robot.dof(), r = sc.robot.actuated_count();
+  control::ControllerSpec& cs = sc.controller;
+  c.expect_map({"type", "controlled", "braked"},
+               cs.pid_law() ? std::initializer_list<std::string_view>{"setpoint_deg", "reference", "brake",
+                                                                      "wrap_after_brake", "gain_scale",
+                                                                      "match_peak_torque"}
+                            : std::initializer_list<std::string_view>{"setpoint_deg", "reference", "brake",
+                                                                      "wrap_after_brake"});
+  if (c.has("setpoint_deg") == c.has("reference"))
+    c.fail("give exactly one of 'setpoint_deg' and 'reference'");
+  if (c.has("setpoint_deg")) {
+    const Eigen::VectorXd qd = read_vector(c["setpoint_deg"], n, kRadPerDeg);
+    for (int i = 0; i < n; ++i) cs.references.push_back(control::Reference::constant(qd[i]));
   } else {
-    c.expect_map({"type", "controlled", "braked"},
-                 pid ? std::initializer_list<std::string_view>{"setpoint_deg", "reference", "brake",
-                                                               "wrap_after_brake", "gain_scale",
-                                                               "match_peak_torque"}
-                     : std::initializer_list<std::string_view>{"setpoint_deg", "reference", "brake",
-                                                               "wrap_after_brake"});
-    if (c.has("setpoint_deg") == c.has("reference"))
-      c.fail("give exactly one of 'setpoint_deg' and 'reference'");
-    if (c.has("setpoint_deg")) {
-      const Eigen::VectorXd qd = read_vector(c["setpoint_deg"], n, kDeg);
-      for (int i = 0; i < n; ++i) sc.references.push_back(control::Reference::constant(qd[i]));
-    } else {
-      const Node refs = c["reference"];
-      refs.expect_sequence(n);
-      for (int i = 0; i < n; ++i) sc.references.push_back(read_reference(refs.at(i), kDeg));
-    }
-    if (pid) {
-      sc.pid = read_pid_gains(c["controlled"], r);
-      sc.pid_braked = read_pid_gains(c["braked"], r);
-    } else {
-      sc.vsc = read_vsc_gains(c["controlled"], r);
-      sc.vsc_braked = read_vsc_gains(c["braked"], r);
-    }
-    if (c.has("wrap_after_brake")) sc.wrap_after_brake = c["wrap_after_brake"].as_bool();
-    if (c.has("brake")) {
-      const Node b = c["brake"];
-      b.expect_map({}, {"position_rad", "velocity_rad_s"});
-      if (b.has("position_rad")) sc.brake.position = positive(b["position_rad"]);
-      if (b.has("velocity_rad_s")) sc.brake.velocity = positive(b["velocity_rad_s"]);
-    }
+    const Node refs = c["reference"];
+    refs.expect_sequence(n);
+    for (int i = 0; i < n; ++i) cs.references.push_back(read_reference(refs.at(i), kRadPerDeg));
   }
-  if (pid && c.has("gain_scale")) sc.gain_scale = positive(c["gain_scale"]);
-  if (pid && c.has("match_peak_torque")) {
-    const Node m = c["match_peak_torque"];
-    if (!allow_match)
-      m.fail_at_key("a scenario named by match_peak_torque cannot itself match another");
-    sc.match_peak_torque = load_matched(m);
-    const Scenario& other = *sc.match_peak_torque;
-    if (is_pid(other.controller) || is_cartesian(other.controller) != cart)
-      m.fail(fmt::format("must name a {} VSC scenario, '{}' is {}", cart ? "Cartesian" : "joint-space",
-                         m.as_string(), controller_name(other.controller)));
-    if (other.robot.actuated_count() != r)
-      m.fail(fmt::format("names a scenario for a robot with r = {}, this one has r = {}",
-                         other.robot.actuated_count(), r));
+  if (cs.pid_law()) {
+    cs.pid = read_pid_gains(c["controlled"], r);
+    cs.pid_braked = read_pid_gains(c["braked"], r);
+  } else {
+    cs.vsc = read_vsc_gains(c["controlled"], r);
+    cs.vsc_braked = read_vsc_gains(c["braked"], r);
   }
+  if (c.has("wrap_after_brake")) cs.wrap_after_brake = c["wrap_after_brake"].as_bool();
+  if (c.has("brake")) {
+    const Node b = c["brake"];
+    b.expect_map({}, {"position_rad", "velocity_rad_s"});
+    if (b.has("position_rad")) cs.brake.position = positive(b["position_rad"]);
+    if (b.has("velocity_rad_s")) cs.brake.velocity = positive(b["velocity_rad_s"]);
+  }
+}
+
+/// A PID's gain_scale and match_peak_torque.
+void read_pid_tuning(const Node& c, Scenario& sc, bool allow_match) {
+  control::ControllerSpec& cs = sc.controller;
+  if (!cs.pid_law()) return;
+  if (c.has("gain_scale")) cs.gain_scale = positive(c["gain_scale"]);
+  if (!c.has("match_peak_torque")) return;
+  const Node m = c["match_peak_torque"];
+  if (!allow_match)
+    m.fail_at_key("a scenario named by match_peak_torque cannot itself match another");
+  sc.match_peak_torque = load_matched(m);
+  const Scenario& other = *sc.match_peak_torque;
+  const int r = sc.robot.actuated_count();
+  if (other.controller.pid_law() || other.controller.cartesian() != cs.cartesian())
+    m.fail(fmt::format("must name a {} VSC scenario, '{}' is {}",
+                       cs.cartesian() ? "Cartesian" : "joint-space", m.as_string(),
+                       controller_name(other.controller.type)));
+  if (other.robot.actuated_count() != r)
+    m.fail(fmt::format("names a scenario for a robot with r = {}, this one has r = {}",
+                       other.robot.actuated_count(), r));
+}
+
+Scenario read_scenario(const Node& root, bool allow_match) {
+  root.expect_map({"robot", "duration_s", "initial_deg", "controller"},
+                  {"name", "gravity", "delta", "control_period_s", "substeps", "log_every",
+                   "initial_velocity_deg_s", "friction", "friction_smoothing_rad_s",
+                   "torque_limit", "disturbance", "tolerance"});
+  Scenario sc;
+  sc.file = root.file();
+  sc.name = root.has("name") ? root["name"].as_string()
+                             : std::filesystem::path(sc.file).stem().string();
+  sc.robot = load_robot(root["robot"]);
+  const int n = sc.robot.dof();
+  sc.params = Params::from_spec(sc.robot);
+  if (root.has("gravity")) sc.params.gravity = read_vector(root["gravity"], 2);
+  sc.plant_gravity = sc.params.gravity;
+  if (root.has("delta")) sc.delta = positive(root["delta"]);
+  read_timing(root, sc);
+  sc.q0 = read_vector(root["initial_deg"], n, kRadPerDeg);
+  sc.qd0 = root.has("initial_velocity_deg_s")
+               ? read_vector(root["initial_velocity_deg_s"], n, kRadPerDeg)
+               : Eigen::VectorXd::Zero(n);
+  read_friction(root, sc);
+  read_torque_limit(root, sc);
+  read_disturbance(root, sc);
+  read_tolerance(root, sc);
+
+  const Node c = root["controller"];
+  sc.controller.type = read_controller_type(c, sc);
+  if (sc.controller.cartesian()) read_cartesian_controller(c, sc);
+  else read_joint_controller(c, sc);
+  read_pid_tuning(c, sc, allow_match);
   return sc;
 }
 

@@ -9,10 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/control/braking_sequence.h"
-#include "runtime/control/pid.h"
-#include "runtime/control/references.h"
-#include "runtime/control/vsc.h"
+#include "runtime/control/controller_factory.h"
+#include "runtime/io/units.h"
 #include "runtime/model/params.h"
 #include "runtime/sim/disturbance.h"
 #include "runtime/sim/friction.h"
@@ -20,14 +18,10 @@
 
 namespace underact::sim {
 
-enum class ControllerType { joint_vsc, joint_pid, cartesian_vsc, cartesian_pid };
-const char* controller_name(ControllerType t);
-inline bool is_cartesian(ControllerType t) {
-  return t == ControllerType::cartesian_vsc || t == ControllerType::cartesian_pid;
-}
-inline bool is_pid(ControllerType t) {
-  return t == ControllerType::joint_pid || t == ControllerType::cartesian_pid;
-}
+using control::ControllerType;
+using control::controller_name;
+using control::is_cartesian;
+using control::is_pid;
 
 struct Scenario {
   std::string file;  ///< where it was loaded from
@@ -45,18 +39,13 @@ struct Scenario {
   Eigen::VectorXd torque_limit;  ///< N·m (dim r), +inf = none
   Disturbance disturbance;
 
-  ControllerType controller = ControllerType::joint_vsc;
-  /// q^d of the n joints (joint space), or x_a^d of the r active task coordinates (Cartesian).
-  std::vector<control::Reference> references;
-  control::VscGains vsc, vsc_braked;  ///< VSC: on q_c / x_a, and on q_a once braked
-  control::PidGains pid, pid_braked;  ///< PID: likewise, before the gain scale
-  control::BrakeThresholds brake;
-  bool wrap_after_brake = false;  ///< joint space: wrap the active errors once (21) takes over
-  double gain_scale = 1.0;  ///< PID: lambda of PidGains::scaled
+  /// The controller: its type, references (q^d of the n joints, or x_a^d of the r active task
+  /// coordinates) and gains.
+  control::ControllerSpec controller;
   /// PID: the VSC scenario whose peak torque the gain scale is searched to match (or null).
   std::shared_ptr<const Scenario> match_peak_torque;
 
-  double angle_tolerance = 0.1 * M_PI / 180.0;  ///< rad: joint errors counted as settled
+  double angle_tolerance = 0.1 * io::kRadPerDeg;  ///< rad: joint errors counted as settled
   double task_tolerance = 0.001;                ///< m: task errors counted as settled
 };
 

@@ -6,7 +6,7 @@
 //   const auto sc = underact::sim::load_scenario("scenarios/J1.yaml");
 //   underact::sim::Simulation sim(sc);
 //   sim.run();                       // or: sim.reset(); while (!sim.done()) sim.step(); sim.finish();
-//   const underact::sim::RunSummary s = sim.summary();
+//   const underact::sim::RunSummary s = sim.summary();   // run_metrics.h
 #pragma once
 
 #include <Eigen/Core>
@@ -18,28 +18,15 @@
 
 #include "runtime/control/controller.h"
 #include "runtime/sim/plant.h"
+#include "runtime/sim/run_metrics.h"
 #include "runtime/sim/scenario.h"
 
 namespace underact::sim {
 
-/// The numbers of summary.json (design §5). NaN stands for null.
-struct RunSummary {
-  std::string scenario, controller, backend;
-  double delta = 1.0;
-  bool converged = false;
-  std::vector<double> brake_times_s;  ///< one per passive joint, NaN if never braked
-  double settle_time_s = std::numeric_limits<double>::quiet_NaN();
-  Eigen::VectorXd final_error_deg;    ///< q^d - q at the end (dim n); joint space only
-  Eigen::VectorXd final_task_error_m; ///< x_a^d - x_a at the end (dim r); Cartesian only
-  Eigen::VectorXd max_abs_torque;     ///< N·m per actuated joint (dim r), as applied
-  double max_task_error_m = std::numeric_limits<double>::quiet_NaN();  ///< Cartesian only
-  double duration_s = 0.0;
-  double gain_scale = std::numeric_limits<double>::quiet_NaN();  ///< PID only
-  double matched_peak_torque = std::numeric_limits<double>::quiet_NaN();  ///< PID matched only
-  long singular_steps = 0;
-  Eigen::VectorXd max_abs_holding_torque;  ///< N·m per passive joint (dim p)
-
-  double peak_torque() const { return max_abs_torque.size() ? max_abs_torque.maxCoeff() : 0.0; }
+/// How a PID run's gain scale was chosen (gain_matching.h): NaN where the scenario's applies.
+struct PidTuning {
+  double gain_scale = std::numeric_limits<double>::quiet_NaN();  ///< lambda (NaN: the scenario's)
+  double matched_peak_torque = std::numeric_limits<double>::quiet_NaN();  ///< N·m it was matched to
 };
 
 /// The trajectory: preallocated rows (t, q, qdot, tau, s, brakes, holding torques, tip,
@@ -55,9 +42,9 @@ struct TrajectoryLog {
 class Simulation {
  public:
   /// Builds the plant (true parameters, tilt, friction, limits) and the controller (parameters
-  /// delta x the truth) of `scenario`; a PID uses `gain_scale` if given, else the scenario's.
-  explicit Simulation(const Scenario& scenario,
-                      double gain_scale = std::numeric_limits<double>::quiet_NaN());
+  /// delta x the truth) of `scenario`; a PID uses the tuning's gain scale if given, else the
+  /// scenario's.
+  explicit Simulation(const Scenario& scenario, PidTuning tuning = {});
 
   /// Back to t = 0 at the scenario's initial state; clears the log and the metrics.
   void reset();
@@ -78,8 +65,6 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
   long steps() const { return steps_; }
   double gain_scale() const { return gain_scale_; }
-  /// Records the VSC peak torque the gain scale was matched to (for the summary).
-  void set_matched_peak_torque(double target) { matched_peak_torque_ = target; }
 
  private:
   void control_at(double t) noexcept;
@@ -87,18 +72,13 @@ class Simulation {
   void update_metrics(double t) noexcept;
 
   Scenario scenario_;
-  double gain_scale_;
-  double matched_peak_torque_ = std::numeric_limits<double>::quiet_NaN();
+  double gain_scale_, matched_peak_torque_;
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<control::Controller> controller_;
   long steps_ = 0, step_ = 0;
   TrajectoryLog log_;
-  // Metrics.
-  double last_unsettled_ = 0.0;
-  bool ever_unsettled_ = false, finished_ = false;
-  std::vector<double> brake_times_;
-  Eigen::VectorXd max_tau_, max_hold_;
-  double max_task_error_ = 0.0;
+  RunMetrics metrics_;
+  bool finished_ = false;
   // Workspace.
   Eigen::VectorXd q_, qd_, x_;
 };
@@ -106,10 +86,8 @@ class Simulation {
 /// The true arm of a scenario: true parameters, the plant's gravity (tilt included), friction,
 /// limits, disturbances; `substeps` > 0 overrides the scenario's RK4 substeps.
 std::unique_ptr<Plant> make_plant(const Scenario& scenario, int substeps = 0);
-/// The scenario's controller on the model delta x the truth (§5), its references anchored at
-/// the initial state; a PID uses `gain_scale` (NaN: the scenario's).
-std::unique_ptr<control::Controller> make_controller(
-    const Scenario& scenario, double gain_scale = std::numeric_limits<double>::quiet_NaN());
+/// The controller's model: the scenario's robot with delta x the true masses and inertias (§5).
+std::unique_ptr<ArmModel> make_controller_model(const Scenario& scenario);
 
 /// Runs a scenario; a PID scenario with match_peak_torque first runs the named VSC scenario and
 /// searches the gain scale whose peak torque matches it (gain_matching.h).
@@ -117,7 +95,5 @@ std::unique_ptr<Simulation> run_scenario(const Scenario& scenario);
 
 /// The CSV text of a trajectory: a header, then one row per logged step (17 digits).
 void write_trajectory_csv(std::ostream& out, const TrajectoryLog& log);
-/// summary.json (design §5), one object; NaN as null.
-void write_summary_json(std::ostream& out, const RunSummary& s);
 
 }  // namespace underact::sim

@@ -26,7 +26,7 @@ std::unique_ptr<hw::VirtualUarm> make_arm(double q1_deg, double q2_deg, bool til
 }
 
 void run_for(hw::VirtualUarm& arm, double t0, double t1) {
-  for (double t = t0; t <= t1 + 1e-12; t += 1e-3) arm.cycle(t);
+  for (double t = t0; t <= t1 + 1e-12; t += 1e-3) arm.advance(t);
 }
 
 }  // namespace
@@ -47,11 +47,11 @@ TEST_CASE("the DAC quantises and saturates the torque", "[hw][virtual]") {
   CHECK(arm->info().dac_min == -2048);
   const std::int32_t too_big[1] = {100000};
   arm->write_amplifiers(too_big);
-  arm->cycle(1e-3);
+  arm->advance(1e-3);
   CHECK(arm->state().tau[0] == Approx(5.0));  // 2047 counts = full scale
   const std::int32_t some[1] = {-1000};
   arm->write_amplifiers(some);
-  arm->cycle(2e-3);
+  arm->advance(2e-3);
   CHECK(arm->state().tau[0] == Approx(-1000 * 5.0 / 2047));
 }
 

@@ -34,14 +34,14 @@ ExperimentResult run(const std::string& name, ClockMode clock, double duration =
 }
 
 void check_reached(const ExperimentResult& r) {
-  INFO(r.scenario << " final errors " << r.final_error_deg.transpose() << " true "
+  INFO(r.summary.scenario << " final errors " << r.summary.final_error_deg.transpose() << " true "
                   << r.true_final_error_deg.transpose());
-  CHECK(r.converged);
+  CHECK(r.summary.converged);
   CHECK(r.fault == Fault::shutdown);
-  REQUIRE(r.brake_times_s.size() == 1);
-  CHECK(std::isfinite(r.brake_times_s[0]));
-  CHECK(r.brake_engaged_s[0] >= r.brake_times_s[0]);  // the brake's delay
-  CHECK(r.final_error_deg.cwiseAbs().maxCoeff() < 0.5);
+  REQUIRE(r.summary.brake_times_s.size() == 1);
+  CHECK(std::isfinite(r.summary.brake_times_s[0]));
+  CHECK(r.brake_engaged_s[0] >= r.summary.brake_times_s[0]);  // the brake's delay
+  CHECK(r.summary.final_error_deg.cwiseAbs().maxCoeff() < 0.5);
   CHECK(r.true_final_error_deg.cwiseAbs().maxCoeff() < 0.5);
   CHECK(r.safe_state);
   CHECK(r.final_brakes[0] == 1.0);
@@ -55,8 +55,8 @@ TEST_CASE("EJ1-EJ3 on the simulated clock reach the set-point with the brake app
   for (const char* name : {"EJ1", "EJ2", "EJ3"}) {
     const ExperimentResult r = run(name, ClockMode::simulated);
     check_reached(r);
-    CHECK(r.brake_times_s[0] > 0.3);   // q2 had to be brought from its initial angle first
-    CHECK(r.max_abs_torque[0] <= 5.0 + 1e-9);
+    CHECK(r.summary.brake_times_s[0] > 0.3);   // q2 had to be brought from its initial angle first
+    CHECK(r.summary.max_abs_torque[0] <= 5.0 + 1e-9);
   }
 }
 
@@ -86,8 +86,8 @@ TEST_CASE("the watchdog trips on a stalled encoder: zero torque, every brake on"
     CHECK(r.safe_state);
     CHECK(r.final_torque[0] == 0.0);
     CHECK(r.final_brakes[0] == 1.0);
-    CHECK(!r.converged);
-    CHECK(std::isnan(r.brake_times_s[0]));  // the sequence had not braked: the watchdog did
+    CHECK(!r.summary.converged);
+    CHECK(std::isnan(r.summary.brake_times_s[0]));  // the sequence had not braked: the watchdog did
   }
 }
 
@@ -121,7 +121,7 @@ TEST_CASE("no module's cycle allocates", "[rt][experiment][heap]") {
   for (int k = 0; k <= 15000; ++k) {
     const double t = k * 1e-4;
     underact::testing::HeapCounter heap;
-    rig.hardware().cycle(t);
+    rig.hardware().advance(t);
     if (k % 5 == 0) rig.encoder().cycle(t);
     if (k % 10 == 0) rig.arm().cycle(t);
     if (k % 5 == 0) rig.actuator().cycle(t);
@@ -135,7 +135,7 @@ TEST_CASE("no module's cycle allocates", "[rt][experiment][heap]") {
     rig.watchdog().cycle(1.6);  // heartbeats at 0: a stall, the gate latches
     rig.arm().cycle(1.6);
     rig.actuator().cycle(1.6);
-    rig.hardware().cycle(1.6);
+    rig.hardware().advance(1.6);
     calls += heap.calls();
   }
   CHECK(rig.gate().safe());

@@ -48,31 +48,31 @@ std::string error_of(const std::string& text) {
 TEST_CASE("the shipped scenarios load with the paper's gains", "[sim][scenario]") {
   const Scenario j1 = load_scenario(kScenarios + "J1.yaml");
   CHECK(j1.name == "J1");
-  CHECK(j1.controller == ControllerType::joint_vsc);
+  CHECK(j1.controller.type == ControllerType::joint_vsc);
   CHECK(j1.delta == 1.0);
   CHECK(j1.q0[0] == Approx(-M_PI / 4));
-  CHECK(j1.references[0].evaluate(0.0).value == Approx(M_PI / 2));
-  CHECK(j1.vsc.gamma(0, 0) == 12.0);
-  CHECK(j1.vsc.P(0, 0) == 25.0);
-  CHECK(j1.vsc.eps[0] == 0.1);
-  CHECK(j1.brake.position == 0.0015);
+  CHECK(j1.controller.references[0].evaluate(0.0).value == Approx(M_PI / 2));
+  CHECK(j1.controller.vsc.gamma(0, 0) == 12.0);
+  CHECK(j1.controller.vsc.P(0, 0) == 25.0);
+  CHECK(j1.controller.vsc.eps[0] == 0.1);
+  CHECK(j1.controller.brake.position == 0.0015);
   CHECK(j1.friction.joints[1].coulomb == 0.02);
   CHECK(load_scenario(kScenarios + "J2.yaml").delta == 1.3);
   const Scenario j3 = load_scenario(kScenarios + "J3.yaml");
   CHECK(j3.robot.dof() == 3);
-  CHECK(j3.vsc.gamma(1, 1) == 10.0);
-  CHECK(j3.vsc.P(1, 1) == 90.0);
-  CHECK(j3.vsc_braked.P(1, 1) == 120.0);
-  CHECK(j3.vsc.P(0, 1) == 0.0);
+  CHECK(j3.controller.vsc.gamma(1, 1) == 10.0);
+  CHECK(j3.controller.vsc.P(1, 1) == 90.0);
+  CHECK(j3.controller.vsc_braked.P(1, 1) == 120.0);
+  CHECK(j3.controller.vsc.P(0, 1) == 0.0);
   const Scenario c2 = load_scenario(kScenarios + "C2.yaml");
-  CHECK(c2.controller == ControllerType::cartesian_vsc);
+  CHECK(c2.controller.type == ControllerType::cartesian_vsc);
   CHECK(c2.params.gravity.norm() == 0.0);
   CHECK(c2.delta == 1.3);
-  CHECK(c2.vsc.gamma(0, 0) == 50.0);
+  CHECK(c2.controller.vsc.gamma(0, 0) == 50.0);
   for (const char* pid : {"J1-PID", "J2-PID", "C1-PID", "C2-PID"}) {
     const Scenario s = load_scenario(kScenarios + pid + ".yaml");
     INFO(pid);
-    CHECK(is_pid(s.controller));
+    CHECK(is_pid(s.controller.type));
     REQUIRE(s.match_peak_torque);
     CHECK(s.match_peak_torque->name + "-PID" == s.name);
   }
@@ -132,8 +132,8 @@ TEST_CASE("references, friction lists, disturbances and tilt are read", "[sim][s
   t += "friction: [{viscous: 0.1}, {coulomb: 0.3}]\n"
        "disturbance: {torque: [0.1, 0], tilt: {angle_deg: 1, direction_deg: -90}}\n";
   const Scenario s = parse_scenario(t, "/tmp/s.yaml");
-  CHECK(s.references[0].kind() == underact::control::Reference::Kind::step);
-  CHECK(s.references[1].evaluate(1.0).value == Approx(10 * M_PI / 180));
+  CHECK(s.controller.references[0].kind() == underact::control::Reference::Kind::step);
+  CHECK(s.controller.references[1].evaluate(1.0).value == Approx(10 * M_PI / 180));
   CHECK(s.friction.joints[0].viscous == 0.1);
   CHECK(s.friction.joints[1].coulomb == 0.3);
   CHECK(s.disturbance.constant[0] == 0.1);

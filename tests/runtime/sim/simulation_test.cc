@@ -67,7 +67,7 @@ TEST_CASE("J1 and J2 brake the passive joint and converge to within 0.1 deg", "[
         if (std::isnan(q_at_brake)) q_at_brake = log.rows(k, q2);
         REQUIRE(log.rows(k, q2) == q_at_brake);
       }
-    const long checked = check_sliding_condition(sim, sc.vsc.eps, sc.vsc_braked.eps);
+    const long checked = check_sliding_condition(sim, sc.controller.vsc.eps, sc.controller.vsc_braked.eps);
     CHECK(checked > 500);
   }
 }
@@ -93,9 +93,9 @@ TEST_CASE("C1 tracks the sine in x with the sliding condition outside the layer"
   // From an initial error of 5 cm (s = 2.5 m/s, far outside the layer), s decreases to it.
   Scenario off = sc;
   const double x0 = 0.26 * std::cos(M_PI / 3) + 0.29;  // the tip's x at (60, -60) deg
-  off.references[0] = underact::control::Reference::sine(x0 - 0.136 + 0.05, 0.136, 1.0, M_PI / 2, false);
+  off.controller.references[0] = underact::control::Reference::sine(x0 - 0.136 + 0.05, 0.136, 1.0, M_PI / 2, false);
   const Simulation moved = run(off);
-  CHECK(check_sliding_condition(moved, sc.vsc.eps, sc.vsc.eps) > 10);
+  CHECK(check_sliding_condition(moved, sc.controller.vsc.eps, sc.controller.vsc.eps) > 10);
   CHECK(moved.summary().final_task_error_m.cwiseAbs().maxCoeff() < 0.001);
 }
 
@@ -136,7 +136,7 @@ TEST_CASE("the PID gain scale is found so that its peak torque matches the VSC's
   const GainMatch m = match_peak_torque(pid, target);
   CHECK(m.matched);
   CHECK(m.peak_torque == Approx(target).epsilon(1e-3));
-  Simulation check(pid, m.gain_scale);
+  Simulation check(pid, PidTuning{m.gain_scale});
   check.run();
   CHECK(check.summary().peak_torque() == Approx(m.peak_torque).epsilon(1e-12));
   CHECK(check.summary().gain_scale == m.gain_scale);

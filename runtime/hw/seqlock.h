@@ -20,7 +20,7 @@
 #include <atomic>
 #include <cstdint>
 
-namespace underact::rt {
+namespace underact::hw {
 
 template <int N>
 class Seqlock {
@@ -60,4 +60,4 @@ class Seqlock {
   std::atomic<double> words_[N];
 };
 
-}  // namespace underact::rt
+}  // namespace underact::hw

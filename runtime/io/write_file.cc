@@ -1,11 +1,11 @@
-#include "runtime/report/write_file.h"
+#include "runtime/io/write_file.h"
 
 #include <fmt/format.h>
 
 #include <fstream>
 #include <stdexcept>
 
-namespace underact::report {
+namespace underact::io {
 
 namespace fs = std::filesystem;
 
@@ -31,4 +31,4 @@ void write_atomically(const fs::path& path, const std::function<void(std::ostrea
   }
 }
 
-}  // namespace underact::report
+}  // namespace underact::io

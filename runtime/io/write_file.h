@@ -6,11 +6,11 @@
 #include <functional>
 #include <ostream>
 
-namespace underact::report {
+namespace underact::io {
 
 /// Writes `path` through `path.tmp` and a rename; throws std::runtime_error naming the file
 /// when it cannot be written (and leaves neither file behind).
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(std::ostream&)>& write);
 
-}  // namespace underact::report
+}  // namespace underact::io

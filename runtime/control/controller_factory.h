@@ -1,0 +1,65 @@
+// What a controller is, as a scenario describes it (the `controller:` section of a scenario
+// file), and the factory that builds it. The simulator (sim/) and the real-time arm module (rt/)
+// both build their controllers here, and get the concrete type they need.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "runtime/control/braking_sequence.h"
+#include "runtime/control/cartesian_controller.h"
+#include "runtime/control/joint_controller.h"
+#include "runtime/control/pid.h"
+#include "runtime/control/references.h"
+#include "runtime/control/vsc.h"
+#include "runtime/model/params.h"
+#include "spec/robot_spec.h"
+
+namespace underact::control {
+
+enum class ControllerType { joint_vsc, joint_pid, cartesian_vsc, cartesian_pid };
+/// "joint_vsc", "joint_pid", "cartesian_vsc" or "cartesian_pid" (the scenario key's values).
+const char* controller_name(ControllerType t);
+inline bool is_cartesian(ControllerType t) {
+  return t == ControllerType::cartesian_vsc || t == ControllerType::cartesian_pid;
+}
+inline bool is_pid(ControllerType t) {
+  return t == ControllerType::joint_pid || t == ControllerType::cartesian_pid;
+}
+
+/// A controller's description: its type, references and gains.
+struct ControllerSpec {
+  ControllerType type = ControllerType::joint_vsc;
+  /// q^d of the n joints (joint space), or x_a^d of the r active task coordinates (Cartesian),
+  /// before anchoring (references.h).
+  std::vector<Reference> references;
+  VscGains vsc, vsc_braked;  ///< VSC: on q_c / x_a, and on q_a once braked (joint space)
+  PidGains pid, pid_braked;  ///< PID: likewise, before the gain scale
+  BrakeThresholds brake;     ///< joint space
+  bool wrap_after_brake = false;  ///< joint space: wrap the active errors once (21) takes over
+  double gain_scale = 1.0;   ///< PID: lambda of PidGains::scaled
+
+  bool cartesian() const { return is_cartesian(type); }
+  bool pid_law() const { return is_pid(type); }
+};
+
+/// The joint-space controller of `spec` (a joint_vsc or joint_pid) on `model` (the controller's
+/// estimate), its references anchored at the initial angles q0; a PID uses `gain_scale`.
+/// Throws std::invalid_argument for a Cartesian spec.
+std::unique_ptr<JointController> make_joint_controller(const ControllerSpec& spec,
+                                                       std::unique_ptr<ArmModel> model,
+                                                       const Eigen::VectorXd& q0,
+                                                       double gain_scale);
+/// The Cartesian controller of `spec` (cartesian_vsc or cartesian_pid), its references anchored
+/// at the tip's initial pose x(q0). Throws std::invalid_argument for a joint-space spec.
+std::unique_ptr<CartesianController> make_cartesian_controller(const ControllerSpec& spec,
+                                                               std::unique_ptr<ArmModel> model,
+                                                               const Eigen::VectorXd& q0,
+                                                               double gain_scale);
+/// Either of the two, as `spec.type` says.
+std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
+                                            std::unique_ptr<ArmModel> model,
+                                            const Eigen::VectorXd& q0, double gain_scale);
+
+}  // namespace underact::control

@@ -1,0 +1,19 @@
+# model: parameters, the numeric reference model, the partition, the torque laws, and the
+# generated kernels of robots/ behind one ArmModel interface.
+underact_layer(model
+  SOURCES params.cc numeric_model.cc partition.cc torque_laws.cc arm_model.cc
+          generated_model.cc compiled_robots.cc
+  LIBS underact_spec Eigen3::Eigen fmt::fmt)
+
+# The robots of robots/ are compiled in: a kernel table each, listed for the registry.
+get_property(_robots GLOBAL PROPERTY UNDERACT_ROBOTS)
+set(_inc "")
+foreach(robot IN LISTS _robots)
+  string(APPEND _inc "UNDERACT_ROBOT(${robot})\n")
+  target_link_libraries(underact_model PUBLIC underact_robot_${robot})
+  if(UNDERACT_LAYER_CHECK)
+    target_link_libraries(underact_model_linkcheck PRIVATE underact_robot_${robot})
+  endif()
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/compiled_robots.inc CONTENT "${_inc}")
+target_include_directories(underact_model PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

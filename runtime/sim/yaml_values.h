@@ -1,0 +1,42 @@
+// Typed values of the runtime's input files (scenarios, experiments), read through spec::Node so
+// that every mistake names its file, line, column, key and value. The scenario loader
+// (scenario.cc) and the experiment loader (rt/experiment_config.cc) share these.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "spec/yaml_node.h"
+
+namespace underact::sim {
+
+using spec::Node;
+
+/// A checker of one number: its value, or a SpecError at the node.
+using NumberCheck = double (*)(const Node&);
+inline double any_number(const Node& n) { return n.as_double(); }
+inline double positive(const Node& n) { return n.as_positive(); }
+inline double non_negative(const Node& n) { return n.as_non_negative(); }
+
+/// A whole number in [lo, hi].
+int integer_in(const Node& n, int lo, int hi);
+/// A whole number >= 1 (and at most 1e9).
+int positive_int(const Node& n);
+
+/// Exactly `size` numbers, each passing `check`, times `scale`.
+Eigen::VectorXd read_vector(const Node& n, int size, double scale = 1.0,
+                            NumberCheck check = any_number);
+/// One number for all `size` values, or `size` of them; each passes `check`, times `scale`.
+Eigen::VectorXd read_scalar_or_vector(const Node& n, int size, NumberCheck check,
+                                      double scale = 1.0);
+/// An r x r gain matrix: a scalar g (g I), a list of r numbers (the diagonal) or r lists of r
+/// (in full); each entry passes `check`.
+Eigen::MatrixXd read_gain(const Node& n, int r, NumberCheck check);
+
+/// The path that `n` (a string) names, relative to the folder of the file `n` is in.
+std::string resolve_path(const Node& n);
+/// The text of the `what` file that `n` names; `path` receives its resolved path. An unreadable
+/// file is an error at `n`.
+std::string read_named_file(const Node& n, const char* what, std::string& path);
+
+}  // namespace underact::sim
