@@ -9,10 +9,11 @@
 
 #include "generator/ir.h"
 #include "spec/robot_spec.h"
+#include "spec/singular_tolerance.h"
 
 namespace underact::gen {
 
-inline constexpr double kSingularTolerance = 1e-12;
+using underact::kSingularTolerance;  // spec/singular_tolerance.h: shared with the runtime
 
 /// det(A) and adj(A) with every minor computed once, as temporaries.
 struct DetAdj {

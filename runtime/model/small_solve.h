@@ -1,5 +1,5 @@
 // Solving small dense systems in place, with the singularity test that the generated kernels
-// use too (generator/torque_laws.h): a k x k matrix A is singular when |det A| <= 1e-12 s^k,
+// use too (spec/singular_tolerance.h): a k x k matrix A is singular when |det A| <= 1e-12 s^k,
 // s a scale the caller gives (the size of the entries A came from). Gaussian elimination with
 // partial pivoting; det A is the product of the pivots. Allocation-free.
 #pragma once
@@ -7,9 +7,9 @@
 #include <Eigen/Core>
 #include <cmath>
 
-namespace underact {
+#include "spec/singular_tolerance.h"
 
-inline constexpr double kSingularTolerance = 1e-12;
+namespace underact {
 
 /// Solves A X = B for X, overwriting B with X and destroying A (k x k, B k x m).
 /// Returns false, leaving B unspecified, if A is singular relative to `scale`.

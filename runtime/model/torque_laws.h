@@ -13,13 +13,22 @@
 namespace underact {
 
 /// Scratch space of the torque laws for one partition. Sized once.
+/// The numeric laws' scratch space (sized once for a partition; the laws allocate nothing).
 struct TorqueLawData {
-  TorqueLawData(const Partition& part);
-  NumericData model;
-  Eigen::MatrixXd M, J, K, Jn;
-  Eigen::VectorXd b, qd_locked, a, rhs, xdd;
-  Eigen::MatrixXd A, B;   // p x p system and its right-hand sides
-  Eigen::MatrixXd A_aa;   // r x r
+  explicit TorqueLawData(const Partition& part);
+  NumericData model;   ///< the numeric model's own workspace
+  Eigen::MatrixXd M;   ///< n x n: the mass matrix at q
+  Eigen::MatrixXd J;   ///< 3 x n: the tip Jacobian of eq. (7)
+  Eigen::MatrixXd K;   ///< n x n: K = J_n^-1 of eq. (8)
+  Eigen::MatrixXd Jn;  ///< n x n: the first n rows of J, factorised in place to give K
+  Eigen::VectorXd b;   ///< n: the bias b(q, qd)
+  Eigen::VectorXd qd_locked;  ///< n: qd with the passive joints' velocities zeroed (eq. 21)
+  Eigen::VectorXd a;   ///< 3: Jdot qd
+  Eigen::VectorXd rhs; ///< n: K_a xa_dd - K Jdot qd of eq. (12)
+  Eigen::VectorXd xdd; ///< n: the joint accelerations K (xdd - Jdot qd), x_p's solved (eq. 12)
+  Eigen::MatrixXd A;   ///< p x p: the matrix eq. (17) or (12) inverts (M_pd, or M_p K_p)
+  Eigen::MatrixXd B;   ///< p x (r + 1): right-hand sides of that system, solved in place
+  Eigen::MatrixXd A_aa;  ///< r x r: M_aa of eq. (21)
 };
 
 enum TorqueStatus : int { kTorqueOk = 0, kTorqueSingular = 1 };

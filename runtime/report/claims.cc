@@ -1,5 +1,7 @@
 #include "runtime/report/claims.h"
 
+#include "runtime/report/paper_values.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -39,7 +41,7 @@ std::vector<Claim> check_claims(const Reproduction& rep) {
             fmt::format("J1, J2, J3: the joint-space VSC brakes the passive joint and converges, "
                         "steady-state errors negligible (< {}°)", kNegligibleErrorDeg),
             true, ""};
-    for (const char* name : {"J1", "J2", "J3"}) {
+    for (const std::string& name : joint_runs()) {
       const sim::RunSummary& s = rep.run(name).summary;
       const double worst = s.final_error_deg.cwiseAbs().maxCoeff();
       c.holds = c.holds && s.converged && worst < kNegligibleErrorDeg;
@@ -89,7 +91,7 @@ std::vector<Claim> check_claims(const Reproduction& rep) {
   {
     Claim c{"vsc_tracks", fmt::format("C1, C2: x_a tracks its reference within {} m", kTrackingBoundM),
             true, ""};
-    for (const char* name : {"C1", "C2"}) {
+    for (const std::string& name : cartesian_runs()) {
       const sim::RunSummary& s = rep.run(name).summary;
       c.holds = c.holds && s.max_task_error_m < kTrackingBoundM;
       c.measured += fmt::format("{}{}: max |x~| = {:.2e} m", c.measured.empty() ? "" : "; ", name,
@@ -99,14 +101,14 @@ std::vector<Claim> check_claims(const Reproduction& rep) {
   }
   {
     Claim c{"pid_error_ratio",
-            fmt::format("C1-PID, C2-PID: at the same torque the PID's max error is about 5 times "
-                        "the VSC's (at least {}×)", kPidErrorRatioBound),
+            fmt::format("C1-PID, C2-PID: at the same torque the PID's max error is about {:.0f} "
+                        "times the VSC's (at least {}×)", kPaperPidErrorRatio, kPidErrorRatioBound),
             true, ""};
-    for (const char* name : {"C1", "C2"}) {
+    for (const std::string& name : cartesian_runs()) {
       const double ratio = pid_error_ratio(rep, name);
       c.holds = c.holds && ratio >= kPidErrorRatioBound;
       c.measured += fmt::format("{}{}: PID/VSC = {:.2f} (λ = {:.0f})", c.measured.empty() ? "" : "; ",
-                                name, ratio, rep.run(std::string(name) + "-PID").summary.gain_scale);
+                                name, ratio, rep.run(name + "-PID").summary.gain_scale);
     }
     claims.push_back(c);
   }

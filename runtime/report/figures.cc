@@ -73,7 +73,8 @@ Figure joint_response(const ReproducedRun& r, int number) {
 /// Figure 6: the passive joint's phase portrait, VSC against PID, whole and near the set-point.
 Figure phase_portrait(const Reproduction& rep) {
   Figure f{"fig6", "Figure 6: passive joint q2, phase portrait: VSC against PID", {}, 2, 1200, 900};
-  for (const auto& [vsc, pid] : {std::pair{"J1", "J1-PID"}, std::pair{"J2", "J2-PID"}}) {
+  for (const auto& [vsc, pid, cartesian] : pid_pairs()) {
+    if (cartesian) continue;
     const ReproducedRun& v = rep.run(vsc);
     for (bool zoom : {false, true}) {
       PlotPanel p{fmt::format("{} / {} (δ = {}){}", vsc, pid, v.scenario.delta,
@@ -109,7 +110,8 @@ Figure cartesian_response(const ReproducedRun& r, int number) {
 Figure tracking_error(const Reproduction& rep) {
   Figure f{"fig9", "Figure 9: tracking error x^d - x, VSC against PID (same peak torque)", {}, 1,
            1000, 750};
-  for (const auto& [vsc, pid] : {std::pair{"C1", "C1-PID"}, std::pair{"C2", "C2-PID"}}) {
+  for (const auto& [vsc, pid, cartesian] : pid_pairs()) {
+    if (!cartesian) continue;
     PlotPanel p{fmt::format("{} / {} (δ = {})", vsc, pid, rep.run(vsc).scenario.delta), "t (s)",
                 "x^d - x (µm)", {}, {}, {}, "outside right top"};
     p.series.push_back({data(vsc), "\"t\"", kTaskErrorUm, fmt::format("VSC ({})", vsc)});

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "runtime/io/units.h"
 #include "runtime/report/claims.h"
 #include "runtime/report/markdown_table.h"
 #include "runtime/report/paper_values.h"
@@ -12,7 +13,18 @@ namespace underact::report {
 
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
+using io::kDegPerRad;
+
+/// Γ P / ε of the VSC's first surface of a run: its linear stiffness inside the boundary layer.
+double layer_stiffness(const ReproducedRun& r, int k) {
+  const control::VscGains& g = r.scenario.controller.vsc;
+  return g.gamma(k, k) * g.P(k, k) / g.eps[k];
+}
+const PaperJointRun& paper_joint(const std::string& name) {
+  for (const PaperJointRun& p : paper_table3())
+    if (p.name == name) return p;
+  throw std::out_of_range("paper_table3: " + name);
+}
 
 std::string column(const std::vector<double>& v, int digits) {
   std::string s = "(";
@@ -66,10 +78,9 @@ std::string pid_table(const Reproduction& rep) {
                    "brake at (s): VSC", "PID", "final errors (°) / max |x̃_a| (m): VSC", "PID",
                    "PID converged"},
                   "lrrrrrrllr");
-  for (const auto& [vsc, pid] : {std::pair{"J1", "J1-PID"}, std::pair{"J2", "J2-PID"},
-                                 std::pair{"C1", "C1-PID"}, std::pair{"C2", "C2-PID"}}) {
+  for (const auto& [vsc, pid, cartesian] : pid_pairs()) {
     const sim::RunSummary &v = rep.run(vsc).summary, &p = rep.run(pid).summary;
-    const bool cart = p.final_error_deg.size() == 0;
+    const bool cart = cartesian;
     t.add_row({pid, fmt::format("{}", p.delta), fmt::format("{:.2f}", v.peak_torque()),
                fmt::format("{:.2f}", p.gain_scale), fmt::format("{:.2f}", p.peak_torque()),
                cart ? "—" : first_brake(v), cart ? "—" : first_brake(p),
@@ -119,7 +130,7 @@ std::string choices_table(const Reproduction& rep) {
   t.add_row({"torque limit (VSC and PID alike)",
              fmt::format("{} N·m (J1, J2, C1, C2 never reach it; J3 does)", j1.torque_limit[0]),
              "binds in J3 (see below)"});
-  t.add_row({"C1/C2 initial pose", column(c1.q0 * kDeg, 0) + "°",
+  t.add_row({"C1/C2 initial pose", column(c1.q0 * kDegPerRad, 0) + "°",
              "starts at rest on a reference at rest; keeps M_p K_p of (12) away from 0"});
   t.add_row({"C1/C2 reference", "x^d(t) = x0 − A + A cos(2πt), A = 0.136 m, period 1 s",
              "the paper's sine, phased to start at rest: a sine that starts moving asks for the "
@@ -177,7 +188,8 @@ std::string wrapped_table(const Reproduction& rep) {
                   "lrrrlrr");
   for (const ConventionRun& w : rep.wrapped) {
     const sim::RunSummary& plain = rep.run(w.scenario).summary;
-    t.add_row({w.scenario, w.scenario == "J1" ? "3.51" : "—", seconds(plain.settle_time_s),
+    t.add_row({w.scenario, w.scenario == "J1" ? fmt::format("{:.2f}", kPaperJ1SettleS) : "—",
+               seconds(plain.settle_time_s),
                seconds(w.summary.settle_time_s), column(w.summary.final_error_deg, 3),
                fmt::format("{:.2f}", plain.peak_torque()),
                fmt::format("{:.2f}", w.summary.peak_torque())});
@@ -190,13 +202,15 @@ std::string convention_note(const Reproduction& rep) {
     if (m.scenario != "J1" || m.friction) continue;
     const sim::RunSummary& s = m.summary;
     return fmt::format(
-        "\nRead clockwise and without friction, J1 brakes at {} s (paper: 1.39 s) with q2's "
-        "steady-state error {:.3f}° (paper: −0.005°), and q1's angle first rises past its "
+        "\nRead clockwise and without friction, J1 brakes at {} s (paper: {:.2f} s) with q2's "
+        "steady-state error {:.3f}° (paper: {:.3f}°), and q1's angle first rises past its "
         "set-point before settling (the paper: the active joint \"moves up\"); as specified, q1 "
         "first falls and turns more than a revolution. With our friction the clockwise reading "
         "brakes later. The paper's J1 had friction, so this is a hint about its convention, not "
         "a proof; every other table keeps design §3's.\n",
-        first_brake(s), s.final_error_deg.size() > 1 ? s.final_error_deg[1] : NAN);
+        first_brake(s), paper_joint("J1").brake_s,
+        s.final_error_deg.size() > 1 ? s.final_error_deg[1] : NAN,
+        paper_joint("J1").steady_state_error_deg[1]);
   }
   return {};
 }
@@ -206,56 +220,62 @@ std::string differences(const Reproduction& rep) {
                         &j3 = rep.run("J3").summary, &c1 = rep.run("C1").summary,
                         &c2 = rep.run("C2").summary, &j1p = rep.run("J1-PID").summary,
                         &c1p = rep.run("C1-PID").summary;
-  const auto& none = rep.sensitivity[1].points.front();  // friction x 0
-  const auto& coarse = rep.sensitivity[2].points.back();  // the coarsest period
+  const auto& none = rep.axis("friction_scale").points.front();  // friction x 0
+  const auto& coarse = rep.axis("period_ms").points.back();      // the coarsest period
+  const double paper_j1 = paper_joint("J1").brake_s, paper_j2 = paper_joint("J2").brake_s,
+               paper_j3 = paper_joint("J3").brake_s;
+  const double paper_c = paper_table4()[0].max_error_m;
   std::string s;
   s += fmt::format(
-      "- **Brake times** (J1 {} s against 1.39 s, J2 {} s against 1.06 s, J3 {} s against "
-      "1.22 s). The brake instant depends on the q2 surface and on the friction: without "
+      "- **Brake times** (J1 {} s against {:.2f} s, J2 {} s against {:.2f} s, J3 {} s against "
+      "{:.2f} s). The brake instant depends on the q2 surface and on the friction: without "
       "friction J1 brakes at {} s, within {:.0f} ms of the paper. In our convention (design §3: "
       "q1 from the base x axis, gravity along −y, q2 relative) the zero dynamics (17) make the "
       "driving joint swing down and turn more than a revolution before q2 is braked (the paper's "
       "text says it 'moves up'); q̃ is not wrapped, so (21) then has to bring q1 back over "
-      "several hundred degrees, and J1 settles at {} s against the paper's 3.51 s. J2's δ = 1.3 "
-      "makes every torque 1.3 times too large, so q2 reaches its surface differently; the "
+      "several hundred degrees, and J1 settles at {} s against the paper's {:.2f} s. J2's δ = {} "
+      "makes every torque {} times too large, so q2 reaches its surface differently; the "
       "paper's J2 brakes earlier than its J1, ours later.\n",
-      first_brake(j1), first_brake(j2), first_brake(j3), seconds(none.j1_brake_s),
-      1e3 * std::abs(none.j1_brake_s - 1.39), seconds(j1.settle_time_s));
+      first_brake(j1), paper_j1, first_brake(j2), paper_j2, first_brake(j3), paper_j3,
+      seconds(none.j1_brake_s), 1e3 * std::abs(none.j1_brake_s - paper_j1),
+      seconds(j1.settle_time_s), kPaperJ1SettleS, j2.delta, j2.delta);
   s += fmt::format(
       "- **J3** brakes later ({} s) with the torque at the {} N·m limit: the driving joint q2 "
-      "turns fast, and at δ = 1.3 the model-error terms, which grow with q̇², exceed P. With no "
+      "turns fast, and at δ = {} the model-error terms, which grow with q̇², exceed P. With no "
       "torque limit the run diverges, so J3 is fragile here. The driving joint turns about six "
       "revolutions before the brake (Figure 5), and the limit is what keeps it in hand. We have "
       "not traced this to a bug, nor ruled one out: it is open.\n",
-      first_brake(j3), rep.run("J3").scenario.torque_limit[0]);
+      first_brake(j3), rep.run("J3").scenario.torque_limit[0], j3.delta);
   s += fmt::format(
-      "- **Cartesian errors** ({:.1e} m and {:.1e} m against 0.005 m: {:.0f} to {:.0f} times "
+      "- **Cartesian errors** ({:.1e} m and {:.1e} m against {} m: {:.0f} to {:.0f} times "
       "smaller). Our measurements are exact, the friction small and the control rate 1 kHz, and "
       "the reference starts at rest. The errors grow with the control period ({:.1e} m at {} ms) "
-      "and with friction; the paper's 5 mm, the same for δ = 1.0 and 1.3, points to a coarser "
+      "and with friction; the paper's {} mm, the same for δ = {:.1f} and {:.1f}, points to a coarser "
       "sampling, a quantised encoder or a reaching transient that we do not have.\n",
-      c1.max_task_error_m, c2.max_task_error_m, 0.005 / c2.max_task_error_m,
-      0.005 / c1.max_task_error_m, coarse.c1_max_error_m, coarse.value);
+      c1.max_task_error_m, c2.max_task_error_m, paper_c, paper_c / c2.max_task_error_m,
+      paper_c / c1.max_task_error_m, coarse.c1_max_error_m, coarse.value, 1e3 * paper_c, c1.delta,
+      c2.delta);
   s += fmt::format(
       "- **J1-PID does not converge** although the paper's PID brings q2 to its set-point at "
       "δ = 1.0. At the VSC's peak torque the PID's gain scale is λ = {:.2f} rad/s: its stiffness "
       "K_p = 3λ² = {:.0f} s⁻² against the VSC's linear stiffness inside the boundary layer, "
-      "Γ P/ε = 3000 s⁻². The VSC's demand is capped by the reaching law (P sat(s/ε) ≤ P), the "
+      "Γ P/ε = {:.0f} s⁻². The VSC's demand is capped by the reaching law (P sat(s/ε) ≤ P), the "
       "PID's grows with the initial error, so at equal peak torque the PID is the much softer "
       "loop. The friction of the swinging driving joint then keeps q2 oscillating by about "
-      "±0.5°, outside the 0.086° brake window. Stiffer PIDs under the same saturation "
+      "±0.5°, outside the {:.3f}° brake window. Stiffer PIDs under the same saturation "
       "(the sweep above) do brake, but then the saturated PID with its integral winds up in (21) "
       "and q1 runs away.\n",
-      j1p.gain_scale, 3 * j1p.gain_scale * j1p.gain_scale);
+      j1p.gain_scale, 3 * j1p.gain_scale * j1p.gain_scale, layer_stiffness(rep.run("J1"), 0),
+      rep.run("J1-PID").scenario.controller.brake.position * kDegPerRad);
   s += fmt::format(
-      "- **The Cartesian PID is as good as the VSC** (ratio {:.2f} and {:.2f}, not about 5). "
+      "- **The Cartesian PID is as good as the VSC** (ratio {:.2f} and {:.2f}, not about {:.0f}). "
       "With a reference that starts at rest the peak torque is the feed-forward of ẍ^d, almost "
       "independent of the gains; matching it drives λ to {:.0f} rad/s, where K_p = 3λ² ≈ {:.0f} "
-      "s⁻² is close to the VSC's Γ P/ε = 50000 s⁻² inside its boundary layer. Both loops are "
+      "s⁻² is close to the VSC's Γ P/ε = {:.0f} s⁻² inside its boundary layer. Both loops are "
       "then linear and equally stiff, and the VSC never leaves its boundary layer, so its "
       "switching (its robustness margin) never acts.\n",
-      pid_error_ratio(rep, "C1"), pid_error_ratio(rep, "C2"), c1p.gain_scale,
-      3 * c1p.gain_scale * c1p.gain_scale);
+      pid_error_ratio(rep, "C1"), pid_error_ratio(rep, "C2"), kPaperPidErrorRatio, c1p.gain_scale,
+      3 * c1p.gain_scale * c1p.gain_scale, layer_stiffness(rep.run("C1"), 0));
   return s;
 }
 

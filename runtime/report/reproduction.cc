@@ -66,10 +66,36 @@ std::vector<SensitivityAxis> sensitivity(const sim::Scenario& j1, const sim::Sce
 
 }  // namespace
 
-const std::vector<std::string>& reproduction_runs() {
-  static const std::vector<std::string> names{"J1",     "J2",     "J3",     "C1",    "C2",
-                                              "J1-PID", "J2-PID", "C1-PID", "C2-PID"};
+const std::vector<PidPair>& pid_pairs() {
+  static const std::vector<PidPair> pairs{{"J1", "J1-PID", false}, {"J2", "J2-PID", false},
+                                          {"C1", "C1-PID", true},  {"C2", "C2-PID", true}};
+  return pairs;
+}
+
+const std::vector<std::string>& joint_runs() {
+  static const std::vector<std::string> names{"J1", "J2", "J3"};
   return names;
+}
+
+const std::vector<std::string>& cartesian_runs() {
+  static const std::vector<std::string> names{"C1", "C2"};
+  return names;
+}
+
+const std::vector<std::string>& reproduction_runs() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all = joint_runs();
+    all.insert(all.end(), cartesian_runs().begin(), cartesian_runs().end());
+    for (const PidPair& p : pid_pairs()) all.push_back(p.pid);
+    return all;
+  }();
+  return names;
+}
+
+const SensitivityAxis& Reproduction::axis(const std::string& key) const {
+  for (const SensitivityAxis& a : sensitivity)
+    if (a.key == key) return a;
+  throw std::out_of_range(fmt::format("reproduction: no sensitivity axis '{}'", key));
 }
 
 const ReproducedRun& Reproduction::run(const std::string& name) const {
@@ -94,18 +120,18 @@ Reproduction reproduce(const std::filesystem::path& scenarios_dir) {
   }
   // The PID under "the same saturation levels for the torque" (§5.1): the torque limit is the
   // VSC's peak, the gains a sweep of lambda.
-  for (const auto& [name, vsc] : {std::pair{"J1-PID", "J1"}, std::pair{"J2-PID", "J2"}}) {
-    const ReproducedRun& pid = rep.run(name);
-    const double limit = rep.run(vsc).summary.peak_torque();
-    sim::Scenario sc = pid.scenario;
+  for (const PidPair& pair : pid_pairs()) {
+    if (pair.cartesian) continue;
+    const double limit = rep.run(pair.vsc).summary.peak_torque();
+    sim::Scenario sc = rep.run(pair.pid).scenario;
     sc.torque_limit.setConstant(limit);
     for (double lambda : kSweepScales)
-      rep.pid_sweep.push_back({name, lambda, limit, simulate(sc, lambda)});
+      rep.pid_sweep.push_back({pair.pid, lambda, limit, simulate(sc, lambda)});
   }
   rep.sensitivity = sensitivity(rep.run("J1").scenario, rep.run("C1").scenario);
   // The other reading of the angles: a reflection y -> -y turns every angle's sign, so reading
   // the paper's angles clockwise is the same as keeping them and mirroring gravity.
-  for (const char* name : {"J1", "J2", "J3"})
+  for (const std::string& name : joint_runs())
     for (bool with_friction : {true, false}) {
       sim::Scenario sc = rep.run(name).scenario;
       sc.params.gravity.y() = -sc.params.gravity.y();

@@ -18,6 +18,18 @@ namespace underact::report {
 /// The scenario names, in the order of summary.json's "runs".
 const std::vector<std::string>& reproduction_runs();
 
+/// A VSC run and its PID baseline (the PID's gains matched to the VSC's peak torque).
+struct PidPair {
+  const char* vsc;
+  const char* pid;
+  bool cartesian;
+};
+/// J1/J1-PID, J2/J2-PID (joint space), C1/C1-PID, C2/C2-PID (Cartesian).
+const std::vector<PidPair>& pid_pairs();
+/// The joint-space runs of Table 3 and the Cartesian runs of Table 4.
+const std::vector<std::string>& joint_runs();
+const std::vector<std::string>& cartesian_runs();
+
 struct ReproducedRun {
   sim::Scenario scenario;
   std::unique_ptr<sim::Simulation> simulation;  ///< holds the trajectory
@@ -65,6 +77,9 @@ struct Reproduction {
 
   /// The run named `name`; throws std::out_of_range if there is none.
   const ReproducedRun& run(const std::string& name) const;
+  /// The sensitivity axis with this key ("delta", "friction_scale", "period_ms"); throws
+  /// std::out_of_range if there is none.
+  const SensitivityAxis& axis(const std::string& key) const;
 };
 
 /// Loads every scenario first (a bad one is a spec::SpecError, before any run), then runs them

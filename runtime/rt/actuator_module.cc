@@ -29,7 +29,7 @@ void ActuatorModule::cycle(double t) noexcept {
   bool finite = true;
   for (int k = 0; k < r_; ++k) finite = finite && std::isfinite(cmd_[k]);
   if (!finite) gate_.trip(Fault::non_finite, 1, t);
-  const bool safe = gate_.safe();
+  const bool safe = gate_.tripped();
   for (int k = 0; k < r_; ++k) {
     const double lim = limit_[k];
     const double tau = safe ? 0.0 : (cmd_[k] > lim ? lim : (cmd_[k] < -lim ? -lim : cmd_[k]));

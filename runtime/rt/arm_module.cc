@@ -56,7 +56,7 @@ void ArmModule::cycle(double t) noexcept {
     qd_[i] = x_[n_ + i];
   }
   // Guards.
-  if (!gate_.safe()) {
+  if (!gate_.tripped()) {
     bool finite = true;
     for (int i = 0; i < n_; ++i) finite = finite && std::isfinite(q_[i]) && std::isfinite(qd_[i]);
     if (!finite) gate_.trip(Fault::non_finite, 0, t);
@@ -65,7 +65,7 @@ void ArmModule::cycle(double t) noexcept {
       if (std::abs(qd_[i]) > limits_.velocity[i]) gate_.trip(Fault::velocity_limit, i, t);
     }
   }
-  if (gate_.safe()) {
+  if (gate_.tripped()) {
     for (int k = 0; k < r_; ++k) cmd_[k] = 0.0;
     for (int k = 0; k < p_; ++k) cmd_[r_ + k] = 1.0;
     for (int k = 0; k < r_; ++k) cmd_[r_ + p_ + k] = std::numeric_limits<double>::quiet_NaN();
@@ -104,7 +104,7 @@ void ArmModule::push_log(double t) noexcept {
   for (int k = 0; k < r_; ++k) v[c++] = applied_[k];
   for (int k = 0; k < r_; ++k) v[c++] = cmd_[r_ + p_ + k];
   for (int k = 0; k < p_; ++k) v[c++] = cmd_[r_ + k];
-  v[c++] = gate_.safe() ? 1.0 : 0.0;
+  v[c++] = gate_.tripped() ? 1.0 : 0.0;
   record_.count = c;
   log_.push(record_);
 }

@@ -40,10 +40,10 @@ bool SafetyGate::trip(Fault fault, int detail, double t) noexcept {
 
 void SafetyGate::command(std::span<const std::int32_t> dac,
                          std::span<const std::uint8_t> brakes) noexcept {
-  if (safe()) return hold_safe();
+  if (tripped()) return hold_safe();
   hw_.write_amplifiers(dac);
   hw_.write_brakes(brakes);
-  if (safe()) hold_safe();  // tripped while we wrote: the safe command must be the last one
+  if (tripped()) hold_safe();  // tripped while we wrote: the safe command must be the last one
 }
 
 void SafetyGate::hold_safe() noexcept {

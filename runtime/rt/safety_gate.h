@@ -39,7 +39,7 @@ class SafetyGate {
   /// Returns true for the first call. Allocates nothing, never blocks.
   bool trip(Fault fault, int detail, double t) noexcept;
   /// True once the safe state is latched.
-  bool safe() const noexcept { return claimed_.load(std::memory_order_seq_cst); }
+  bool tripped() const noexcept { return claimed_.load(std::memory_order_seq_cst); }
   /// Sends the modules' command (r DAC counts, p brakes) unless the safe state is latched.
   void command(std::span<const std::int32_t> dac, std::span<const std::uint8_t> brakes) noexcept;
   /// Sends the safe command: zero torque, every brake engaged.

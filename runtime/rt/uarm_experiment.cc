@@ -90,8 +90,8 @@ ExperimentResult UarmRig::run(ClockMode clock) {
   // watchdog itself never did.
   const double backstop = duration_ + 0.5;
   exec_.run(clock, [&](double t) {
-    if (!gate.safe() && t > backstop) gate.trip(Fault::shutdown, 0, t);
-    return !(gate.safe() && t >= gate.at() + cfg_.safe_hold);
+    if (!gate.tripped() && t > backstop) gate.trip(Fault::shutdown, 0, t);
+    return !(gate.tripped() && t >= gate.at() + cfg_.safe_hold);
   });
   gate.hold_safe();
   if (!logger_->flush()) throw std::runtime_error("cannot write the log");

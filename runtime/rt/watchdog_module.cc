@@ -15,7 +15,7 @@ WatchdogModule::WatchdogModule(const Executive& executive, std::vector<int> moni
       config_(config) {}
 
 void WatchdogModule::cycle(double t) noexcept {
-  if (gate_.safe()) return gate_.hold_safe();
+  if (gate_.tripped()) return gate_.hold_safe();
   if (const int sig = stop_signal_.load(std::memory_order_relaxed)) {
     gate_.trip(Fault::signal, sig, t);
     return;

@@ -114,7 +114,7 @@ TEST_CASE("no module's cycle allocates", "[rt][experiment][heap]") {
     rig.watchdog().cycle(0.001);
     calls += heap.calls();
   }
-  CHECK(!rig.gate().safe());
+  CHECK(!rig.gate().tripped());
   // Drive the modules by hand through a second and a half: the swing, the brake, eq. (21).
   // (Not the watchdog: the executive's heartbeats do not beat here.)
   long braked_cycles = 0;
@@ -129,7 +129,7 @@ TEST_CASE("no module's cycle allocates", "[rt][experiment][heap]") {
     if (rig.arm().controller().in_braked_stage()) ++braked_cycles;
   }
   CHECK(braked_cycles > 0);  // both stages of the law ran
-  CHECK(!rig.gate().safe());
+  CHECK(!rig.gate().tripped());
   {
     underact::testing::HeapCounter heap;
     rig.watchdog().cycle(1.6);  // heartbeats at 0: a stall, the gate latches
@@ -138,6 +138,6 @@ TEST_CASE("no module's cycle allocates", "[rt][experiment][heap]") {
     rig.hardware().advance(1.6);
     calls += heap.calls();
   }
-  CHECK(rig.gate().safe());
+  CHECK(rig.gate().tripped());
   CHECK(calls == 0);
 }
