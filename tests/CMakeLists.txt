@@ -88,3 +88,4 @@ underact_add_test(test_report
 add_dependencies(test_report underact)
 
 underact_add_test(test_layers SOURCES layers_test.cc LIBS fmt::fmt)
+underact_add_test(test_io SOURCES runtime/io/json_test.cc LIBS underact_io)
