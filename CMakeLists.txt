@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(underact VERSION 0.1.0 LANGUAGES C CXX)
+project(underact VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -9,9 +9,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(UNDERACT_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(UNDERACT_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(UNDERACT_LAYER_CHECK "Link each runtime layer alone with --no-undefined" ON)
+# Tests, benchmarks and the layer check are for underact's own build: off by default when it is
+# a subproject (add_subdirectory, FetchContent) of another.
+option(UNDERACT_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
+option(UNDERACT_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(UNDERACT_LAYER_CHECK "Link each runtime layer alone with --no-undefined" ${PROJECT_IS_TOP_LEVEL})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -30,6 +32,7 @@ endif()
 include_directories(${PROJECT_SOURCE_DIR})
 
 include(cmake/UnderactRobot.cmake)
+include(cmake/UnderactCompiledRobot.cmake)
 include(cmake/UnderactLayer.cmake)
 
 add_subdirectory(spec)
@@ -49,6 +52,8 @@ if(UNDERACT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(cmake/UnderactInstall.cmake)
 
 # Refresh the checked-in generated/ from robots/ (the drift test compares them with the build).
 file(GLOB _robot_specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)

@@ -9,13 +9,13 @@ target_compile_definitions(underact_bench_support PRIVATE
   UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The 7-link chain is generated for the benchmarks only (robots/ ones come with the runtime).
-underact_add_robot(chain7 ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml)
+underact_add_compiled_robot(chain7 ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml)
 
 foreach(program dynamics_bench step_bench torque_law_bench)
   add_executable(${program} ${program}.cc)
   target_link_libraries(${program} PRIVATE underact_bench_support underact_peers)
 endforeach()
-target_link_libraries(dynamics_bench PRIVATE underact_robot_chain7)
+target_link_libraries(dynamics_bench PRIVATE underact_robot_chain7 underact_robot_uarm2 underact_robot_arm3)
 target_link_libraries(step_bench PRIVATE underact_robot_chain7)
 target_link_libraries(torque_law_bench PRIVATE underact_robot_chain7)
 target_compile_definitions(step_bench PRIVATE UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

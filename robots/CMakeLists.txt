@@ -3,5 +3,5 @@ file(GLOB _specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 list(SORT _specs)
 foreach(spec IN LISTS _specs)
   get_filename_component(name ${spec} NAME_WE)  # the file is named after the spec's `name`
-  underact_add_robot(${name} ${spec})
+  underact_add_compiled_robot(${name} ${spec})
 endforeach()

@@ -58,9 +58,9 @@ set(_test_robot_libs "")
 foreach(spec IN LISTS _test_specs)
   get_filename_component(name ${spec} NAME_WE)
   if(name MATCHES "^tbaked")
-    underact_add_robot(${name} ${spec} BAKE)
+    underact_add_compiled_robot(${name} ${spec} BAKE)
   else()
-    underact_add_robot(${name} ${spec})
+    underact_add_compiled_robot(${name} ${spec})
   endif()
   list(APPEND _test_robot_libs underact_robot_${name})
 endforeach()
@@ -89,3 +89,9 @@ add_dependencies(test_report underact)
 
 underact_add_test(test_layers SOURCES layers_test.cc LIBS fmt::fmt)
 underact_add_test(test_io SOURCES runtime/io/json_test.cc LIBS underact_io)
+
+# The examples, built against an install of this build (a few minutes: add_subdirectory builds
+# underact-gen again). Needs the programs built first.
+add_test(NAME "examples build and run against an install prefix"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties("examples build and run against an install prefix" PROPERTIES TIMEOUT 900)

@@ -10,7 +10,7 @@ get_property(_robots GLOBAL PROPERTY UNDERACT_ROBOTS)
 set(_inc "")
 foreach(robot IN LISTS _robots)
   string(APPEND _inc "UNDERACT_ROBOT(${robot})\n")
-  target_link_libraries(underact_model PUBLIC underact_robot_${robot})
+  target_link_libraries(underact_model PRIVATE underact_robot_${robot})  # no include paths for dependents
   if(UNDERACT_LAYER_CHECK)
     target_link_libraries(underact_model_linkcheck PRIVATE underact_robot_${robot})
   endif()

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Installs this build of underact into a temporary prefix, then builds and runs each project of
+# examples/ as a user would: find_package, add_subdirectory and a pkg-config Makefile.
+#   examples_test.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$1
+build=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+test -x "$prefix/bin/underact" && test -x "$prefix/bin/underact-gen"
+test -f "$prefix/lib/cmake/underact/underactConfig.cmake"
+
+echo "== find_package"
+cmake -S "$src/examples/find_package" -B "$work/fp" -DCMAKE_PREFIX_PATH="$prefix" > "$work/fp.log"
+cmake --build "$work/fp" -j 2 >> "$work/fp.log"
+"$work/fp/eq20"
+"$work/fp/compare" "$src/examples/common/myarm.yaml"
+# The robot is regenerated when its spec changes: a stale build would not see the new mass.
+cp -r "$src/examples" "$work/examples"
+cmake -S "$work/examples/find_package" -B "$work/fp2" -DCMAKE_PREFIX_PATH="$prefix" > "$work/fp2.log"
+cmake --build "$work/fp2" -j 2 >> "$work/fp2.log"
+before=$("$work/fp2/eq20")
+sed -i 's/mass: 1.2,/mass: 1.5,/' "$work/examples/common/myarm.yaml"
+cmake --build "$work/fp2" -j 2 >> "$work/fp2.log"
+after=$("$work/fp2/eq20")
+if [[ "$before" == "$after" ]]; then echo "the edited spec was not regenerated" >&2; exit 1; fi
+
+echo "== makefile (pkg-config)"
+cp -r "$src/examples/makefile" "$work/mk"
+cp -r "$src/examples/common" "$work/common"
+PKG_CONFIG_PATH="$prefix/lib/pkgconfig" make -s -C "$work/mk"
+"$work/mk/eq20"
+# The generated code needs nothing but libm.
+if ldd "$work/mk/eq20" | grep -vE 'libm\.so|libc\.so|linux-vdso|ld-linux' | grep -q '=>'; then
+  echo "eq20 links more than libc and libm:" >&2; ldd "$work/mk/eq20" >&2; exit 1
+fi
+
+echo "== add_subdirectory"
+cmake -S "$src/examples/subdirectory" -B "$work/sub" -DUNDERACT_SOURCE_DIR="$src" > "$work/sub.log"
+if ! grep -q "^UNDERACT_BUILD_TESTS:BOOL=OFF" "$work/sub/CMakeCache.txt" || grep -q "^Catch2_DIR" "$work/sub/CMakeCache.txt"; then
+  echo "underact's tests were configured inside another project" >&2; exit 1
+fi
+cmake --build "$work/sub" -j 2 >> "$work/sub.log"
+"$work/sub/eq20"
+echo "all examples built and ran"
