@@ -8,14 +8,23 @@
 
 namespace underact::cli {
 
-EvalResult evaluate(ArmModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  const int n = m.dof();
-  EvalResult r{Eigen::MatrixXd(n, n), Eigen::VectorXd(n), {}, Eigen::MatrixXd(3, n), {}};
+EvalResult evaluate(ArmModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                    const EvalAccelerations& acc) {
+  const int n = m.dof(), r_ = m.partition().r();
+  EvalResult r;
+  r.M.resize(n, n);
+  r.b.resize(n);
+  r.J.resize(3, n);
   m.mass_matrix(q, r.M);
   m.bias(q, qd, r.b);
   m.tip(q, r.x);
   m.jacobian(q, r.J);
   m.jacobian_dot_qd(q, qd, r.Jdot_qd);
+  for (EvalResult::Law* law : {&r.joint, &r.braked, &r.cartesian}) law->tau.setZero(r_);
+  r.joint.status = m.joint_torque(q, qd, acc.qc_dd, r.joint.tau);      // eq. (20)
+  r.braked.status = m.braked_torque(q, qd, acc.qa_dd, r.braked.tau);   // eq. (21)
+  r.has_cartesian = m.partition().has_cartesian();
+  if (r.has_cartesian) r.cartesian.status = m.cartesian_torque(q, qd, acc.xa_dd, r.cartesian.tau);  // eq. (12)
   return r;
 }
 
@@ -26,6 +35,15 @@ void write_eval_json(std::ostream& out, const EvalResult& r) {
   j["x"] = io::vector(r.x);
   j["J"] = io::matrix(r.J);
   j["Jdot_qd"] = io::vector(r.Jdot_qd);
+  auto law = [](const EvalResult::Law& l) {
+    io::Json o;
+    o["tau"] = io::vector(l.tau);
+    o["status"] = l.status;
+    return o;
+  };
+  j["joint_torque"] = law(r.joint);
+  j["braked_torque"] = law(r.braked);
+  j["cartesian_torque"] = r.has_cartesian ? law(r.cartesian) : io::Json(nullptr);
   out << io::dump(j, -1) << '\n';
 }
 
@@ -36,6 +54,17 @@ void run_eval(const EvalOptions& o, std::ostream& out) {
   const std::vector<double> qd = parse_number_list("--qd", o.qd, n);
   const Eigen::VectorXd qv = Eigen::Map<const Eigen::VectorXd>(q.data(), n);
   const Eigen::VectorXd qdv = Eigen::Map<const Eigen::VectorXd>(qd.data(), n);
+  const int r = spec.actuated_count();
+  auto accelerations = [&](const char* flag, const std::string& text) {
+    if (text.empty()) return Eigen::VectorXd::Zero(r).eval();
+    const std::vector<double> v = parse_number_list(flag, text, r);
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), r).eval();
+  };
+  EvalAccelerations acc{accelerations("--qc-dd", o.qc_dd), accelerations("--qa-dd", o.qa_dd),
+                        accelerations("--xa-dd", o.xa_dd)};
+  if (!o.xa_dd.empty() && !spec.has_cartesian())
+    throw UsageError(fmt::format("--xa-dd: robot '{}' has no Cartesian law (n = {} > 3)",
+                                 spec.name, n));
   Backend backend = Backend::best;
   if (o.backend == "numeric")
     backend = Backend::numeric;
@@ -50,7 +79,7 @@ void run_eval(const EvalOptions& o, std::ostream& out) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(fmt::format("--backend: {}", e.what()));
   }
-  write_eval_json(out, evaluate(*model, qv, qdv));
+  write_eval_json(out, evaluate(*model, qv, qdv, acc));
 }
 
 }  // namespace underact::cli

@@ -1,5 +1,6 @@
-// `underact eval SPEC --q a,b,... --qd a,b,... [--backend numeric|generated]` (design §6):
-// prints M, b, the tip x, J and Jdot*qd as JSON with 17 significant digits.
+// `underact eval SPEC --q a,b,... --qd a,b,... [--qc-dd ...] [--qa-dd ...] [--xa-dd ...]
+// [--backend numeric|generated]` (design §6): prints M, b, the tip x, J and Jdot*qd, and the
+// torques and statuses of the three laws (20), (21), (12) at those accelerations, as JSON.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,9 +18,24 @@ struct EvalResult {
   Eigen::Vector3d x;        ///< tip (x, y, phi)
   Eigen::MatrixXd J;        ///< 3 x n, eq. (7)
   Eigen::Vector3d Jdot_qd;  ///< 3
+  /// One torque law's result: tau_a (r, spec order of the actuated joints) and its status.
+  struct Law {
+    Eigen::VectorXd tau;
+    int status = 0;
+  };
+  Law joint, braked;   ///< eq. (20) at qc_dd, eq. (21) at qa_dd
+  bool has_cartesian = false;
+  Law cartesian;       ///< eq. (12) at xa_dd, where the robot has the law
 };
 
-EvalResult evaluate(ArmModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+/// The laws' accelerations (dim r each): q_c's (partition().controlled order), q_a's
+/// (partition().actuated order), x_a's (partition().cartesian order).
+struct EvalAccelerations {
+  Eigen::VectorXd qc_dd, qa_dd, xa_dd;
+};
+
+EvalResult evaluate(ArmModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                    const EvalAccelerations& acc);
 
 /// The JSON object of design §6, on one line.
 void write_eval_json(std::ostream& out, const EvalResult& r);
@@ -27,6 +43,7 @@ void write_eval_json(std::ostream& out, const EvalResult& r);
 struct EvalOptions {
   std::string spec_path;
   std::string q, qd;
+  std::string qc_dd, qa_dd, xa_dd;  ///< r values each; empty: zeros
   std::string backend;  ///< "numeric", "generated", or empty: generated where compiled in
 };
 

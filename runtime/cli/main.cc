@@ -17,10 +17,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   cli::EvalOptions eval;
-  auto* eval_cmd = app.add_subcommand("eval", "Print M, b, x, J and Jdot*qd at one state as JSON");
+  auto* eval_cmd = app.add_subcommand("eval", "Print M, b, x, J, Jdot*qd and the torque laws at one state as JSON");
   eval_cmd->add_option("SPEC", eval.spec_path, "robot spec (YAML)")->required();
   eval_cmd->add_option("--q", eval.q, "joint angles, rad: a,b,...")->required();
   eval_cmd->add_option("--qd", eval.qd, "joint velocities, rad/s: a,b,...")->required();
+  eval_cmd->add_option("--qc-dd", eval.qc_dd,
+                       "eq. (20): accelerations of q_c, rad/s^2 (control.controlled order; default 0)");
+  eval_cmd->add_option("--qa-dd", eval.qa_dd,
+                       "eq. (21): accelerations of the actuated joints, rad/s^2 (default 0)");
+  eval_cmd->add_option("--xa-dd", eval.xa_dd,
+                       "eq. (12): accelerations of x_a, m/s^2 or rad/s^2 (control.cartesian order; default 0)");
   eval_cmd->add_option("--backend", eval.backend, "numeric or generated (default: best available)");
 
   cli::SimulateOptions simulate;

@@ -66,3 +66,42 @@ TEST_CASE("eval on a bad spec is exit 2 with FILE:LINE:COL", "[cli]") {
   CHECK(r.err == spec + ":3:44: error: joints[0].link.mass: must be positive, got '0'\n");
   CHECK(r.out.empty());
 }
+
+TEST_CASE("eval prints the three torque laws; the backends agree", "[cli]") {
+  const std::string kArm3 = UNDERACT_SOURCE_DIR "/robots/arm3.yaml";
+  for (const std::string& spec : {kUarm2, kArm3}) {
+    const bool two = spec == kUarm2;
+    const std::string state = two ? " --q 0.3,0.7 --qd 1.1,-0.4 --qc-dd 2 --qa-dd -1 --xa-dd 0.5"
+                                  : " --q 0.3,0.7,-0.2 --qd 1.1,-0.4,0.3 --qc-dd 2,1 --qa-dd -1,0.5 "
+                                    "--xa-dd 0.5,0.2";
+    nlohmann::json out[2];
+    int k = 0;
+    for (const char* backend : {"numeric", "generated"}) {
+      const auto r = run_command(kUnderact + " eval " + spec + state + " --backend " + backend);
+      INFO(spec << " " << backend << ": " << r.err);
+      REQUIRE(r.exit_code == 0);
+      out[k++] = nlohmann::json::parse(r.out);
+    }
+    for (const char* law : {"joint_torque", "braked_torque", "cartesian_torque"}) {
+      INFO(spec << " " << law);
+      REQUIRE(out[0][law]["tau"].size() == (two ? 1u : 2u));
+      CHECK(out[0][law]["status"] == 0);
+      CHECK(out[1][law]["status"] == 0);
+      for (std::size_t i = 0; i < out[0][law]["tau"].size(); ++i)
+        CHECK(out[0][law]["tau"][i].get<double>() ==
+              Approx(out[1][law]["tau"][i].get<double>()).margin(1e-10));
+    }
+  }
+  // uarm2's eq. (21) with the elbow locked is M_11 qa_dd + b_1 at qd_2 = 0: check it by hand.
+  const auto r = run_command(kUnderact + " eval " + kUarm2 +
+                             " --q 0.3,0.7 --qd 1.1,0 --qa-dd 0 --backend numeric");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["braked_torque"]["tau"][0].get<double>() == Approx(j["b"][0].get<double>()).margin(1e-12));
+}
+
+TEST_CASE("eval: a wrong count of accelerations is exit 2 naming the flag", "[cli]") {
+  const auto r = run_command(kUnderact + " eval " + kUarm2 + " --q 0.3,0.7 --qd 0,0 --qc-dd 1,2");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "underact: error: --qc-dd: expected 1 comma-separated values, got 2 ('1,2')\n");
+}
