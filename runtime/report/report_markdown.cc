@@ -141,7 +141,7 @@ std::string choices_table(const Reproduction& rep) {
              "long enough for the VSC's active joint to settle"});
   t.add_row({"PID baselines", "computed torque (20)/(21)/(12) with q̈^r = q̈^d + K_d q̃̇ + K_p q̃ + "
              "K_i∫q̃, gains (3λ², 3λ, λ³) (triple pole at −λ), λ matched to the VSC's peak torque",
-             "design §5; the paper gives no PID gains"});
+             "the paper gives no PID gains; its §5 asks for the same peak torque"});
   return t.render();
 }
 
@@ -207,7 +207,7 @@ std::string convention_note(const Reproduction& rep) {
         "set-point before settling (the paper: the active joint \"moves up\"); as specified, q1 "
         "first falls and turns more than a revolution. With our friction the clockwise reading "
         "brakes later. The paper's J1 had friction, so this is a hint about its convention, not "
-        "a proof; every other table keeps design §3's.\n",
+        "a proof; every other table keeps docs/spec.md's.\n",
         first_brake(s), paper_joint("J1").brake_s,
         s.final_error_deg.size() > 1 ? s.final_error_deg[1] : NAN,
         paper_joint("J1").steady_state_error_deg[1]);
@@ -229,7 +229,7 @@ std::string differences(const Reproduction& rep) {
   s += fmt::format(
       "- **Brake times** (J1 {} s against {:.2f} s, J2 {} s against {:.2f} s, J3 {} s against "
       "{:.2f} s). The brake instant depends on the q2 surface and on the friction: without "
-      "friction J1 brakes at {} s, within {:.0f} ms of the paper. In our convention (design §3: "
+      "friction J1 brakes at {} s, within {:.0f} ms of the paper. In our convention (docs/spec.md: "
       "q1 from the base x axis, gravity along −y, q2 relative) the zero dynamics (17) make the "
       "driving joint swing down and turn more than a revolution before q2 is braked (the paper's "
       "text says it 'moves up'); q̃ is not wrapped, so (21) then has to bring q1 back over "
@@ -288,7 +288,7 @@ std::string reproduction_report(const Reproduction& rep, const std::string& figu
        "underactuated manipulators*\n\n";
   s += fmt::format(
       "Written by `underact reproduce` from the scenarios in `{}` (dynamics backend: {}). Every "
-      "number below is measured by this run; `summary.json` holds them all (design §5 keys), "
+      "number below is measured by this run; `summary.json` holds them all (the keys of docs/scenario.md), "
       "`{}/` the figures, their gnuplot scripts and data.\n\n",
       rep.scenarios_dir.string(), backend, figures);
   s += "## Table 3: joint space control (Table 2 gains)\n\n" + table3(rep);
@@ -297,7 +297,7 @@ std::string reproduction_report(const Reproduction& rep, const std::string& figu
   s += "## Table 4: Cartesian space control\n\n" + table4(rep);
   s += "\n## PID comparisons (Arai and Tachi 1991; Arai et al. 1993)\n\n";
   s += "Each PID runs the same torque law with gains scaled by λ until its peak torque equals "
-       "the VSC's (design §5).\n\n" + pid_table(rep);
+       "the VSC's (§5 of the paper).\n\n" + pid_table(rep);
   s += "\nThe paper's joint-space comparison used \"the same saturation levels for the torque at "
        "the active joint\". Read that way (the torque limit set to the VSC's peak for the PID, "
        "its gains free), a sweep of the PID's λ:\n\n" + sweep_table(rep);
