@@ -1,31 +1,24 @@
-// Generation (derive, optimise, emit) of chains with n = 2..12 links, every second joint passive,
+// Generation (derive, optimise, emit) of chains with n = 2..12, 16 and 20 links, every second joint passive,
 // with the operation counts of the emitted kernels as counters:
 //
 //   BM_Generate/chainN               the default, recursive formulation
 //   BM_Generate/chainN/lagrangian    M, b and dynamics from the Lagrangian formula (n <= 7)
 //
 // counters: dyn_ops = arithmetic operations of the dynamics kernel (M and b together), mass_ops,
-// bias_ops, fd_ops (forward dynamics), joint_ops (eq. 20), braked_ops (eq. 21), trig (sin and
+// bias_ops, fd_ops (forward dynamics as emitted: the cheaper of fd_ldlt_ops, the LDL^T of M, and
+// fd_aba_ops, articulated bodies), joint_ops (eq. 20), braked_ops (eq. 21), trig (sin and
 // cos calls of dynamics). Run: build/bench/generate_bench
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include "bench/chain_spec.h"
 #include "generator/generate.h"
 #include "spec/robot_spec.h"
 
 namespace {
 
-underact::spec::RobotSpec chain(int n) {
-  std::string yaml = fmt::format("name: chain{}\ngravity: [0.0, -9.81]\njoints:\n", n);
-  for (int i = 0; i < n; ++i)
-    yaml += fmt::format(
-        "  - {{name: q{}, actuated: {}, link: {{mass: {}, inertia: {}, length: {}, com: {}}}}}\n",
-        i + 1, i % 2 ? "false" : "true", 1.0 + 0.1 * i, 0.02 + 0.001 * i, 0.3, 0.15);
-  return underact::spec::parse_robot_spec(yaml, fmt::format("chain{}.yaml", n));
-}
-
 void generate(benchmark::State& st, int n, bool lagrangian) {
-  const auto spec = chain(n);
+  const auto spec = underact::bench::alternating_chain(n);
   underact::gen::Generated g;
   for (auto _ : st) {
     g = underact::gen::generate(spec, {false, lagrangian});
@@ -39,7 +32,10 @@ void generate(benchmark::State& st, int n, bool lagrangian) {
     }
     if (k.name == "mass_matrix") st.counters["mass_ops"] = ops;
     if (k.name == "bias") st.counters["bias_ops"] = ops;
-    if (k.name == "forward_dynamics") st.counters["fd_ops"] = ops;
+    if (k.name == "forward_dynamics") {
+      if (k.emitted) st.counters["fd_ops"] = ops;
+      st.counters[k.method == "ABA" ? "fd_aba_ops" : "fd_ldlt_ops"] = ops;
+    }
     if (k.name == "joint_torque") st.counters["joint_ops"] = ops;
     if (k.name == "braked_torque") st.counters["braked_ops"] = ops;
   }
@@ -48,7 +44,7 @@ void generate(benchmark::State& st, int n, bool lagrangian) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int n = 2; n <= 12; ++n)
+  for (int n : {2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 16, 20})
     benchmark::RegisterBenchmark(fmt::format("BM_Generate/chain{}", n).c_str(),
                                  [n](benchmark::State& st) { generate(st, n, false); })
         ->Unit(benchmark::kMillisecond);

@@ -1,21 +1,25 @@
-# underact_add_robot(NAME SPEC [BAKE])
+# underact_add_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS cheaper|ldlt|aba])
 #
 # Runs underact-gen on SPEC at build time into ${PROJECT_BINARY_DIR}/generated/NAME/ and makes
 # the static library `underact_robot_NAME`: the generated C kernels (NAME.h, NAME.c) plus the
 # runtime's kernel table for them (NAME_table.cc, from cmake/kernel_table.cc.in). NAME must be
 # the spec's `name` (the C prefix of the generated code). Every robot added is recorded in the
-# global property UNDERACT_ROBOTS.
+# global property UNDERACT_ROBOTS. FORWARD_DYNAMICS forces the method of NAME_forward_dynamics
+# (default: the cheaper).
 function(underact_add_robot NAME SPEC)
-  cmake_parse_arguments(R "BAKE" "" "" ${ARGN})
+  cmake_parse_arguments(R "BAKE" "FORWARD_DYNAMICS" "" ${ARGN})
   get_filename_component(spec_abs "${SPEC}" ABSOLUTE)
   set(out "${PROJECT_BINARY_DIR}/generated/${NAME}")
-  set(bake_flag "")
+  set(gen_flags "")
   if(R_BAKE)
-    set(bake_flag "--bake")
+    set(gen_flags "--bake")
+  endif()
+  if(R_FORWARD_DYNAMICS)
+    list(APPEND gen_flags "--forward-dynamics=${R_FORWARD_DYNAMICS}")
   endif()
   add_custom_command(
     OUTPUT "${out}/${NAME}.h" "${out}/${NAME}.c"
-    COMMAND underact-gen "${spec_abs}" -o "${out}" ${bake_flag}
+    COMMAND underact-gen "${spec_abs}" -o "${out}" ${gen_flags}
     DEPENDS underact-gen "${spec_abs}"
     COMMENT "underact-gen ${NAME}"
     VERBATIM)

@@ -16,7 +16,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(underact_generator STATIC
-  ir.cc symbols.cc functions.cc recursive_model.cc lagrangian.cc torque_laws.cc kernels.cc
+  ir.cc symbols.cc functions.cc recursive_model.cc articulated_bodies.cc lagrangian.cc torque_laws.cc kernels.cc
   optimiser.cc c_printer.cc emitter.cc generate.cc ${_embedded})
 target_link_libraries(underact_generator PUBLIC underact_spec PkgConfig::GINAC fmt::fmt)
 

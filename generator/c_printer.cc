@@ -53,7 +53,11 @@ std::string CPrinter::print(const ex& e, Precedence context) const {
   if (is_a<GiNaC::add>(e)) return print_add(e, context);
   if (is_a<GiNaC::mul>(e)) return print_mul(e, context);
   if (is_a<GiNaC::power>(e)) return print_power(e, context);
-  if (is_a<GiNaC::function>(e)) return print_function(e);
+  if (is_a<GiNaC::function>(e)) {
+    const std::string f = print_function(e);
+    const bool conditional = GiNaC::ex_to<GiNaC::function>(e).get_name() == "ifgt";
+    return conditional && context > kSum ? "(" + f + ")" : f;
+  }
   throw std::invalid_argument("cannot emit the expression " + describe(e));
 }
 
@@ -148,6 +152,9 @@ std::string CPrinter::print_power(const ex& e, Precedence context) const {
 
 std::string CPrinter::print_function(const ex& e) const {
   const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+  if (name == "ifgt")  // a > b ? x : y
+    return print(e.op(0), kSum) + " > " + print(e.op(1), kSum) + " ? " + print(e.op(2), kSum) +
+           " : " + print(e.op(3), kSum);
   std::string c_name;
   if (name == "sin" || name == "cos")
     c_name = name;

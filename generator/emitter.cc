@@ -54,6 +54,51 @@ std::string block_comment(const std::vector<std::string>& paragraphs) {
   return out + " */";
 }
 
+// `prefix expr;` at `indent` columns, wrapped as clang-format does with the checked-in
+// .clang-format where it is too long: the expression alone on a continuation line (4 more
+// columns) if it fits there, else packed term by term, each line ending at a binary operator and
+// the next aligned after the prefix. Terms split at top-level " + " and " - " (or " * " in a
+// product); continuation lines carry their full indentation.
+std::string wrap_statement(const std::string& prefix, const std::string& expr, std::size_t indent) {
+  if (indent + prefix.size() + expr.size() + 1 <= kColumns) return prefix + expr + ";";
+  const std::string cont(indent + 4, ' ');
+  if (cont.size() + expr.size() + 1 <= kColumns)  // the prefix ends in "= "
+    return prefix.substr(0, prefix.size() - 1) + "\n" + cont + expr + ";";
+  std::vector<std::string> pieces;  // term, then " op" glued to the end of the previous piece
+  for (const char* sep : {" + ", " * "}) {
+    pieces.clear();
+    int depth = 0;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i + 2 < expr.size(); ++i) {
+      depth += expr[i] == '(' ? 1 : expr[i] == ')' ? -1 : 0;
+      const bool minus = sep[1] == '+' && expr.compare(i, 3, " - ") == 0;
+      if (depth == 0 && (expr.compare(i, 3, sep) == 0 || minus)) {
+        pieces.push_back(expr.substr(start, i + 2 - start));  // "term +"
+        start = i + 3;
+        i += 2;
+      }
+    }
+    pieces.push_back(expr.substr(start));
+    if (pieces.size() > 1) break;
+  }
+  const std::string align(indent + prefix.size(), ' ');
+  std::string out = prefix, line = std::string(indent, ' ') + prefix;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const bool first = k == 0, last = k + 1 == pieces.size();
+    const std::string piece = pieces[k] + (last ? ";" : "");
+    if (!first && line.size() + 1 + piece.size() > kColumns) {
+      out += "\n" + align;
+      line = align;
+    } else if (!first) {
+      out += " ";
+      line += " ";
+    }
+    out += piece;
+    line += piece;
+  }
+  return out;
+}
+
 std::string plural(int count, const char* one, const char* many) {
   return fmt::format("{} {}", count, count == 1 ? one : many);
 }
@@ -95,8 +140,8 @@ std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym) {
       zero_outputs.push_back(fmt::format("{}[{}] = 0.0;", out.name, i));
   for (const auto& s : k.body) {
     if (s.kind == Statement::Kind::assign) {
-      lines.push_back(
-          fmt::format("const double {} = {};", s.target.get_name(), printer.print(s.value)));
+      lines.push_back(wrap_statement(fmt::format("const double {} = ", s.target.get_name()),
+                                     printer.print(s.value), 2));
     } else {  // guard: a singular matrix gives zero outputs and status 1
       lines.push_back(fmt::format("if (!(fabs({}) > {})) {{", printer.print(s.value),
                                   printer.print(s.bound)));
@@ -107,7 +152,8 @@ std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym) {
   }
   for (const auto& out : k.outputs)
     for (std::size_t i = 0; i < out.elements.size(); ++i)
-      lines.push_back(fmt::format("{}[{}] = {};", out.name, i, printer.print(out.elements[i])));
+      lines.push_back(
+          wrap_statement(fmt::format("{}[{}] = ", out.name, i), printer.print(out.elements[i]), 2));
   if (k.returns_status) lines.push_back("return 0;");
   // Arguments a kernel does not read (p when baked, say) are marked used for the compiler.
   std::vector<std::string> unused;

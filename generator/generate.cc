@@ -18,7 +18,7 @@ Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options) 
   Generated g;
   auto t0 = std::chrono::steady_clock::now();
   const ModelSymbols sym = make_symbols(spec, options.bake);
-  std::vector<Kernel> kernels = derive_kernels(spec, sym);
+  std::vector<Kernel> kernels = derive_kernels(spec, sym, options.forward_dynamics);
   if (options.lagrangian) {
     std::vector<Kernel> textbook = derive_lagrangian_kernels(sym);
     for (auto& k : kernels)
@@ -30,8 +30,19 @@ Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options) 
   t0 = std::chrono::steady_clock::now();
   std::vector<Kernel> optimised;
   for (const auto& k : kernels) {
-    optimised.push_back(optimise(k));
-    g.kernels.push_back({k.name, count_ops(optimised.back())});
+    Kernel o = optimise(k);
+    const OpCount ops = count_ops(o);
+    // A kernel derived two ways (forward_dynamics): the one with fewer operations is emitted.
+    if (!optimised.empty() && optimised.back().name == o.name) {
+      KernelStats& before = g.kernels.back();
+      const bool cheaper = ops.arithmetic() < before.ops.arithmetic();
+      if (cheaper) before.emitted = false;
+      g.kernels.push_back({o.name, ops, o.method, cheaper});
+      if (cheaper) optimised.back() = std::move(o);
+      continue;
+    }
+    g.kernels.push_back({o.name, ops, o.method, true});
+    optimised.push_back(std::move(o));
   }
   g.optimise_s = seconds_since(t0);
 
@@ -44,11 +55,14 @@ Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options) 
 std::string format_stats(const spec::RobotSpec& spec, const Generated& g) {
   std::string s = fmt::format("{} (n = {}, r = {}){}\n", spec.name, spec.dof(),
                               spec.actuated_count(), "");
-  s += fmt::format("  {:<18} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", "kernel", "add", "mul", "div",
+  s += fmt::format("  {:<40} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", "kernel", "add", "mul", "div",
                    "arith", "trig", "other");
-  for (const auto& k : g.kernels)
-    s += fmt::format("  {:<18} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", k.name, k.ops.add,
+  for (const auto& k : g.kernels) {
+    const std::string name =
+        k.method.empty() ? k.name : fmt::format("{} ({}{})", k.name, k.method, k.emitted ? "" : ", not emitted");
+    s += fmt::format("  {:<40} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", name, k.ops.add,
                      k.ops.mul, k.ops.div, k.ops.arithmetic(), k.ops.trig, k.ops.other);
+  }
   s += fmt::format("  time: derive {:.3f} s, optimise {:.3f} s, emit {:.3f} s, total {:.3f} s\n",
                    g.derive_s, g.optimise_s, g.emit_s, g.derive_s + g.optimise_s + g.emit_s);
   return s;

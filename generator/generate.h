@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "generator/emitter.h"
+#include "generator/kernels.h"
 #include "generator/optimiser.h"
 #include "spec/robot_spec.h"
 
@@ -13,11 +14,14 @@ namespace underact::gen {
 struct GenerateOptions {
   bool bake = false;        ///< fold the spec's parameter values in as constants
   bool lagrangian = false;  ///< M, b and dynamics from the Lagrangian formula (for comparison)
+  ForwardDynamics forward_dynamics = ForwardDynamics::cheaper;  ///< LDL^T, ABA or the cheaper
 };
 
 struct KernelStats {
   std::string name;
   OpCount ops;
+  std::string method;   ///< of a kernel derived more than one way ("LDL^T", "ABA"), else empty
+  bool emitted = true;  ///< false for the costlier method, counted but not emitted
 };
 
 struct Generated {

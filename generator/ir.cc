@@ -40,8 +40,9 @@ std::pair<GiNaC::numeric, ex> split_coefficient(const ex& term) {
 ex substitute_temporaries(const std::vector<Statement>& body, const ex& e) {
   GiNaC::exmap values;
   for (const auto& s : body)
-    if (s.kind == Statement::Kind::assign) values[s.target] = s.value.subs(values);
-  return e.subs(values);
+    if (s.kind == Statement::Kind::assign)
+      values[s.target] = s.value.subs(values, GiNaC::subs_options::no_pattern);
+  return e.subs(values, GiNaC::subs_options::no_pattern);
 }
 
 }  // namespace underact::gen

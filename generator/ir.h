@@ -37,6 +37,7 @@ struct Kernel {
   std::vector<Statement> body;
   std::vector<Array> outputs;  ///< the last arguments, written at the end
   bool returns_status = false; ///< int: 0, or 1 where a guard failed
+  std::string method;          ///< for kernels derived more than one way: which ("LDL^T", "ABA")
 };
 
 /// A dense matrix of expressions, row-major.

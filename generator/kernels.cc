@@ -1,5 +1,6 @@
 #include "generator/kernels.h"
 
+#include "generator/articulated_bodies.h"
 #include "generator/lagrangian.h"
 #include "generator/recursive_model.h"
 #include "generator/torque_laws.h"
@@ -41,7 +42,8 @@ Dynamics dynamics(Builder& B, const ModelSymbols& sym, const std::vector<ex>& qd
 
 }  // namespace
 
-std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym) {
+std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym,
+                                   ForwardDynamics fd) {
   const ParamExprs& p = sym.params;
   const Array q{"q", sym.q}, qd{"qd", sym.qd};
   std::vector<Kernel> ks;
@@ -65,13 +67,23 @@ std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbo
     ks.push_back(make_kernel("dynamics", "M(q) and b(q, qd) of eq. (1) together, sharing their work",
                              {q, qd}, B, {{"M", flatten(d.M)}, {"b", d.b}}, false));
   }
-  {
+  if (fd != ForwardDynamics::aba) {
     Builder B;
     const Dynamics d = dynamics(B, sym, sym.qd, true, true);
     ks.push_back(make_kernel("forward_dynamics",
                              "qdd = M^-1 (tau - b) of eq. (1), by an LDL^T factorisation of M",
                              {q, qd, {"tau", sym.tau}}, B,
                              {{"qdd", forward_dynamics_law(B, d.M, d.b, sym.tau)}}, false));
+    ks.back().method = "LDL^T";
+  }
+  if (fd != ForwardDynamics::ldlt) {
+    Builder B;
+    const auto qdd = articulated_body_forward_dynamics(B, p, sym.q, sym.qd, sym.tau);
+    ks.push_back(make_kernel("forward_dynamics",
+                             "qdd = M^-1 (tau - b) of eq. (1), by the articulated-body algorithm "
+                             "(Featherstone 2008, Table 7.1)",
+                             {q, qd, {"tau", sym.tau}}, B, {{"qdd", qdd}}, false));
+    ks.back().method = "ABA";
   }
   {
     Builder B;

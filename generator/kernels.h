@@ -14,7 +14,13 @@ namespace underact::gen {
 /// design §4), tip,
 /// jacobian, jacobian_dot_qd, joint_torque, braked_torque and, where n <= 3, cartesian_torque,
 /// in that order, derived by the recursive formulation.
-std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym);
+///
+/// forward_dynamics comes in two methods (Kernel::method): "LDL^T" (of the dense M, O(n^3)) and
+/// "ABA" (articulated bodies, O(n)); with ForwardDynamics::cheaper both are returned, one after
+/// the other, and generate() keeps the one with fewer operations.
+enum class ForwardDynamics { cheaper, ldlt, aba };
+std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym,
+                                   ForwardDynamics fd = ForwardDynamics::cheaper);
 
 /// The mass_matrix, bias and dynamics kernels from the Lagrangian formula instead (lagrangian.h):
 /// the textbook derivation, for comparing operation counts (`underact-gen --lagrangian`). It

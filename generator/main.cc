@@ -1,4 +1,5 @@
-// underact-gen SPEC... -o DIR [--bake] [--stats]: emit the kernels of each robot spec.
+// underact-gen SPEC... -o DIR [--bake] [--stats] [--lagrangian] [--forward-dynamics M]: emit the
+// kernels of each robot spec.
 // Every spec is loaded and generated before anything is written; files are written to
 // temporaries and renamed, so a failure leaves nothing half-written.
 #include <CLI/CLI.hpp>
@@ -67,6 +68,10 @@ int main(int argc, char** argv) {
   app.add_flag("--stats", stats, "print operation counts per kernel and the time of each stage");
   app.add_flag("--lagrangian", lagrangian,
                "emit M, b and dynamics from the Lagrangian formula (to compare; slower, larger)");
+  std::string fd = "cheaper";
+  app.add_option("--forward-dynamics", fd,
+                 "NAME_forward_dynamics by ldlt (of M), aba (articulated bodies) or the cheaper")
+      ->check(CLI::IsMember({"cheaper", "ldlt", "aba"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -81,7 +86,11 @@ int main(int argc, char** argv) {
     std::vector<underact::spec::RobotSpec> loaded;
     for (const auto& path : specs) loaded.push_back(underact::spec::load_robot_spec(path));
     for (const auto& spec : loaded) {
-      const auto g = underact::gen::generate(spec, {bake, lagrangian});
+      using underact::gen::ForwardDynamics;
+      const ForwardDynamics method = fd == "ldlt"  ? ForwardDynamics::ldlt
+                                     : fd == "aba" ? ForwardDynamics::aba
+                                                   : ForwardDynamics::cheaper;
+      const auto g = underact::gen::generate(spec, {bake, lagrangian, method});
       if (stats) std::cout << underact::gen::format_stats(spec, g);
       files.insert(files.end(), g.files.begin(), g.files.end());
     }

@@ -67,7 +67,8 @@ class ValueNumbering {
       result = intern(number_factor(e));
     } else if (is_a<GiNaC::function>(e)) {
       const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-      if (name != "sin" && name != "cos" && name != "abs" && name != "fmax2")
+      if (name != "sin" && name != "cos" && name != "abs" && name != "fmax2" &&
+          name != "ifgt")
         throw std::invalid_argument("cannot emit the function " + name);
       GiNaC::exvector args;
       for (std::size_t i = 0; i < e.nops(); ++i) args.push_back(number(e.op(i)));
@@ -247,22 +248,24 @@ Kernel optimise(const Kernel& k) {
     }
   }
   std::reverse(kept.begin(), kept.end());
-  // Renumber the temporaries densely in order of appearance.
+  // Renumber the temporaries densely in order of appearance (a symbol-for-symbol map: no_pattern
+  // makes GiNaC look each node up instead of matching it against every entry).
   GiNaC::exmap rename;
+  const unsigned plain = GiNaC::subs_options::no_pattern;
   int next = 0;
   for (auto& s : kept) {
     if (s.kind == Statement::Kind::guard) {
-      s.value = s.value.subs(rename);
-      s.bound = s.bound.subs(rename);
+      s.value = s.value.subs(rename, plain);
+      s.bound = s.bound.subs(rename, plain);
       continue;
     }
-    s.value = s.value.subs(rename);
+    s.value = s.value.subs(rename, plain);
     const symbol t(fmt::format("t{}", next++));
     rename[s.target] = t;
     s.target = t;
   }
   for (auto& a : out.outputs)
-    for (auto& e : a.elements) e = e.subs(rename);
+    for (auto& e : a.elements) e = e.subs(rename, plain);
   out.body = std::move(kept);
   return out;
 }

@@ -20,7 +20,7 @@ struct OpCount {
   int mul = 0;
   int div = 0;
   int trig = 0;   ///< sin and cos calls
-  int other = 0;  ///< fabs and fmax
+  int other = 0;  ///< fabs, fmax, selects (a > b ? x : y) and guards
   int arithmetic() const { return add + mul + div; }
   OpCount& operator+=(const OpCount& o);
 };

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "generator/functions.h"
+#include "generator/optimiser.h"
 #include "generator/symbols.h"
 
 namespace underact::gen {
@@ -65,13 +66,15 @@ DetAdj determinant_and_adjugate(Builder& B, const ExMatrix& A, const std::string
   return r;
 }
 
-ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const ex& scale,
-                       const std::string& hint) {
+namespace {
+
+// X = A^-1 Rhs by the adjugate: X = adj(A) Rhs / det A, guarded on det A.
+ExMatrix closed_form_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const ex& bound,
+                           const std::string& hint) {
   const int k = A.rows, m = Rhs.cols;
   ExMatrix X(k, m);
-  if (k == 0) return X;
   const DetAdj da = determinant_and_adjugate(B, A, hint);
-  B.guard(da.det, tolerance() * GiNaC::pow(scale, k));
+  B.guard(da.det, bound);
   const ex inv = B.let(hint + "inv", 1 / da.det);
   for (int i = 0; i < k; ++i)
     for (int j = 0; j < m; ++j) {
@@ -80,6 +83,81 @@ ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const
       X(i, j) = B.let(fmt::format("{}x{}_{}", hint, i, j), inv * s);
     }
   return X;
+}
+
+// X = A^-1 Rhs by Gaussian elimination with partial pivoting, as straight-line code: the pivot
+// of column c is brought up by compare-and-swap selects against each row below (the first row
+// of largest |entry| wins, as in runtime/model/small_solve.h), and det A = ± the product of the
+// pivots, which the guard tests (before back substitution; a zero pivot makes it NaN or 0).
+ExMatrix lu_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const ex& bound,
+                  const std::string& hint) {
+  const int k = A.rows, m = Rhs.cols, w = k + m;
+  ExMatrix W(k, w);  // [A | Rhs], eliminated in place
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < w; ++j) W(i, j) = j < k ? A(i, j) : Rhs(i, j - k);
+  std::vector<ex> inv(k);
+  ex det = 1;
+  for (int c = 0; c < k; ++c) {
+    for (int i = c + 1; i < k; ++i) {  // partial pivoting: swap rows c and i if |W_ic| > |W_cc|
+      const ex ai = B.let(hint + "abs", GiNaC::abs(W(i, c)));
+      const ex ac = B.let(hint + "abs", GiNaC::abs(W(c, c)));
+      for (int j = c; j < w; ++j) {
+        const ex top = W(c, j), row = W(i, j);
+        W(c, j) = B.let(hint + "sw", ifgt(ai, ac, row, top));
+        W(i, j) = B.let(hint + "sw", ifgt(ai, ac, top, row));
+      }
+    }
+    det = B.let(hint + "det", det * W(c, c));
+    inv[c] = B.let(hint + "piv", 1 / W(c, c));
+    for (int i = c + 1; i < k; ++i) {
+      if (W(i, c).is_zero()) continue;
+      const ex f = B.let(hint + "f", W(i, c) * inv[c]);
+      for (int j = c + 1; j < w; ++j) W(i, j) = B.let(hint + "lu", W(i, j) - f * W(c, j));
+    }
+  }
+  B.guard(det, bound);
+  ExMatrix X(k, m);
+  for (int col = 0; col < m; ++col)
+    for (int c = k - 1; c >= 0; --c) {  // U x = y, back substitution
+      ex s = W(c, k + col);
+      for (int j = c + 1; j < k; ++j) s -= W(c, j) * X(j, col);
+      X(c, col) = B.let(fmt::format("{}x{}_{}", hint, c, col), s * inv[c]);
+    }
+  return X;
+}
+
+}  // namespace
+
+int solve_cost(const std::vector<Statement>& body, const ExMatrix& X) {
+  Kernel k;
+  k.body = body;
+  k.outputs = {{"x", X.data}};
+  const OpCount c = count_ops(optimise(k));
+  return c.arithmetic() + c.other;
+}
+
+SolveMethod cheaper_solve(const ExMatrix& A, const ExMatrix& Rhs, const ex& scale) {
+  if (A.rows > kMaxClosedFormOrder) return SolveMethod::lu;
+  Builder closed, lu;
+  const ExMatrix Xc = guarded_solve(closed, A, Rhs, scale, "s", SolveMethod::closed_form);
+  const ExMatrix Xl = guarded_solve(lu, A, Rhs, scale, "s", SolveMethod::lu);
+  return solve_cost(lu.statements(), Xl) < solve_cost(closed.statements(), Xc)
+             ? SolveMethod::lu
+             : SolveMethod::closed_form;
+}
+
+ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const ex& scale,
+                       const std::string& hint, SolveMethod method) {
+  if (A.rows == 0) return ExMatrix(0, Rhs.cols);
+  const ex bound = tolerance() * GiNaC::pow(scale, A.rows);
+  return method == SolveMethod::lu ? lu_solve(B, A, Rhs, bound, hint)
+                                   : closed_form_solve(B, A, Rhs, bound, hint);
+}
+
+ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const ex& scale,
+                       const std::string& hint) {
+  if (A.rows == 0) return ExMatrix(0, Rhs.cols);
+  return guarded_solve(B, A, Rhs, scale, hint, cheaper_solve(A, Rhs, scale));
 }
 
 std::vector<ex> forward_dynamics_law(Builder& B, const ExMatrix& M, const std::vector<ex>& b,

@@ -1,6 +1,8 @@
 // The partitioned torque laws of the paper as statements: eq. (17)/(20) in joint space, eq. (21)
-// with the passive joints braked, eq. (8)-(12) in Cartesian space. Each inverse is a closed form
-// (adjugate over determinant, with shared minors) behind a guard: a matrix A (k x k) counts as
+// with the passive joints braked, eq. (8)-(12) in Cartesian space. Each inverse is, whichever
+// costs fewer operations, a closed form (adjugate over determinant, with shared minors; its
+// cost grows as 2^k k) or Gaussian elimination with partial pivoting emitted as straight-line
+// code (selects pick the pivots; k^3 / 3), behind a guard: a matrix A (k x k) counts as
 // singular when |det A| <= 1e-12 s^k, s the size of the entries it came from, and then the
 // kernel returns 1 with zero torques. The runtime's numeric laws use the same test.
 #pragma once
@@ -21,9 +23,24 @@ struct DetAdj {
 };
 DetAdj determinant_and_adjugate(Builder& B, const ExMatrix& A, const std::string& hint);
 
-/// X = A^-1 Rhs, guarded: |det A| > 1e-12 scale^k. Rhs: k x m.
+/// How a guarded solve inverts: the closed form is tried only up to this order (beyond, its
+/// minors alone outnumber the elimination's operations).
+inline constexpr int kMaxClosedFormOrder = 6;
+enum class SolveMethod { closed_form, lu };
+
+/// The method with fewer emitted operations for A^-1 Rhs (each optimised on its own).
+SolveMethod cheaper_solve(const ExMatrix& A, const ExMatrix& Rhs, const ex& scale);
+
+/// X = A^-1 Rhs, guarded: |det A| > 1e-12 scale^k, by cheaper_solve's method. Rhs: k x m.
 ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const ex& scale,
                        const std::string& hint);
+/// The same by the given method.
+ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const ex& scale,
+                       const std::string& hint, SolveMethod method);
+
+/// The cost of a solve's statements as emitted, optimised on their own (the entries of A and
+/// Rhs as inputs): arithmetic operations plus fabs, selects and guards.
+int solve_cost(const std::vector<Statement>& body, const ExMatrix& X);
 
 /// qdd = M^-1 (tau - b), eq. (1) solved, by M = L D L^T (M is positive definite: no pivoting
 /// and no guard are needed; each D_j is one division).

@@ -59,6 +59,10 @@ foreach(spec IN LISTS _test_specs)
   get_filename_component(name ${spec} NAME_WE)
   if(name MATCHES "^tbaked")
     underact_add_robot(${name} ${spec} BAKE)
+  elseif(name MATCHES "^taba")
+    underact_add_robot(${name} ${spec} FORWARD_DYNAMICS aba)
+  elseif(name MATCHES "^tldlt")
+    underact_add_robot(${name} ${spec} FORWARD_DYNAMICS ldlt)
   else()
     underact_add_robot(${name} ${spec})
   endif()
@@ -71,8 +75,8 @@ underact_add_test(test_generated
 
 underact_add_test(test_generator
   SOURCES generator/derivation_test.cc generator/c_printer_test.cc generator/optimiser_test.cc
-          generator/underact_gen_test.cc generator/generate_test.cc
-  LIBS underact_generator underact_test_support)
+          generator/underact_gen_test.cc generator/generate_test.cc generator/torque_laws_test.cc
+  LIBS underact_generator underact_test_support Eigen3::Eigen)
 add_dependencies(test_generator underact-gen)
 
 # The generated implementation compiles as C++ too: build the checked-in uarm2.c as C++ (alone,

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "bench/chain_spec.h"
 #include "generator/generate.h"
 #include "generator/kernels.h"
 #include "spec/robot_spec.h"
@@ -115,4 +116,48 @@ TEST_CASE("M + b of a 7-link chain needs at most 700 operations", "[generator][o
   const Generated g = generate(spec_of("bench/chain7.yaml"));
   for (const auto& k : g.kernels)
     if (k.name == "dynamics") CHECK(k.ops.arithmetic() <= 700);
+}
+
+TEST_CASE("operation counts at n = 2..12 are no worse than before factorised inverses and ABA",
+          "[generator][optimiser]") {
+  // Arithmetic operations of the kernels emitted by generator 0.1.0 before the elimination and
+  // the articulated bodies (README, "Operation counts"): dynamics, forward_dynamics,
+  // joint_torque (eq. (20)), braked_torque (eq. (21)).
+  const int before[11][4] = {{46, 60, 54, 40},       {102, 138, 120, 98},   {165, 237, 202, 141},
+                             {232, 357, 287, 212},   {303, 501, 410, 255},  {378, 672, 511, 334},
+                             {457, 873, 730, 377},   {540, 1107, 847, 464}, {627, 1377, 1306, 507},
+                             {718, 1686, 1439, 602}, {813, 2037, 2502, 645}};
+  for (int n = 2; n <= 12; ++n) {
+    const Generated g = generate(underact::bench::alternating_chain(n));
+    INFO("n = " << n);
+    for (const auto& k : g.kernels) {
+      if (!k.emitted) continue;
+      INFO(k.name);
+      const int* b = before[n - 2];
+      if (k.name == "dynamics") CHECK(k.ops.arithmetic() <= b[0]);
+      if (k.name == "forward_dynamics") CHECK(k.ops.arithmetic() <= b[1]);
+      if (k.name == "joint_torque") CHECK(k.ops.arithmetic() <= b[2]);
+      if (k.name == "braked_torque") CHECK(k.ops.arithmetic() <= b[3]);
+    }
+  }
+}
+
+TEST_CASE("forward dynamics: both methods counted, the one with fewer operations emitted",
+          "[generator][optimiser]") {
+  for (int n : {2, 7}) {
+    const Generated g = generate(underact::bench::alternating_chain(n));
+    const KernelStats *ldlt = nullptr, *aba = nullptr;
+    for (const auto& k : g.kernels)
+      if (k.name == "forward_dynamics") (k.method == "ABA" ? aba : ldlt) = &k;
+    REQUIRE(ldlt);
+    REQUIRE(aba);
+    INFO("n = " << n << ": LDL^T " << ldlt->ops.arithmetic() << ", ABA " << aba->ops.arithmetic());
+    CHECK(ldlt->emitted != aba->emitted);
+    const KernelStats* cheaper = aba->ops.arithmetic() < ldlt->ops.arithmetic() ? aba : ldlt;
+    CHECK(cheaper->emitted);
+    // LDL^T is O(n^3), the articulated bodies O(n): LDL^T wins at n = 2, ABA at n = 7.
+    CHECK((n == 2 ? ldlt : aba) == cheaper);
+    const std::string text = g.files[1].text;
+    CHECK((text.find("articulated-body algorithm") != std::string::npos) == (cheaper == aba));
+  }
 }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
+#include "bench/chain_spec.h"
 #include "tests/support/run_command.h"
 
 using underact::testing::read_file;
@@ -99,4 +100,23 @@ TEST_CASE("generated code is formatted as the checked-in .clang-format says", "[
     REQUIRE(r.exit_code == 0);
     CHECK(r.out == read_file(f));
   }
+}
+
+TEST_CASE("a 20-link chain with 10 passive joints generates: elimination, articulated bodies",
+          "[generator][cli]") {
+  // The closed-form adjugate of eq. (20)'s 10 x 10 M_pd would enumerate 2^10 minors (197 s to
+  // generate before the elimination); the generation time is reported in the README, not
+  // asserted here.
+  const std::string dir = temp_dir();
+  write_file(dir + "/chain20.yaml", underact::bench::alternating_chain_yaml(20));
+  const auto r = run_command(kGen + " " + dir + "/chain20.yaml -o " + dir + " --stats");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("forward_dynamics (LDL^T, not emitted)") &&
+                        Catch::Contains("forward_dynamics (ABA)"));
+  const std::string c = read_file(dir + "/chain20.c");
+  CHECK(c.find(" ? ") != std::string::npos);  // the pivots' selects
+  const auto f = run_command("clang-format --style=file:" + kSrc + "/.clang-format " + dir +
+                             "/chain20.c");
+  REQUIRE(f.exit_code == 0);
+  CHECK(f.out == c);  // long sums wrapped as clang-format wraps them
 }

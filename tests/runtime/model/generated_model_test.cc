@@ -13,7 +13,11 @@
 #include "tests/support/heap_counter.h"
 #include "tests/support/random_arm.h"
 
-#define UNDERACT_TEST_ROBOTS(X) X(tchain2) X(tchain3) X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tbaked2)
+// tchain2..8 and 10 with NAME_forward_dynamics by the cheaper method (LDL^T up to n = 5,
+// articulated bodies beyond), taba2, taba3 forced to articulated bodies, tldlt8 to LDL^T.
+#define UNDERACT_TEST_ROBOTS(X)                                                           \
+  X(tchain2) X(tchain3) X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tchain10) \
+  X(taba2) X(taba3) X(tldlt8) X(tbaked2)
 #define UNDERACT_DECLARE(NAME) namespace underact { const KernelTable& kernel_table_##NAME(); }
 UNDERACT_TEST_ROBOTS(UNDERACT_DECLARE)
 
@@ -101,7 +105,8 @@ TEST_CASE("generated kernels equal the numeric model at 1000 states and paramete
       Eigen::VectorXd bd(n);
       gen->dynamics(q, qd, Md, bd);  // the combined kernel equals the two apart
       ok = ok && close(Md, Mn, 1e-10) && close(bd, bn, 1e-10);
-      // Forward dynamics (LDL^T in the kernel) against a Cholesky solve of the numeric M, b.
+      // Forward dynamics (LDL^T or articulated bodies in the kernel) against a Cholesky solve of
+      // the numeric M, b.
       const Eigen::VectorXd tau = rnd.vector(n, 5);
       Eigen::VectorXd qdd(n);
       gen->forward_dynamics(q, qd, tau, qdd);
@@ -151,7 +156,8 @@ TEST_CASE("generated kernels equal the numeric model at 1000 states and paramete
   }
 }
 
-TEST_CASE("generated M and b equal MuJoCo's at random states", "[generated][mujoco]") {
+TEST_CASE("generated M, b and forward dynamics equal MuJoCo's at random states",
+          "[generated][mujoco]") {
   RandomArm rnd(42);
   for (const auto& r : robots_under_test()) {
     const int n = r.spec.dof();
@@ -160,15 +166,18 @@ TEST_CASE("generated M and b equal MuJoCo's at random states", "[generated][mujo
       auto gen = make_generated_model(*r.table, r.spec, p);
       peers::MujocoChain mj(p);
       Eigen::MatrixXd M(n, n);
-      Eigen::VectorXd b(n);
+      Eigen::VectorXd b(n), qdd(n);
       for (int k = 0; k < 40; ++k) {
-        const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n);
-        mj.evaluate(q, qd);
+        const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), tau = rnd.vector(n, 5);
+        for (int i = 0; i < n; ++i) mj.data()->qfrc_applied[i] = tau[i];
+        mj.evaluate(q, qd);  // also qacc = M^-1 (qfrc_applied - qfrc_bias)
         gen->mass_matrix(q, M);
         gen->bias(q, qd, b);
+        gen->forward_dynamics(q, qd, tau, qdd);
         INFO(r.spec.name << " set " << set << " state " << k);
         CHECK(close(M, mj.mass_matrix(), 1e-10));
         CHECK(close(b, mj.bias(), 1e-10));
+        CHECK(close(qdd, Eigen::Map<const Eigen::VectorXd>(mj.data()->qacc, n), 1e-9));
       }
     }
   }
@@ -266,7 +275,7 @@ TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
 #undef UNDERACT_TABLE
   for (const KernelTable* t : tables) {
     const int n = t->dof;
-    std::vector<double> p(t->params_size / sizeof(double)), out(64), b(8), tau(8);
+    std::vector<double> p(t->params_size / sizeof(double)), out(n * n + 3 * n), b(n), tau(n);
     t->default_params(p.data());
     const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(t->actuated, 5);
     underact::testing::HeapCounter heap;
