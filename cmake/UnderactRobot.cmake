@@ -26,5 +26,13 @@ function(underact_add_robot NAME SPEC)
   configure_file("${PROJECT_SOURCE_DIR}/cmake/kernel_table.cc.in" "${out}/${NAME}_table.cc" @ONLY)
   add_library(underact_robot_${NAME} STATIC "${out}/${NAME}.c" "${out}/${NAME}_table.cc")
   target_include_directories(underact_robot_${NAME} PUBLIC "${out}")
+  # The batched kernels' sin and cos from glibc's libmvec, and an AVX2 build of each beside the
+  # baseline (NAME.c's head), where GCC targets x86-64 and libmvec is there.
+  find_library(UNDERACT_LIBMVEC_LIBRARY mvec)
+  if(UNDERACT_LIBMVEC_LIBRARY AND CMAKE_C_COMPILER_ID STREQUAL "GNU"
+     AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    target_compile_definitions(underact_robot_${NAME} PRIVATE UNDERACT_LIBMVEC)
+    target_link_libraries(underact_robot_${NAME} PUBLIC ${UNDERACT_LIBMVEC_LIBRARY})
+  endif()
   set_property(GLOBAL APPEND PROPERTY UNDERACT_ROBOTS ${NAME})
 endfunction()

@@ -28,7 +28,8 @@ int integer_exponent(const ex& power) {
 }
 }  // namespace
 
-CPrinter::CPrinter(std::map<ex, std::string, GiNaC::ex_is_less> names) : names_(std::move(names)) {}
+CPrinter::CPrinter(std::map<ex, std::string, GiNaC::ex_is_less> names, bool vector_loop)
+    : names_(std::move(names)), vector_loop_(vector_loop) {}
 
 std::string CPrinter::number(const numeric& v) {
   if (!v.is_real()) throw std::invalid_argument("cannot emit the complex number " + describe(v));
@@ -55,7 +56,8 @@ std::string CPrinter::print(const ex& e, Precedence context) const {
   if (is_a<GiNaC::power>(e)) return print_power(e, context);
   if (is_a<GiNaC::function>(e)) {
     const std::string f = print_function(e);
-    const bool conditional = GiNaC::ex_to<GiNaC::function>(e).get_name() == "ifgt";
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    const bool conditional = name == "ifgt" || (vector_loop_ && name == "fmax2");
     return conditional && context > kSum ? "(" + f + ")" : f;
   }
   throw std::invalid_argument("cannot emit the expression " + describe(e));
@@ -155,6 +157,11 @@ std::string CPrinter::print_function(const ex& e) const {
   if (name == "ifgt")  // a > b ? x : y
     return print(e.op(0), kSum) + " > " + print(e.op(1), kSum) + " ? " + print(e.op(2), kSum) +
            " : " + print(e.op(3), kSum);
+  if (vector_loop_ && name == "fmax2") {
+    const std::string a = print(e.op(0), kSum), b = print(e.op(1), kSum);
+    return a + " > " + b + " ? " + a + " : " + b;
+  }
+  if (vector_loop_ && name == "sin") return "sin(" + print(e.op(0), kSum) + " + 0.0)";
   std::string c_name;
   if (name == "sin" || name == "cos")
     c_name = name;

@@ -13,7 +13,8 @@ namespace underact::gen {
 class CPrinter {
  public:
   /// `names`: the C text of leaf symbols (e.g. q0 → "q[0]"); other symbols print their name.
-  explicit CPrinter(std::map<ex, std::string, GiNaC::ex_is_less> names = {});
+  explicit CPrinter(std::map<ex, std::string, GiNaC::ex_is_less> names = {},
+                    bool vector_loop = false);
 
   /// Throws std::invalid_argument for an expression C cannot express this way.
   std::string print(const ex& e) const;
@@ -31,6 +32,11 @@ class CPrinter {
   std::string print_product_of(const std::vector<ex>& factors) const;
 
   std::map<ex, std::string, GiNaC::ex_is_less> names_;
+  // For the body of a loop the compiler vectorises (the batched kernels): sin(x + 0.0), so that
+  // GCC does not fuse it with cos(x) into sincos, which has no vector form (x + 0.0 differs from
+  // x only at -0.0, where sin gives +0.0); max(a, b) as a > b ? a : b, a select, where fmax's NaN
+  // rule would keep the loop scalar (they differ only where an operand is NaN).
+  bool vector_loop_ = false;
 };
 
 }  // namespace underact::gen

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <map>
 #include <kainjow/mustache.hpp>
 
 #include "generator/c_printer.h"
@@ -54,14 +55,15 @@ std::string block_comment(const std::vector<std::string>& paragraphs) {
   return out + " */";
 }
 
-// `prefix expr;` at `indent` columns, wrapped as clang-format does with the checked-in
+// `prefix expr;` at `indent` columns (plus the prefix's leading spaces), wrapped as clang-format does with the checked-in
 // .clang-format where it is too long: the expression alone on a continuation line (4 more
 // columns) if it fits there, else packed term by term, each line ending at a binary operator and
 // the next aligned after the prefix. Terms split at top-level " + " and " - " (or " * " in a
 // product); continuation lines carry their full indentation.
 std::string wrap_statement(const std::string& prefix, const std::string& expr, std::size_t indent) {
   if (indent + prefix.size() + expr.size() + 1 <= kColumns) return prefix + expr + ";";
-  const std::string cont(indent + 4, ' ');
+  const std::size_t lead = prefix.find_first_not_of(' ');  // the prefix's own indentation
+  const std::string cont(indent + lead + 4, ' ');
   if (cont.size() + expr.size() + 1 <= kColumns)  // the prefix ends in "= "
     return prefix.substr(0, prefix.size() - 1) + "\n" + cont + expr + ";";
   std::vector<std::string> pieces;  // term, then " op" glued to the end of the previous piece
@@ -99,35 +101,70 @@ std::string wrap_statement(const std::string& prefix, const std::string& expr, s
   return out;
 }
 
+// `lines` after `(void)x;` for each argument the kernel does not read (p when baked, say), so the
+// compiler does not warn.
+std::vector<std::string> with_unused_marked(const Kernel& k, std::vector<std::string> lines) {
+  std::vector<std::string> unused;
+  auto reads = [&lines](const std::string& token) {
+    return std::any_of(lines.begin(), lines.end(),
+                       [&](const std::string& l) { return l.find(token) != std::string::npos; });
+  };
+  if (!reads("p->")) unused.push_back("(void)p;");
+  for (const auto& in : k.inputs)
+    if (!reads(in.name + "[")) unused.push_back(fmt::format("(void){};", in.name));
+  lines.insert(lines.begin(), unused.begin(), unused.end());
+  return lines;
+}
+
 std::string plural(int count, const char* one, const char* many) {
   return fmt::format("{} {}", count, count == 1 ? one : many);
 }
 
 }  // namespace
 
+bool has_batch_form(const Kernel& k) {
+  return k.name == "dynamics" || k.name == "forward_dynamics" || k.name == "joint_torque" ||
+         k.name == "braked_torque" || k.name == "cartesian_torque";
+}
+
 std::string kernel_declaration(const std::string& robot, const Kernel& k,
-                               const std::string& suffix) {
-  std::vector<std::string> args{fmt::format("const {}_params* p", robot)};
-  for (const auto& in : k.inputs) args.push_back(fmt::format("const double* {}", in.name));
-  for (const auto& out : k.outputs) args.push_back(fmt::format("double* {}", out.name));
-  // Parameters packed into lines of at most kColumns, continuations aligned after the '(', as
-  // clang-format does with the checked-in .clang-format.
-  std::string text = fmt::format("{} {}_{}(", k.returns_status ? "int" : "void", robot, k.name);
-  const std::size_t indent = text.size();
-  std::size_t line_start = 0;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const bool last = i + 1 == args.size();
-    const std::string piece = args[i] + (last ? ")" + suffix : ",");
-    const bool first_on_line = text.size() - line_start == indent;  // nothing after the indent
-    if (!first_on_line && text.size() - line_start + 1 + piece.size() > kColumns) {
-      text += "\n";
-      line_start = text.size();
-      text += std::string(indent, ' ');
-    } else if (!first_on_line) {
-      text += " ";
+                               const std::string& suffix, bool batch, bool definition) {
+  // The batched forms' pointers do not alias (restrict): so the compiler vectorises the loop.
+  const std::string ptr = batch ? "* UNDERACT_RESTRICT " : "* ";
+  std::vector<std::string> args{fmt::format("const {}_params{}p", robot, ptr)};
+  if (batch) args.push_back("int count");
+  for (const auto& in : k.inputs) args.push_back(fmt::format("const double{}{}", ptr, in.name));
+  for (const auto& out : k.outputs) args.push_back(fmt::format("double{}{}", ptr, out.name));
+  if (batch && k.returns_status) args.push_back(fmt::format("int{}status", ptr));
+  const std::string head = fmt::format("{}{} {}_{}{}(", batch && definition ? "UNDERACT_BATCH " : "",
+                                       k.returns_status ? "int" : "void", robot, k.name,
+                                       batch ? "_batch" : "");
+  // Arguments packed into lines of at most kColumns after `start`, each continuation indented
+  // by `indent`; false where one does not fit.
+  auto pack = [&](std::string text, std::size_t indent, std::string& out) {
+    std::size_t line_start = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+    bool fits = true;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const bool last = i + 1 == args.size();
+      const std::string piece = args[i] + (last ? ")" + suffix : ",");
+      const bool first_on_line = text.size() - line_start == indent;  // nothing after the indent
+      if (!first_on_line && text.size() - line_start + 1 + piece.size() > kColumns) {
+        text += "\n";
+        line_start = text.size();
+        text += std::string(indent, ' ');
+      } else if (!first_on_line) {
+        text += " ";
+      }
+      text += piece;
+      fits = fits && text.size() - line_start <= kColumns;
     }
-    text += piece;
-  }
+    out = text;
+    return fits;
+  };
+  // As clang-format does with the checked-in .clang-format: continuations aligned after the
+  // '(', or, where that overflows, every argument on lines of their own indented by 4.
+  std::string text;
+  if (!pack(head, head.size(), text)) pack(head + "\n    ", 4, text);
   return text;
 }
 
@@ -155,17 +192,54 @@ std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym) {
       lines.push_back(
           wrap_statement(fmt::format("{}[{}] = ", out.name, i), printer.print(out.elements[i]), 2));
   if (k.returns_status) lines.push_back("return 0;");
-  // Arguments a kernel does not read (p when baked, say) are marked used for the compiler.
-  std::vector<std::string> unused;
-  auto reads = [&lines](const std::string& token) {
-    return std::any_of(lines.begin(), lines.end(),
-                       [&](const std::string& l) { return l.find(token) != std::string::npos; });
+  return with_unused_marked(k, std::move(lines));
+}
+
+std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& sym) {
+  // Inputs and outputs in structure-of-arrays layout: element i of state k at [i * count + k].
+  auto at = [](const std::string& array, std::size_t i) {
+    return i == 0   ? fmt::format("{}[k]", array)
+           : i == 1 ? fmt::format("{}[count + k]", array)
+                    : fmt::format("{}[{} * count + k]", array, i);
   };
-  if (!reads("p->")) unused.push_back("(void)p;");
+  std::map<ex, std::string, GiNaC::ex_is_less> names = sym.c_names;
   for (const auto& in : k.inputs)
-    if (!reads(in.name + "[")) unused.push_back(fmt::format("(void){};", in.name));
-  lines.insert(lines.begin(), unused.begin(), unused.end());
-  return lines;
+    for (std::size_t i = 0; i < in.elements.size(); ++i) names[in.elements[i]] = at(in.name, i);
+  const CPrinter printer(names, true);
+  std::vector<std::string> lines;
+  if (k.returns_status) lines.push_back("int failed = 0;");
+  // No state's iteration depends on another's (GCC cannot prove it for [i * count + k]).
+  lines.push_back("UNDERACT_SIMD_LOOP");
+  lines.push_back("for (int k = 0; k < count; ++k) {");
+  std::vector<std::string> flags;
+  for (const auto& s : k.body) {
+    if (s.kind == Statement::Kind::assign) {
+      lines.push_back(wrap_statement(fmt::format("  const double {} = ", s.target.get_name()),
+                                     printer.print(s.value), 2));
+    } else {  // a guard: this state's flag, its outputs zeroed at the end
+      flags.push_back(fmt::format("g{}", flags.size()));
+      lines.push_back(wrap_statement(fmt::format("  const int {} = ", flags.back()),
+                                     fmt::format("!(fabs({}) > {})", printer.print(s.value),
+                                                 printer.print(s.bound)),
+                                     2));
+    }
+  }
+  std::string fail;
+  for (const auto& f : flags) fail += (fail.empty() ? "" : " | ") + f;
+  if (k.returns_status) lines.push_back(wrap_statement("  const int fail = ", fail.empty() ? "0" : fail, 2));
+  for (const auto& out : k.outputs)
+    for (std::size_t i = 0; i < out.elements.size(); ++i) {
+      const std::string v = printer.print(out.elements[i]);
+      lines.push_back(wrap_statement(fmt::format("  {} = ", at(out.name, i)),
+                                     flags.empty() ? v : "fail ? 0.0 : " + v, 2));
+    }
+  if (k.returns_status) {
+    lines.push_back("  status[k] = fail;");
+    lines.push_back("  failed += fail;");
+  }
+  lines.push_back("}");
+  if (k.returns_status) lines.push_back("return failed;");
+  return with_unused_marked(k, std::move(lines));
 }
 
 std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols& sym,
@@ -206,25 +280,40 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
   d.set("defaults", defaults);
 
   mustache::data kernels{mustache::data::type::list};
-  for (const auto& k : optimised) {
+  auto add_kernel = [&](const Kernel& k, bool batch, const std::vector<std::string>& comment,
+                        const std::vector<std::string>& body) {
     mustache::data kd;
-    kd.set("declaration", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT;"));
-    kd.set("definition", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT {"));
-    const OpCount c = count_ops(k);
-    const std::string ops = fmt::format(
-        "{}, {}, {}, {}, {} fabs/fmax/guards.", plural(c.add, "addition", "additions"),
-        plural(c.mul, "multiplication", "multiplications"), plural(c.div, "division", "divisions"),
-        plural(c.trig, "sin/cos", "sin/cos"), c.other);
-    kd.set("header_comment", block_comment({k.summary + "."}));
-    kd.set("source_comment", block_comment({k.summary + ".", ops}));
+    kd.set("declaration", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT;", batch));
+    kd.set("definition", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT {", batch, true));
+    kd.set("header_comment", block_comment({comment.front()}));
+    kd.set("source_comment", block_comment(comment));
     mustache::data lines{mustache::data::type::list};
-    for (const auto& l : kernel_body(k, sym)) {
+    for (const auto& l : body) {
       mustache::data ld;
       ld.set("line", l);
       lines.push_back(ld);
     }
     kd.set("lines", lines);
     kernels.push_back(kd);
+  };
+  for (const auto& k : optimised) {
+    const OpCount c = count_ops(k);
+    const std::string ops = fmt::format(
+        "{}, {}, {}, {}, {} fabs/fmax/guards.", plural(c.add, "addition", "additions"),
+        plural(c.mul, "multiplication", "multiplications"), plural(c.div, "division", "divisions"),
+        plural(c.trig, "sin/cos", "sin/cos"), c.other);
+    add_kernel(k, false, {k.summary + ".", ops}, kernel_body(k, sym));
+  }
+  for (const auto& k : optimised) {
+    if (!has_batch_form(k)) continue;
+    const std::string summary =
+        fmt::format("{}_{} over count states, structure of arrays (element i of state k at "
+                    "[i * count + k]){}.",
+                    spec.name, k.name,
+                    k.returns_status ? "; status[k] is state k's status, the return value how "
+                                       "many are 1"
+                                     : "");
+    add_kernel(k, true, {summary}, kernel_batch_body(k, sym));
   }
   d.set("kernels", kernels);
 

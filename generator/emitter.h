@@ -20,9 +20,19 @@ struct GeneratedFile {
 /// The C statements of one optimised kernel's body (without the braces).
 std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym);
 
-/// `int NAME_kernel(args)` + suffix, wrapped at 100 columns as clang-format would.
+/// The batched form's body: one loop over `count` states in structure-of-arrays layout
+/// (element i of state k at [i * count + k]); guards become per-state flags that zero that
+/// state's outputs and set status[k]; the kernel returns how many states failed.
+std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& sym);
+
+/// The kernels that also get a batched form NAME_KERNEL_batch.
+bool has_batch_form(const Kernel& k);
+
+/// `int NAME_kernel(args)` + suffix, wrapped at 100 columns as clang-format would; `batch`: the
+/// batched form's `[UNDERACT_BATCH] int NAME_kernel_batch(p, count, args, [status])`.
 std::string kernel_declaration(const std::string& robot, const Kernel& k,
-                               const std::string& suffix);
+                               const std::string& suffix, bool batch = false,
+                               bool definition = false);
 
 std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols& sym,
                                 const std::vector<Kernel>& optimised);

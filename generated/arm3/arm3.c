@@ -8,6 +8,32 @@
 
 #include <math.h>
 
+/* The batched kernels (arm3_*_batch) are loops the compiler vectorises. Built with
+ * UNDERACT_LIBMVEC defined (GCC on x86-64 with glibc; link libmvec, -lmvec), their sin and cos
+ * are glibc's vector forms, and each is compiled for x86-64-v3 (AVX2, FMA) beside the baseline,
+ * one chosen when the program loads; without it they are plain C. With GCC they do not assume
+ * that floating point traps (no-trapping-math): a state whose guard fails still computes its
+ * divisions, whose results the flag then discards, so the laws' loops can be vectorised. */
+#if defined(UNDERACT_LIBMVEC) && defined(__GNUC__) && !defined(__clang__) && \
+    defined(__x86_64__) && !defined(__cplusplus)
+__attribute__((simd("notinbranch"))) double sin(double);
+__attribute__((simd("notinbranch"))) double cos(double);
+#define UNDERACT_BATCH \
+  __attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-trapping-math")))
+#elif defined(__GNUC__) && !defined(__clang__)
+#define UNDERACT_BATCH __attribute__((optimize("no-trapping-math")))
+#else
+#define UNDERACT_BATCH
+#endif
+/* Their iterations are independent (the compiler cannot prove it for [i * count + k]). */
+#if defined(__clang__)
+#define UNDERACT_SIMD_LOOP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define UNDERACT_SIMD_LOOP _Pragma("GCC ivdep")
+#else
+#define UNDERACT_SIMD_LOOP
+#endif
+
 const int arm3_controlled[2] = {0, 2};
 const int arm3_actuated_joints[2] = {0, 1};
 const int arm3_cartesian[2] = {0, 1};
@@ -1118,4 +1144,783 @@ int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* q
   tau_a[0] = t226;
   tau_a[1] = t230;
   return 0;
+}
+
+/* arm3_dynamics over count states, structure of arrays (element i of state k at [i * count +
+ * k]). */
+UNDERACT_BATCH void arm3_dynamics_batch(const arm3_params* UNDERACT_RESTRICT p, int count,
+                                        const double* UNDERACT_RESTRICT q,
+                                        const double* UNDERACT_RESTRICT qd,
+                                        double* UNDERACT_RESTRICT M,
+                                        double* UNDERACT_RESTRICT b) UNDERACT_NOEXCEPT {
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < count; ++k) {
+    const double t0 = cos(q[count + k]);
+    const double t1 = sin(q[count + k] + 0.0);
+    const double t2 = p->com[1] * t0;
+    const double t3 = p->length[0] + t2;
+    const double t4 = p->com[1] * t1;
+    const double t5 = p->length[1] * t0;
+    const double t6 = p->length[0] + t5;
+    const double t7 = p->length[1] * t1;
+    const double t8 = q[2 * count + k] + q[count + k];
+    const double t9 = cos(t8);
+    const double t10 = sin(t8 + 0.0);
+    const double t11 = p->com[2] * t9;
+    const double t12 = t11 + t6;
+    const double t13 = p->com[2] * t10;
+    const double t14 = t13 + t7;
+    const double t15 = p->mass[2] * t12;
+    const double t16 = p->mass[2] * t14;
+    const double t17 = t12 * t15;
+    const double t18 = t14 * t16;
+    const double t19 = p->inertia[2] + t17 + t18;
+    const double t20 = t15 * t6;
+    const double t21 = t16 * t7;
+    const double t22 = t19 - t20 - t21;
+    const double t23 = p->mass[2] * t7;
+    const double t24 = t16 - t23;
+    const double t25 = p->mass[2] * t6;
+    const double t26 = t15 - t25;
+    const double t27 = p->length[0] * t26;
+    const double t28 = t22 - t27;
+    const double t29 = t26 * t6;
+    const double t30 = t24 * t7;
+    const double t31 = t22 - t29 - t30;
+    const double t32 = p->mass[1] * t3;
+    const double t33 = p->mass[1] * t4;
+    const double t34 = p->mass[1] + p->mass[2];
+    const double t35 = t15 + t32;
+    const double t36 = t3 * t32;
+    const double t37 = t33 * t4;
+    const double t38 = p->inertia[1] + t19 + t36 + t37;
+    const double t39 = p->length[0] * t35;
+    const double t40 = t38 - t39;
+    const double t41 = p->length[0] * t34;
+    const double t42 = t35 - t41;
+    const double t43 = p->length[0] * t42;
+    const double t44 = t40 - t43;
+    const double t45 = p->com[0] * p->mass[0];
+    const double t46 = p->com[0] * t45;
+    const double t47 = p->inertia[0] + t38 + t46;
+    const double t48 = cos(q[k]);
+    const double t49 = sin(q[k] + 0.0);
+    const double t50 = p->gravity[0] * t48;
+    const double t51 = p->gravity[1] * t49;
+    const double t52 = t50 + t51;
+    const double t53 = p->gravity[1] * t48;
+    const double t54 = p->gravity[0] * t49;
+    const double t55 = t53 - t54;
+    const double t56 = qd[k] * qd[k];
+    const double t57 = p->length[0] * t56;
+    const double t58 = t52 + t57;
+    const double t59 = qd[count + k] + qd[k];
+    const double t60 = t59 * t59;
+    const double t61 = p->com[1] * t60;
+    const double t62 = t0 * t61;
+    const double t63 = t58 + t62;
+    const double t64 = t1 * t61;
+    const double t65 = t55 + t64;
+    const double t66 = p->length[1] * t60;
+    const double t67 = t0 * t66;
+    const double t68 = t58 + t67;
+    const double t69 = t1 * t66;
+    const double t70 = t55 + t69;
+    const double t71 = qd[2 * count + k] + t59;
+    const double t72 = t71 * t71;
+    const double t73 = p->com[2] * t72;
+    const double t74 = t73 * t9;
+    const double t75 = t68 + t74;
+    const double t76 = t10 * t73;
+    const double t77 = t70 + t76;
+    const double t78 = p->mass[2] * t75;
+    const double t79 = p->mass[2] * t77;
+    const double t80 = t79 * t9;
+    const double t81 = t10 * t78;
+    const double t82 = t80 - t81;
+    const double t83 = p->com[2] * t82;
+    const double t84 = p->mass[1] * t63;
+    const double t85 = p->mass[1] * t65;
+    const double t86 = t0 * t85;
+    const double t87 = t1 * t84;
+    const double t88 = t86 - t87;
+    const double t89 = p->com[1] * t88;
+    const double t90 = t0 * t79;
+    const double t91 = t1 * t78;
+    const double t92 = -t90 + t91;
+    const double t93 = p->length[1] * t92;
+    const double t94 = -t83 - t89 + t93;
+    const double t95 = t79 + t85;
+    const double t96 = p->mass[0] * t55;
+    const double t97 = p->com[0] * t96;
+    const double t98 = p->length[0] * t95;
+    const double t99 = t94 - t97 - t98;
+    M[k] = t47;
+    M[count + k] = t40;
+    M[2 * count + k] = t22;
+    M[3 * count + k] = t40;
+    M[4 * count + k] = t44;
+    M[5 * count + k] = t28;
+    M[6 * count + k] = t22;
+    M[7 * count + k] = t28;
+    M[8 * count + k] = t31;
+    b[k] = t99;
+    b[count + k] = t94;
+    b[2 * count + k] = -t83;
+  }
+}
+
+/* arm3_forward_dynamics over count states, structure of arrays (element i of state k at [i * count
+ * + k]). */
+UNDERACT_BATCH void arm3_forward_dynamics_batch(const arm3_params* UNDERACT_RESTRICT p, int count,
+                                                const double* UNDERACT_RESTRICT q,
+                                                const double* UNDERACT_RESTRICT qd,
+                                                const double* UNDERACT_RESTRICT tau,
+                                                double* UNDERACT_RESTRICT qdd) UNDERACT_NOEXCEPT {
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < count; ++k) {
+    const double t0 = cos(q[count + k]);
+    const double t1 = sin(q[count + k] + 0.0);
+    const double t2 = p->com[1] * t0;
+    const double t3 = p->length[0] + t2;
+    const double t4 = p->com[1] * t1;
+    const double t5 = p->length[1] * t0;
+    const double t6 = p->length[0] + t5;
+    const double t7 = p->length[1] * t1;
+    const double t8 = q[2 * count + k] + q[count + k];
+    const double t9 = cos(t8);
+    const double t10 = sin(t8 + 0.0);
+    const double t11 = p->com[2] * t9;
+    const double t12 = t11 + t6;
+    const double t13 = p->com[2] * t10;
+    const double t14 = t13 + t7;
+    const double t15 = p->mass[2] * t12;
+    const double t16 = p->mass[2] * t14;
+    const double t17 = t12 * t15;
+    const double t18 = t14 * t16;
+    const double t19 = p->inertia[2] + t17 + t18;
+    const double t20 = t15 * t6;
+    const double t21 = t16 * t7;
+    const double t22 = t19 - t20 - t21;
+    const double t23 = p->mass[2] * t7;
+    const double t24 = t16 - t23;
+    const double t25 = p->mass[2] * t6;
+    const double t26 = t15 - t25;
+    const double t27 = p->length[0] * t26;
+    const double t28 = t22 - t27;
+    const double t29 = t26 * t6;
+    const double t30 = t24 * t7;
+    const double t31 = t22 - t29 - t30;
+    const double t32 = p->mass[1] * t3;
+    const double t33 = p->mass[1] * t4;
+    const double t34 = p->mass[1] + p->mass[2];
+    const double t35 = t15 + t32;
+    const double t36 = t3 * t32;
+    const double t37 = t33 * t4;
+    const double t38 = p->inertia[1] + t19 + t36 + t37;
+    const double t39 = p->length[0] * t35;
+    const double t40 = t38 - t39;
+    const double t41 = p->length[0] * t34;
+    const double t42 = t35 - t41;
+    const double t43 = p->length[0] * t42;
+    const double t44 = t40 - t43;
+    const double t45 = p->com[0] * p->mass[0];
+    const double t46 = p->com[0] * t45;
+    const double t47 = p->inertia[0] + t38 + t46;
+    const double t48 = cos(q[k]);
+    const double t49 = sin(q[k] + 0.0);
+    const double t50 = p->gravity[0] * t48;
+    const double t51 = p->gravity[1] * t49;
+    const double t52 = t50 + t51;
+    const double t53 = p->gravity[1] * t48;
+    const double t54 = p->gravity[0] * t49;
+    const double t55 = t53 - t54;
+    const double t56 = qd[k] * qd[k];
+    const double t57 = p->length[0] * t56;
+    const double t58 = t52 + t57;
+    const double t59 = qd[count + k] + qd[k];
+    const double t60 = t59 * t59;
+    const double t61 = p->com[1] * t60;
+    const double t62 = t0 * t61;
+    const double t63 = t58 + t62;
+    const double t64 = t1 * t61;
+    const double t65 = t55 + t64;
+    const double t66 = p->length[1] * t60;
+    const double t67 = t0 * t66;
+    const double t68 = t58 + t67;
+    const double t69 = t1 * t66;
+    const double t70 = t55 + t69;
+    const double t71 = qd[2 * count + k] + t59;
+    const double t72 = t71 * t71;
+    const double t73 = p->com[2] * t72;
+    const double t74 = t73 * t9;
+    const double t75 = t68 + t74;
+    const double t76 = t10 * t73;
+    const double t77 = t70 + t76;
+    const double t78 = p->mass[2] * t75;
+    const double t79 = p->mass[2] * t77;
+    const double t80 = t79 * t9;
+    const double t81 = t10 * t78;
+    const double t82 = t80 - t81;
+    const double t83 = p->com[2] * t82;
+    const double t84 = p->mass[1] * t63;
+    const double t85 = p->mass[1] * t65;
+    const double t86 = t0 * t85;
+    const double t87 = t1 * t84;
+    const double t88 = t86 - t87;
+    const double t89 = p->com[1] * t88;
+    const double t90 = t0 * t79;
+    const double t91 = t1 * t78;
+    const double t92 = -t90 + t91;
+    const double t93 = p->length[1] * t92;
+    const double t94 = -t83 - t89 + t93;
+    const double t95 = t79 + t85;
+    const double t96 = p->mass[0] * t55;
+    const double t97 = p->com[0] * t96;
+    const double t98 = p->length[0] * t95;
+    const double t99 = t94 - t97 - t98;
+    const double t100 = 1.0 / t47;
+    const double t101 = t100 * t40;
+    const double t102 = t100 * t22;
+    const double t103 = t101 * t101;
+    const double t104 = t103 * t47;
+    const double t105 = t104 - t44;
+    const double t106 = 1.0 / t105;
+    const double t107 = t101 * t102 * t47;
+    const double t108 = t107 - t28;
+    const double t109 = t106 * t108;
+    const double t110 = t102 * t102;
+    const double t111 = t110 * t47;
+    const double t112 = t109 * t109;
+    const double t113 = t105 * t112;
+    const double t114 = t111 - t113 - t31;
+    const double t115 = 1.0 / t114;
+    const double t116 = t99 - tau[k];
+    const double t117 = t101 * t116;
+    const double t118 = -t117 + t94 - tau[count + k];
+    const double t119 = t102 * t116;
+    const double t120 = t109 * t118;
+    const double t121 = t119 + t120 + t83 + tau[2 * count + k];
+    const double t122 = t115 * t121;
+    const double t123 = t106 * t118;
+    const double t124 = t109 * t122;
+    const double t125 = t123 + t124;
+    const double t126 = t100 * t116;
+    const double t127 = t101 * t125;
+    const double t128 = t102 * t122;
+    const double t129 = t126 + t127 - t128;
+    qdd[k] = -t129;
+    qdd[count + k] = t125;
+    qdd[2 * count + k] = -t122;
+  }
+}
+
+/* arm3_joint_torque over count states, structure of arrays (element i of state k at [i * count +
+ * k]); status[k] is state k's status, the return value how many are 1. */
+UNDERACT_BATCH int arm3_joint_torque_batch(const arm3_params* UNDERACT_RESTRICT p, int count,
+                                           const double* UNDERACT_RESTRICT q,
+                                           const double* UNDERACT_RESTRICT qd,
+                                           const double* UNDERACT_RESTRICT qc_dd,
+                                           double* UNDERACT_RESTRICT tau_a,
+                                           int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT {
+  int failed = 0;
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < count; ++k) {
+    const double t0 = cos(q[count + k]);
+    const double t1 = sin(q[count + k] + 0.0);
+    const double t2 = p->com[1] * t0;
+    const double t3 = p->length[0] + t2;
+    const double t4 = p->com[1] * t1;
+    const double t5 = p->length[1] * t0;
+    const double t6 = p->length[0] + t5;
+    const double t7 = p->length[1] * t1;
+    const double t8 = q[2 * count + k] + q[count + k];
+    const double t9 = cos(t8);
+    const double t10 = sin(t8 + 0.0);
+    const double t11 = p->com[2] * t9;
+    const double t12 = t11 + t6;
+    const double t13 = p->com[2] * t10;
+    const double t14 = t13 + t7;
+    const double t15 = p->mass[2] * t12;
+    const double t16 = p->mass[2] * t14;
+    const double t17 = t12 * t15;
+    const double t18 = t14 * t16;
+    const double t19 = p->inertia[2] + t17 + t18;
+    const double t20 = t15 * t6;
+    const double t21 = t16 * t7;
+    const double t22 = t19 - t20 - t21;
+    const double t23 = p->mass[2] * t7;
+    const double t24 = t16 - t23;
+    const double t25 = p->mass[2] * t6;
+    const double t26 = t15 - t25;
+    const double t27 = p->length[0] * t26;
+    const double t28 = t22 - t27;
+    const double t29 = t26 * t6;
+    const double t30 = t24 * t7;
+    const double t31 = t22 - t29 - t30;
+    const double t32 = p->mass[1] * t3;
+    const double t33 = p->mass[1] * t4;
+    const double t34 = p->mass[1] + p->mass[2];
+    const double t35 = t15 + t32;
+    const double t36 = t3 * t32;
+    const double t37 = t33 * t4;
+    const double t38 = p->inertia[1] + t19 + t36 + t37;
+    const double t39 = p->length[0] * t35;
+    const double t40 = t38 - t39;
+    const double t41 = p->length[0] * t34;
+    const double t42 = t35 - t41;
+    const double t43 = p->length[0] * t42;
+    const double t44 = t40 - t43;
+    const double t45 = p->com[0] * p->mass[0];
+    const double t46 = p->com[0] * t45;
+    const double t47 = p->inertia[0] + t38 + t46;
+    const double t48 = cos(q[k]);
+    const double t49 = sin(q[k] + 0.0);
+    const double t50 = p->gravity[0] * t48;
+    const double t51 = p->gravity[1] * t49;
+    const double t52 = t50 + t51;
+    const double t53 = p->gravity[1] * t48;
+    const double t54 = p->gravity[0] * t49;
+    const double t55 = t53 - t54;
+    const double t56 = qd[k] * qd[k];
+    const double t57 = p->length[0] * t56;
+    const double t58 = t52 + t57;
+    const double t59 = qd[count + k] + qd[k];
+    const double t60 = t59 * t59;
+    const double t61 = p->com[1] * t60;
+    const double t62 = t0 * t61;
+    const double t63 = t58 + t62;
+    const double t64 = t1 * t61;
+    const double t65 = t55 + t64;
+    const double t66 = p->length[1] * t60;
+    const double t67 = t0 * t66;
+    const double t68 = t58 + t67;
+    const double t69 = t1 * t66;
+    const double t70 = t55 + t69;
+    const double t71 = qd[2 * count + k] + t59;
+    const double t72 = t71 * t71;
+    const double t73 = p->com[2] * t72;
+    const double t74 = t73 * t9;
+    const double t75 = t68 + t74;
+    const double t76 = t10 * t73;
+    const double t77 = t70 + t76;
+    const double t78 = p->mass[2] * t75;
+    const double t79 = p->mass[2] * t77;
+    const double t80 = t79 * t9;
+    const double t81 = t10 * t78;
+    const double t82 = t80 - t81;
+    const double t83 = p->com[2] * t82;
+    const double t84 = p->mass[1] * t63;
+    const double t85 = p->mass[1] * t65;
+    const double t86 = t0 * t85;
+    const double t87 = t1 * t84;
+    const double t88 = t86 - t87;
+    const double t89 = p->com[1] * t88;
+    const double t90 = t0 * t79;
+    const double t91 = t1 * t78;
+    const double t92 = -t90 + t91;
+    const double t93 = p->length[1] * t92;
+    const double t94 = -t83 - t89 + t93;
+    const double t95 = t79 + t85;
+    const double t96 = p->mass[0] * t55;
+    const double t97 = p->com[0] * t96;
+    const double t98 = p->length[0] * t95;
+    const double t99 = t94 - t97 - t98;
+    const double t100 = qc_dd[count + k] * t31;
+    const double t101 = qc_dd[k] * t22;
+    const double t102 = t100 + t101 - t83;
+    const double t103 = fabs(t47);
+    const double t104 = fabs(t40);
+    const double t105 = t103 > t104 ? t103 : t104;
+    const double t106 = fabs(t22);
+    const double t107 = t105 > t106 ? t105 : t106;
+    const double t108 = fabs(t44);
+    const double t109 = t107 > t108 ? t107 : t108;
+    const double t110 = fabs(t28);
+    const double t111 = t109 > t110 ? t109 : t110;
+    const double t112 = fabs(t31);
+    const double t113 = t111 > t112 ? t111 : t112;
+    const int g0 = !(fabs(t28) > 9.9999999999999998e-13 * t113);
+    const double t114 = 1.0 / t28;
+    const double t115 = t102 * t114;
+    const double t116 = qc_dd[k] * t47;
+    const double t117 = t115 * t40;
+    const double t118 = qc_dd[count + k] * t22;
+    const double t119 = t116 - t117 + t118 + t99;
+    const double t120 = t115 * t44;
+    const double t121 = qc_dd[count + k] * t28;
+    const double t122 = qc_dd[k] * t40;
+    const double t123 = -t120 + t121 + t122 + t94;
+    const int fail = g0;
+    tau_a[k] = fail ? 0.0 : t119;
+    tau_a[count + k] = fail ? 0.0 : t123;
+    status[k] = fail;
+    failed += fail;
+  }
+  return failed;
+}
+
+/* arm3_braked_torque over count states, structure of arrays (element i of state k at [i * count +
+ * k]); status[k] is state k's status, the return value how many are 1. */
+UNDERACT_BATCH int arm3_braked_torque_batch(const arm3_params* UNDERACT_RESTRICT p, int count,
+                                            const double* UNDERACT_RESTRICT q,
+                                            const double* UNDERACT_RESTRICT qd,
+                                            const double* UNDERACT_RESTRICT qa_dd,
+                                            double* UNDERACT_RESTRICT tau_a,
+                                            int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT {
+  int failed = 0;
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < count; ++k) {
+    const double t0 = cos(q[count + k]);
+    const double t1 = sin(q[count + k] + 0.0);
+    const double t2 = p->com[1] * t0;
+    const double t3 = p->length[0] + t2;
+    const double t4 = p->com[1] * t1;
+    const double t5 = p->length[1] * t0;
+    const double t6 = p->length[0] + t5;
+    const double t7 = p->length[1] * t1;
+    const double t8 = q[2 * count + k] + q[count + k];
+    const double t9 = cos(t8);
+    const double t10 = sin(t8 + 0.0);
+    const double t11 = p->com[2] * t9;
+    const double t12 = t11 + t6;
+    const double t13 = p->com[2] * t10;
+    const double t14 = t13 + t7;
+    const double t15 = p->mass[2] * t12;
+    const double t16 = p->mass[2] * t14;
+    const double t17 = t12 * t15;
+    const double t18 = t14 * t16;
+    const double t19 = p->inertia[2] + t17 + t18;
+    const double t20 = p->mass[1] * t3;
+    const double t21 = p->mass[1] * t4;
+    const double t22 = p->mass[1] + p->mass[2];
+    const double t23 = t15 + t20;
+    const double t24 = t20 * t3;
+    const double t25 = t21 * t4;
+    const double t26 = p->inertia[1] + t19 + t24 + t25;
+    const double t27 = p->length[0] * t23;
+    const double t28 = t26 - t27;
+    const double t29 = p->length[0] * t22;
+    const double t30 = t23 - t29;
+    const double t31 = p->length[0] * t30;
+    const double t32 = t28 - t31;
+    const double t33 = p->com[0] * p->mass[0];
+    const double t34 = p->com[0] * t33;
+    const double t35 = p->inertia[0] + t26 + t34;
+    const double t36 = cos(q[k]);
+    const double t37 = sin(q[k] + 0.0);
+    const double t38 = p->gravity[0] * t36;
+    const double t39 = p->gravity[1] * t37;
+    const double t40 = t38 + t39;
+    const double t41 = p->gravity[1] * t36;
+    const double t42 = p->gravity[0] * t37;
+    const double t43 = t41 - t42;
+    const double t44 = qd[k] * qd[k];
+    const double t45 = p->length[0] * t44;
+    const double t46 = t40 + t45;
+    const double t47 = qd[count + k] + qd[k];
+    const double t48 = t47 * t47;
+    const double t49 = p->com[1] * t48;
+    const double t50 = t0 * t49;
+    const double t51 = t46 + t50;
+    const double t52 = t1 * t49;
+    const double t53 = t43 + t52;
+    const double t54 = p->length[1] * t48;
+    const double t55 = t0 * t54;
+    const double t56 = t46 + t55;
+    const double t57 = t1 * t54;
+    const double t58 = t43 + t57;
+    const double t59 = p->com[2] * t48;
+    const double t60 = t59 * t9;
+    const double t61 = t56 + t60;
+    const double t62 = t10 * t59;
+    const double t63 = t58 + t62;
+    const double t64 = p->mass[2] * t61;
+    const double t65 = p->mass[2] * t63;
+    const double t66 = t65 * t9;
+    const double t67 = t10 * t64;
+    const double t68 = t66 - t67;
+    const double t69 = p->com[2] * t68;
+    const double t70 = p->mass[1] * t51;
+    const double t71 = p->mass[1] * t53;
+    const double t72 = t0 * t71;
+    const double t73 = t1 * t70;
+    const double t74 = t72 - t73;
+    const double t75 = p->com[1] * t74;
+    const double t76 = t0 * t65;
+    const double t77 = t1 * t64;
+    const double t78 = t76 - t77;
+    const double t79 = p->length[1] * t78;
+    const double t80 = t69 + t75 + t79;
+    const double t81 = t65 + t71;
+    const double t82 = p->mass[0] * t43;
+    const double t83 = p->com[0] * t82;
+    const double t84 = p->length[0] * t81;
+    const double t85 = t80 + t83 + t84;
+    const double t86 = qa_dd[k] * t35;
+    const double t87 = qa_dd[count + k] * t28;
+    const double t88 = t85 - t86 - t87;
+    const double t89 = qa_dd[count + k] * t32;
+    const double t90 = qa_dd[k] * t28;
+    const double t91 = t80 - t89 - t90;
+    const int fail = 0;
+    tau_a[k] = -t88;
+    tau_a[count + k] = -t91;
+    status[k] = fail;
+    failed += fail;
+  }
+  return failed;
+}
+
+/* arm3_cartesian_torque over count states, structure of arrays (element i of state k at [i * count
+ * + k]); status[k] is state k's status, the return value how many are 1. */
+UNDERACT_BATCH int arm3_cartesian_torque_batch(const arm3_params* UNDERACT_RESTRICT p, int count,
+                                               const double* UNDERACT_RESTRICT q,
+                                               const double* UNDERACT_RESTRICT qd,
+                                               const double* UNDERACT_RESTRICT xa_dd,
+                                               double* UNDERACT_RESTRICT tau_a,
+                                               int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT {
+  int failed = 0;
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < count; ++k) {
+    const double t0 = cos(q[count + k]);
+    const double t1 = sin(q[count + k] + 0.0);
+    const double t2 = p->com[1] * t0;
+    const double t3 = p->length[0] + t2;
+    const double t4 = p->com[1] * t1;
+    const double t5 = p->length[1] * t0;
+    const double t6 = p->length[0] + t5;
+    const double t7 = p->length[1] * t1;
+    const double t8 = q[2 * count + k] + q[count + k];
+    const double t9 = cos(t8);
+    const double t10 = sin(t8 + 0.0);
+    const double t11 = p->com[2] * t9;
+    const double t12 = t11 + t6;
+    const double t13 = p->com[2] * t10;
+    const double t14 = t13 + t7;
+    const double t15 = p->mass[2] * t12;
+    const double t16 = p->mass[2] * t14;
+    const double t17 = t12 * t15;
+    const double t18 = t14 * t16;
+    const double t19 = p->inertia[2] + t17 + t18;
+    const double t20 = t15 * t6;
+    const double t21 = t16 * t7;
+    const double t22 = t19 - t20 - t21;
+    const double t23 = p->mass[2] * t7;
+    const double t24 = t16 - t23;
+    const double t25 = p->mass[2] * t6;
+    const double t26 = t15 - t25;
+    const double t27 = p->length[0] * t26;
+    const double t28 = t22 - t27;
+    const double t29 = t26 * t6;
+    const double t30 = t24 * t7;
+    const double t31 = t22 - t29 - t30;
+    const double t32 = p->mass[1] * t3;
+    const double t33 = p->mass[1] * t4;
+    const double t34 = p->mass[1] + p->mass[2];
+    const double t35 = t15 + t32;
+    const double t36 = t3 * t32;
+    const double t37 = t33 * t4;
+    const double t38 = p->inertia[1] + t19 + t36 + t37;
+    const double t39 = p->length[0] * t35;
+    const double t40 = t38 - t39;
+    const double t41 = p->length[0] * t34;
+    const double t42 = t35 - t41;
+    const double t43 = p->length[0] * t42;
+    const double t44 = t40 - t43;
+    const double t45 = p->com[0] * p->mass[0];
+    const double t46 = p->com[0] * t45;
+    const double t47 = p->inertia[0] + t38 + t46;
+    const double t48 = cos(q[k]);
+    const double t49 = sin(q[k] + 0.0);
+    const double t50 = p->gravity[0] * t48;
+    const double t51 = p->gravity[1] * t49;
+    const double t52 = t50 + t51;
+    const double t53 = p->gravity[1] * t48;
+    const double t54 = p->gravity[0] * t49;
+    const double t55 = t53 - t54;
+    const double t56 = qd[k] * qd[k];
+    const double t57 = p->length[0] * t56;
+    const double t58 = t52 + t57;
+    const double t59 = qd[count + k] + qd[k];
+    const double t60 = t59 * t59;
+    const double t61 = p->com[1] * t60;
+    const double t62 = t0 * t61;
+    const double t63 = t58 + t62;
+    const double t64 = t1 * t61;
+    const double t65 = t55 + t64;
+    const double t66 = p->length[1] * t60;
+    const double t67 = t0 * t66;
+    const double t68 = t58 + t67;
+    const double t69 = t1 * t66;
+    const double t70 = t55 + t69;
+    const double t71 = qd[2 * count + k] + t59;
+    const double t72 = t71 * t71;
+    const double t73 = p->com[2] * t72;
+    const double t74 = t73 * t9;
+    const double t75 = t68 + t74;
+    const double t76 = t10 * t73;
+    const double t77 = t70 + t76;
+    const double t78 = p->mass[2] * t75;
+    const double t79 = p->mass[2] * t77;
+    const double t80 = t79 * t9;
+    const double t81 = t10 * t78;
+    const double t82 = t80 - t81;
+    const double t83 = p->com[2] * t82;
+    const double t84 = p->mass[1] * t63;
+    const double t85 = p->mass[1] * t65;
+    const double t86 = t0 * t85;
+    const double t87 = t1 * t84;
+    const double t88 = t86 - t87;
+    const double t89 = p->com[1] * t88;
+    const double t90 = t0 * t79;
+    const double t91 = t1 * t78;
+    const double t92 = -t90 + t91;
+    const double t93 = p->length[1] * t92;
+    const double t94 = -t83 - t89 + t93;
+    const double t95 = t79 + t85;
+    const double t96 = p->mass[0] * t55;
+    const double t97 = p->com[0] * t96;
+    const double t98 = p->length[0] * t95;
+    const double t99 = t94 - t97 - t98;
+    const double t100 = p->length[0] * t48;
+    const double t101 = p->length[0] * t49;
+    const double t102 = q[count + k] + q[k];
+    const double t103 = cos(t102);
+    const double t104 = sin(t102 + 0.0);
+    const double t105 = p->length[1] * t103;
+    const double t106 = t100 + t105;
+    const double t107 = p->length[1] * t104;
+    const double t108 = t101 + t107;
+    const double t109 = q[2 * count + k] + t102;
+    const double t110 = cos(t109);
+    const double t111 = sin(t109 + 0.0);
+    const double t112 = p->length[2] * t110;
+    const double t113 = t106 + t112;
+    const double t114 = p->length[2] * t111;
+    const double t115 = t108 + t114;
+    const double t116 = t48 * t57;
+    const double t117 = t49 * t57;
+    const double t118 = t103 * t66;
+    const double t119 = t116 + t118;
+    const double t120 = t104 * t66;
+    const double t121 = t117 + t120;
+    const double t122 = p->length[2] * t72;
+    const double t123 = t110 * t122;
+    const double t124 = t119 + t123;
+    const double t125 = t111 * t122;
+    const double t126 = t121 + t125;
+    const double t127 = t101 - t115;
+    const double t128 = t108 - t115;
+    const double t129 = t100 - t113;
+    const double t130 = t106 - t113;
+    const double t131 = t129 - t130;
+    const double t132 = t113 + t130;
+    const double t133 = t113 + t129;
+    const double t134 = t115 * t131;
+    const double t135 = t127 * t132;
+    const double t136 = t128 * t133;
+    const double t137 = t134 - t135 + t136;
+    const double t138 = t127 - t128;
+    const double t139 = t115 + t128;
+    const double t140 = t115 + t127;
+    const double t141 = t127 * t130;
+    const double t142 = t128 * t129;
+    const double t143 = t141 - t142;
+    const double t144 = t115 * t130;
+    const double t145 = t113 * t128;
+    const double t146 = t144 - t145;
+    const double t147 = t115 * t129;
+    const double t148 = t113 * t127;
+    const double t149 = t147 - t148;
+    const double t150 = fabs(-t115);
+    const double t151 = fabs(t127);
+    const double t152 = t150 > t151 ? t150 : t151;
+    const double t153 = fabs(t128);
+    const double t154 = t152 > t153 ? t152 : t153;
+    const double t155 = fabs(t113);
+    const double t156 = t154 > t155 ? t154 : t155;
+    const double t157 = fabs(-t129);
+    const double t158 = t156 > t157 ? t156 : t157;
+    const double t159 = fabs(-t130);
+    const double t160 = t158 > t159 ? t158 : t159;
+    const double t161 = t160 > 1.0 ? t160 : 1.0;
+    const double t162 = t161 > 1.0 ? t161 : 1.0;
+    const double t163 = t162 > 1.0 ? t162 : 1.0;
+    const double t164 = t163 * t163 * t163;
+    const int g0 = !(fabs(t137) > 9.9999999999999998e-13 * t164);
+    const double t165 = 1.0 / t137;
+    const double t166 = t131 * t165;
+    const double t167 = t138 * t165;
+    const double t168 = t143 * t165;
+    const double t169 = t132 * t165;
+    const double t170 = t139 * t165;
+    const double t171 = t146 * t165;
+    const double t172 = t133 * t165;
+    const double t173 = t140 * t165;
+    const double t174 = t149 * t165;
+    const double t175 = t124 * t166;
+    const double t176 = t166 * xa_dd[k];
+    const double t177 = t126 * t167;
+    const double t178 = t167 * xa_dd[count + k];
+    const double t179 = t175 + t176 + t177 + t178;
+    const double t180 = t124 * t169;
+    const double t181 = t169 * xa_dd[k];
+    const double t182 = t126 * t170;
+    const double t183 = t170 * xa_dd[count + k];
+    const double t184 = t180 + t181 + t182 + t183;
+    const double t185 = t124 * t172;
+    const double t186 = t172 * xa_dd[k];
+    const double t187 = t126 * t173;
+    const double t188 = t173 * xa_dd[count + k];
+    const double t189 = t185 + t186 + t187 + t188;
+    const double t190 = t171 * t28;
+    const double t191 = t174 * t31;
+    const double t192 = t168 * t22;
+    const double t193 = t190 - t191 + t192;
+    const double t194 = t184 * t28;
+    const double t195 = t189 * t31;
+    const double t196 = t179 * t22;
+    const double t197 = t194 - t195 + t196 + t83;
+    const double t198 = fabs(-t168);
+    const double t199 = fabs(-t171);
+    const double t200 = t198 > t199 ? t198 : t199;
+    const double t201 = fabs(t174);
+    const double t202 = t200 > t201 ? t200 : t201;
+    const double t203 = fabs(t47);
+    const double t204 = fabs(t40);
+    const double t205 = t203 > t204 ? t203 : t204;
+    const double t206 = fabs(t22);
+    const double t207 = t205 > t206 ? t205 : t206;
+    const double t208 = fabs(t44);
+    const double t209 = t207 > t208 ? t207 : t208;
+    const double t210 = fabs(t28);
+    const double t211 = t209 > t210 ? t209 : t210;
+    const double t212 = fabs(t31);
+    const double t213 = t211 > t212 ? t211 : t212;
+    const double t214 = t202 * t213;
+    const int g1 = !(fabs(-t193) > 9.9999999999999998e-13 * t214);
+    const double t215 = 1.0 / t193;
+    const double t216 = t197 * t215;
+    const double t217 = t168 * t216;
+    const double t218 = t179 - t217;
+    const double t219 = t171 * t216;
+    const double t220 = t184 - t219;
+    const double t221 = t174 * t216;
+    const double t222 = t189 - t221;
+    const double t223 = t218 * t47;
+    const double t224 = t220 * t40;
+    const double t225 = t22 * t222;
+    const double t226 = -t223 - t224 + t225 + t99;
+    const double t227 = t220 * t44;
+    const double t228 = t222 * t28;
+    const double t229 = t218 * t40;
+    const double t230 = -t227 + t228 - t229 + t94;
+    const int fail = g0 | g1;
+    tau_a[k] = fail ? 0.0 : t226;
+    tau_a[count + k] = fail ? 0.0 : t230;
+    status[k] = fail;
+    failed += fail;
+  }
+  return failed;
 }

@@ -3,6 +3,8 @@
  * Dynamics, tip kinematics and the torque laws of the paper for "arm3": n = 3 joints,
  * r = 2 actuated. Includable from C and C++. Arrays are plain double*, matrices
  * row-major, joints in spec order. M(q) qdd + b(q, qd) = tau. Nothing allocates or does I/O.
+ * The NAME_*_batch kernels evaluate count states at once, every array in structure-of-arrays
+ * layout (element i of state k at [i * count + k]; p is shared), and must not alias.
  */
 #ifndef UNDERACT_GENERATED_ARM3_H
 #define UNDERACT_GENERATED_ARM3_H
@@ -12,6 +14,14 @@
 #define UNDERACT_NOEXCEPT noexcept
 #else
 #define UNDERACT_NOEXCEPT
+#endif
+#endif
+
+#ifndef UNDERACT_RESTRICT
+#ifdef __cplusplus
+#define UNDERACT_RESTRICT __restrict__
+#else
+#define UNDERACT_RESTRICT restrict
 #endif
 #endif
 
@@ -61,6 +71,39 @@ int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, 
 /* tau_a of eq. (12), K = J^-1 of eq. (8). */
 int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* qd,
                           const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT;
+/* arm3_dynamics over count states, structure of arrays (element i of state k at [i * count +
+ * k]). */
+void arm3_dynamics_batch(const arm3_params* UNDERACT_RESTRICT p, int count,
+                         const double* UNDERACT_RESTRICT q, const double* UNDERACT_RESTRICT qd,
+                         double* UNDERACT_RESTRICT M,
+                         double* UNDERACT_RESTRICT b) UNDERACT_NOEXCEPT;
+/* arm3_forward_dynamics over count states, structure of arrays (element i of state k at [i * count
+ * + k]). */
+void arm3_forward_dynamics_batch(const arm3_params* UNDERACT_RESTRICT p, int count,
+                                 const double* UNDERACT_RESTRICT q,
+                                 const double* UNDERACT_RESTRICT qd,
+                                 const double* UNDERACT_RESTRICT tau,
+                                 double* UNDERACT_RESTRICT qdd) UNDERACT_NOEXCEPT;
+/* arm3_joint_torque over count states, structure of arrays (element i of state k at [i * count +
+ * k]); status[k] is state k's status, the return value how many are 1. */
+int arm3_joint_torque_batch(const arm3_params* UNDERACT_RESTRICT p, int count,
+                            const double* UNDERACT_RESTRICT q, const double* UNDERACT_RESTRICT qd,
+                            const double* UNDERACT_RESTRICT qc_dd, double* UNDERACT_RESTRICT tau_a,
+                            int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT;
+/* arm3_braked_torque over count states, structure of arrays (element i of state k at [i * count +
+ * k]); status[k] is state k's status, the return value how many are 1. */
+int arm3_braked_torque_batch(const arm3_params* UNDERACT_RESTRICT p, int count,
+                             const double* UNDERACT_RESTRICT q, const double* UNDERACT_RESTRICT qd,
+                             const double* UNDERACT_RESTRICT qa_dd, double* UNDERACT_RESTRICT tau_a,
+                             int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT;
+/* arm3_cartesian_torque over count states, structure of arrays (element i of state k at [i * count
+ * + k]); status[k] is state k's status, the return value how many are 1. */
+int arm3_cartesian_torque_batch(const arm3_params* UNDERACT_RESTRICT p, int count,
+                                const double* UNDERACT_RESTRICT q,
+                                const double* UNDERACT_RESTRICT qd,
+                                const double* UNDERACT_RESTRICT xa_dd,
+                                double* UNDERACT_RESTRICT tau_a,
+                                int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT;
 
 /* r joint indices of q_c, in the order qc_dd uses (eq. 18). */
 extern const int arm3_controlled[2];

@@ -8,6 +8,32 @@
 
 #include <math.h>
 
+/* The batched kernels (uarm2_*_batch) are loops the compiler vectorises. Built with
+ * UNDERACT_LIBMVEC defined (GCC on x86-64 with glibc; link libmvec, -lmvec), their sin and cos
+ * are glibc's vector forms, and each is compiled for x86-64-v3 (AVX2, FMA) beside the baseline,
+ * one chosen when the program loads; without it they are plain C. With GCC they do not assume
+ * that floating point traps (no-trapping-math): a state whose guard fails still computes its
+ * divisions, whose results the flag then discards, so the laws' loops can be vectorised. */
+#if defined(UNDERACT_LIBMVEC) && defined(__GNUC__) && !defined(__clang__) && \
+    defined(__x86_64__) && !defined(__cplusplus)
+__attribute__((simd("notinbranch"))) double sin(double);
+__attribute__((simd("notinbranch"))) double cos(double);
+#define UNDERACT_BATCH \
+  __attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-trapping-math")))
+#elif defined(__GNUC__) && !defined(__clang__)
+#define UNDERACT_BATCH __attribute__((optimize("no-trapping-math")))
+#else
+#define UNDERACT_BATCH
+#endif
+/* Their iterations are independent (the compiler cannot prove it for [i * count + k]). */
+#if defined(__clang__)
+#define UNDERACT_SIMD_LOOP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define UNDERACT_SIMD_LOOP _Pragma("GCC ivdep")
+#else
+#define UNDERACT_SIMD_LOOP
+#endif
+
 const int uarm2_controlled[1] = {1};
 const int uarm2_actuated_joints[1] = {0};
 const int uarm2_cartesian[1] = {0};
@@ -588,4 +614,416 @@ int uarm2_cartesian_torque(const uarm2_params* p, const double* q, const double*
   const double t112 = t110 + t111 + t46;
   tau_a[0] = -t112;
   return 0;
+}
+
+/* uarm2_dynamics over count states, structure of arrays (element i of state k at [i * count +
+ * k]). */
+UNDERACT_BATCH void uarm2_dynamics_batch(const uarm2_params* UNDERACT_RESTRICT p, int count,
+                                         const double* UNDERACT_RESTRICT q,
+                                         const double* UNDERACT_RESTRICT qd,
+                                         double* UNDERACT_RESTRICT M,
+                                         double* UNDERACT_RESTRICT b) UNDERACT_NOEXCEPT {
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < count; ++k) {
+    const double t0 = cos(q[count + k]);
+    const double t1 = sin(q[count + k] + 0.0);
+    const double t2 = p->com[1] * t0;
+    const double t3 = p->length[0] + t2;
+    const double t4 = p->com[1] * t1;
+    const double t5 = p->mass[1] * t3;
+    const double t6 = p->mass[1] * t4;
+    const double t7 = t3 * t5;
+    const double t8 = t4 * t6;
+    const double t9 = p->inertia[1] + t7 + t8;
+    const double t10 = p->length[0] * t5;
+    const double t11 = -t10 + t9;
+    const double t12 = p->length[0] * p->mass[1];
+    const double t13 = t12 - t5;
+    const double t14 = p->length[0] * t13;
+    const double t15 = t11 + t14;
+    const double t16 = p->com[0] * p->mass[0];
+    const double t17 = p->com[0] * t16;
+    const double t18 = p->inertia[0] + t17 + t9;
+    const double t19 = cos(q[k]);
+    const double t20 = sin(q[k] + 0.0);
+    const double t21 = p->gravity[0] * t19;
+    const double t22 = p->gravity[1] * t20;
+    const double t23 = t21 + t22;
+    const double t24 = p->gravity[1] * t19;
+    const double t25 = p->gravity[0] * t20;
+    const double t26 = t24 - t25;
+    const double t27 = qd[k] * qd[k];
+    const double t28 = p->length[0] * t27;
+    const double t29 = t23 + t28;
+    const double t30 = qd[count + k] + qd[k];
+    const double t31 = t30 * t30;
+    const double t32 = p->com[1] * t31;
+    const double t33 = t0 * t32;
+    const double t34 = t29 + t33;
+    const double t35 = t1 * t32;
+    const double t36 = t26 + t35;
+    const double t37 = p->mass[1] * t34;
+    const double t38 = p->mass[1] * t36;
+    const double t39 = t0 * t38;
+    const double t40 = t1 * t37;
+    const double t41 = t39 - t40;
+    const double t42 = p->com[1] * t41;
+    const double t43 = p->mass[0] * t26;
+    const double t44 = p->com[0] * t43;
+    const double t45 = p->length[0] * t38;
+    const double t46 = t42 + t44 + t45;
+    M[k] = t18;
+    M[count + k] = t11;
+    M[2 * count + k] = t11;
+    M[3 * count + k] = t15;
+    b[k] = -t46;
+    b[count + k] = -t42;
+  }
+}
+
+/* uarm2_forward_dynamics over count states, structure of arrays (element i of state k at [i * count
+ * + k]). */
+UNDERACT_BATCH void uarm2_forward_dynamics_batch(const uarm2_params* UNDERACT_RESTRICT p, int count,
+                                                 const double* UNDERACT_RESTRICT q,
+                                                 const double* UNDERACT_RESTRICT qd,
+                                                 const double* UNDERACT_RESTRICT tau,
+                                                 double* UNDERACT_RESTRICT qdd) UNDERACT_NOEXCEPT {
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < count; ++k) {
+    const double t0 = cos(q[count + k]);
+    const double t1 = sin(q[count + k] + 0.0);
+    const double t2 = p->com[1] * t0;
+    const double t3 = p->length[0] + t2;
+    const double t4 = p->com[1] * t1;
+    const double t5 = p->mass[1] * t3;
+    const double t6 = p->mass[1] * t4;
+    const double t7 = t3 * t5;
+    const double t8 = t4 * t6;
+    const double t9 = p->inertia[1] + t7 + t8;
+    const double t10 = p->length[0] * t5;
+    const double t11 = -t10 + t9;
+    const double t12 = p->length[0] * p->mass[1];
+    const double t13 = t12 - t5;
+    const double t14 = p->length[0] * t13;
+    const double t15 = t11 + t14;
+    const double t16 = p->com[0] * p->mass[0];
+    const double t17 = p->com[0] * t16;
+    const double t18 = p->inertia[0] + t17 + t9;
+    const double t19 = cos(q[k]);
+    const double t20 = sin(q[k] + 0.0);
+    const double t21 = p->gravity[0] * t19;
+    const double t22 = p->gravity[1] * t20;
+    const double t23 = t21 + t22;
+    const double t24 = p->gravity[1] * t19;
+    const double t25 = p->gravity[0] * t20;
+    const double t26 = t24 - t25;
+    const double t27 = qd[k] * qd[k];
+    const double t28 = p->length[0] * t27;
+    const double t29 = t23 + t28;
+    const double t30 = qd[count + k] + qd[k];
+    const double t31 = t30 * t30;
+    const double t32 = p->com[1] * t31;
+    const double t33 = t0 * t32;
+    const double t34 = t29 + t33;
+    const double t35 = t1 * t32;
+    const double t36 = t26 + t35;
+    const double t37 = p->mass[1] * t34;
+    const double t38 = p->mass[1] * t36;
+    const double t39 = t0 * t38;
+    const double t40 = t1 * t37;
+    const double t41 = t39 - t40;
+    const double t42 = p->com[1] * t41;
+    const double t43 = p->mass[0] * t26;
+    const double t44 = p->com[0] * t43;
+    const double t45 = p->length[0] * t38;
+    const double t46 = t42 + t44 + t45;
+    const double t47 = 1.0 / t18;
+    const double t48 = t11 * t47;
+    const double t49 = t48 * t48;
+    const double t50 = t18 * t49;
+    const double t51 = t15 - t50;
+    const double t52 = 1.0 / t51;
+    const double t53 = t46 + tau[k];
+    const double t54 = t48 * t53;
+    const double t55 = t42 - t54 + tau[count + k];
+    const double t56 = t52 * t55;
+    const double t57 = t47 * t53;
+    const double t58 = t48 * t56;
+    const double t59 = t57 - t58;
+    qdd[k] = t59;
+    qdd[count + k] = t56;
+  }
+}
+
+/* uarm2_joint_torque over count states, structure of arrays (element i of state k at [i * count +
+ * k]); status[k] is state k's status, the return value how many are 1. */
+UNDERACT_BATCH int uarm2_joint_torque_batch(const uarm2_params* UNDERACT_RESTRICT p, int count,
+                                            const double* UNDERACT_RESTRICT q,
+                                            const double* UNDERACT_RESTRICT qd,
+                                            const double* UNDERACT_RESTRICT qc_dd,
+                                            double* UNDERACT_RESTRICT tau_a,
+                                            int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT {
+  int failed = 0;
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < count; ++k) {
+    const double t0 = cos(q[count + k]);
+    const double t1 = sin(q[count + k] + 0.0);
+    const double t2 = p->com[1] * t0;
+    const double t3 = p->length[0] + t2;
+    const double t4 = p->com[1] * t1;
+    const double t5 = p->mass[1] * t3;
+    const double t6 = p->mass[1] * t4;
+    const double t7 = t3 * t5;
+    const double t8 = t4 * t6;
+    const double t9 = p->inertia[1] + t7 + t8;
+    const double t10 = p->length[0] * t5;
+    const double t11 = -t10 + t9;
+    const double t12 = p->length[0] * p->mass[1];
+    const double t13 = t12 - t5;
+    const double t14 = p->length[0] * t13;
+    const double t15 = t11 + t14;
+    const double t16 = p->com[0] * p->mass[0];
+    const double t17 = p->com[0] * t16;
+    const double t18 = p->inertia[0] + t17 + t9;
+    const double t19 = cos(q[k]);
+    const double t20 = sin(q[k] + 0.0);
+    const double t21 = p->gravity[0] * t19;
+    const double t22 = p->gravity[1] * t20;
+    const double t23 = t21 + t22;
+    const double t24 = p->gravity[1] * t19;
+    const double t25 = p->gravity[0] * t20;
+    const double t26 = t24 - t25;
+    const double t27 = qd[k] * qd[k];
+    const double t28 = p->length[0] * t27;
+    const double t29 = t23 + t28;
+    const double t30 = qd[count + k] + qd[k];
+    const double t31 = t30 * t30;
+    const double t32 = p->com[1] * t31;
+    const double t33 = t0 * t32;
+    const double t34 = t29 + t33;
+    const double t35 = t1 * t32;
+    const double t36 = t26 + t35;
+    const double t37 = p->mass[1] * t34;
+    const double t38 = p->mass[1] * t36;
+    const double t39 = t0 * t38;
+    const double t40 = t1 * t37;
+    const double t41 = t39 - t40;
+    const double t42 = p->com[1] * t41;
+    const double t43 = p->mass[0] * t26;
+    const double t44 = p->com[0] * t43;
+    const double t45 = p->length[0] * t38;
+    const double t46 = t42 + t44 + t45;
+    const double t47 = qc_dd[k] * t15;
+    const double t48 = t42 - t47;
+    const double t49 = fabs(t18);
+    const double t50 = fabs(t11);
+    const double t51 = t49 > t50 ? t49 : t50;
+    const double t52 = fabs(t15);
+    const double t53 = t51 > t52 ? t51 : t52;
+    const int g0 = !(fabs(t11) > 9.9999999999999998e-13 * t53);
+    const double t54 = 1.0 / t11;
+    const double t55 = t48 * t54;
+    const double t56 = t18 * t55;
+    const double t57 = qc_dd[k] * t11;
+    const double t58 = t46 - t56 - t57;
+    const int fail = g0;
+    tau_a[k] = fail ? 0.0 : -t58;
+    status[k] = fail;
+    failed += fail;
+  }
+  return failed;
+}
+
+/* uarm2_braked_torque over count states, structure of arrays (element i of state k at [i * count +
+ * k]); status[k] is state k's status, the return value how many are 1. */
+UNDERACT_BATCH int uarm2_braked_torque_batch(const uarm2_params* UNDERACT_RESTRICT p, int count,
+                                             const double* UNDERACT_RESTRICT q,
+                                             const double* UNDERACT_RESTRICT qd,
+                                             const double* UNDERACT_RESTRICT qa_dd,
+                                             double* UNDERACT_RESTRICT tau_a,
+                                             int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT {
+  int failed = 0;
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < count; ++k) {
+    const double t0 = cos(q[count + k]);
+    const double t1 = sin(q[count + k] + 0.0);
+    const double t2 = p->com[1] * t0;
+    const double t3 = p->length[0] + t2;
+    const double t4 = p->com[1] * t1;
+    const double t5 = p->mass[1] * t3;
+    const double t6 = p->mass[1] * t4;
+    const double t7 = t3 * t5;
+    const double t8 = t4 * t6;
+    const double t9 = p->inertia[1] + t7 + t8;
+    const double t10 = p->com[0] * p->mass[0];
+    const double t11 = p->com[0] * t10;
+    const double t12 = p->inertia[0] + t11 + t9;
+    const double t13 = cos(q[k]);
+    const double t14 = sin(q[k] + 0.0);
+    const double t15 = p->gravity[0] * t13;
+    const double t16 = p->gravity[1] * t14;
+    const double t17 = t15 + t16;
+    const double t18 = p->gravity[1] * t13;
+    const double t19 = p->gravity[0] * t14;
+    const double t20 = t18 - t19;
+    const double t21 = qd[k] * qd[k];
+    const double t22 = p->length[0] * t21;
+    const double t23 = t17 + t22;
+    const double t24 = p->com[1] * t21;
+    const double t25 = t0 * t24;
+    const double t26 = t23 + t25;
+    const double t27 = t1 * t24;
+    const double t28 = t20 + t27;
+    const double t29 = p->mass[1] * t26;
+    const double t30 = p->mass[1] * t28;
+    const double t31 = t0 * t30;
+    const double t32 = t1 * t29;
+    const double t33 = t31 - t32;
+    const double t34 = p->com[1] * t33;
+    const double t35 = p->mass[0] * t20;
+    const double t36 = p->com[0] * t35;
+    const double t37 = p->length[0] * t30;
+    const double t38 = t34 + t36 + t37;
+    const double t39 = qa_dd[k] * t12;
+    const double t40 = t38 - t39;
+    const int fail = 0;
+    tau_a[k] = -t40;
+    status[k] = fail;
+    failed += fail;
+  }
+  return failed;
+}
+
+/* uarm2_cartesian_torque over count states, structure of arrays (element i of state k at [i * count
+ * + k]); status[k] is state k's status, the return value how many are 1. */
+UNDERACT_BATCH int uarm2_cartesian_torque_batch(const uarm2_params* UNDERACT_RESTRICT p, int count,
+                                                const double* UNDERACT_RESTRICT q,
+                                                const double* UNDERACT_RESTRICT qd,
+                                                const double* UNDERACT_RESTRICT xa_dd,
+                                                double* UNDERACT_RESTRICT tau_a,
+                                                int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT {
+  int failed = 0;
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < count; ++k) {
+    const double t0 = cos(q[count + k]);
+    const double t1 = sin(q[count + k] + 0.0);
+    const double t2 = p->com[1] * t0;
+    const double t3 = p->length[0] + t2;
+    const double t4 = p->com[1] * t1;
+    const double t5 = p->mass[1] * t3;
+    const double t6 = p->mass[1] * t4;
+    const double t7 = t3 * t5;
+    const double t8 = t4 * t6;
+    const double t9 = p->inertia[1] + t7 + t8;
+    const double t10 = p->length[0] * t5;
+    const double t11 = -t10 + t9;
+    const double t12 = p->length[0] * p->mass[1];
+    const double t13 = t12 - t5;
+    const double t14 = p->length[0] * t13;
+    const double t15 = t11 + t14;
+    const double t16 = p->com[0] * p->mass[0];
+    const double t17 = p->com[0] * t16;
+    const double t18 = p->inertia[0] + t17 + t9;
+    const double t19 = cos(q[k]);
+    const double t20 = sin(q[k] + 0.0);
+    const double t21 = p->gravity[0] * t19;
+    const double t22 = p->gravity[1] * t20;
+    const double t23 = t21 + t22;
+    const double t24 = p->gravity[1] * t19;
+    const double t25 = p->gravity[0] * t20;
+    const double t26 = t24 - t25;
+    const double t27 = qd[k] * qd[k];
+    const double t28 = p->length[0] * t27;
+    const double t29 = t23 + t28;
+    const double t30 = qd[count + k] + qd[k];
+    const double t31 = t30 * t30;
+    const double t32 = p->com[1] * t31;
+    const double t33 = t0 * t32;
+    const double t34 = t29 + t33;
+    const double t35 = t1 * t32;
+    const double t36 = t26 + t35;
+    const double t37 = p->mass[1] * t34;
+    const double t38 = p->mass[1] * t36;
+    const double t39 = t0 * t38;
+    const double t40 = t1 * t37;
+    const double t41 = t39 - t40;
+    const double t42 = p->com[1] * t41;
+    const double t43 = p->mass[0] * t26;
+    const double t44 = p->com[0] * t43;
+    const double t45 = p->length[0] * t38;
+    const double t46 = t42 + t44 + t45;
+    const double t47 = p->length[0] * t19;
+    const double t48 = p->length[0] * t20;
+    const double t49 = q[count + k] + q[k];
+    const double t50 = cos(t49);
+    const double t51 = sin(t49 + 0.0);
+    const double t52 = p->length[1] * t50;
+    const double t53 = t47 + t52;
+    const double t54 = p->length[1] * t51;
+    const double t55 = t48 + t54;
+    const double t56 = t19 * t28;
+    const double t57 = t20 * t28;
+    const double t58 = p->length[1] * t31;
+    const double t59 = t50 * t58;
+    const double t60 = t56 + t59;
+    const double t61 = t51 * t58;
+    const double t62 = t57 + t61;
+    const double t63 = t48 - t55;
+    const double t64 = t47 - t53;
+    const double t65 = t55 * t64;
+    const double t66 = t53 * t63;
+    const double t67 = t65 - t66;
+    const double t68 = fabs(-t55);
+    const double t69 = fabs(t63);
+    const double t70 = t68 > t69 ? t68 : t69;
+    const double t71 = fabs(t53);
+    const double t72 = t70 > t71 ? t70 : t71;
+    const double t73 = fabs(-t64);
+    const double t74 = t72 > t73 ? t72 : t73;
+    const double t75 = t74 * t74;
+    const int g0 = !(fabs(t67) > 9.9999999999999998e-13 * t75);
+    const double t76 = 1.0 / t67;
+    const double t77 = t64 * t76;
+    const double t78 = t63 * t76;
+    const double t79 = t53 * t76;
+    const double t80 = t55 * t76;
+    const double t81 = t60 * t77;
+    const double t82 = t77 * xa_dd[k];
+    const double t83 = t62 * t78;
+    const double t84 = t81 + t82 + t83;
+    const double t85 = t60 * t79;
+    const double t86 = t79 * xa_dd[k];
+    const double t87 = t62 * t80;
+    const double t88 = t85 + t86 + t87;
+    const double t89 = t15 * t80;
+    const double t90 = t11 * t78;
+    const double t91 = t89 + t90;
+    const double t92 = t15 * t88;
+    const double t93 = t11 * t84;
+    const double t94 = t42 + t92 + t93;
+    const double t95 = fabs(-t78);
+    const double t96 = fabs(-t80);
+    const double t97 = t95 > t96 ? t95 : t96;
+    const double t98 = fabs(t18);
+    const double t99 = fabs(t11);
+    const double t100 = t98 > t99 ? t98 : t99;
+    const double t101 = fabs(t15);
+    const double t102 = t100 > t101 ? t100 : t101;
+    const double t103 = t102 * t97;
+    const int g1 = !(fabs(-t91) > 9.9999999999999998e-13 * t103);
+    const double t104 = 1.0 / t91;
+    const double t105 = t104 * t94;
+    const double t106 = t105 * t78;
+    const double t107 = -t106 + t84;
+    const double t108 = t105 * t80;
+    const double t109 = -t108 + t88;
+    const double t110 = t107 * t18;
+    const double t111 = t109 * t11;
+    const double t112 = t110 + t111 + t46;
+    const int fail = g0 | g1;
+    tau_a[k] = fail ? 0.0 : -t112;
+    status[k] = fail;
+    failed += fail;
+  }
+  return failed;
 }

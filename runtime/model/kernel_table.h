@@ -36,6 +36,19 @@ struct KernelTable {
                        double* tau_a);
   int (*cartesian_torque)(const void* p, const double* q, const double* qd,
                           const double* xa_dd, double* tau_a);  ///< null without Cartesian law
+  // The batched forms over `count` states, structure of arrays (element i of state k at
+  // [i * count + k]); the laws set status[k] and return how many states have status 1.
+  void (*dynamics_batch)(const void* p, int count, const double* q, const double* qd, double* M,
+                         double* b);
+  void (*forward_dynamics_batch)(const void* p, int count, const double* q, const double* qd,
+                                 const double* tau, double* qdd);
+  int (*joint_torque_batch)(const void* p, int count, const double* q, const double* qd,
+                            const double* qc_dd, double* tau_a, int* status);
+  int (*braked_torque_batch)(const void* p, int count, const double* q, const double* qd,
+                             const double* qa_dd, double* tau_a, int* status);
+  int (*cartesian_torque_batch)(const void* p, int count, const double* q, const double* qd,
+                                const double* xa_dd, double* tau_a,
+                                int* status);  ///< null without Cartesian law
 };
 
 }  // namespace underact

@@ -267,6 +267,65 @@ TEST_CASE("baked kernels equal the parametric ones at the spec's values", "[gene
   }
 }
 
+TEST_CASE("batched kernels equal the scalar ones state by state", "[generated][batch]") {
+  RandomArm rnd(47);
+  std::vector<const KernelTable*> tables = compiled_robots();
+#define UNDERACT_TABLE(NAME) tables.push_back(&kernel_table_##NAME());
+  UNDERACT_TEST_ROBOTS(UNDERACT_TABLE)
+#undef UNDERACT_TABLE
+  using Soa = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  for (const KernelTable* t : tables) {
+    const int n = t->dof, r = t->actuated, count = 37;  // not a multiple of any vector width
+    std::vector<double> p(t->params_size / sizeof(double));
+    t->default_params(p.data());
+    // Structure of arrays: row i holds element i of every state (element i of state k at
+    // [i * count + k]).
+    Soa q(n, count), qd(n, count), tau(n, count), acc(r, count);
+    for (int k = 0; k < count; ++k) {
+      q.col(k) = rnd.angles(n), qd.col(k) = rnd.velocities(n), tau.col(k) = rnd.vector(n, 5);
+      acc.col(k) = rnd.vector(r, 5);
+    }
+    if (t->cartesian_torque) q.col(3).setZero();  // stretched: J singular, status 1
+    Soa M(n * n, count), b(n, count), qdd(n, count), tau_a(r, count);
+    std::vector<int> status(count, -1);
+    t->dynamics_batch(p.data(), count, q.data(), qd.data(), M.data(), b.data());
+    t->forward_dynamics_batch(p.data(), count, q.data(), qd.data(), tau.data(), qdd.data());
+    using Law = int (*)(const void*, const double*, const double*, const double*, double*);
+    using BatchLaw =
+        int (*)(const void*, int, const double*, const double*, const double*, double*, int*);
+    std::vector<std::pair<Law, BatchLaw>> laws{{t->joint_torque, t->joint_torque_batch},
+                                               {t->braked_torque, t->braked_torque_batch}};
+    if (t->cartesian_torque) laws.push_back({t->cartesian_torque, t->cartesian_torque_batch});
+    int mismatches = 0;
+    for (int k = 0; k < count; ++k) {
+      const Eigen::VectorXd qk = q.col(k), qdk = qd.col(k), tauk = tau.col(k);
+      Eigen::VectorXd Mk(n * n), bk(n), qddk(n);
+      t->dynamics(p.data(), qk.data(), qdk.data(), Mk.data(), bk.data());
+      t->forward_dynamics(p.data(), qk.data(), qdk.data(), tauk.data(), qddk.data());
+      // Within rounding: the batched forms may contract a * b + c into one FMA.
+      mismatches += !close(M.col(k), Mk, 1e-12) + !close(b.col(k), bk, 1e-12) +
+                    !close(qdd.col(k), qddk, 1e-10);
+    }
+    for (const auto& [law, batch] : laws) {
+      const int failed = batch(p.data(), count, q.data(), qd.data(), acc.data(), tau_a.data(),
+                               status.data());
+      int singular = 0;
+      for (int k = 0; k < count; ++k) {
+        const Eigen::VectorXd qk = q.col(k), qdk = qd.col(k), acck = acc.col(k);
+        Eigen::VectorXd tk(r);
+        const int sk = law(p.data(), qk.data(), qdk.data(), acck.data(), tk.data());
+        singular += sk;
+        mismatches += status[k] != sk || !close(tau_a.col(k), tk, 1e-10);
+        if (sk) mismatches += tau_a.col(k).cwiseAbs().maxCoeff() != 0.0;  // zeroed
+      }
+      mismatches += failed != singular;
+      if (law == t->cartesian_torque) CHECK(singular >= 1);
+    }
+    INFO(t->name);
+    CHECK(mismatches == 0);
+  }
+}
+
 TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
   RandomArm rnd(45);
   std::vector<const KernelTable*> tables = compiled_robots();
@@ -290,6 +349,14 @@ TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
     t->joint_torque(p.data(), q.data(), qd.data(), acc.data(), tau.data());
     t->braked_torque(p.data(), q.data(), qd.data(), acc.data(), tau.data());
     if (t->cartesian_torque) t->cartesian_torque(p.data(), q.data(), qd.data(), acc.data(), tau.data());
+    // The batched forms, over one state (their loops are the same for any count).
+    t->dynamics_batch(p.data(), 1, q.data(), qd.data(), out.data(), b.data());
+    t->forward_dynamics_batch(p.data(), 1, q.data(), qd.data(), b.data(), tau.data());
+    int status = 0;
+    t->joint_torque_batch(p.data(), 1, q.data(), qd.data(), acc.data(), tau.data(), &status);
+    t->braked_torque_batch(p.data(), 1, q.data(), qd.data(), acc.data(), tau.data(), &status);
+    if (t->cartesian_torque_batch)
+      t->cartesian_torque_batch(p.data(), 1, q.data(), qd.data(), acc.data(), tau.data(), &status);
     const std::size_t calls = heap.calls();
     INFO(t->name);
     CHECK(calls == 0);
