@@ -1,14 +1,17 @@
-# underact_add_compiled_robot(NAME SPEC [BAKE])  (underact's own build only)
+# underact_add_compiled_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS m])  (underact's own build only)
 #
 # A robot compiled into the runtime: underact_add_robot() into ${PROJECT_BINARY_DIR}/generated/
 # NAME as the library `underact_robot_NAME`, plus the runtime's kernel table for it (NAME_table.cc
 # from cmake/kernel_table.cc.in). Every robot added is recorded in the global property
 # UNDERACT_ROBOTS, which the model layer reads (runtime/model/CMakeLists.txt).
 function(underact_add_compiled_robot NAME SPEC)
-  cmake_parse_arguments(R "BAKE" "" "" ${ARGN})
+  cmake_parse_arguments(R "BAKE" "FORWARD_DYNAMICS" "" ${ARGN})
   set(bake "")
   if(R_BAKE)
     set(bake BAKE)
+  endif()
+  if(R_FORWARD_DYNAMICS)
+    list(APPEND bake FORWARD_DYNAMICS ${R_FORWARD_DYNAMICS})
   endif()
   set(out "${PROJECT_BINARY_DIR}/generated/${NAME}")
   underact_add_robot(${NAME} ${SPEC} ${bake} OUTPUT_DIR "${out}" TARGET underact_robot_${NAME})

@@ -1,16 +1,19 @@
-# underact_add_robot(NAME SPEC [BAKE] [OUTPUT_DIR dir] [TARGET target])
+# underact_add_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS cheaper|ldlt|aba] [OUTPUT_DIR dir]
+#                    [TARGET target])
 #
 # Runs underact-gen on SPEC at build time (again whenever SPEC or underact-gen changes) into
 # OUTPUT_DIR (default: ${CMAKE_CURRENT_BINARY_DIR}/underact/NAME) and makes the static C library
 # TARGET (default: NAME) of the generated kernels NAME.h and NAME.c, with that folder as its
-# include directory and no dependency beyond libm. NAME must be the spec's `name` (the C prefix
-# of the generated code). BAKE folds the spec's parameter values in as constants.
+# include directory and no dependency beyond libm (and glibc's libmvec, where it is there, for
+# the batched kernels' sin and cos). NAME must be the spec's `name` (the C prefix of the
+# generated code). BAKE folds the spec's parameter values in as constants; FORWARD_DYNAMICS
+# forces the method of NAME_forward_dynamics (default: the cheaper).
 #
 # It works the same from an install (find_package(underact)) and from add_subdirectory() or
 # FetchContent: the generator is the target `underact-gen` in the tree, `underact::gen` when
 # installed.
 function(underact_add_robot NAME SPEC)
-  cmake_parse_arguments(R "BAKE" "OUTPUT_DIR;TARGET" "" ${ARGN})
+  cmake_parse_arguments(R "BAKE" "FORWARD_DYNAMICS;OUTPUT_DIR;TARGET" "" ${ARGN})
   if(R_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "underact_add_robot: unknown arguments ${R_UNPARSED_ARGUMENTS}")
   endif()
@@ -30,13 +33,16 @@ function(underact_add_robot NAME SPEC)
   else()
     message(FATAL_ERROR "underact_add_robot: no underact-gen (find_package(underact) first)")
   endif()
-  set(bake_flag "")
+  set(gen_flags "")
   if(R_BAKE)
-    set(bake_flag "--bake")
+    list(APPEND gen_flags "--bake")
+  endif()
+  if(R_FORWARD_DYNAMICS)
+    list(APPEND gen_flags "--forward-dynamics=${R_FORWARD_DYNAMICS}")
   endif()
   add_custom_command(
     OUTPUT "${out}/${NAME}.h" "${out}/${NAME}.c"
-    COMMAND ${gen} "${spec_abs}" -o "${out}" ${bake_flag}
+    COMMAND ${gen} "${spec_abs}" -o "${out}" ${gen_flags}
     DEPENDS ${gen} "${spec_abs}"
     COMMENT "underact-gen ${NAME}"
     VERBATIM)
@@ -46,5 +52,13 @@ function(underact_add_robot NAME SPEC)
   find_library(UNDERACT_LIBM m)
   if(UNDERACT_LIBM)
     target_link_libraries(${target} PUBLIC ${UNDERACT_LIBM})
+  endif()
+  # The batched kernels' sin and cos from glibc's libmvec, and an AVX2 build of each beside the
+  # baseline (NAME.c's head), where GCC targets x86-64 and libmvec is there.
+  find_library(UNDERACT_LIBMVEC_LIBRARY mvec)
+  if(UNDERACT_LIBMVEC_LIBRARY AND CMAKE_C_COMPILER_ID STREQUAL "GNU"
+     AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    target_compile_definitions(${target} PRIVATE UNDERACT_LIBMVEC)
+    target_link_libraries(${target} PUBLIC ${UNDERACT_LIBMVEC_LIBRARY})
   endif()
 endfunction()

@@ -34,7 +34,7 @@ cp -r "$src/examples/common" "$work/common"
 PKG_CONFIG_PATH="$prefix/lib/pkgconfig" make -s -C "$work/mk"
 "$work/mk/eq20"
 # The generated code needs nothing but libm.
-if ldd "$work/mk/eq20" | grep -vE 'libm\.so|libc\.so|linux-vdso|ld-linux' | grep -q '=>'; then
+if ldd "$work/mk/eq20" | grep -vE 'libm\.so|libmvec\.so|libc\.so|linux-vdso|ld-linux' | grep -q '=>'; then
   echo "eq20 links more than libc and libm:" >&2; ldd "$work/mk/eq20" >&2; exit 1
 fi
 

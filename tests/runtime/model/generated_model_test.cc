@@ -13,7 +13,11 @@
 #include "tests/support/heap_counter.h"
 #include "tests/support/random_arm.h"
 
-#define UNDERACT_TEST_ROBOTS(X) X(tchain2) X(tchain3) X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tbaked2)
+// tchain2..8 and 10 with NAME_forward_dynamics by the cheaper method (LDL^T up to n = 5,
+// articulated bodies beyond), taba2, taba3 forced to articulated bodies, tldlt8 to LDL^T.
+#define UNDERACT_TEST_ROBOTS(X)                                                           \
+  X(tchain2) X(tchain3) X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tchain10) \
+  X(taba2) X(taba3) X(tldlt8) X(tbaked2)
 #define UNDERACT_DECLARE(NAME) namespace underact { const KernelTable& kernel_table_##NAME(); }
 UNDERACT_TEST_ROBOTS(UNDERACT_DECLARE)
 
@@ -101,7 +105,8 @@ TEST_CASE("generated kernels equal the numeric model at 1000 states and paramete
       Eigen::VectorXd bd(n);
       gen->dynamics(q, qd, Md, bd);  // the combined kernel equals the two apart
       ok = ok && close(Md, Mn, 1e-10) && close(bd, bn, 1e-10);
-      // Forward dynamics (LDL^T in the kernel) against a Cholesky solve of the numeric M, b.
+      // Forward dynamics (LDL^T or articulated bodies in the kernel) against a Cholesky solve of
+      // the numeric M, b.
       const Eigen::VectorXd tau = rnd.vector(n, 5);
       Eigen::VectorXd qdd(n);
       gen->forward_dynamics(q, qd, tau, qdd);
@@ -151,7 +156,8 @@ TEST_CASE("generated kernels equal the numeric model at 1000 states and paramete
   }
 }
 
-TEST_CASE("generated M and b equal MuJoCo's at random states", "[generated][mujoco]") {
+TEST_CASE("generated M, b and forward dynamics equal MuJoCo's at random states",
+          "[generated][mujoco]") {
   RandomArm rnd(42);
   for (const auto& r : robots_under_test()) {
     const int n = r.spec.dof();
@@ -160,15 +166,18 @@ TEST_CASE("generated M and b equal MuJoCo's at random states", "[generated][mujo
       auto gen = make_generated_model(*r.table, r.spec, p);
       peers::MujocoChain mj(p);
       Eigen::MatrixXd M(n, n);
-      Eigen::VectorXd b(n);
+      Eigen::VectorXd b(n), qdd(n);
       for (int k = 0; k < 40; ++k) {
-        const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n);
-        mj.evaluate(q, qd);
+        const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), tau = rnd.vector(n, 5);
+        for (int i = 0; i < n; ++i) mj.data()->qfrc_applied[i] = tau[i];
+        mj.evaluate(q, qd);  // also qacc = M^-1 (qfrc_applied - qfrc_bias)
         gen->mass_matrix(q, M);
         gen->bias(q, qd, b);
+        gen->forward_dynamics(q, qd, tau, qdd);
         INFO(r.spec.name << " set " << set << " state " << k);
         CHECK(close(M, mj.mass_matrix(), 1e-10));
         CHECK(close(b, mj.bias(), 1e-10));
+        CHECK(close(qdd, Eigen::Map<const Eigen::VectorXd>(mj.data()->qacc, n), 1e-9));
       }
     }
   }
@@ -258,6 +267,65 @@ TEST_CASE("baked kernels equal the parametric ones at the spec's values", "[gene
   }
 }
 
+TEST_CASE("batched kernels equal the scalar ones state by state", "[generated][batch]") {
+  RandomArm rnd(47);
+  std::vector<const KernelTable*> tables = compiled_robots();
+#define UNDERACT_TABLE(NAME) tables.push_back(&kernel_table_##NAME());
+  UNDERACT_TEST_ROBOTS(UNDERACT_TABLE)
+#undef UNDERACT_TABLE
+  using Soa = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  for (const KernelTable* t : tables) {
+    const int n = t->dof, r = t->actuated, count = 37;  // not a multiple of any vector width
+    std::vector<double> p(t->params_size / sizeof(double));
+    t->default_params(p.data());
+    // Structure of arrays: row i holds element i of every state (element i of state k at
+    // [i * count + k]).
+    Soa q(n, count), qd(n, count), tau(n, count), acc(r, count);
+    for (int k = 0; k < count; ++k) {
+      q.col(k) = rnd.angles(n), qd.col(k) = rnd.velocities(n), tau.col(k) = rnd.vector(n, 5);
+      acc.col(k) = rnd.vector(r, 5);
+    }
+    if (t->cartesian_torque) q.col(3).setZero();  // stretched: J singular, status 1
+    Soa M(n * n, count), b(n, count), qdd(n, count), tau_a(r, count);
+    std::vector<int> status(count, -1);
+    t->dynamics_batch(p.data(), count, q.data(), qd.data(), M.data(), b.data());
+    t->forward_dynamics_batch(p.data(), count, q.data(), qd.data(), tau.data(), qdd.data());
+    using Law = int (*)(const void*, const double*, const double*, const double*, double*);
+    using BatchLaw =
+        int (*)(const void*, int, const double*, const double*, const double*, double*, int*);
+    std::vector<std::pair<Law, BatchLaw>> laws{{t->joint_torque, t->joint_torque_batch},
+                                               {t->braked_torque, t->braked_torque_batch}};
+    if (t->cartesian_torque) laws.push_back({t->cartesian_torque, t->cartesian_torque_batch});
+    int mismatches = 0;
+    for (int k = 0; k < count; ++k) {
+      const Eigen::VectorXd qk = q.col(k), qdk = qd.col(k), tauk = tau.col(k);
+      Eigen::VectorXd Mk(n * n), bk(n), qddk(n);
+      t->dynamics(p.data(), qk.data(), qdk.data(), Mk.data(), bk.data());
+      t->forward_dynamics(p.data(), qk.data(), qdk.data(), tauk.data(), qddk.data());
+      // Within rounding: the batched forms may contract a * b + c into one FMA.
+      mismatches += !close(M.col(k), Mk, 1e-12) + !close(b.col(k), bk, 1e-12) +
+                    !close(qdd.col(k), qddk, 1e-10);
+    }
+    for (const auto& [law, batch] : laws) {
+      const int failed = batch(p.data(), count, q.data(), qd.data(), acc.data(), tau_a.data(),
+                               status.data());
+      int singular = 0;
+      for (int k = 0; k < count; ++k) {
+        const Eigen::VectorXd qk = q.col(k), qdk = qd.col(k), acck = acc.col(k);
+        Eigen::VectorXd tk(r);
+        const int sk = law(p.data(), qk.data(), qdk.data(), acck.data(), tk.data());
+        singular += sk;
+        mismatches += status[k] != sk || !close(tau_a.col(k), tk, 1e-10);
+        if (sk) mismatches += tau_a.col(k).cwiseAbs().maxCoeff() != 0.0;  // zeroed
+      }
+      mismatches += failed != singular;
+      if (law == t->cartesian_torque) CHECK(singular >= 1);
+    }
+    INFO(t->name);
+    CHECK(mismatches == 0);
+  }
+}
+
 TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
   RandomArm rnd(45);
   std::vector<const KernelTable*> tables = compiled_robots();
@@ -266,7 +334,7 @@ TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
 #undef UNDERACT_TABLE
   for (const KernelTable* t : tables) {
     const int n = t->dof;
-    std::vector<double> p(t->params_size / sizeof(double)), out(64), b(8), tau(8);
+    std::vector<double> p(t->params_size / sizeof(double)), out(n * n + 3 * n), b(n), tau(n);
     t->default_params(p.data());
     const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(t->actuated, 5);
     underact::testing::HeapCounter heap;
@@ -281,6 +349,14 @@ TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
     t->joint_torque(p.data(), q.data(), qd.data(), acc.data(), tau.data());
     t->braked_torque(p.data(), q.data(), qd.data(), acc.data(), tau.data());
     if (t->cartesian_torque) t->cartesian_torque(p.data(), q.data(), qd.data(), acc.data(), tau.data());
+    // The batched forms, over one state (their loops are the same for any count).
+    t->dynamics_batch(p.data(), 1, q.data(), qd.data(), out.data(), b.data());
+    t->forward_dynamics_batch(p.data(), 1, q.data(), qd.data(), b.data(), tau.data());
+    int status = 0;
+    t->joint_torque_batch(p.data(), 1, q.data(), qd.data(), acc.data(), tau.data(), &status);
+    t->braked_torque_batch(p.data(), 1, q.data(), qd.data(), acc.data(), tau.data(), &status);
+    if (t->cartesian_torque_batch)
+      t->cartesian_torque_batch(p.data(), 1, q.data(), qd.data(), acc.data(), tau.data(), &status);
     const std::size_t calls = heap.calls();
     INFO(t->name);
     CHECK(calls == 0);
