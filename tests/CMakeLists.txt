@@ -43,11 +43,15 @@ underact_add_test(test_sim
 underact_add_test(test_rt
   SOURCES runtime/rt/state_table_test.cc runtime/rt/executive_test.cc
           runtime/rt/uarm_experiment_test.cc runtime/rt/experiment_config_fuzz_test.cc
+          runtime/rt/safety_gate_test.cc runtime/rt/watchdog_module_test.cc
+          runtime/rt/arm_module_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_test_support)
 underact_add_test(test_control
   SOURCES runtime/control/references_test.cc runtime/control/vsc_test.cc
+          runtime/control/joint_controller_test.cc runtime/control/cartesian_controller_test.cc
+          runtime/control/controller_factory_test.cc
   LIBS underact_runtime)
 underact_add_test(test_bench SOURCES bench/kdl_chain_test.cc bench/mujoco_step_test.cc
   LIBS underact_peers)
