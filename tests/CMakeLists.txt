@@ -75,7 +75,7 @@ underact_add_test(test_generated
 
 underact_add_test(test_generator
   SOURCES generator/derivation_test.cc generator/c_printer_test.cc generator/optimiser_test.cc
-          generator/underact_gen_test.cc generator/generate_test.cc
+          generator/underact_gen_test.cc generator/generate_test.cc generator/emitter_test.cc
   LIBS underact_generator underact_test_support)
 add_dependencies(test_generator underact-gen)
 
