@@ -31,6 +31,12 @@ endif()
 # Sources include each other from the top: "spec/robot_spec.h", "runtime/model/params.h".
 include_directories(${PROJECT_SOURCE_DIR})
 
+# The version generated code and the kernel cache record (spec/structure_hash.h) is this one.
+file(STRINGS "${PROJECT_SOURCE_DIR}/spec/structure_hash.h" _version_line REGEX "kUnderactVersion = ")
+if(NOT _version_line MATCHES "\"${PROJECT_VERSION}\"")
+  message(FATAL_ERROR "spec/structure_hash.h's kUnderactVersion is not ${PROJECT_VERSION}")
+endif()
+
 include(cmake/UnderactRobot.cmake)
 include(cmake/UnderactCompiledRobot.cmake)
 include(cmake/UnderactLayer.cmake)

@@ -24,9 +24,7 @@
 #include "runtime/sim/scenario.h"
 #include "runtime/sim/simulation.h"
 
-namespace underact {
-const KernelTable& kernel_table_chain7();  // bench/chain7.yaml, generated for the benchmarks
-}
+UNDERACT_DECLARE_KERNEL_TABLE(chain7)  // bench/chain7.yaml, generated for the benchmarks
 
 namespace underact::bench {
 namespace {

@@ -21,9 +21,7 @@
 #include "runtime/model/numeric_model.h"
 #include "runtime/model/torque_laws.h"
 
-namespace underact {
-const KernelTable& kernel_table_chain7();  // bench/chain7.yaml, generated for the benchmarks
-}
+UNDERACT_DECLARE_KERNEL_TABLE(chain7)  // bench/chain7.yaml, generated for the benchmarks
 
 namespace underact::bench {
 namespace {

@@ -1,8 +1,8 @@
 # underact_add_compiled_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS m])  (underact's own build only)
 #
 # A robot compiled into the runtime: underact_add_robot() into ${PROJECT_BINARY_DIR}/generated/
-# NAME as the library `underact_robot_NAME`, plus the runtime's kernel table for it (NAME_table.cc
-# from cmake/kernel_table.cc.in). Every robot added is recorded in the global property
+# NAME as the library `underact_robot_NAME`, plus the runtime's kernel table for it (NAME_table.c,
+# which underact-gen writes beside NAME.c). Every robot added is recorded in the global property
 # UNDERACT_ROBOTS, which the model layer reads (runtime/model/CMakeLists.txt).
 function(underact_add_compiled_robot NAME SPEC)
   cmake_parse_arguments(R "BAKE" "FORWARD_DYNAMICS" "" ${ARGN})
@@ -15,9 +15,6 @@ function(underact_add_compiled_robot NAME SPEC)
   endif()
   set(out "${PROJECT_BINARY_DIR}/generated/${NAME}")
   underact_add_robot(${NAME} ${SPEC} ${bake} OUTPUT_DIR "${out}" TARGET underact_robot_${NAME})
-  configure_file("${PROJECT_SOURCE_DIR}/cmake/kernel_table.cc.in" "${out}/${NAME}_table.cc" @ONLY)
-  target_sources(underact_robot_${NAME} PRIVATE "${out}/${NAME}_table.cc")
-  set_target_properties(underact_robot_${NAME} PROPERTIES LINKER_LANGUAGE CXX)
-  target_include_directories(underact_robot_${NAME} PRIVATE "${PROJECT_SOURCE_DIR}")
+  target_sources(underact_robot_${NAME} PRIVATE "${out}/${NAME}_table.c")
   set_property(GLOBAL APPEND PROPERTY UNDERACT_ROBOTS ${NAME})
 endfunction()

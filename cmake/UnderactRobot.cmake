@@ -41,7 +41,7 @@ function(underact_add_robot NAME SPEC)
     list(APPEND gen_flags "--forward-dynamics=${R_FORWARD_DYNAMICS}")
   endif()
   add_custom_command(
-    OUTPUT "${out}/${NAME}.h" "${out}/${NAME}.c"
+    OUTPUT "${out}/${NAME}.h" "${out}/${NAME}.c" "${out}/${NAME}_table.c"
     COMMAND ${gen} "${spec_abs}" -o "${out}" ${gen_flags}
     DEPENDS ${gen} "${spec_abs}"
     COMMENT "underact-gen ${NAME}"

@@ -3,13 +3,17 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 
 # The templates of templates/, embedded so the generator needs no files at run time.
-set(_templates "kRobotHeaderTemplate=${PROJECT_SOURCE_DIR}/templates/robot.h.mustache|kRobotSourceTemplate=${PROJECT_SOURCE_DIR}/templates/robot.c.mustache")
+# runtime/model/kernel_table.h is copied into every NAME_table.c: one definition of the table for
+# the generated code and the runtime.
+set(_templates "kRobotHeaderTemplate=${PROJECT_SOURCE_DIR}/templates/robot.h.mustache|kRobotSourceTemplate=${PROJECT_SOURCE_DIR}/templates/robot.c.mustache|kRobotTableTemplate=${PROJECT_SOURCE_DIR}/templates/robot_table.c.mustache|kKernelTableHeader=${PROJECT_SOURCE_DIR}/runtime/model/kernel_table.h")
 set(_embedded ${CMAKE_CURRENT_BINARY_DIR}/templates.cc)
 add_custom_command(
   OUTPUT ${_embedded}
   COMMAND ${CMAKE_COMMAND} -DOUT=${_embedded} -DNAMESPACE=underact::gen
           "-DENTRIES=${_templates}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${PROJECT_SOURCE_DIR}/templates/robot.h.mustache
+          ${PROJECT_SOURCE_DIR}/templates/robot_table.c.mustache
+          ${PROJECT_SOURCE_DIR}/runtime/model/kernel_table.h
           ${PROJECT_SOURCE_DIR}/templates/robot.c.mustache
           ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding templates/"

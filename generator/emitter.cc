@@ -10,10 +10,11 @@
 
 #include "generator/c_printer.h"
 #include "generator/templates.h"
+#include "spec/structure_hash.h"
 
 namespace underact::gen {
 
-const char* const kGeneratorVersion = "0.1.0";
+const char* const kGeneratorVersion = spec::kUnderactVersion;
 
 namespace mustache = kainjow::mustache;
 
@@ -251,6 +252,8 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
   d.set("name", spec.name);
   d.set("upper", upper);
   d.set("version", kGeneratorVersion);
+  d.set("structure_hash", spec::structure_hash(spec));
+  d.set("table_header", std::string(kKernelTableHeader));
   d.set("spec_file", std::filesystem::path(spec.file).filename().string());
   d.set("dof", std::to_string(spec.dof()));
   d.set("actuated", std::to_string(spec.actuated_count()));
@@ -319,7 +322,8 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
 
   std::vector<GeneratedFile> files;
   for (const auto& [suffix, text] : {std::pair{".h", kRobotHeaderTemplate},
-                                     std::pair{".c", kRobotSourceTemplate}}) {
+                                     std::pair{".c", kRobotSourceTemplate},
+                                     std::pair{"_table.c", kRobotTableTemplate}}) {
     mustache::mustache tmpl{std::string(text)};
     if (!tmpl.is_valid()) throw std::logic_error("template: " + tmpl.error_message());
     files.push_back({spec.name + suffix, tmpl.render(d)});

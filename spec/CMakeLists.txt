@@ -1,5 +1,5 @@
 # The spec loader: linked by the generator and the runtime alike.
-add_library(underact_spec STATIC yaml_node.cc robot_spec.cc)
+add_library(underact_spec STATIC yaml_node.cc robot_spec.cc structure_hash.cc)
 target_link_libraries(underact_spec PUBLIC yaml-cpp fmt::fmt)
 set_target_properties(underact_spec PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(underact::spec ALIAS underact_spec)

@@ -2,7 +2,7 @@
 // underact_add_robot() of robots/, listed by CMake in compiled_robots.inc.
 #include "runtime/model/generated_model.h"
 
-#define UNDERACT_ROBOT(NAME) namespace underact { const KernelTable& kernel_table_##NAME(); }
+#define UNDERACT_ROBOT(NAME) UNDERACT_DECLARE_KERNEL_TABLE(NAME)
 #include "compiled_robots.inc"
 #undef UNDERACT_ROBOT
 

@@ -1,22 +1,33 @@
-// The runtime's uniform view of one robot's generated kernels (the C ABI of design §4): the
-// tables, and each kernel behind a function pointer taking the NAME_params struct as void*.
-// cmake/kernel_table.cc.in fills one per robot given to underact_add_robot().
-#pragma once
+/* The uniform view of one robot's generated kernels (the C ABI of docs/abi.md): its tables, and
+ * each kernel behind a function pointer taking the NAME_params struct as void*. underact-gen
+ * emits one, NAME_table.c, beside NAME.c: compiled into the runtime for the robots of robots/,
+ * or into a shared object that the runtime loads (runtime/model/kernel_cache.h), which then
+ * checks abi_version, table_size and structure_hash before it calls anything.
+ *
+ * Plain C, so that the generated code compiles with a C compiler; underact-gen copies this file
+ * into every NAME_table.c (one definition for both sides). */
+#ifndef UNDERACT_KERNEL_TABLE_H
+#define UNDERACT_KERNEL_TABLE_H
 
-#include <cstddef>
+#include <stddef.h>
 
-namespace underact {
+/* Raised whenever the layout of underact_kernel_table changes. */
+#define UNDERACT_KERNEL_ABI 1
 
-struct KernelTable {
+typedef struct underact_kernel_table {
+  int abi_version;               /* UNDERACT_KERNEL_ABI of the generator */
+  int table_size;                /* sizeof(underact_kernel_table) of the generator */
+  const char* generator_version; /* underact-gen's version */
+  const char* structure_hash;    /* spec/structure_hash.h of the spec it was generated from */
   const char* name;
   int dof;
   int actuated;
-  bool baked;          ///< parameters folded in: the kernels ignore the params they are given
-  bool has_cartesian;  ///< n <= 3
-  const int* controlled;       ///< r joint indices of q_c
-  const int* actuated_joints;  ///< r joint indices of q_a
-  const int* cartesian;        ///< r indices into (x, y, phi) of x_a; null without Cartesian law
-  std::size_t params_size;     ///< sizeof(NAME_params): 4n + 2 doubles
+  int baked;                  /* parameters folded in: the kernels ignore the params they get */
+  int has_cartesian;          /* n <= 3 */
+  const int* controlled;      /* r joint indices of q_c */
+  const int* actuated_joints; /* r joint indices of q_a */
+  const int* cartesian;       /* r indices into (x, y, phi) of x_a; null without Cartesian law */
+  size_t params_size;         /* sizeof(NAME_params): 4n + 2 doubles */
   void (*default_params)(void* p);
   void (*set_params)(void* p, const double* mass, const double* inertia, const double* length,
                      const double* com, const double* gravity);
@@ -34,10 +45,10 @@ struct KernelTable {
                       double* tau_a);
   int (*braked_torque)(const void* p, const double* q, const double* qd, const double* qa_dd,
                        double* tau_a);
-  int (*cartesian_torque)(const void* p, const double* q, const double* qd,
-                          const double* xa_dd, double* tau_a);  ///< null without Cartesian law
-  // The batched forms over `count` states, structure of arrays (element i of state k at
-  // [i * count + k]); the laws set status[k] and return how many states have status 1.
+  int (*cartesian_torque)(const void* p, const double* q, const double* qd, const double* xa_dd,
+                          double* tau_a); /* null without Cartesian law */
+  /* The batched forms over `count` states, structure of arrays (element i of state k at */
+  /* [i * count + k]); the laws set status[k] and return how many states have status 1. */
   void (*dynamics_batch)(const void* p, int count, const double* q, const double* qd, double* M,
                          double* b);
   void (*forward_dynamics_batch)(const void* p, int count, const double* q, const double* qd,
@@ -48,7 +59,19 @@ struct KernelTable {
                              const double* qa_dd, double* tau_a, int* status);
   int (*cartesian_torque_batch)(const void* p, int count, const double* q, const double* qd,
                                 const double* xa_dd, double* tau_a,
-                                int* status);  ///< null without Cartesian law
-};
+                                int* status); /* null without Cartesian law */
+} underact_kernel_table;
 
+#ifdef __cplusplus
+namespace underact {
+using KernelTable = ::underact_kernel_table;
 }  // namespace underact
+/* Declares robot NAME's table (NAME_table.c) and underact::kernel_table_NAME() for C++. */
+#define UNDERACT_DECLARE_KERNEL_TABLE(NAME)                                         \
+  extern "C" const underact_kernel_table NAME##_kernel_table;                       \
+  namespace underact {                                                              \
+  inline const KernelTable& kernel_table_##NAME() { return ::NAME##_kernel_table; } \
+  }
+#endif
+
+#endif /* UNDERACT_KERNEL_TABLE_H */

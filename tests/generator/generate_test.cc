@@ -2,6 +2,8 @@
 // and the text is the same twice.
 #include <catch2/catch.hpp>
 
+#include "spec/structure_hash.h"
+
 #include "generator/generate.h"
 #include "tests/support/random_spec.h"
 
@@ -12,7 +14,11 @@ TEST_CASE("random valid specs generate, n = 2..8, varied passive sets", "[genera
     const auto spec = underact::testing::random_spec(rnd, n, 0);
     INFO("n = " << n << ", p = " << spec.passive_count());
     const auto g = underact::gen::generate(spec);
-    REQUIRE(g.files.size() == 2);
+    REQUIRE(g.files.size() == 3);  // NAME.h, NAME.c, NAME_table.c
+    CHECK(g.files[2].name == spec.name + "_table.c");
+    CHECK(g.files[2].text.find("const underact_kernel_table " + spec.name + "_kernel_table = {") !=
+          std::string::npos);
+    CHECK(g.files[2].text.find('"' + underact::spec::structure_hash(spec) + '"') != std::string::npos);
     for (const char* kernel : {"_mass_matrix(", "_bias(", "_dynamics(", "_forward_dynamics(",
                                "_braked_forward_dynamics(", "_tip(", "_jacobian(",
                                "_jacobian_dot_qd(", "_joint_torque(", "_braked_torque("})

@@ -66,7 +66,7 @@ TEST_CASE("the --stats flag prints operation counts per kernel and stage times",
 
 TEST_CASE("generated/ is byte-identical to what the build emits", "[generator][drift]") {
   for (const char* robot : {"uarm2", "arm3"})
-    for (const char* ext : {".h", ".c"}) {
+    for (const char* ext : {".h", ".c", "_table.c"}) {
       const std::string name = std::string(robot) + ext;
       const std::string checked_in = kSrc + "/generated/" + robot + "/" + name;
       const std::string built = std::string(UNDERACT_BINARY_DIR) + "/generated/" + robot + "/" + name;
@@ -89,7 +89,7 @@ TEST_CASE("generated code is formatted as the checked-in .clang-format says", "[
   for (const char* robot : {"uarm2", "arm3"})
     for (const char* ext : {".h", ".c"}) files.push_back(kSrc + "/generated/" + robot + "/" + robot + ext);
   for (const auto& entry : fs::directory_iterator(std::string(UNDERACT_BINARY_DIR) + "/generated"))
-    for (const char* ext : {".h", ".c"}) {
+    for (const char* ext : {".h", ".c", "_table.c"}) {
       const fs::path f = entry.path() / (entry.path().filename().string() + ext);
       if (fs::exists(f)) files.push_back(f.string());
     }

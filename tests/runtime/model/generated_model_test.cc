@@ -18,7 +18,7 @@
 #define UNDERACT_TEST_ROBOTS(X)                                                           \
   X(tchain2) X(tchain3) X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tchain10) \
   X(taba2) X(taba3) X(tldlt8) X(tbaked2)
-#define UNDERACT_DECLARE(NAME) namespace underact { const KernelTable& kernel_table_##NAME(); }
+#define UNDERACT_DECLARE(NAME) UNDERACT_DECLARE_KERNEL_TABLE(NAME)
 UNDERACT_TEST_ROBOTS(UNDERACT_DECLARE)
 
 using namespace underact;

@@ -1,0 +1,20 @@
+// What generated kernels depend on in a spec, as a short hash: the kernels of one spec serve
+// another exactly when their structure hashes are equal (and their parameters then come in at
+// run time). It covers the name, the joints and which are actuated, q_c, x_a and underact's
+// version; not the masses, lengths, friction or limits. The runtime's kernel cache is keyed by
+// it, and every generated kernel table carries it (runtime/model/kernel_table.h).
+#pragma once
+
+#include <string>
+
+#include "spec/robot_spec.h"
+
+namespace underact::spec {
+
+/// underact's version, as generated code and the kernel cache record it.
+inline constexpr const char* kUnderactVersion = "0.2.0";
+
+/// 16 hex digits (FNV-1a, 64 bits, of a canonical text of the structure).
+std::string structure_hash(const RobotSpec& spec);
+
+}  // namespace underact::spec
