@@ -25,4 +25,4 @@ add_library(underact_generator STATIC
 target_link_libraries(underact_generator PUBLIC underact_spec PkgConfig::GINAC fmt::fmt)
 
 add_executable(underact-gen main.cc)
-target_link_libraries(underact-gen PRIVATE underact_generator CLI11::CLI11)
+target_link_libraries(underact-gen PRIVATE underact_generator underact_io CLI11::CLI11)

@@ -1,4 +1,4 @@
-// underact-gen SPEC... -o DIR [--bake] [--stats] [--lagrangian] [--forward-dynamics M]: emit the
+// underact-gen SPEC... -o DIR [--bake] [--stats] [--lagrangian] [--forward-dynamics M] [--shared]: emit the
 // kernels of each robot spec.
 // Every spec is loaded and generated before anything is written; files are written to
 // temporaries and renamed, so a failure leaves nothing half-written.
@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "generator/generate.h"
+#include "runtime/io/process.h"
 #include "spec/robot_spec.h"
 
 namespace fs = std::filesystem;
@@ -55,6 +56,34 @@ void write_all(const fs::path& dir, const std::vector<underact::gen::GeneratedFi
   }
 }
 
+/// Compiles DIR/NAME.c and DIR/NAME_table.c into DIR/NAME.so with the C compiler ($CC, else
+/// cc): the object the runtime loads (runtime/model/kernel_cache.h). Written to NAME.so.tmp and
+/// renamed, so a failed compile leaves no object behind.
+void build_shared_object(const fs::path& dir, const std::string& name) {
+  const std::vector<std::string> cc = underact::io::c_compiler();
+  if (underact::io::find_program(cc[0]).empty())
+    throw WriteError(fmt::format("--shared: no C compiler '{}' on the PATH (set CC)", cc[0]));
+  const fs::path so = dir / (name + ".so"), tmp = dir / (name + ".so.tmp");
+  std::vector<std::string> argv = cc;
+  for (const char* flag : {"-std=c99", "-O3", "-fPIC", "-shared", "-o"}) argv.push_back(flag);
+  argv.push_back(tmp.string());
+  argv.push_back((dir / (name + ".c")).string());
+  argv.push_back((dir / (name + "_table.c")).string());
+  argv.push_back("-lm");
+  const underact::io::ProcessResult r = underact::io::run_process(argv);
+  std::error_code ec;
+  if (!r.started || r.exit_code != 0) {
+    fs::remove(tmp, ec);
+    throw WriteError(fmt::format("--shared: '{}' failed to compile {} (exit {}):\n{}", cc[0],
+                                 (dir / (name + ".c")).string(), r.exit_code, r.output));
+  }
+  fs::rename(tmp, so, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw WriteError(fmt::format("cannot write '{}': {}", so.string(), ec.message()));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,6 +97,10 @@ int main(int argc, char** argv) {
   app.add_flag("--stats", stats, "print operation counts per kernel and the time of each stage");
   app.add_flag("--lagrangian", lagrangian,
                "emit M, b and dynamics from the Lagrangian formula (to compare; slower, larger)");
+  bool shared = false;
+  app.add_flag("--shared", shared,
+               "also compile each robot into DIR/NAME.so with the C compiler ($CC, else cc): the "
+               "kernels the underact runtime loads for a spec that is not compiled into it");
   std::string fd = "cheaper";
   app.add_option("--forward-dynamics", fd,
                  "NAME_forward_dynamics by ldlt (of M), aba (articulated bodies) or the cheaper")
@@ -82,6 +115,7 @@ int main(int argc, char** argv) {
   }
 
   std::vector<underact::gen::GeneratedFile> files;
+  std::vector<std::string> names;
   try {
     std::vector<underact::spec::RobotSpec> loaded;
     for (const auto& path : specs) loaded.push_back(underact::spec::load_robot_spec(path));
@@ -93,6 +127,7 @@ int main(int argc, char** argv) {
       const auto g = underact::gen::generate(spec, {bake, lagrangian, method});
       if (stats) std::cout << underact::gen::format_stats(spec, g);
       files.insert(files.end(), g.files.begin(), g.files.end());
+      names.push_back(spec.name);
     }
   } catch (const underact::spec::SpecError& e) {
     std::cerr << e.what() << "\n";
@@ -103,6 +138,8 @@ int main(int argc, char** argv) {
   }
   try {
     write_all(out_dir, files);
+    if (shared)
+      for (const std::string& name : names) build_shared_object(out_dir, name);
   } catch (const WriteError& e) {
     std::cerr << "underact-gen: error: " << e.what() << "\n";
     return 1;

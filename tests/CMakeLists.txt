@@ -97,6 +97,9 @@ underact_add_test(test_report
 add_dependencies(test_report underact)
 
 underact_add_test(test_layers SOURCES layers_test.cc LIBS fmt::fmt)
+underact_add_test(test_kernel_cache SOURCES runtime/model/kernel_cache_test.cc
+  LIBS underact_test_support nlohmann_json::nlohmann_json)
+add_dependencies(test_kernel_cache underact underact-gen)
 underact_add_test(test_io SOURCES runtime/io/json_test.cc LIBS underact_io)
 
 # The examples, built against an install of this build (a few minutes: add_subdirectory builds

@@ -7,6 +7,13 @@
 
 namespace underact::cli {
 
+Backend parse_backend(const std::string& text) {
+  if (text.empty()) return Backend::best;
+  if (text == "numeric") return Backend::numeric;
+  if (text == "generated") return Backend::generated;
+  throw UsageError(fmt::format("--backend: '{}' is not a backend (numeric or generated)", text));
+}
+
 std::vector<double> parse_number_list(const std::string& flag, const std::string& text,
                                       int count) {
   std::vector<double> values;

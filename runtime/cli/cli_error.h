@@ -1,9 +1,11 @@
-// Errors of the command line: bad flags and bad values are exit code 2 (design §6).
+// Errors of the command line: bad flags and bad values are exit code 2.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "runtime/model/arm_model.h"
 
 namespace underact::cli {
 
@@ -14,6 +16,9 @@ class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// `--backend`: "numeric", "generated", or empty (the best available); UsageError otherwise.
+Backend parse_backend(const std::string& text);
 
 /// Parses `a,b,c` given to `flag` into exactly `count` finite numbers (count < 0: any number).
 std::vector<double> parse_number_list(const std::string& flag, const std::string& text,

@@ -65,14 +65,7 @@ void run_eval(const EvalOptions& o, std::ostream& out) {
   if (!o.xa_dd.empty() && !spec.has_cartesian())
     throw UsageError(fmt::format("--xa-dd: robot '{}' has no Cartesian law (n = {} > 3)",
                                  spec.name, n));
-  Backend backend = Backend::best;
-  if (o.backend == "numeric")
-    backend = Backend::numeric;
-  else if (o.backend == "generated")
-    backend = Backend::generated;
-  else if (!o.backend.empty())
-    throw UsageError(
-        fmt::format("--backend: '{}' is not a backend (numeric or generated)", o.backend));
+  const Backend backend = parse_backend(o.backend);
   std::unique_ptr<ArmModel> model;
   try {
     model = make_model(spec, Params::from_spec(spec), backend);

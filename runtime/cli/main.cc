@@ -9,6 +9,7 @@
 #include "runtime/cli/reproduce_command.h"
 #include "runtime/cli/simulate_command.h"
 #include "runtime/cli/uarm_command.h"
+#include "runtime/model/kernel_cache.h"
 #include "spec/yaml_node.h"
 
 int main(int argc, char** argv) {
@@ -28,12 +29,19 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--xa-dd", eval.xa_dd,
                        "eq. (12): accelerations of x_a, m/s^2 or rad/s^2 (control.cartesian order; default 0)");
   eval_cmd->add_option("--backend", eval.backend, "numeric or generated (default: best available)");
+  std::string kernels_file;
+  eval_cmd->add_option("--kernels", kernels_file,
+                       "use the kernels of this object (underact-gen --shared) for the spec");
 
   cli::SimulateOptions simulate;
   auto* simulate_cmd =
       app.add_subcommand("simulate", "Run one scenario; write trajectory.csv and summary.json");
   simulate_cmd->add_option("SCENARIO", simulate.scenario_path, "scenario (YAML)")->required();
   simulate_cmd->add_option("--out", simulate.out_dir, "output folder (default: runs/NAME)");
+  simulate_cmd->add_option("--backend", simulate.backend,
+                           "numeric or generated (default: generated, numeric if that fails)");
+  simulate_cmd->add_option("--kernels", kernels_file,
+                           "use the kernels of this object (underact-gen --shared) for the robot");
 
   cli::ReproduceOptions reproduce;
   reproduce.scenarios_dir = UNDERACT_SCENARIOS_DIR;
@@ -65,6 +73,9 @@ int main(int argc, char** argv) {
     return cli::kExitBadInput;
   }
 
+  // Kernels for arms that are not compiled in are generated, compiled and cached on first use
+  // (runtime/model/kernel_cache.h).
+  set_kernel_options({true, kernels_file, ""});
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
     if (*simulate_cmd) cli::run_simulate(simulate, std::cout);
@@ -76,6 +87,9 @@ int main(int argc, char** argv) {
   } catch (const cli::UsageError& e) {
     std::cerr << "underact: error: " << e.what() << "\n";
     return cli::kExitBadInput;
+  } catch (const KernelError& e) {
+    std::cerr << "underact: " << (e.bad_input() ? "error: " : "failure: ") << e.what() << "\n";
+    return e.bad_input() ? cli::kExitBadInput : cli::kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "underact: failure: " << e.what() << "\n";
     return cli::kExitFailure;

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "runtime/cli/cli_error.h"
 #include "runtime/io/json.h"
 #include "runtime/io/write_file.h"
 #include "runtime/sim/scenario.h"
@@ -13,7 +14,8 @@ namespace fs = std::filesystem;
 using io::write_atomically;
 
 void run_simulate(const SimulateOptions& o, std::ostream& out) {
-  const sim::Scenario sc = sim::load_scenario(o.scenario_path);
+  sim::Scenario sc = sim::load_scenario(o.scenario_path);
+  sc.backend = parse_backend(o.backend);
   const std::unique_ptr<sim::Simulation> run = sim::run_scenario(sc);
   const sim::RunSummary summary = run->summary();
   // Only now, with the run done, touch the output folder.

@@ -11,6 +11,7 @@ namespace underact::cli {
 struct SimulateOptions {
   std::string scenario_path;
   std::string out_dir;  ///< empty: runs/NAME (NAME the scenario's name)
+  std::string backend;  ///< "numeric", "generated", or empty: generated where it can be had
 };
 
 /// Runs the command and prints summary.json to `out`; throws spec::SpecError on bad input.

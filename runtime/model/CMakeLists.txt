@@ -2,8 +2,13 @@
 # generated kernels of robots/ behind one ArmModel interface.
 underact_layer(model
   SOURCES params.cc numeric_model.cc partition.cc torque_laws.cc arm_model.cc
-          generated_model.cc compiled_robots.cc
-  LIBS underact_spec Eigen3::Eigen fmt::fmt)
+          generated_model.cc compiled_robots.cc kernel_cache.cc
+  LAYERS io
+  LIBS underact_spec Eigen3::Eigen fmt::fmt ${CMAKE_DL_LIBS})
+# Where the build tree's underact-gen is, for run-time kernel generation from the build tree
+# (an install finds it beside the underact program).
+target_compile_definitions(underact_model PRIVATE
+  UNDERACT_GEN_BUILD_PATH="$<TARGET_FILE:underact-gen>")
 
 # The robots of robots/ are compiled in: a kernel table each, listed for the registry.
 get_property(_robots GLOBAL PROPERTY UNDERACT_ROBOTS)

@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <mutex>
 #include <stdexcept>
+
+#include "runtime/model/kernel_cache.h"
 
 namespace underact {
 
@@ -27,8 +32,10 @@ namespace {
 
 class GeneratedArmModel final : public ArmModel {
  public:
-  GeneratedArmModel(const KernelTable& t, Partition part, const Params& params)
+  GeneratedArmModel(const KernelTable& t, Partition part, const Params& params,
+                    std::shared_ptr<const void> owner)
       : ArmModel(std::move(part), params),
+        owner_(std::move(owner)),
         t_(t),
         storage_((t.params_size + sizeof(double) - 1) / sizeof(double)),
         M_(static_cast<std::size_t>(t.dof * t.dof)),
@@ -93,6 +100,7 @@ class GeneratedArmModel final : public ArmModel {
                   params_.length.data(), params_.com.data(), params_.gravity.data());
   }
 
+  std::shared_ptr<const void> owner_;  // keeps a loaded object's code mapped
   const KernelTable& t_;
   std::vector<double> storage_;  // the NAME_params struct: doubles only
   std::vector<double> M_, J_;    // row-major results
@@ -101,7 +109,8 @@ class GeneratedArmModel final : public ArmModel {
 }  // namespace
 
 std::unique_ptr<ArmModel> make_generated_model(const KernelTable& table,
-                                               const spec::RobotSpec& spec, const Params& params) {
+                                               const spec::RobotSpec& spec, const Params& params,
+                                               std::shared_ptr<const void> owner) {
   if (const std::string why = kernel_mismatch(table, spec); !why.empty())
     throw std::invalid_argument(fmt::format(
         "the generated kernels of '{}' do not fit the spec {}: {}", table.name, spec.file, why));
@@ -110,21 +119,51 @@ std::unique_ptr<ArmModel> make_generated_model(const KernelTable& table,
         "the kernels of '{}' are baked (--bake) and would ignore the parameters", table.name));
   if (params.dof() != spec.dof())
     throw std::invalid_argument("parameters and spec differ in the number of joints");
-  return std::make_unique<GeneratedArmModel>(table, Partition::from_spec(spec), params);
+  return std::make_unique<GeneratedArmModel>(table, Partition::from_spec(spec), params,
+                                             std::move(owner));
 }
+
+namespace {
+
+/// Kernels for a spec that is not compiled in: the explicit object (--kernels) or the cache's;
+/// null where run-time generation is off.
+std::shared_ptr<const LoadedKernels> runtime_kernels(const spec::RobotSpec& spec) {
+  const KernelOptions& o = kernel_options();
+  if (!o.kernels_file.empty()) return load_kernels(o.kernels_file, spec);
+  if (o.generate) return cached_kernels(spec);
+  return nullptr;
+}
+
+}  // namespace
 
 std::unique_ptr<ArmModel> make_model(const spec::RobotSpec& spec, const Params& params,
                                      Backend backend) {
-  if (backend != Backend::numeric) {
-    const KernelTable* t = find_compiled_robot(spec.name);
-    if (backend == Backend::generated) {
-      if (!t)
-        throw std::invalid_argument(
-            fmt::format("no generated kernels are compiled in for robot '{}'", spec.name));
-      return make_generated_model(*t, spec, params);
+  if (backend == Backend::numeric) return make_numeric_model(spec, params);
+  const KernelTable* t = find_compiled_robot(spec.name);
+  if (t && !t->baked && kernel_mismatch(*t, spec).empty() && kernel_options().kernels_file.empty())
+    return make_generated_model(*t, spec, params);
+  if (backend == Backend::generated) {
+    // Asked for: every failure is an error.
+    if (const auto k = runtime_kernels(spec)) return make_generated_model(k->table(), spec, params, k);
+    if (t) return make_generated_model(*t, spec, params);  // says why it does not fit
+    throw std::invalid_argument(fmt::format(
+        "no generated kernels are compiled in for robot '{}', and run-time generation is off "
+        "(the underact command turns it on; or load an object of underact-gen --shared)",
+        spec.name));
+  }
+  try {
+    if (const auto k = runtime_kernels(spec)) return make_generated_model(k->table(), spec, params, k);
+  } catch (const KernelError& e) {
+    if (!kernel_options().kernels_file.empty() || e.bad_input()) throw;
+    // Not asked for: the numeric model does the same job, slower. Say so once per robot.
+    static std::mutex warned_mutex;
+    static std::vector<std::string> warned;
+    std::lock_guard<std::mutex> lock(warned_mutex);
+    if (std::find(warned.begin(), warned.end(), spec.name) == warned.end()) {
+      warned.push_back(spec.name);
+      fmt::print(stderr, "underact: warning: using the numeric model for '{}': {}\n", spec.name,
+                 e.what());
     }
-    if (t && !t->baked && kernel_mismatch(*t, spec).empty())
-      return make_generated_model(*t, spec, params);
   }
   return make_numeric_model(spec, params);
 }

@@ -17,9 +17,11 @@ namespace underact {
 std::string kernel_mismatch(const KernelTable& table, const spec::RobotSpec& spec);
 
 /// An ArmModel over generated kernels. Throws std::invalid_argument if `table` does not match
-/// `spec` (kernel_mismatch) or is baked (its kernels would ignore `params`).
+/// `spec` (kernel_mismatch) or is baked (its kernels would ignore `params`). `owner` keeps the
+/// table's code loaded (kernel_cache.h) for as long as the model lives.
 std::unique_ptr<ArmModel> make_generated_model(const KernelTable& table,
-                                               const spec::RobotSpec& spec, const Params& params);
+                                               const spec::RobotSpec& spec, const Params& params,
+                                               std::shared_ptr<const void> owner = nullptr);
 
 /// The robots compiled into this runtime.
 const std::vector<const KernelTable*>& compiled_robots();

@@ -51,19 +51,6 @@ void write_panel(std::string& s, const PlotPanel& p) {
 
 }  // namespace
 
-std::string find_program(const std::string& program) {
-  if (program.find('/') != std::string::npos)
-    return ::access(program.c_str(), X_OK) == 0 ? program : "";
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-  }
-  return "";
-}
-
 std::string gnuplot_script(const Figure& f) {
   const int rows = (static_cast<int>(f.panels.size()) + f.columns - 1) / f.columns;
   std::string s = fmt::format(

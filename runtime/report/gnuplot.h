@@ -4,6 +4,8 @@
 // so the folder can be moved and re-plotted by hand (`gnuplot NAME.gp`).
 #pragma once
 
+#include "runtime/io/process.h"
+
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -46,7 +48,7 @@ struct Figure {
 std::string gnuplot_script(const Figure& figure);
 
 /// The full path of `program` if it can be executed (a bare name is looked up on PATH), else "".
-std::string find_program(const std::string& program);
+using io::find_program;
 
 /// gnuplot is not on PATH (or cannot be started).
 class GnuplotMissing : public std::runtime_error {

@@ -11,6 +11,7 @@
 
 #include "runtime/control/controller_factory.h"
 #include "runtime/io/units.h"
+#include "runtime/model/arm_model.h"
 #include "runtime/model/params.h"
 #include "runtime/sim/disturbance.h"
 #include "runtime/sim/friction.h"
@@ -44,6 +45,9 @@ struct Scenario {
   control::ControllerSpec controller;
   /// PID: the VSC scenario whose peak torque the gain scale is searched to match (or null).
   std::shared_ptr<const Scenario> match_peak_torque;
+
+  /// Which dynamics the plant and the controller use (not a scenario key: `simulate --backend`).
+  Backend backend = Backend::best;
 
   double angle_tolerance = 0.1 * io::kRadPerDeg;  ///< rad: joint errors counted as settled
   double task_tolerance = 0.001;                ///< m: task errors counted as settled

@@ -21,12 +21,12 @@ std::unique_ptr<Plant> make_plant(const Scenario& sc, int substeps) {
   Params truth = sc.params;
   truth.gravity = sc.plant_gravity;  // the tilt is the plant's; the controller does not know it
   PlantConfig cfg{sc.friction, sc.torque_limit, sc.disturbance, substeps > 0 ? substeps : sc.substeps};
-  return std::make_unique<Plant>(make_model(sc.robot, truth), std::move(cfg));
+  return std::make_unique<Plant>(make_model(sc.robot, truth, sc.backend), std::move(cfg));
 }
 
 std::unique_ptr<ArmModel> make_controller_model(const Scenario& sc) {
   // Uncertainty (§5): the controller's masses and inertias are delta times the true ones.
-  return make_model(sc.robot, sc.params.scaled(sc.delta));
+  return make_model(sc.robot, sc.params.scaled(sc.delta), sc.backend);
 }
 
 int TrajectoryLog::column(const std::string& name) const {

@@ -1,0 +1,26 @@
+// Running another program (underact-gen, the C compiler) and collecting what it printed: no
+// shell, so arguments need no quoting. Not for real-time code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace underact::io {
+
+struct ProcessResult {
+  bool started = false;  ///< false: the program was not found or could not be run
+  int exit_code = -1;    ///< its exit status; 128 + N when killed by signal N
+  std::string output;    ///< stdout and stderr together, at most 64 KiB
+};
+
+/// Runs argv[0] (looked up on PATH unless it contains a '/') with argv, and waits for it.
+ProcessResult run_process(const std::vector<std::string>& argv);
+
+/// The program `name` as run_process would find it: `name` itself if it contains a '/', else
+/// the first executable `DIR/name` of $PATH; empty if there is none.
+std::string find_program(const std::string& name);
+
+/// The C compiler: $CC split at spaces (e.g. "ccache gcc"), else `cc`.
+std::vector<std::string> c_compiler();
+
+}  // namespace underact::io

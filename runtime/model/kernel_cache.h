@@ -1,0 +1,79 @@
+// Generated kernels for any spec at run time, without rebuilding underact: on first use of a spec
+// that is not compiled in, `underact-gen --shared` generates its code and compiles it with the C
+// compiler into a shared object, which is cached (keyed by the spec's structure hash, which
+// includes underact's version) and loaded with dlopen. Before anything is called the object's
+// kernel table is checked: ABI version, table size, name, structure hash, and the partition
+// (generated_model.h's kernel_mismatch).
+//
+// The cache folder is $UNDERACT_CACHE_DIR, else $XDG_CACHE_HOME/underact, else
+// ~/.cache/underact. An object is built in a private temporary folder there and renamed into
+// place, so processes building the same spec at once never see a partial file.
+//
+// Off by default in the library (make_model then uses compiled-in kernels or the numeric model);
+// the command line turns it on (set_kernel_options).
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "runtime/model/kernel_table.h"
+#include "spec/robot_spec.h"
+
+namespace underact {
+
+struct KernelOptions {
+  bool generate = false;     ///< build and cache kernels for specs that are not compiled in
+  std::string kernels_file;  ///< a shared object to use (underact-gen --shared), or empty
+  std::string cache_dir;     ///< empty: $UNDERACT_CACHE_DIR, $XDG_CACHE_HOME/underact, ~/.cache/underact
+};
+
+/// Process-wide; set once before models are made.
+void set_kernel_options(KernelOptions options);
+const KernelOptions& kernel_options();
+
+/// A kernel object that cannot be used. bad_input(): the file is not kernels for the spec (a
+/// stale or foreign object, a corrupt or truncated file): exit code 2. Otherwise the tools failed
+/// (no underact-gen or C compiler, a failed compile, an unwritable cache): exit code 1.
+class KernelError : public std::runtime_error {
+ public:
+  KernelError(const std::string& message, bool bad_input)
+      : std::runtime_error(message), bad_input_(bad_input) {}
+  bool bad_input() const noexcept { return bad_input_; }
+
+ private:
+  bool bad_input_;
+};
+
+/// A loaded kernel object; it stays loaded while this lives.
+class LoadedKernels {
+ public:
+  LoadedKernels(void* handle, const KernelTable* table, std::string path)
+      : handle_(handle), table_(table), path_(std::move(path)) {}
+  ~LoadedKernels();
+  LoadedKernels(const LoadedKernels&) = delete;
+  LoadedKernels& operator=(const LoadedKernels&) = delete;
+  const KernelTable& table() const { return *table_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  void* handle_;
+  const KernelTable* table_;
+  std::string path_;
+};
+
+/// Loads and checks the kernels of `spec` from `path` (the same object is loaded once per
+/// process). Throws KernelError (bad input) naming the file if it is not kernels for the spec.
+std::shared_ptr<const LoadedKernels> load_kernels(const std::string& path,
+                                                  const spec::RobotSpec& spec);
+/// The kernels of `spec` from the cache, generated and compiled first if they are not there.
+/// Throws KernelError.
+std::shared_ptr<const LoadedKernels> cached_kernels(const spec::RobotSpec& spec);
+
+/// The cache folder in use.
+std::string kernel_cache_dir();
+/// underact-gen: $UNDERACT_GEN, else beside this program, else the build tree's, else on PATH;
+/// empty if none is found.
+std::string find_underact_gen();
+
+}  // namespace underact
