@@ -11,6 +11,21 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(UNDERACT_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(UNDERACT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(UNDERACT_BUILD_FUZZERS "Build the libFuzzer harnesses of fuzz/ (needs clang)" OFF)
+# Sanitizers (CMakePresets.json: asan, tsan): "address" = ASan + UBSan, "thread" = TSan. Every
+# target is instrumented; a UBSan finding aborts (no recovery), so the test that met it fails.
+set(UNDERACT_SANITIZE "" CACHE STRING "Sanitizers: empty, address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE UNDERACT_SANITIZE PROPERTY STRINGS "" address thread)
+if(UNDERACT_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(UNDERACT_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT UNDERACT_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "UNDERACT_SANITIZE: expected address or thread, got '${UNDERACT_SANITIZE}'")
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -45,6 +60,9 @@ endif()
 if(UNDERACT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(UNDERACT_BUILD_TESTS OR UNDERACT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # Refresh the checked-in generated/ from robots/ (the drift test compares them with the build).

@@ -79,7 +79,15 @@ int main(int argc, char** argv) {
   std::vector<underact::gen::GeneratedFile> files;
   try {
     std::vector<underact::spec::RobotSpec> loaded;
-    for (const auto& path : specs) loaded.push_back(underact::spec::load_robot_spec(path));
+    for (const auto& path : specs) {
+      loaded.push_back(underact::spec::load_robot_spec(path));
+      // Two specs of one name would write the same files: an error at the second's name.
+      for (std::size_t k = 0; k + 1 < loaded.size(); ++k)
+        if (loaded[k].name == loaded.back().name)
+          underact::spec::load_yaml_file(path)["name"].fail(fmt::format(
+              "'{}' is also the name of {} (both would write {}.h and {}.c)", loaded.back().name,
+              loaded[k].file, loaded.back().name, loaded.back().name));
+    }
     for (const auto& spec : loaded) {
       const auto g = underact::gen::generate(spec, {bake, lagrangian});
       if (stats) std::cout << underact::gen::format_stats(spec, g);

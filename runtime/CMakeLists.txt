@@ -26,6 +26,7 @@ add_library(underact_runtime STATIC
   sim/simulation.cc
   sim/gain_matching.cc
   cli/cli_error.cc
+  cli/out_dir.cc
   cli/eval_command.cc
   cli/simulate_command.cc
   cli/reproduce_command.cc

@@ -41,16 +41,13 @@ std::vector<int> RobotSpec::driving_joints() const {
 
 namespace {
 
-double positive(const Node& n) { return n.as_positive(); }
-double non_negative(const Node& n) { return n.as_non_negative(); }
-
 LinkSpec read_link(const Node& n) {
   n.expect_map({"mass", "inertia", "length", "com"}, {});
   LinkSpec l;
-  l.mass = positive(n["mass"]);
-  l.inertia = positive(n["inertia"]);
-  l.length = positive(n["length"]);
-  l.com = non_negative(n["com"]);
+  l.mass = n["mass"].as_positive(kMaxMass);
+  l.inertia = n["inertia"].as_positive(kMaxInertia);
+  l.length = n["length"].as_positive(kMaxLength);
+  l.com = n["com"].as_non_negative(kMaxLength);
   return l;
 }
 
@@ -64,13 +61,13 @@ JointSpec read_joint(const Node& n) {
   if (n.has("torque_limit")) {
     const Node t = n["torque_limit"];
     if (!j.actuated) t.fail_at_key("a passive joint has no actuator, so no torque limit");
-    j.torque_limit = positive(t);
+    j.torque_limit = t.as_positive(kMaxTorque);
   }
   if (n.has("friction")) {
     const Node f = n["friction"];
     f.expect_map({}, {"viscous", "coulomb"});
-    if (f.has("viscous")) j.friction.viscous = non_negative(f["viscous"]);
-    if (f.has("coulomb")) j.friction.coulomb = non_negative(f["coulomb"]);
+    if (f.has("viscous")) j.friction.viscous = f["viscous"].as_non_negative(kMaxFriction);
+    if (f.has("coulomb")) j.friction.coulomb = f["coulomb"].as_non_negative(kMaxFriction);
   }
   j.link = read_link(n["link"]);
   return j;
@@ -166,11 +163,13 @@ RobotSpec read_robot_spec(const Node& root) {
   if (root.has("gravity")) {
     const Node g = root["gravity"];
     g.expect_sequence(2);
-    spec.gravity = {g.at(0).as_double(), g.at(1).as_double()};
+    spec.gravity = {g.at(0).as_bounded(kMaxGravity), g.at(1).as_bounded(kMaxGravity)};
   }
 
   const Node joints = root["joints"];
   joints.expect_sequence();
+  if (joints.size() > kMaxJoints)
+    joints.fail(fmt::format("at most {} joints, got {}", kMaxJoints, joints.size()));
   for (int i = 0; i < joints.size(); ++i) {
     const Node jn = joints.at(i);
     JointSpec j = read_joint(jn);

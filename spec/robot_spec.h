@@ -12,6 +12,16 @@
 
 namespace underact::spec {
 
+// Limits on a spec's values (README, "Limits"): beyond them a run is not physics any more, and
+// products of them could overflow to infinity. Each is an error at its line naming the limit.
+inline constexpr int kMaxJoints = 100;
+inline constexpr double kMaxMass = 1e6;        ///< kg
+inline constexpr double kMaxInertia = 1e6;     ///< kg m^2
+inline constexpr double kMaxLength = 1e3;      ///< m (length and com)
+inline constexpr double kMaxFriction = 1e6;    ///< N m s/rad (viscous), N m (Coulomb, static)
+inline constexpr double kMaxTorque = 1e6;      ///< N m (torque limits, disturbance torques)
+inline constexpr double kMaxGravity = 1e3;     ///< m/s^2, per component
+
 /// Link i: mass m_i, inertia I_i about its centre of mass, length l_i, COM distance l_ci.
 struct LinkSpec {
   double mass = 0.0;     ///< kg

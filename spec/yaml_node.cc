@@ -2,10 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <filesystem>
 
 namespace underact::spec {
 
@@ -122,15 +126,23 @@ double Node::as_double() const {
   return v;
 }
 
-double Node::as_positive() const {
+double Node::as_positive(double max) const {
   const double v = as_double();
   if (!(v > 0.0)) fail(fmt::format("must be positive, got {}", describe()));
+  if (v > max) fail(fmt::format("must be at most {:g}, got {}", max, describe()));
   return v;
 }
 
-double Node::as_non_negative() const {
+double Node::as_non_negative(double max) const {
   const double v = as_double();
   if (v < 0.0) fail(fmt::format("must not be negative, got {}", describe()));
+  if (v > max) fail(fmt::format("must be at most {:g}, got {}", max, describe()));
+  return v;
+}
+
+double Node::as_bounded(double max) const {
+  const double v = as_double();
+  if (std::abs(v) > max) fail(fmt::format("must be within ±{:g}, got {}", max, describe()));
   return v;
 }
 
@@ -147,13 +159,72 @@ std::string Node::as_string() const {
   return node_.Scalar();
 }
 
+std::string Node::as_folder_name() const {
+  const std::string s = as_string();
+  if (s.empty()) fail("must not be empty");
+  if (s.find('/') != std::string::npos || s.find('\\') != std::string::npos)
+    fail(fmt::format("must not contain a path separator (it names a folder), got {}", describe()));
+  if (s.find("..") != std::string::npos)
+    fail(fmt::format("must not contain '..' (it names a folder), got {}", describe()));
+  if (s.find('\0') != std::string::npos) fail("must not contain a NUL character");
+  return s;
+}
+
+std::string Node::as_path() const {
+  namespace fs = std::filesystem;
+  const fs::path p(as_string());
+  if (p.is_absolute()) return p.string();
+  return (fs::path(file()).parent_path() / p).lexically_normal().string();
+}
+
+std::string Node::read_named_file(std::string_view what, std::string& text) const {
+  const std::string rel = as_string();
+  if (rel.empty()) fail(fmt::format("must name a {} file", what));
+  const std::string path = as_path();
+  try {
+    text = read_text_file(path);
+  } catch (const SpecError& e) {
+    fail(fmt::format("cannot read the {} '{}' ({}): {}", what, rel, path, e.message()));
+  }
+  return path;
+}
+
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpecError(path, 0, 0, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw SpecError(path, 0, 0, "cannot read file");
-  return ss.str();
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is rejected below.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw SpecError(path, 0, 0, "cannot open file");
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st{};
+  if (::fstat(fd, &st) != 0) throw SpecError(path, 0, 0, "cannot read file");
+  if (S_ISDIR(st.st_mode)) throw SpecError(path, 0, 0, "is a folder, not a file");
+  if (!S_ISREG(st.st_mode))
+    throw SpecError(path, 0, 0,
+                    fmt::format("is not a regular file (it is a {})",
+                                S_ISFIFO(st.st_mode)  ? "FIFO"
+                                : S_ISCHR(st.st_mode) ? "character device"
+                                : S_ISBLK(st.st_mode) ? "block device"
+                                : S_ISSOCK(st.st_mode) ? "socket"
+                                                       : "special file"));
+  auto too_big = [&] {
+    return SpecError(path, 0, 0,
+                     fmt::format("larger than the limit of {} bytes on an input file",
+                                 kMaxInputFileBytes));
+  };
+  if (st.st_size > static_cast<off_t>(kMaxInputFileBytes)) throw too_big();
+  std::string text;
+  char buf[65536];
+  for (;;) {  // read to the end, in case the file grew since fstat
+    const ssize_t got = ::read(fd, buf, sizeof buf);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw SpecError(path, 0, 0, "cannot read file");
+    if (got == 0) break;
+    if (text.size() + static_cast<std::size_t>(got) > kMaxInputFileBytes) throw too_big();
+    text.append(buf, static_cast<std::size_t>(got));
+  }
+  return text;
 }
 
 Node parse_yaml(const std::string& text, const std::string& file) {
@@ -165,6 +236,9 @@ Node parse_yaml(const std::string& text, const std::string& file) {
     throw SpecError(file, e.mark.line + 1, e.mark.column + 1,
                     fmt::format("invalid YAML: {}", e.msg));
   }
+  // No document at all (nothing, or only blanks and comments): an explicit `~` has a mark.
+  if (root.IsNull() && root.Mark().line < 0)
+    throw SpecError(file, 1, 1, "the file is empty (expected a YAML map)");
   YAML::Mark start;  // line 0, column 0
   start.line = 0;
   start.column = 0;

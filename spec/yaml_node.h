@@ -7,7 +7,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <initializer_list>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -69,14 +71,24 @@ class Node {
 
   /// A finite number written as a plain scalar.
   double as_double() const;
-  /// A finite number > 0; the message names the value otherwise.
-  double as_positive() const;
-  /// A finite number >= 0; the message names the value otherwise.
-  double as_non_negative() const;
+  /// A finite number > 0 and <= max; the message names the value (and the limit) otherwise.
+  double as_positive(double max = std::numeric_limits<double>::infinity()) const;
+  /// A finite number >= 0 and <= max; the message names the value (and the limit) otherwise.
+  double as_non_negative(double max = std::numeric_limits<double>::infinity()) const;
+  /// A finite number within ±max; the message names the value and the limit otherwise.
+  double as_bounded(double max) const;
   /// `true` or `false`.
   bool as_bool() const;
   /// Any scalar's text.
   std::string as_string() const;
+  /// A name that serves as one folder name (`runs/NAME`): not empty, no path separator, no `..`.
+  std::string as_folder_name() const;
+  /// The path this scalar names: relative to the folder of the file it is written in, or
+  /// absolute as it is.
+  std::string as_path() const;
+  /// Reads the file this scalar names (as_path()) into `text`; an error at this node names
+  /// `what`, the path and the reason. Returns the path.
+  std::string read_named_file(std::string_view what, std::string& text) const;
   /// The value as the user wrote it, for messages: the scalar text, or `a map`/`a sequence`.
   std::string describe() const;
 
@@ -89,10 +101,15 @@ class Node {
 
 /// Reads and parses a YAML file. Throws SpecError if it cannot be read or does not parse.
 Node load_yaml_file(const std::string& path);
-/// Parses YAML text; `file` is the name used in messages.
+/// Parses YAML text; `file` is the name used in messages. Text with no YAML document (empty, or
+/// only blanks and comments) is an error of its own.
 Node parse_yaml(const std::string& text, const std::string& file);
 
-/// Reads a whole file into a string; throws SpecError (line 0) if it cannot be read.
+/// The largest input file (spec, scenario, experiment) read: 1 MiB. The shipped ones are < 4 kB.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 20;
+
+/// Reads a whole regular file into a string; throws SpecError (line 0) if it cannot be opened or
+/// read, is a folder, a FIFO, a device or a socket, or is larger than kMaxInputFileBytes.
 std::string read_text_file(const std::string& path);
 
 }  // namespace underact::spec

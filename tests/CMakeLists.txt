@@ -25,8 +25,8 @@ endfunction()
 
 underact_add_test(test_support SOURCES support/heap_counter_test.cc
   $<TARGET_OBJECTS:underact_heap_counter> LIBS Eigen3::Eigen)
-underact_add_test(test_spec SOURCES spec/yaml_node_test.cc spec/robot_spec_test.cc
-  spec/robot_spec_fuzz_test.cc LIBS underact_spec)
+underact_add_test(test_spec SOURCES spec/yaml_node_test.cc spec/input_file_test.cc spec/robot_spec_test.cc
+  spec/robot_spec_fuzz_test.cc LIBS underact_spec underact_test_support)
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
@@ -43,6 +43,7 @@ underact_add_test(test_sim
 underact_add_test(test_rt
   SOURCES runtime/rt/state_table_test.cc runtime/rt/executive_test.cc
           runtime/rt/uarm_experiment_test.cc runtime/rt/experiment_config_fuzz_test.cc
+          runtime/rt/experiment_config_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_test_support)

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "runtime/cli/cli_error.h"
+#include "runtime/cli/out_dir.h"
 #include "runtime/report/figures.h"
 #include "runtime/report/gnuplot.h"
 #include "runtime/report/report_markdown.h"
@@ -18,22 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using report::write_atomically;
-
-/// DIR must be a folder or creatable as one: its nearest existing ancestor a writable folder.
-fs::path check_out_dir(const std::string& out) {
-  if (out.empty()) throw UsageError("--out: empty path");
-  const fs::path dir = fs::absolute(out).lexically_normal();
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw UsageError(fmt::format("--out: '{}' exists and is not a folder", out));
-  fs::path p = dir.has_filename() ? dir.parent_path() : dir.parent_path().parent_path();
-  while (!fs::exists(p, ec)) p = p.parent_path();
-  if (!fs::is_directory(p, ec))
-    throw UsageError(fmt::format("--out: '{}' cannot be created: '{}' is not a folder", out, p.string()));
-  if (::access(p.c_str(), W_OK) != 0)
-    throw UsageError(fmt::format("--out: '{}' cannot be created: '{}' is not writable", out, p.string()));
-  return dir.has_filename() ? dir : dir.parent_path();
-}
 
 void write_outputs(const report::Reproduction& rep, const fs::path& dir, const std::string& gnuplot) {
   write_atomically(dir / "summary.json", [&](std::ostream& f) {
@@ -61,7 +46,7 @@ void write_outputs(const report::Reproduction& rep, const fs::path& dir, const s
 }  // namespace
 
 void run_reproduce(const ReproduceOptions& o, std::ostream& out) {
-  const fs::path dir = check_out_dir(o.out_dir);
+  const fs::path dir = check_out_dir(o.out_dir, "--out");
   std::error_code ec;
   if (o.scenarios_dir.empty() || !fs::is_directory(o.scenarios_dir, ec))
     throw UsageError(fmt::format("--scenarios: '{}' is not a folder", o.scenarios_dir));

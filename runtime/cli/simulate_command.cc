@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "runtime/cli/out_dir.h"
 #include "runtime/report/write_file.h"
 #include "runtime/sim/scenario.h"
 #include "runtime/sim/simulation.h"
@@ -13,10 +14,11 @@ using report::write_atomically;
 
 void run_simulate(const SimulateOptions& o, std::ostream& out) {
   const sim::Scenario sc = sim::load_scenario(o.scenario_path);
+  // The output folder is checked before the run, and touched only once it is done.
+  const fs::path dir = o.out_dir.empty() ? check_out_dir("runs/" + sc.name, "output folder")
+                                         : check_out_dir(o.out_dir, "--out");
   const std::unique_ptr<sim::Simulation> run = sim::run_scenario(sc);
   const sim::RunSummary summary = run->summary();
-  // Only now, with the run done, touch the output folder.
-  const fs::path dir = o.out_dir.empty() ? fs::path("runs") / sc.name : fs::path(o.out_dir);
   fs::create_directories(dir);
   write_atomically(dir / "trajectory.csv",
                    [&](std::ostream& f) { sim::write_trajectory_csv(f, run->trajectory()); });

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "runtime/cli/cli_error.h"
+#include "runtime/cli/out_dir.h"
 #include "runtime/rt/experiment_config.h"
 #include "runtime/rt/uarm_experiment.h"
 
@@ -59,13 +60,14 @@ int run_uarm(const UarmOptions& o, const std::atomic<int>& stop_signal, std::ost
         "implements)", o.hardware));
   if (o.clock != "real" && o.clock != "simulated")
     throw UsageError(fmt::format("--clock: expected 'real' or 'simulated', got '{}'", o.clock));
-  if (!(o.duration >= 0.0) || o.duration > 3600.0)
-    throw UsageError(fmt::format("--duration: expected a positive number of seconds up to 3600, got {}",
-                                 o.duration));
+  if (!(o.duration >= 0.0) || o.duration > rt::kMaxExperimentDuration)
+    throw UsageError(fmt::format("--duration: expected a positive number of seconds up to {}, got {}",
+                                 rt::kMaxExperimentDuration, o.duration));
   const rt::ExperimentConfig cfg = rt::load_experiment(find_experiment(o.experiment));
 
-  // The input is valid: only now touch the output folder.
-  const fs::path dir = o.out_dir.empty() ? fs::path("runs") / cfg.name : fs::path(o.out_dir);
+  // The input is valid and the output folder can be written: only now touch it.
+  const fs::path dir = o.out_dir.empty() ? check_out_dir("runs/" + cfg.name, "output folder")
+                                         : check_out_dir(o.out_dir, "--out");
   fs::create_directories(dir);
   const fs::path log_path = dir / "log.csv", log_tmp = dir / "log.csv.tmp";
   const fs::path sum_path = dir / "summary.json", sum_tmp = dir / "summary.json.tmp";

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
@@ -26,6 +27,17 @@ std::int64_t monotonic_ns() noexcept {
 void sleep_until(std::int64_t ns) noexcept {
   timespec ts{static_cast<time_t>(ns / kNs), static_cast<long>(ns % kNs)};
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+/// Sleeps until `ns` like sleep_until, but wakes every millisecond to look at `stop`: a stalled
+/// task (a fault drill) must not hold up the end of the run.
+void sleep_until_or_stop(std::int64_t ns, const std::atomic<bool>& stop) noexcept {
+  constexpr std::int64_t kPoll = 1'000'000;
+  while (!stop.load(std::memory_order_relaxed)) {
+    const std::int64_t now = monotonic_ns();
+    if (now >= ns) return;
+    sleep_until(std::min(ns, now + kPoll));
   }
 }
 
@@ -68,6 +80,9 @@ const TaskMonitor& Executive::monitor(int task) const { return tasks_.at(task)->
 double Executive::period(int task) const { return tasks_.at(task)->period_ns * 1e-9; }
 
 void Executive::inject_stall(int task, double at, double duration) {
+  // At most a day each: the nanosecond times below must not overflow.
+  if (!(at >= 0.0 && at <= 86400.0) || !(duration > 0.0 && duration <= 86400.0))
+    throw std::invalid_argument("Executive: a stall must start within [0, 86400] s and last (0, 86400] s");
   Task& t = *tasks_.at(task);
   t.stall_from_ns = std::llround(at * kNs);
   t.stall_to_ns = std::llround((at + duration) * kNs);
@@ -143,7 +158,7 @@ void Executive::thread_main(Task& task) noexcept {
     if (stop_.load(std::memory_order_relaxed)) break;
     const std::int64_t wake = monotonic_ns();
     task.jitter.record(wake - release);
-    if (task.stalled_at(rel_ns)) sleep_until(origin_ns_ + task.stall_to_ns);  // the fault drill
+    if (task.stalled_at(rel_ns)) sleep_until_or_stop(origin_ns_ + task.stall_to_ns, stop_);  // fault drill
     else {
       task.module->cycle(rel_ns * 1e-9);
       task.monitor.heartbeat.store(rel_ns * 1e-9, std::memory_order_release);

@@ -12,7 +12,8 @@
 //
 // Each task publishes a heartbeat (the release time of its last completed cycle) that the
 // watchdog reads. A stall can be injected into one task (a fault drill): from `at` for `for`
-// seconds it does not run (the real-clock thread really sleeps inside its cycle slot).
+// seconds it does not run (the real-clock thread really sleeps inside its cycle slot, waking
+// every millisecond to see whether the run is stopping, so a long stall cannot outlive it).
 #pragma once
 
 #include <atomic>

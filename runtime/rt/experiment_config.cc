@@ -13,6 +13,7 @@ namespace {
 
 using spec::Node;
 constexpr double kDeg = M_PI / 180.0;
+constexpr double kMaxPlantRk4StepsPerS = 1e6;
 
 int read_priority(const Node& n) {
   const double v = n.as_double();
@@ -33,17 +34,8 @@ Eigen::VectorXd read_values(const Node& n, int size, double scale) {
 std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 sim::Scenario load_scenario_at(const Node& n) {
-  const std::string rel = n.as_string();
-  namespace fs = std::filesystem;
-  const fs::path p(rel);
-  const std::string path =
-      p.is_absolute() ? rel : (fs::path(n.file()).parent_path() / p).lexically_normal().string();
   std::string text;
-  try {
-    text = spec::read_text_file(path);
-  } catch (const spec::SpecError&) {
-    n.fail(fmt::format("cannot read the scenario '{}' ({})", rel, path));
-  }
+  const std::string path = n.read_named_file("scenario", text);
   return sim::parse_scenario(text, path);  // its own errors name its own lines
 }
 
@@ -53,7 +45,7 @@ ExperimentConfig read_experiment(const Node& root) {
                                  "brake_settle_s"});
   ExperimentConfig x;
   x.file = root.file();
-  x.name = root.has("name") ? root["name"].as_string()
+  x.name = root.has("name") ? root["name"].as_folder_name()  // runs/NAME by default
                             : std::filesystem::path(x.file).stem().string();
   const Node sn = root["scenario"];
   x.scenario = load_scenario_at(sn);
@@ -65,7 +57,11 @@ ExperimentConfig read_experiment(const Node& root) {
   if (n > hw::VirtualUarm::kMax)
     sn.fail(fmt::format("the real-time controller takes at most {} joints, got {}",
                         hw::VirtualUarm::kMax, n));
-  x.duration = root.has("duration_s") ? root["duration_s"].as_positive() : sc.duration;
+  if (root.has("duration_s")) x.duration = root["duration_s"].as_positive(kMaxExperimentDuration);
+  else if (sc.duration > kMaxExperimentDuration)
+    sn.fail(fmt::format("the scenario's duration_s {} s exceeds the real-time limit of {} s: give "
+                        "the experiment a duration_s", sc.duration, kMaxExperimentDuration));
+  else x.duration = sc.duration;
 
   struct Named {
     const char* key;
@@ -181,6 +177,10 @@ ExperimentConfig read_experiment(const Node& root) {
       if (!(k >= 1 && k <= 100) || k != std::floor(k))
         s.fail(fmt::format("must be an integer in 1..100, got {}", s.describe()));
       substeps = static_cast<int>(k);
+      if (x.plant.rate_hz * substeps > kMaxPlantRk4StepsPerS)
+        s.fail(fmt::format("the virtual arm would take more than {:g} RK4 steps per second "
+                           "(plant rate {} Hz x substeps), got {}",
+                           kMaxPlantRk4StepsPerS, x.plant.rate_hz, s.describe()));
     }
   }
   x.scenario.substeps = substeps;  // the virtual arm's RK4 steps per plant period
@@ -192,8 +192,8 @@ ExperimentConfig read_experiment(const Node& root) {
     x.stall_task = s.as_string();
     if (x.stall_task != "encoder" && x.stall_task != "arm" && x.stall_task != "actuator")
       s.fail(fmt::format("unknown module '{}' (one of: encoder, arm, actuator)", x.stall_task));
-    x.stall_at = f["at_s"].as_non_negative();
-    x.stall_for = f["for_s"].as_positive();
+    x.stall_at = f["at_s"].as_non_negative(kMaxExperimentDuration);
+    x.stall_for = f["for_s"].as_positive(kMaxExperimentDuration);
   }
   return x;
 }

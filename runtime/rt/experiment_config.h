@@ -15,6 +15,9 @@
 
 namespace underact::rt {
 
+/// The longest controlled phase, s: the experiment's duration_s, --duration and fault times.
+inline constexpr double kMaxExperimentDuration = 3600.0;
+
 /// One module's schedule.
 struct TaskSchedule {
   double rate_hz = 1000.0;

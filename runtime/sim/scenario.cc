@@ -25,9 +25,15 @@ namespace {
 using spec::Node;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Work and value limits (README, "Limits"): each an error naming the key and the limit.
+constexpr int kMaxSubsteps = 1000;
+constexpr double kMaxRk4Steps = 1e9;
+constexpr double kMaxLogValues = 1e8;  // 800 MB of doubles
+constexpr double kMaxDelta = 100.0;
+constexpr double kMaxGain = 1e9;
+constexpr double kMaxSpeedDegS = 1e5;
 
 double positive(const Node& n) { return n.as_positive(); }
-double non_negative(const Node& n) { return n.as_non_negative(); }
 
 int positive_int(const Node& n) {
   const double v = n.as_double();
@@ -36,11 +42,11 @@ int positive_int(const Node& n) {
   return static_cast<int>(v);
 }
 
-/// `size` numbers, times `scale`.
-Eigen::VectorXd read_vector(const Node& n, int size, double scale = 1.0) {
+/// `size` numbers within ±max, times `scale`.
+Eigen::VectorXd read_vector(const Node& n, int size, double scale = 1.0, double max = kInf) {
   n.expect_sequence(size);
   Eigen::VectorXd v(size);
-  for (int i = 0; i < size; ++i) v[i] = scale * n.at(i).as_double();
+  for (int i = 0; i < size; ++i) v[i] = scale * n.at(i).as_bounded(max);
   return v;
 }
 
@@ -53,15 +59,30 @@ Eigen::VectorXd read_scalar_or_vector(const Node& n, int size, double (*check)(c
   return v;
 }
 
-/// An r x r gain: a scalar g (g I), a list of r numbers (diagonal) or r lists of r (full).
-Eigen::MatrixXd read_gain(const Node& n, int r) {
-  if (n.is_scalar()) return n.as_double() * Eigen::MatrixXd::Identity(r, r);
+double torque_limit(const Node& n) { return n.as_positive(spec::kMaxTorque); }
+
+/// One gain entry: on the diagonal > 0 (>= 0 with `zero_ok`), off it any sign; |g| <= kMaxGain.
+double gain_entry(const Node& n, bool diagonal, bool zero_ok) {
+  const double v = n.as_bounded(kMaxGain);
+  if (diagonal && !(v > 0.0 || (zero_ok && v == 0.0)))
+    n.fail(fmt::format("must be {}, got {}", zero_ok ? "non-negative" : "positive", n.describe()));
+  return v;
+}
+
+/// An r x r gain: a scalar g (g I), a list of r numbers (diagonal) or r lists of r (full). The
+/// diagonal must be positive (`zero_ok`: non-negative, for the PID's K_i).
+Eigen::MatrixXd read_gain(const Node& n, int r, bool zero_ok = false) {
+  if (n.is_scalar()) return gain_entry(n, true, zero_ok) * Eigen::MatrixXd::Identity(r, r);
   n.expect_sequence(r);
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(r, r);
   if (r > 0 && n.at(0).is_sequence()) {
-    for (int i = 0; i < r; ++i) m.row(i) = read_vector(n.at(i), r).transpose();
+    for (int i = 0; i < r; ++i) {
+      const Node row = n.at(i);
+      row.expect_sequence(r);
+      for (int j = 0; j < r; ++j) m(i, j) = gain_entry(row.at(j), i == j, zero_ok);
+    }
   } else {
-    for (int i = 0; i < r; ++i) m(i, i) = n.at(i).as_double();
+    for (int i = 0; i < r; ++i) m(i, i) = gain_entry(n.at(i), true, zero_ok);
   }
   return m;
 }
@@ -74,7 +95,7 @@ control::VscGains read_vsc_gains(const Node& n, int r) {
 
 control::PidGains read_pid_gains(const Node& n, int r) {
   n.expect_map({"kp", "kd", "ki"}, {});
-  return {read_gain(n["kp"], r), read_gain(n["kd"], r), read_gain(n["ki"], r)};
+  return {read_gain(n["kp"], r), read_gain(n["kd"], r), read_gain(n["ki"], r, true)};
 }
 
 /// One reference; `scale` converts the coordinate's YAML unit to SI (degrees to rad, or 1).
@@ -116,11 +137,11 @@ control::Reference read_reference(const Node& n, double scale) {
 JointFriction read_friction(const Node& n) {
   n.expect_map({}, {"viscous", "coulomb", "static", "stribeck_rad_s"});
   JointFriction f;
-  if (n.has("viscous")) f.viscous = non_negative(n["viscous"]);
-  if (n.has("coulomb")) f.coulomb = non_negative(n["coulomb"]);
+  if (n.has("viscous")) f.viscous = n["viscous"].as_non_negative(spec::kMaxFriction);
+  if (n.has("coulomb")) f.coulomb = n["coulomb"].as_non_negative(spec::kMaxFriction);
   if (n.has("static")) {
     const Node s = n["static"];
-    f.breakaway = non_negative(s);
+    f.breakaway = s.as_non_negative(spec::kMaxFriction);
     if (f.breakaway < f.coulomb)
       s.fail(fmt::format("must be at least the Coulomb friction {}, got {}", f.coulomb, s.describe()));
   }
@@ -128,36 +149,17 @@ JointFriction read_friction(const Node& n) {
   return f;
 }
 
-std::string resolve(const std::string& scenario_file, const std::string& relative) {
-  namespace fs = std::filesystem;
-  const fs::path p(relative);
-  if (p.is_absolute()) return p.string();
-  return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
-}
-
-/// The text of the file that `n` names relative to its own file; path receives the full path.
-std::string read_named_file(const Node& n, const char* what, std::string& path) {
-  const std::string rel = n.as_string();
-  if (rel.empty()) n.fail(fmt::format("must name a {} file", what));
-  path = resolve(n.file(), rel);
-  try {
-    return spec::read_text_file(path);
-  } catch (const spec::SpecError&) {
-    n.fail(fmt::format("cannot read the {} '{}' ({})", what, rel, path));
-  }
-}
-
 spec::RobotSpec load_robot(const Node& n) {
-  std::string path;
-  const std::string text = read_named_file(n, "robot spec", path);
+  std::string text;
+  const std::string path = n.read_named_file("robot spec", text);
   return spec::parse_robot_spec(text, path);  // its own errors name its own lines
 }
 
 Scenario read_scenario(const Node& root, bool allow_match);
 
 std::shared_ptr<const Scenario> load_matched(const Node& n) {
-  std::string path;
-  const std::string text = read_named_file(n, "scenario", path);
+  std::string text;
+  const std::string path = n.read_named_file("scenario", text);
   return std::make_shared<const Scenario>(read_scenario(spec::parse_yaml(text, path), false));
 }
 
@@ -168,14 +170,14 @@ Scenario read_scenario(const Node& root, bool allow_match) {
                    "torque_limit", "disturbance", "tolerance"});
   Scenario sc;
   sc.file = root.file();
-  sc.name = root.has("name") ? root["name"].as_string()
+  sc.name = root.has("name") ? root["name"].as_folder_name()  // runs/NAME by default
                              : std::filesystem::path(sc.file).stem().string();
   sc.robot = load_robot(root["robot"]);
   const int n = sc.robot.dof(), r = sc.robot.actuated_count();
   sc.params = Params::from_spec(sc.robot);
-  if (root.has("gravity")) sc.params.gravity = read_vector(root["gravity"], 2);
+  if (root.has("gravity")) sc.params.gravity = read_vector(root["gravity"], 2, 1.0, spec::kMaxGravity);
   sc.plant_gravity = sc.params.gravity;
-  if (root.has("delta")) sc.delta = positive(root["delta"]);
+  if (root.has("delta")) sc.delta = root["delta"].as_positive(kMaxDelta);
   sc.duration = positive(root["duration_s"]);
   if (root.has("control_period_s")) sc.period = positive(root["control_period_s"]);
   if (sc.duration < sc.period)
@@ -184,15 +186,27 @@ Scenario read_scenario(const Node& root, bool allow_match) {
   if (sc.duration / sc.period > 1e8)
     root["duration_s"].fail(fmt::format("more than 1e8 control periods, got {}",
                                         root["duration_s"].describe()));
-  if (root.has("substeps")) sc.substeps = positive_int(root["substeps"]);
-  if (root.has("log_every")) sc.log_every = positive_int(root["log_every"]);
-  if (sc.duration / sc.period / sc.log_every > 2e7)  // the log is preallocated: 2e7 rows at most
+  if (root.has("substeps")) {
+    const Node k = root["substeps"];
+    sc.substeps = positive_int(k);
+    if (sc.substeps > kMaxSubsteps)
+      k.fail(fmt::format("must be at most {}, got {}", kMaxSubsteps, k.describe()));
+  }
+  if (sc.duration / sc.period * sc.substeps > kMaxRk4Steps)
     root["duration_s"].fail(fmt::format(
-        "would log more than 2e7 trajectory rows, got {}; raise log_every",
-        root["duration_s"].describe()));
+        "the run would take more than {:g} RK4 steps (control periods x substeps), got {}",
+        kMaxRk4Steps, root["duration_s"].describe()));
+  if (root.has("log_every")) sc.log_every = positive_int(root["log_every"]);
+  // The log is preallocated: rows x columns at most kMaxLogValues. 6n + 4 bounds the columns
+  // (t, q, qdot, tau, s, brake, hold, x y phi, ref: simulation.cc).
+  if ((sc.duration / sc.period / sc.log_every + 2) * (6.0 * n + 4) > kMaxLogValues)
+    root["duration_s"].fail(fmt::format(
+        "would log more than {:g} values (trajectory rows x {} columns at most), got {}; raise "
+        "log_every", kMaxLogValues, 6 * n + 4, root["duration_s"].describe()));
   sc.q0 = read_vector(root["initial_deg"], n, kDeg);
-  sc.qd0 = root.has("initial_velocity_deg_s") ? read_vector(root["initial_velocity_deg_s"], n, kDeg)
-                                              : Eigen::VectorXd::Zero(n);
+  sc.qd0 = root.has("initial_velocity_deg_s")
+               ? read_vector(root["initial_velocity_deg_s"], n, kDeg, kMaxSpeedDegS)
+               : Eigen::VectorXd::Zero(n);
 
   // Friction: the spec's per joint, unless the scenario gives one map (all joints) or n maps.
   for (const auto& j : sc.robot.joints)
@@ -216,17 +230,18 @@ Scenario read_scenario(const Node& root, bool allow_match) {
     for (int k = 0; k < r; ++k)
       if (sc.robot.joints[act[k]].torque_limit) sc.torque_limit[k] = *sc.robot.joints[act[k]].torque_limit;
   }
-  if (root.has("torque_limit")) sc.torque_limit = read_scalar_or_vector(root["torque_limit"], r, positive);
+  if (root.has("torque_limit"))
+    sc.torque_limit = read_scalar_or_vector(root["torque_limit"], r, torque_limit);
 
   sc.disturbance = Disturbance::none(n);
   if (root.has("disturbance")) {
     const Node d = root["disturbance"];
     d.expect_map({}, {"torque", "sine", "tilt"});
-    if (d.has("torque")) sc.disturbance.constant = read_vector(d["torque"], n);
+    if (d.has("torque")) sc.disturbance.constant = read_vector(d["torque"], n, 1.0, spec::kMaxTorque);
     if (d.has("sine")) {
       const Node s = d["sine"];
       s.expect_map({"amplitude", "period_s"}, {"phase_deg"});
-      sc.disturbance.sine_amplitude = read_vector(s["amplitude"], n);
+      sc.disturbance.sine_amplitude = read_vector(s["amplitude"], n, 1.0, spec::kMaxTorque);
       sc.disturbance.sine_period = positive(s["period_s"]);
       if (s.has("phase_deg")) sc.disturbance.sine_phase = kDeg * s["phase_deg"].as_double();
     }

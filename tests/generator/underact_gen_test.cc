@@ -40,6 +40,19 @@ TEST_CASE("a bad spec is exit 2 with FILE:LINE:COL and nothing is written", "[ge
   CHECK(!fs::exists(dir + "/out"));
 }
 
+TEST_CASE("two specs of one name are exit 2 before anything is written", "[generator][cli]") {
+  const std::string dir = temp_dir();
+  const std::string twin = dir + "/twin.yaml";
+  write_file(twin, "# the same robot under another file name\n" + read_file(kSrc + "/robots/uarm2.yaml"));
+  const auto r = run_command(kGen + " " + kSrc + "/robots/uarm2.yaml " + twin + " -o " + dir + "/out");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.rfind(twin + ":", 0) == 0);
+  CHECK(r.err.find(": error: name: 'uarm2' is also the name of " + kSrc +
+                   "/robots/uarm2.yaml (both would write uarm2.h and uarm2.c)\n") !=
+        std::string::npos);
+  CHECK(!fs::exists(dir + "/out"));
+}
+
 TEST_CASE("an unwritable output folder is a clear error", "[generator][cli]") {
   const std::string dir = temp_dir();
   write_file(dir + "/file", "not a folder");

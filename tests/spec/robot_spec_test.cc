@@ -127,6 +127,32 @@ TEST_CASE("mass, inertia and length must be finite and positive", "[spec][errors
         "robot.yaml:11:59: error: joints[1].link.com: must not be negative, got '-0.1'");
 }
 
+TEST_CASE("values beyond the documented limits are errors (no run can turn non-finite)",
+          "[spec][errors]") {
+  CHECK(error_of(replace(kValid, "mass: 1.06", "mass: 1e308")) ==
+        "robot.yaml:8:18: error: joints[0].link.mass: must be at most 1e+06, got '1e308'");
+  CHECK(error_of(replace(kValid, "inertia: 0.031", "inertia: 2e6")) ==
+        "robot.yaml:8:33: error: joints[0].link.inertia: must be at most 1e+06, got '2e6'");
+  CHECK(error_of(replace(kValid, "length: 0.26", "length: 1e4")) ==
+        "robot.yaml:8:48: error: joints[0].link.length: must be at most 1000, got '1e4'");
+  CHECK(error_of(replace(kValid, "com: 0.12", "com: 1e300")) ==
+        "robot.yaml:8:59: error: joints[0].link.com: must be at most 1000, got '1e300'");
+  CHECK(error_of(replace(kValid, "viscous: 0.1", "viscous: 1e308")) ==
+        "robot.yaml:7:25: error: joints[0].friction.viscous: must be at most 1e+06, got '1e308'");
+  CHECK(error_of(replace(kValid, "torque_limit: 5.0", "torque_limit: 1e7")) ==
+        "robot.yaml:6:19: error: joints[0].torque_limit: must be at most 1e+06, got '1e7'");
+  CHECK(error_of(replace(kValid, "[0.0, -9.81]", "[0.0, -1e308]")) ==
+        "robot.yaml:2:16: error: gravity[1]: must be within ±1000, got '-1e308'");
+}
+
+TEST_CASE("at most 100 joints", "[spec][errors]") {
+  std::string many = "name: many\njoints:\n";
+  for (int i = 0; i < 101; ++i)
+    many += "  - {name: q" + std::to_string(i) + ", actuated: true, link: {mass: 1, inertia: 1, "
+            "length: 1, com: 0.5}}\n";
+  CHECK(error_of(many) == "robot.yaml:3:3: error: joints: at most 100 joints, got 101");
+}
+
 TEST_CASE("joint fields are checked", "[spec][errors]") {
   CHECK(error_of(replace(kValid, "actuated: false", "actuated: maybe")) ==
         "robot.yaml:10:15: error: joints[1].actuated: expected true or false, got 'maybe'");
@@ -220,7 +246,10 @@ control:
 TEST_CASE("YAML syntax errors and unreadable files name the place", "[spec][errors]") {
   CHECK(error_of("name: [unclosed\n") ==
         "robot.yaml:2:1: error: invalid YAML: end of sequence flow not found");
-  CHECK(error_of("") == "robot.yaml:1:1: error: expected a map, got nothing");
+  CHECK(error_of("") == "robot.yaml:1:1: error: the file is empty (expected a YAML map)");
+  CHECK(error_of("# only a comment\n\n") ==
+        "robot.yaml:1:1: error: the file is empty (expected a YAML map)");
+  CHECK(error_of("~\n") == "robot.yaml:1:1: error: expected a map, got nothing");
   CHECK(error_of("- 1\n- 2\n") == "robot.yaml:1:1: error: expected a map, got a sequence");
   try {
     underact::spec::load_robot_spec("/nonexistent/robot.yaml");

@@ -3,14 +3,18 @@
 #include <cstdlib>
 #include <cstring>
 
-// glibc's own allocator entry points, which the interposed functions forward to.
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-}
+// Under AddressSanitizer or ThreadSanitizer the sanitizer owns the allocator: operator new does
+// not go through malloc, and a replaced malloc/free would hand glibc memory to the sanitizer's
+// free (MuJoCo's, for one). There the count comes from the sanitizer's own allocation hook,
+// which sees every allocation (malloc, calloc, realloc, aligned, operator new) in the thread
+// that makes it.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define UNDERACT_SANITIZER_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define UNDERACT_SANITIZER_ALLOCATOR 1
+#endif
+#endif
 
 namespace {
 thread_local std::size_t t_calls = 0;
@@ -19,6 +23,29 @@ thread_local std::size_t t_calls = 0;
 namespace underact::testing {
 std::size_t heap_calls_this_thread() noexcept { return t_calls; }
 }  // namespace underact::testing
+
+#ifdef UNDERACT_SANITIZER_ALLOCATOR
+
+#include <sanitizer/allocator_interface.h>
+
+namespace {
+void on_malloc(const volatile void*, std::size_t) { ++t_calls; }
+void on_free(const volatile void*) {}
+// Installed before main, like the interposed functions of the normal build.
+[[maybe_unused]] const int g_hooks_installed =
+    __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+
+#else
+
+// glibc's own allocator entry points, which the interposed functions forward to.
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+}
 
 extern "C" {
 void* malloc(std::size_t size) {
@@ -50,3 +77,5 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 }
 void free(void* p) { __libc_free(p); }
 }
+
+#endif

@@ -5,7 +5,8 @@
 //   kernel(...);
 //   CHECK(heap.calls() == 0);
 //
-// Link tests/support/heap_counter.cc into the test binary: it interposes glibc's allocator.
+// Link tests/support/heap_counter.cc into the test binary: it interposes glibc's allocator, or
+// under ASan and TSan installs the sanitizer's allocation hook.
 #pragma once
 
 #include <cstddef>

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "tests/support/run_command.h"
 
@@ -72,15 +73,23 @@ TEST_CASE("uarm on bad input is exit 2 and writes nothing", "[cli][uarm]") {
   CHECK(!fs::exists(out));
 }
 
-TEST_CASE("SIGINT latches the safe state and flushes the log", "[cli][uarm][safety]") {
-  const std::string out = temp_dir() + "/int";
+namespace {
+
+/// Runs `underact uarm ARGS... --out OUT`, waits until its log has rows, lets it run `settle`
+/// longer, sends SIGINT and returns the exit status.
+int interrupt_uarm(std::vector<std::string> args, const std::string& out,
+                   std::chrono::milliseconds settle) {
+  args.insert(args.begin(), {kUnderact, "uarm"});
+  args.insert(args.end(), {"--out", out});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
     std::freopen("/dev/null", "w", stdout);
     std::freopen("/dev/null", "w", stderr);
-    execl(kUnderact.c_str(), kUnderact.c_str(), "uarm", "--experiment", "EJ1", "--duration", "60",
-          "--out", out.c_str(), static_cast<char*>(nullptr));
+    execv(kUnderact.c_str(), argv.data());
     _exit(127);
   }
   // Wait until the run is under way (its log exists and has rows), then interrupt it.
@@ -90,12 +99,20 @@ TEST_CASE("SIGINT latches the safe state and flushes the log", "[cli][uarm][safe
     if (fs::exists(out + "/log.csv.tmp", ec) && fs::file_size(out + "/log.csv.tmp", ec) > 2000) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::this_thread::sleep_for(settle);
   REQUIRE(kill(pid, SIGINT) == 0);
   int status = 0;
   REQUIRE(waitpid(pid, &status, 0) == pid);
   REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 128 + SIGINT);
+  return WEXITSTATUS(status);
+}
+
+}  // namespace
+
+TEST_CASE("SIGINT latches the safe state and flushes the log", "[cli][uarm][safety]") {
+  const std::string out = temp_dir() + "/int";
+  CHECK(interrupt_uarm({"--experiment", "EJ1", "--duration", "60"}, out,
+                       std::chrono::milliseconds(300)) == 128 + SIGINT);
   const auto j = nlohmann::json::parse(read_file(out + "/summary.json"));
   CHECK(j["safety"]["fault"] == "signal");
   CHECK(j["safety"]["safe_state"] == true);
@@ -108,4 +125,42 @@ TEST_CASE("SIGINT latches the safe state and flushes the log", "[cli][uarm][safe
   const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
   CHECK(last.substr(last.rfind(',') + 1) == "1\n");
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 1 + j["log_rows"].get<long>());
+}
+
+TEST_CASE("SIGINT during a fault drill: the safe state, both files, no .tmp left",
+          "[cli][uarm][safety]") {
+  // The arm stalls for an hour and the watchdog is told not to mind, so only the signal can end
+  // the run: the stalled thread must wake for it (it used to sleep the hour out).
+  const std::string dir = temp_dir();
+  const std::string drill = dir + "/drill.yaml";
+  write_file(drill, "scenario: " + kSource + "/scenarios/EJ1.yaml\n"
+                    "safety: {watchdog_timeout_s: 3000, stale_encoder_s: 3000}\n"
+                    "fault: {stall: arm, at_s: 0.2, for_s: 3600}\n");
+  const std::string out = dir + "/drill";
+  CHECK(interrupt_uarm({"--experiment", drill, "--duration", "60", "--clock", "real"}, out,
+                       std::chrono::milliseconds(400)) == 128 + SIGINT);
+  const auto j = nlohmann::json::parse(read_file(out + "/summary.json"));
+  CHECK(j["safety"]["fault"] == "signal");
+  CHECK(j["safety"]["safe_state"] == true);
+  CHECK(j["safety"]["final_torque"][0].get<double>() == 0.0);
+  CHECK(j["safety"]["final_brakes"][0].get<double>() == 1.0);
+  CHECK(fs::exists(out + "/log.csv"));
+  CHECK(!fs::exists(out + "/log.csv.tmp"));
+  CHECK(!fs::exists(out + "/summary.json.tmp"));
+}
+
+TEST_CASE("uarm and simulate check the output folder before the run", "[cli][uarm]") {
+  const std::string dir = temp_dir();
+  const std::string file = dir + "/a-file";
+  write_file(file, "x");
+  auto r = run_command(kUnderact + " uarm --experiment EJ1 --clock simulated --out " + file);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "underact: error: --out: '" + file + "' exists and is not a folder\n");
+  CHECK(r.out.empty());
+  r = run_command(kUnderact + " simulate " + kSource + "/scenarios/J1.yaml --out " + file + "/sub");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "underact: error: --out: '" + file + "/sub' cannot be created: '" + file +
+                     "' is not a folder\n");
+  CHECK(r.out.empty());
+  CHECK(read_file(file) == "x");
 }

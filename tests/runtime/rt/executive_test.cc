@@ -99,3 +99,17 @@ TEST_CASE("timing stats: quantiles from the histogram", "[rt][executive]") {
   CHECK(s.quantile_us(0.99) == Approx(99.0));
   CHECK(s.max_us() == Approx(99.5));
 }
+
+TEST_CASE("real clock: a stalled task wakes when the run stops, however long its stall",
+          "[rt][executive]") {
+  Recorder a("a");
+  a.times.reserve(1000);
+  Executive exec;
+  const int i = exec.add(a, 0.001, 0);
+  exec.inject_stall(i, 0.005, 86400.0);  // a day: the thread used to sleep it out
+  exec.run(ClockMode::real, [](double t) { return t < 0.05; });  // returns: the stall woke
+  CHECK(!a.times.empty());
+  for (double t : a.times) CHECK(t < 0.005 + 1e-9);
+  CHECK_THROWS_AS(exec.inject_stall(i, 0.0, 1e300), std::invalid_argument);
+  CHECK_THROWS_AS(exec.inject_stall(i, -1.0, 1.0), std::invalid_argument);
+}

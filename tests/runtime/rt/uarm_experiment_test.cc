@@ -91,6 +91,23 @@ TEST_CASE("the watchdog trips on a stalled encoder: zero torque, every brake on"
   }
 }
 
+TEST_CASE("real clock: a drill stalling the arm for an hour ends when the watchdog trips",
+          "[rt][experiment][safety]") {
+  // The stalled thread used to sleep out its whole window while the run waited to join it.
+  ExperimentConfig cfg = load_experiment(kExperiments + "EJ1.yaml");
+  cfg.stall_task = "arm";
+  cfg.stall_at = 0.3;
+  cfg.stall_for = kMaxExperimentDuration;
+  NullLog log;
+  const ExperimentResult r = run_experiment(cfg, {ClockMode::real, 60.0, nullptr}, log.f);
+  CHECK(r.fault == Fault::stall);
+  CHECK(r.fault_detail == "module 'arm' stalled");
+  CHECK(r.safe_at_s > 0.3);
+  CHECK(r.safe_state);
+  CHECK(r.final_torque[0] == 0.0);
+  CHECK(r.final_brakes[0] == 1.0);
+}
+
 TEST_CASE("a joint beyond its position limit latches the safe state", "[rt][experiment][safety]") {
   ExperimentConfig cfg = load_experiment(kExperiments + "EJ1.yaml");
   cfg.limits.upper[0] = 0.01;  // q1 starts at 0 and swings: it crosses this quickly

@@ -99,7 +99,7 @@ TEST_CASE("scenario errors name the file, line, column, key and value", "[sim][s
         "'0.0001'");
   CHECK(error_of(replace(base(), kUarm2, "nowhere.yaml")) ==
         "/tmp/s.yaml:1:8: error: robot: cannot read the robot spec 'nowhere.yaml' "
-        "(/tmp/nowhere.yaml)");
+        "(/tmp/nowhere.yaml): cannot open file");
   CHECK(error_of(base() + "substeps: 2.5\n") ==
         "/tmp/s.yaml:10:11: error: substeps: must be a positive integer, got '2.5'");
   CHECK(error_of(base() + "torque_limit: [1, 2]\n") ==
@@ -139,4 +139,69 @@ TEST_CASE("references, friction lists, disturbances and tilt are read", "[sim][s
   CHECK(s.disturbance.constant[0] == 0.1);
   CHECK(s.plant_gravity[1] == Approx(-9.81 - 9.81 * std::sin(M_PI / 180)));
   CHECK(s.params.gravity[1] == -9.81);  // the controller's gravity does not tilt
+}
+
+TEST_CASE("work sizes are capped before anything is allocated or run", "[sim][scenario][limits]") {
+  CHECK(error_of(base() + "substeps: 1000000000\n") ==
+        "/tmp/s.yaml:10:11: error: substeps: must be at most 1000, got '1000000000'");
+  CHECK(error_of(replace(base(), "duration_s: 1.0", "duration_s: 1e4") + "substeps: 1000\n") ==
+        "/tmp/s.yaml:3:13: error: duration_s: the run would take more than 1e+09 RK4 steps "
+        "(control periods x substeps), got '1e4'");
+  // 1e5 s at 1 kHz, a row each period: 1e8 rows of (at most) 16 columns.
+  CHECK(error_of(replace(base(), "duration_s: 1.0", "duration_s: 1e5")) ==
+        "/tmp/s.yaml:3:13: error: duration_s: would log more than 1e+08 values (trajectory rows "
+        "x 16 columns at most), got '1e5'; raise log_every");
+  CHECK(error_of(replace(base(), "duration_s: 1.0", "duration_s: 1e5") + "log_every: 100\n") ==
+        "no error");
+}
+
+TEST_CASE("negative gains and values that would make a run non-finite are errors",
+          "[sim][scenario][limits]") {
+  CHECK(error_of(replace(base(), "controlled: {gamma: 12,", "controlled: {gamma: -12,")) ==
+        "/tmp/s.yaml:8:23: error: controller.controlled.gamma: must be positive, got '-12'");
+  CHECK(error_of(replace(base(), "braked: {gamma: 12, P: 25", "braked: {gamma: 12, P: [[-2]]")) ==
+        "/tmp/s.yaml:9:28: error: controller.braked.P[0][0]: must be positive, got '-2'");
+  CHECK(error_of(replace(base(), "braked: {gamma: 12, P: 25", "braked: {gamma: 12, P: [0]")) ==
+        "/tmp/s.yaml:9:27: error: controller.braked.P[0]: must be positive, got '0'");
+  CHECK(error_of(replace(base(), "braked: {gamma: 12,", "braked: {gamma: 1e300,")) ==
+        "/tmp/s.yaml:9:19: error: controller.braked.gamma: must be within ±1e+09, got '1e300'");
+  const std::string pid = replace(
+      replace(replace(base(), "joint_vsc", "joint_pid"), "{gamma: 12, P: 25, eps: 0.1}\n  braked",
+              "{kp: 1, kd: -1, ki: 0}\n  braked"),
+      "braked: {gamma: 12, P: 25, eps: 0.1}", "braked: {kp: 1, kd: 1, ki: -1}");
+  CHECK(error_of(pid) ==
+        "/tmp/s.yaml:8:27: error: controller.controlled.kd: must be positive, got '-1'");
+  CHECK(error_of(replace(pid, "kd: -1", "kd: 1")) ==
+        "/tmp/s.yaml:9:30: error: controller.braked.ki: must be non-negative, got '-1'");
+  CHECK(error_of(base() + "friction: {viscous: 1e308}\n") ==
+        "/tmp/s.yaml:10:21: error: friction.viscous: must be at most 1e+06, got '1e308'");
+  CHECK(error_of(base() + "delta: 1e308\n").find("key 'delta' appears twice") != std::string::npos);
+  CHECK(error_of(replace(base(), "delta: 1.3", "delta: 1e308")) ==
+        "/tmp/s.yaml:2:8: error: delta: must be at most 100, got '1e308'");
+  CHECK(error_of(base() + "initial_velocity_deg_s: [0, 1e300]\n") ==
+        "/tmp/s.yaml:10:29: error: initial_velocity_deg_s[1]: must be within ±100000, got '1e300'");
+  CHECK(error_of(base() + "disturbance: {torque: [1e308, 0]}\n") ==
+        "/tmp/s.yaml:10:24: error: disturbance.torque[0]: must be within ±1e+06, got '1e308'");
+}
+
+TEST_CASE("a scenario's name names one folder: no path separator, no '..'", "[sim][scenario]") {
+  CHECK(error_of(base() + "name: /etc/evil\n") ==
+        "/tmp/s.yaml:10:7: error: name: must not contain a path separator (it names a folder), "
+        "got '/etc/evil'");
+  CHECK(error_of(base() + "name: ../../up\n") ==
+        "/tmp/s.yaml:10:7: error: name: must not contain a path separator (it names a folder), "
+        "got '../../up'");
+  CHECK(error_of(base() + "name: ..\n") ==
+        "/tmp/s.yaml:10:7: error: name: must not contain '..' (it names a folder), got '..'");
+  CHECK(error_of(base() + "name: ''\n") == "/tmp/s.yaml:10:7: error: name: must not be empty");
+  CHECK(error_of(base() + "name: J1.fast\n") == "no error");
+}
+
+TEST_CASE("a robot that is a device or a folder is an error at the key", "[sim][scenario]") {
+  CHECK(error_of(replace(base(), kUarm2, "/dev/zero")) ==
+        "/tmp/s.yaml:1:8: error: robot: cannot read the robot spec '/dev/zero' (/dev/zero): is not "
+        "a regular file (it is a character device)");
+  CHECK(error_of(replace(base(), kUarm2, "/tmp")) ==
+        "/tmp/s.yaml:1:8: error: robot: cannot read the robot spec '/tmp' (/tmp): is a folder, not "
+        "a file");
 }

@@ -1,0 +1,53 @@
+// The experiment loader's limits: the controlled phase, the fault drill's times and the virtual
+// arm's work are capped, and the name names one folder; each an error at its line.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "runtime/rt/experiment_config.h"
+#include "spec/yaml_node.h"
+
+using underact::rt::parse_experiment;
+using underact::spec::SpecError;
+
+namespace {
+
+const std::string kFile = UNDERACT_SOURCE_DIR "/experiments/t.yaml";
+
+std::string error_of(const std::string& extra) {
+  try {
+    parse_experiment("scenario: ../scenarios/EJ1.yaml\n" + extra, kFile);
+  } catch (const SpecError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("the experiment's duration and fault times are range-checked", "[rt][config]") {
+  CHECK(error_of("") == "no error");
+  CHECK(error_of("duration_s: 1e9\n") ==
+        kFile + ":2:13: error: duration_s: must be at most 3600, got '1e9'");
+  CHECK(error_of("duration_s: 3600\n") == "no error");
+  CHECK(error_of("fault: {stall: arm, at_s: 0.5, for_s: 1e300}\n") ==
+        kFile + ":2:39: error: fault.for_s: must be at most 3600, got '1e300'");
+  CHECK(error_of("fault: {stall: arm, at_s: 1e300, for_s: 1}\n") ==
+        kFile + ":2:27: error: fault.at_s: must be at most 3600, got '1e300'");
+  CHECK(error_of("fault: {stall: arm, at_s: 0.5, for_s: 3600}\n") == "no error");
+}
+
+TEST_CASE("the virtual arm's RK4 work per second is capped", "[rt][config]") {
+  CHECK(error_of("rates_hz: {plant: 100000}\nvirtual_arm: {substeps: 100}\n") ==
+        kFile + ":3:25: error: virtual_arm.substeps: the virtual arm would take more than 1e+06 "
+                "RK4 steps per second (plant rate 100000 Hz x substeps), got '100'");
+  CHECK(error_of("rates_hz: {plant: 10000}\nvirtual_arm: {substeps: 100}\n") == "no error");
+}
+
+TEST_CASE("an experiment's name names one folder", "[rt][config]") {
+  CHECK(error_of("name: ../../etc\n") ==
+        kFile + ":2:7: error: name: must not contain a path separator (it names a folder), got "
+                "'../../etc'");
+  CHECK(error_of("name: a..b\n") ==
+        kFile + ":2:7: error: name: must not contain '..' (it names a folder), got 'a..b'");
+}
