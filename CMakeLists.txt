@@ -26,6 +26,10 @@ elseif(UNDERACT_SANITIZE STREQUAL "thread")
 elseif(NOT UNDERACT_SANITIZE STREQUAL "")
   message(FATAL_ERROR "UNDERACT_SANITIZE: expected address or thread, got '${UNDERACT_SANITIZE}'")
 endif()
+if(UNDERACT_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # Coverage for libFuzzer in every library, not only in the harnesses (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -20,7 +20,8 @@ function(underact_add_test NAME)
   target_compile_definitions(${NAME} PRIVATE
     UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     UNDERACT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  catch_discover_tests(${NAME})
+  # Labelled with the executable, so that one can run alone: ctest -L test_rt.
+  catch_discover_tests(${NAME} PROPERTIES LABELS ${NAME})
 endfunction()
 
 underact_add_test(test_support SOURCES support/heap_counter_test.cc
