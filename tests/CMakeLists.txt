@@ -20,13 +20,14 @@ function(underact_add_test NAME)
   target_compile_definitions(${NAME} PRIVATE
     UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     UNDERACT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  catch_discover_tests(${NAME})
+  # Labelled with the executable, so that one can run alone: ctest -L test_rt.
+  catch_discover_tests(${NAME} PROPERTIES LABELS ${NAME})
 endfunction()
 
 underact_add_test(test_support SOURCES support/heap_counter_test.cc
   $<TARGET_OBJECTS:underact_heap_counter> LIBS Eigen3::Eigen)
-underact_add_test(test_spec SOURCES spec/yaml_node_test.cc spec/robot_spec_test.cc
-  spec/robot_spec_fuzz_test.cc LIBS underact_spec)
+underact_add_test(test_spec SOURCES spec/yaml_node_test.cc spec/input_file_test.cc spec/robot_spec_test.cc
+  spec/robot_spec_fuzz_test.cc LIBS underact_spec underact_test_support)
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
@@ -45,6 +46,7 @@ underact_add_test(test_rt
           runtime/rt/uarm_experiment_test.cc runtime/rt/experiment_config_fuzz_test.cc
           runtime/rt/safety_gate_test.cc runtime/rt/watchdog_module_test.cc
           runtime/rt/arm_module_test.cc
+          runtime/rt/experiment_config_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_test_support)

@@ -15,12 +15,13 @@ namespace {
 
 using io::kRadPerDeg;
 using sim::Node;
+constexpr double kMaxPlantRk4StepsPerS = 1e6;
 
 std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 sim::Scenario load_scenario_at(const Node& n) {
-  std::string path;
-  const std::string text = sim::read_named_file(n, "scenario", path);
+  std::string text;
+  const std::string path = n.read_named_file("scenario", text);
   return sim::parse_scenario(text, path);  // its own errors name its own lines
 }
 
@@ -133,7 +134,14 @@ void read_virtual_arm(const Node& root, ExperimentConfig& x) {
     if (v.has("full_scale_torque"))
       va.full_scale_torque = to_std(sim::read_scalar_or_vector(v["full_scale_torque"], r, sim::positive));
     if (v.has("brake_delay_s")) va.brake_delay_s = v["brake_delay_s"].as_non_negative();
-    if (v.has("substeps")) substeps = sim::integer_in(v["substeps"], 1, 100);
+    if (v.has("substeps")) {
+      const Node s = v["substeps"];
+      substeps = sim::integer_in(s, 1, 100);
+      if (x.plant.rate_hz * substeps > kMaxPlantRk4StepsPerS)
+        s.fail(fmt::format("the virtual arm would take more than {:g} RK4 steps per second "
+                           "(plant rate {} Hz x substeps), got {}",
+                           kMaxPlantRk4StepsPerS, x.plant.rate_hz, s.describe()));
+    }
   }
   x.scenario.substeps = substeps;  // the virtual arm's RK4 steps per plant period
 }
@@ -147,8 +155,8 @@ void read_fault(const Node& root, ExperimentConfig& x) {
   x.stall_task = s.as_string();
   if (x.stall_task != "encoder" && x.stall_task != "arm" && x.stall_task != "actuator")
     s.fail(fmt::format("unknown module '{}' (one of: encoder, arm, actuator)", x.stall_task));
-  x.stall_at = f["at_s"].as_non_negative();
-  x.stall_for = f["for_s"].as_positive();
+  x.stall_at = f["at_s"].as_non_negative(kMaxExperimentDuration);
+  x.stall_for = f["for_s"].as_positive(kMaxExperimentDuration);
 }
 
 ExperimentConfig read_experiment(const Node& root) {
@@ -156,7 +164,7 @@ ExperimentConfig read_experiment(const Node& root) {
                                  "safety", "virtual_arm", "fault", "brake_settle_s"});
   ExperimentConfig x;
   x.file = root.file();
-  x.name = root.has("name") ? root["name"].as_string()
+  x.name = root.has("name") ? root["name"].as_folder_name()  // runs/NAME by default
                             : std::filesystem::path(x.file).stem().string();
   const Node sn = root["scenario"];
   x.scenario = load_scenario_at(sn);
@@ -168,7 +176,11 @@ ExperimentConfig read_experiment(const Node& root) {
   if (n > hw::kMaxJoints)
     sn.fail(fmt::format("the real-time controller takes at most {} joints, got {}",
                         hw::kMaxJoints, n));
-  x.duration = root.has("duration_s") ? root["duration_s"].as_positive() : sc.duration;
+  if (root.has("duration_s")) x.duration = root["duration_s"].as_positive(kMaxExperimentDuration);
+  else if (sc.duration > kMaxExperimentDuration)
+    sn.fail(fmt::format("the scenario's duration_s {} s exceeds the real-time limit of {} s: give "
+                        "the experiment a duration_s", sc.duration, kMaxExperimentDuration));
+  else x.duration = sc.duration;
   read_schedule(root, x);
   if (root.has("encoder")) {
     const Node e = root["encoder"];

@@ -15,17 +15,27 @@ namespace {
 
 using io::kRadPerDeg;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Work and value limits (README, "Limits"): each an error naming the key and the limit.
+constexpr int kMaxSubsteps = 1000;
+constexpr double kMaxRk4Steps = 1e9;
+constexpr double kMaxLogValues = 1e8;  // 800 MB of doubles
+constexpr double kMaxDelta = 100.0;
+constexpr double kMaxSpeedDegS = 1e5;
+
+double gravity_value(const Node& n) { return n.as_bounded(spec::kMaxGravity); }
+double speed_deg_s(const Node& n) { return n.as_bounded(kMaxSpeedDegS); }
+double torque_value(const Node& n) { return n.as_bounded(spec::kMaxTorque); }
+double torque_limit(const Node& n) { return n.as_positive(spec::kMaxTorque); }
 
 control::VscGains read_vsc_gains(const Node& n, int r) {
   n.expect_map({"gamma", "P", "eps"}, {});
-  return {read_gain(n["gamma"], r, any_number), read_gain(n["P"], r, any_number),
+  return {read_gain(n["gamma"], r), read_gain(n["P"], r),
           read_scalar_or_vector(n["eps"], r, positive)};
 }
 
 control::PidGains read_pid_gains(const Node& n, int r) {
   n.expect_map({"kp", "kd", "ki"}, {});
-  return {read_gain(n["kp"], r, any_number), read_gain(n["kd"], r, any_number),
-          read_gain(n["ki"], r, any_number)};
+  return {read_gain(n["kp"], r), read_gain(n["kd"], r), read_gain(n["ki"], r, true)};
 }
 
 /// One reference; `scale` converts the coordinate's YAML unit to SI (degrees to rad, or 1).
@@ -67,11 +77,11 @@ control::Reference read_reference(const Node& n, double scale) {
 JointFriction read_joint_friction(const Node& n) {
   n.expect_map({}, {"viscous", "coulomb", "static", "stribeck_rad_s"});
   JointFriction f;
-  if (n.has("viscous")) f.viscous = non_negative(n["viscous"]);
-  if (n.has("coulomb")) f.coulomb = non_negative(n["coulomb"]);
+  if (n.has("viscous")) f.viscous = n["viscous"].as_non_negative(spec::kMaxFriction);
+  if (n.has("coulomb")) f.coulomb = n["coulomb"].as_non_negative(spec::kMaxFriction);
   if (n.has("static")) {
     const Node s = n["static"];
-    f.breakaway = non_negative(s);
+    f.breakaway = s.as_non_negative(spec::kMaxFriction);
     if (f.breakaway < f.coulomb)
       s.fail(fmt::format("must be at least the Coulomb friction {}, got {}", f.coulomb, s.describe()));
   }
@@ -80,16 +90,16 @@ JointFriction read_joint_friction(const Node& n) {
 }
 
 spec::RobotSpec load_robot(const Node& n) {
-  std::string path;
-  const std::string text = read_named_file(n, "robot spec", path);
+  std::string text;
+  const std::string path = n.read_named_file("robot spec", text);
   return spec::parse_robot_spec(text, path);  // its own errors name its own lines
 }
 
 Scenario read_scenario(const Node& root, bool allow_match);
 
 std::shared_ptr<const Scenario> load_matched(const Node& n) {
-  std::string path;
-  const std::string text = read_named_file(n, "scenario", path);
+  std::string text;
+  const std::string path = n.read_named_file("scenario", text);
   return std::make_shared<const Scenario>(read_scenario(spec::parse_yaml(text, path), false));
 }
 
@@ -103,12 +113,24 @@ void read_timing(const Node& root, Scenario& sc) {
   if (sc.duration / sc.period > 1e8)
     root["duration_s"].fail(fmt::format("more than 1e8 control periods, got {}",
                                         root["duration_s"].describe()));
-  if (root.has("substeps")) sc.substeps = positive_int(root["substeps"]);
-  if (root.has("log_every")) sc.log_every = positive_int(root["log_every"]);
-  if (sc.duration / sc.period / sc.log_every > 2e7)  // the log is preallocated: 2e7 rows at most
+  if (root.has("substeps")) {
+    const Node k = root["substeps"];
+    sc.substeps = positive_int(k);
+    if (sc.substeps > kMaxSubsteps)
+      k.fail(fmt::format("must be at most {}, got {}", kMaxSubsteps, k.describe()));
+  }
+  if (sc.duration / sc.period * sc.substeps > kMaxRk4Steps)
     root["duration_s"].fail(fmt::format(
-        "would log more than 2e7 trajectory rows, got {}; raise log_every",
-        root["duration_s"].describe()));
+        "the run would take more than {:g} RK4 steps (control periods x substeps), got {}",
+        kMaxRk4Steps, root["duration_s"].describe()));
+  if (root.has("log_every")) sc.log_every = positive_int(root["log_every"]);
+  // The log is preallocated: rows x columns at most kMaxLogValues. 6n + 4 bounds the columns
+  // (t, q, qdot, tau, s, brake, hold, x y phi, ref: simulation.cc).
+  const int n = sc.robot.dof();
+  if ((sc.duration / sc.period / sc.log_every + 2) * (6.0 * n + 4) > kMaxLogValues)
+    root["duration_s"].fail(fmt::format(
+        "would log more than {:g} values (trajectory rows x {} columns at most), got {}; raise "
+        "log_every", kMaxLogValues, 6 * n + 4, root["duration_s"].describe()));
 }
 
 /// friction, friction_smoothing_rad_s: the spec's per joint, unless the scenario gives one map
@@ -138,7 +160,8 @@ void read_torque_limit(const Node& root, Scenario& sc) {
   const std::vector<int> act = sc.robot.actuated_joints();
   for (int k = 0; k < r; ++k)
     if (sc.robot.joints[act[k]].torque_limit) sc.torque_limit[k] = *sc.robot.joints[act[k]].torque_limit;
-  if (root.has("torque_limit")) sc.torque_limit = read_scalar_or_vector(root["torque_limit"], r, positive);
+  if (root.has("torque_limit"))
+    sc.torque_limit = read_scalar_or_vector(root["torque_limit"], r, torque_limit);
 }
 
 /// disturbance: {torque, sine, tilt}.
@@ -148,11 +171,11 @@ void read_disturbance(const Node& root, Scenario& sc) {
   if (!root.has("disturbance")) return;
   const Node d = root["disturbance"];
   d.expect_map({}, {"torque", "sine", "tilt"});
-  if (d.has("torque")) sc.disturbance.constant = read_vector(d["torque"], n);
+  if (d.has("torque")) sc.disturbance.constant = read_vector(d["torque"], n, 1.0, torque_value);
   if (d.has("sine")) {
     const Node s = d["sine"];
     s.expect_map({"amplitude", "period_s"}, {"phase_deg"});
-    sc.disturbance.sine_amplitude = read_vector(s["amplitude"], n);
+    sc.disturbance.sine_amplitude = read_vector(s["amplitude"], n, 1.0, torque_value);
     sc.disturbance.sine_period = positive(s["period_s"]);
     if (s.has("phase_deg")) sc.disturbance.sine_phase = kRadPerDeg * s["phase_deg"].as_double();
   }
@@ -275,18 +298,18 @@ Scenario read_scenario(const Node& root, bool allow_match) {
                    "torque_limit", "disturbance", "tolerance"});
   Scenario sc;
   sc.file = root.file();
-  sc.name = root.has("name") ? root["name"].as_string()
+  sc.name = root.has("name") ? root["name"].as_folder_name()  // runs/NAME by default
                              : std::filesystem::path(sc.file).stem().string();
   sc.robot = load_robot(root["robot"]);
   const int n = sc.robot.dof();
   sc.params = Params::from_spec(sc.robot);
-  if (root.has("gravity")) sc.params.gravity = read_vector(root["gravity"], 2);
+  if (root.has("gravity")) sc.params.gravity = read_vector(root["gravity"], 2, 1.0, gravity_value);
   sc.plant_gravity = sc.params.gravity;
-  if (root.has("delta")) sc.delta = positive(root["delta"]);
+  if (root.has("delta")) sc.delta = root["delta"].as_positive(kMaxDelta);
   read_timing(root, sc);
   sc.q0 = read_vector(root["initial_deg"], n, kRadPerDeg);
   sc.qd0 = root.has("initial_velocity_deg_s")
-               ? read_vector(root["initial_velocity_deg_s"], n, kRadPerDeg)
+               ? read_vector(root["initial_velocity_deg_s"], n, kRadPerDeg, speed_deg_s)
                : Eigen::VectorXd::Zero(n);
   read_friction(root, sc);
   read_torque_limit(root, sc);

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 
 namespace underact::sim {
 
@@ -33,34 +32,32 @@ Eigen::VectorXd read_scalar_or_vector(const Node& n, int size, NumberCheck check
   return read_vector(n, size, scale, check);
 }
 
-Eigen::MatrixXd read_gain(const Node& n, int r, NumberCheck check) {
-  if (n.is_scalar()) return check(n) * Eigen::MatrixXd::Identity(r, r);
+namespace {
+
+/// One gain entry: on the diagonal > 0 (>= 0 with `zero_ok`), off it any sign; |g| <= kMaxGain.
+double gain_entry(const Node& n, bool diagonal, bool zero_ok) {
+  const double v = n.as_bounded(kMaxGain);
+  if (diagonal && !(v > 0.0 || (zero_ok && v == 0.0)))
+    n.fail(fmt::format("must be {}, got {}", zero_ok ? "non-negative" : "positive", n.describe()));
+  return v;
+}
+
+}  // namespace
+
+Eigen::MatrixXd read_gain(const Node& n, int r, bool zero_ok) {
+  if (n.is_scalar()) return gain_entry(n, true, zero_ok) * Eigen::MatrixXd::Identity(r, r);
   n.expect_sequence(r);
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(r, r);
   if (r > 0 && n.at(0).is_sequence()) {
-    for (int i = 0; i < r; ++i) m.row(i) = read_vector(n.at(i), r, 1.0, check).transpose();
+    for (int i = 0; i < r; ++i) {
+      const Node row = n.at(i);
+      row.expect_sequence(r);
+      for (int j = 0; j < r; ++j) m(i, j) = gain_entry(row.at(j), i == j, zero_ok);
+    }
   } else {
-    for (int i = 0; i < r; ++i) m(i, i) = check(n.at(i));
+    for (int i = 0; i < r; ++i) m(i, i) = gain_entry(n.at(i), true, zero_ok);
   }
   return m;
-}
-
-std::string resolve_path(const Node& n) {
-  namespace fs = std::filesystem;
-  const fs::path p(n.as_string());
-  if (p.is_absolute()) return p.string();
-  return (fs::path(n.file()).parent_path() / p).lexically_normal().string();
-}
-
-std::string read_named_file(const Node& n, const char* what, std::string& path) {
-  const std::string rel = n.as_string();
-  if (rel.empty()) n.fail(fmt::format("must name a {} file", what));
-  path = resolve_path(n);
-  try {
-    return spec::read_text_file(path);
-  } catch (const spec::SpecError&) {
-    n.fail(fmt::format("cannot read the {} '{}' ({})", what, rel, path));
-  }
 }
 
 }  // namespace underact::sim

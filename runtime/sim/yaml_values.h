@@ -29,14 +29,11 @@ Eigen::VectorXd read_vector(const Node& n, int size, double scale = 1.0,
 /// One number for all `size` values, or `size` of them; each passes `check`, times `scale`.
 Eigen::VectorXd read_scalar_or_vector(const Node& n, int size, NumberCheck check,
                                       double scale = 1.0);
+/// The largest |entry| of a gain matrix.
+inline constexpr double kMaxGain = 1e9;
 /// An r x r gain matrix: a scalar g (g I), a list of r numbers (the diagonal) or r lists of r
-/// (in full); each entry passes `check`.
-Eigen::MatrixXd read_gain(const Node& n, int r, NumberCheck check);
-
-/// The path that `n` (a string) names, relative to the folder of the file `n` is in.
-std::string resolve_path(const Node& n);
-/// The text of the `what` file that `n` names; `path` receives its resolved path. An unreadable
-/// file is an error at `n`.
-std::string read_named_file(const Node& n, const char* what, std::string& path);
+/// (in full). Every entry within ±kMaxGain; the diagonal positive (`zero_ok`: non-negative, for
+/// the PID's K_i), the rest of any sign.
+Eigen::MatrixXd read_gain(const Node& n, int r, bool zero_ok = false);
 
 }  // namespace underact::sim
