@@ -5,17 +5,18 @@
 robot: ../robots/uarm2.yaml
 gravity: [0.0, 0.0]
 delta: 1.3
+delta_on: plant   # the true arm is 1.3 x the model (README, "Readings")
 duration_s: 5.0
 control_period_s: 0.001
 substeps: 4
-initial_deg: [60, -60]
-friction: {viscous: 0.01, coulomb: 0.02}
+initial_deg: [90, -90]
+friction: {viscous: 0.001, coulomb: 0.002}
 friction_smoothing_rad_s: 0.01
 torque_limit: 50.0
 controller:
   type: cartesian_pid
   reference:
-    - sine: {amplitude: 0.136, period_s: 1.0, phase_deg: 90}   # x, metres
+    - sine: {amplitude: 0.136, period_s: 1.0}   # x, metres: x^d = x0 + A sin(2 pi t)
   gains: {kp: 3, kd: 3, ki: 1}
   gain_scale: 5.0
   match_peak_torque: C2.yaml

@@ -9,7 +9,7 @@ duration_s: 10.0
 control_period_s: 0.001
 substeps: 4
 initial_deg: [-45, 90]
-friction: {viscous: 0.01, coulomb: 0.02}
+friction: {viscous: 0.001, coulomb: 0.002}
 friction_smoothing_rad_s: 0.01
 torque_limit: 50.0
 controller:
@@ -18,5 +18,6 @@ controller:
   controlled: {kp: 3, kd: 3, ki: 1}    # on q_c = (q2), eq. (20)
   braked: {kp: 3, kd: 3, ki: 1}        # on q_a = (q1) once q2 is braked, eq. (21)
   brake: {position_rad: 0.0015, velocity_rad_s: 0.001}
+  wrap_after_brake: once   # q~_a wrapped into (-180, 180] once (21) takes over, then continuous
   gain_scale: 5.0                      # the search's starting point
   match_peak_torque: J1.yaml

@@ -37,7 +37,7 @@ struct ControllerSpec {
   VscGains vsc, vsc_braked;  ///< VSC: on q_c / x_a, and on q_a once braked (joint space)
   PidGains pid, pid_braked;  ///< PID: likewise, before the gain scale
   BrakeThresholds brake;     ///< joint space
-  bool wrap_after_brake = false;  ///< joint space: wrap the active errors once (21) takes over
+  ErrorWrap wrap_after_brake = ErrorWrap::none;  ///< joint space: the active errors in (21)
   double gain_scale = 1.0;   ///< PID: lambda of PidGains::scaled
 
   bool cartesian() const { return is_cartesian(type); }

@@ -9,19 +9,19 @@ JointController::JointController(std::unique_ptr<ArmModel> model,
                                  std::vector<Reference> references,
                                  std::unique_ptr<AccelerationLaw> controlled_law,
                                  std::unique_ptr<AccelerationLaw> braked_law,
-                                 BrakeThresholds thresholds, bool wrap_after_brake)
+                                 BrakeThresholds thresholds, ErrorWrap wrap)
     : Controller(std::move(model), 0),
       references_(std::move(references)),
       controlled_law_(std::move(controlled_law)),
       braked_law_(std::move(braked_law)),
       braking_(model_->partition().passive, thresholds),
-      wrap_after_brake_(wrap_after_brake) {
+      wrap_(wrap) {
   const int n = model_->dof(), r = model_->partition().r();
   if (static_cast<int>(references_.size()) != n)
     throw std::invalid_argument("JointController: one reference per joint is needed");
   if (controlled_law_->size() != r || braked_law_->size() != r)
     throw std::invalid_argument("JointController: the outer laws must have size r");
-  error_ = reference_ = error_rate_ = acc_d_ = Eigen::VectorXd::Zero(n);
+  error_ = reference_ = error_rate_ = acc_d_ = unwind_ = Eigen::VectorXd::Zero(n);
   e_ = e_dot_ = xdd_d_ = xdd_r_ = Eigen::VectorXd::Zero(r);
 }
 
@@ -57,9 +57,13 @@ void JointController::step(double t, const VecRef& q, const VecRef& qd, double d
   if (!braked_stage_) {  // every passive joint has just been braked: switch to eq. (21)
     braked_stage_ = true;
     braked_law_->reset();
+    if (wrap_ == ErrorWrap::once)  // 2 pi k_j, taken off q~_j from now on
+      for (int j : part.actuated) unwind_[j] = error_[j] - std::remainder(error_[j], 2.0 * M_PI);
   }
-  if (wrap_after_brake_)  // the short way round: q~ in (-pi, pi]
+  if (wrap_ == ErrorWrap::every_step)  // the short way round: q~ in (-pi, pi]
     for (int j : part.actuated) error_[j] = std::remainder(error_[j], 2.0 * M_PI);
+  if (wrap_ == ErrorWrap::once)
+    for (int j : part.actuated) error_[j] -= unwind_[j];
   gather(part.actuated);  // s_a = Gamma_a q~_a + q~dot_a (§4.2, after (21))
   braked_law_->required_acceleration(e_, e_dot_, xdd_d_, dt, xdd_r_, s_);
   record_status(model_->braked_torque(q, qd, xdd_r_, tau_));  // eq. (21)

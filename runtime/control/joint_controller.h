@@ -15,18 +15,25 @@
 
 namespace underact::control {
 
+/// The active joints' errors q~_a once eq. (21) takes over (a revolute joint may then reach its
+/// set-point the short way round):
+///  - none: q~_a = q_a^d - q_a, the paper's (it unwinds every turn the joint made);
+///  - every_step: q~_a wrapped into (-pi, pi] at every step (a jump of 2 pi where it crosses pi);
+///  - once: at the switch, q~_a is wrapped into (-pi, pi] and the multiple of 2 pi so taken off,
+///    2 pi k_i, is kept: q~_a = q_a^d - q_a - 2 pi k_a from then on (continuous).
+enum class ErrorWrap { none, every_step, once };
+
 class JointController final : public Controller {
  public:
   /// `model`: the controller's estimate; `references`: q^d of all n joints; `controlled_law` on
   /// q_c (partition().controlled order), `braked_law` on q_a (partition().actuated order), both
-  /// of size r. With `wrap_after_brake`, once eq. (21) takes over the active joints' errors are
-  /// wrapped to (-pi, pi] (a revolute joint reaches its set-point the short way round; the
-  /// paper's q~ = q^d - q is not wrapped, the default). Throws std::invalid_argument on a size
-  /// mismatch.
+  /// of size r. `wrap` says what happens to the active joints' errors once eq. (21) takes over
+  /// (ErrorWrap; the paper's q~ = q^d - q is not wrapped, the default). Throws
+  /// std::invalid_argument on a size mismatch.
   JointController(std::unique_ptr<ArmModel> model, std::vector<Reference> references,
                   std::unique_ptr<AccelerationLaw> controlled_law,
                   std::unique_ptr<AccelerationLaw> braked_law, BrakeThresholds thresholds,
-                  bool wrap_after_brake = false);
+                  ErrorWrap wrap = ErrorWrap::none);
 
   void step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept override;
   bool cartesian() const override { return false; }
@@ -43,7 +50,8 @@ class JointController final : public Controller {
   std::unique_ptr<AccelerationLaw> controlled_law_, braked_law_;
   BrakingSequence braking_;
   bool braked_stage_ = false;
-  bool wrap_after_brake_ = false;
+  ErrorWrap wrap_ = ErrorWrap::none;
+  Eigen::VectorXd unwind_;  // n: ErrorWrap::once, the multiple of 2 pi taken off at the switch
   Eigen::VectorXd error_rate_, acc_d_;          // n
   Eigen::VectorXd e_, e_dot_, xdd_d_, xdd_r_;  // r, gathered for the active stage
 };

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "runtime/control/ideal_sliding.h"
 #include "runtime/io/units.h"
 #include "runtime/report/claims.h"
 #include "runtime/report/markdown_table.h"
@@ -128,13 +129,12 @@ std::string choices_table(const Reproduction& rep) {
              "§5 says only that friction is present and unknown to the controller; small, like a "
              "light bearing"});
   t.add_row({"torque limit (VSC and PID alike)",
-             fmt::format("{} N·m (J1, J2, C1, C2 never reach it; J3 does)", j1.torque_limit[0]),
-             "binds in J3 (see below)"});
+             fmt::format("{} N·m", j1.torque_limit[0]),
+             "the PIDs are saturated at their VSC's peak (§5)"});
   t.add_row({"C1/C2 initial pose", column(c1.q0 * kDegPerRad, 0) + "°",
-             "starts at rest on a reference at rest; keeps M_p K_p of (12) away from 0"});
-  t.add_row({"C1/C2 reference", "x^d(t) = x0 − A + A cos(2πt), A = 0.136 m, period 1 s",
-             "the paper's sine, phased to start at rest: a sine that starts moving asks for the "
-             "50 N·m limit at every pose we tried (max error 0.1–0.9 m)"});
+             "q1 = 90°: the literal sine's start-up transient stays within the torque limit"});
+  t.add_row({"C1/C2 reference", "x^d(t) = x0 + A sin(2πt), A = 0.136 m, period 1 s",
+             "the paper's sine read literally (moving at t = 0)"});
   t.add_row({"measurement", "exact q, q̇ at every period (no quantisation, no noise)",
              "the paper gives no encoder resolution"});
   t.add_row({"run lengths", fmt::format("{} s (joint space), {} s (Cartesian)", j1.duration, c1.duration),
@@ -182,19 +182,43 @@ std::string convention_table(const Reproduction& rep) {
   return t.render();
 }
 
-std::string wrapped_table(const Reproduction& rep) {
-  MarkdownTable t({"Simulation", "settled (s), paper", "ours, q~ as the paper", "ours, q~_a wrapped",
-                   "errors (°), wrapped", "peak τ (N·m): as the paper", "wrapped"},
-                  "lrrrlrr");
-  for (const ConventionRun& w : rep.wrapped) {
-    const sim::RunSummary& plain = rep.run(w.scenario).summary;
-    t.add_row({w.scenario, w.scenario == "J1" ? fmt::format("{:.2f}", kPaperJ1SettleS) : "—",
-               seconds(plain.settle_time_s),
-               seconds(w.summary.settle_time_s), column(w.summary.final_error_deg, 3),
-               fmt::format("{:.2f}", plain.peak_torque()),
-               fmt::format("{:.2f}", w.summary.peak_torque())});
+std::string error2(const sim::RunSummary& s) {
+  return s.final_error_deg.size() > 1 ? fmt::format("{:.3f}", s.final_error_deg[1]) : "—";
+}
+std::string converged(const sim::RunSummary& s) { return s.converged ? "converges" : "fails"; }
+
+/// Every reading against every paper number: each cell measured by that reading's own run.
+std::string readings_table(const Reproduction& rep) {
+  const PaperJointRun &j1 = paper_joint("J1"), &j2 = paper_joint("J2"), &j3 = paper_joint("J3");
+  const double c = paper_table4()[0].max_error_m;
+  MarkdownTable t(
+      {"Reading", fmt::format("J1 brake (s), paper {:.2f}", j1.brake_s),
+       fmt::format("J1 q̃2 (°), paper {:.3f}", j1.steady_state_error_deg[1]),
+       fmt::format("J1 settled (s), paper {:.2f}", kPaperJ1SettleS),
+       fmt::format("J2 brake (s), paper {:.2f}", j2.brake_s),
+       fmt::format("J2 q̃2 (°), paper {:.3f}", j2.steady_state_error_deg[1]),
+       fmt::format("J3 brake (s), paper {:.2f}", j3.brake_s),
+       fmt::format("C1 max |x̃| (m), paper {}", c), fmt::format("C2, paper {}", c),
+       "J1-PID, paper converges", "J2-PID, paper fails",
+       fmt::format("C1-PID / C1, paper ≈ {:.0f}", kPaperPidErrorRatio), "C2-PID / C2"},
+      "lrrrrrrrrllrr");
+  for (const ReadingRow& row : rep.readings) {
+    const auto& r = [&](const char* name) -> const sim::RunSummary& { return row.run(name); };
+    const auto ratio = [&](const char* v) {
+      return fmt::format("{:.2f}", r((std::string(v) + "-PID").c_str()).max_task_error_m /
+                                       r(v).max_task_error_m);
+    };
+    t.add_row({row.reading.name, first_brake(r("J1")), error2(r("J1")),
+               seconds(r("J1").settle_time_s), first_brake(r("J2")), error2(r("J2")),
+               first_brake(r("J3")) + (r("J3").converged ? "" : " (fails)"),
+               fmt::format("{:.2e}", r("C1").max_task_error_m),
+               fmt::format("{:.2e}", r("C2").max_task_error_m), converged(r("J1-PID")),
+               converged(r("J2-PID")), ratio("C1"), ratio("C2")});
   }
-  return t.render();
+  std::string s = t.render() + "\nThe readings (each row changes the chosen ones as said):\n\n";
+  for (const ReadingRow& row : rep.readings)
+    s += fmt::format("- **{}**: {}\n", row.reading.name, row.reading.change);
+  return s;
 }
 
 std::string convention_note(const Reproduction& rep) {
@@ -215,67 +239,80 @@ std::string convention_note(const Reproduction& rep) {
   return {};
 }
 
-std::string differences(const Reproduction& rep) {
-  const sim::RunSummary &j1 = rep.run("J1").summary, &j2 = rep.run("J2").summary,
-                        &j3 = rep.run("J3").summary, &c1 = rep.run("C1").summary,
-                        &c2 = rep.run("C2").summary, &j1p = rep.run("J1-PID").summary,
-                        &c1p = rep.run("C1-PID").summary;
-  const auto& none = rep.axis("friction_scale").points.front();  // friction x 0
-  const auto& coarse = rep.axis("period_ms").points.back();      // the coarsest period
-  const double paper_j1 = paper_joint("J1").brake_s, paper_j2 = paper_joint("J2").brake_s,
-               paper_j3 = paper_joint("J3").brake_s;
-  const double paper_c = paper_table4()[0].max_error_m;
+/// The readings chosen, each with the evidence that chose it (measured, see the readings table).
+std::string chosen_readings(const Reproduction& rep) {
+  const sim::Scenario& j1s = rep.run("J1").scenario;
+  const control::VscGains& g = j1s.controller.vsc;
+  const control::IdealSliding ideal(
+      g.gamma(0, 0), g.P(0, 0), g.eps[0],
+      j1s.controller.references[1].evaluate(0.0).value - j1s.q0[1], -j1s.qd0[1]);
+  const double tb = ideal.brake_time(j1s.controller.brake, j1s.period, j1s.duration);
+  const ReadingRow &chosen = rep.readings.at(0);
+  const ReadingRow* ctrl = nullptr;
+  for (const ReadingRow& r : rep.readings)
+    if (r.reading.name == "δ on the controller") ctrl = &r;
   std::string s;
   s += fmt::format(
-      "- **Brake times** (J1 {} s against {:.2f} s, J2 {} s against {:.2f} s, J3 {} s against "
-      "{:.2f} s). The brake instant depends on the q2 surface and on the friction: without "
-      "friction J1 brakes at {} s, within {:.0f} ms of the paper. In our convention (docs/spec.md: "
-      "q1 from the base x axis, gravity along −y, q2 relative) the zero dynamics (17) make the "
-      "driving joint swing down and turn more than a revolution before q2 is braked (the paper's "
-      "text says it 'moves up'); q̃ is not wrapped, so (21) then has to bring q1 back over "
-      "several hundred degrees, and J1 settles at {} s against the paper's {:.2f} s. J2's δ = {} "
-      "makes every torque {} times too large, so q2 reaches its surface differently; the "
-      "paper's J2 brakes earlier than its J1, ours later.\n",
-      first_brake(j1), paper_j1, first_brake(j2), paper_j2, first_brake(j3), paper_j3,
-      seconds(none.j1_brake_s), 1e3 * std::abs(none.j1_brake_s - paper_j1),
-      seconds(j1.settle_time_s), kPaperJ1SettleS, j2.delta, j2.delta);
+      "- **Friction: small** (viscous {} N·m·s/rad, Coulomb {} N·m). The paper's J1 (brake {:.2f} s, "
+      "q̃2 {:.3f}°) is the ideal sliding-surface solution: s(t) in closed form under "
+      "ṡ = −P sat(s/ε) from J1's initial state, then the first instant the brake thresholds "
+      "hold, gives {:.3f} s and q̃2 = {:.4f}° (control/ideal_sliding.h; tested), from Γ, P, ε "
+      "and the thresholds alone. So the paper's friction was small; ten times ours brakes at "
+      "{} s.\n",
+      j1s.friction.joints[0].viscous, j1s.friction.joints[0].coulomb, paper_joint("J1").brake_s,
+      paper_joint("J1").steady_state_error_deg[1], tb, ideal.error(tb) * kDegPerRad,
+      first_brake(rep.readings.at(3).run("J1")));
   s += fmt::format(
-      "- **J3** brakes later ({} s) with the torque at the {} N·m limit: the driving joint q2 "
-      "turns fast, and at δ = {} the model-error terms, which grow with q̇², exceed P. With no "
-      "torque limit the run diverges, so J3 is fragile here. The driving joint turns about six "
-      "revolutions before the brake (Figure 5), and the limit is what keeps it in hand. We have "
-      "not traced this to a bug, nor ruled one out: it is open.\n",
-      first_brake(j3), rep.run("J3").scenario.torque_limit[0], j3.delta);
+      "- **δ on the plant**: the true arm has δ × the model's masses and inertias (`delta_on: "
+      "plant`). §5's sentence says the estimates are δ × the true ones, but only this side gives "
+      "the paper's J2 braking before J1 (J2 {} s against J1 {} s; the paper {:.2f} and {:.2f}) "
+      "and the PID failing at δ = 1.3 only. With δ on the controller J2 brakes at {} s, after "
+      "J1.\n",
+      first_brake(chosen.run("J2")), first_brake(chosen.run("J1")), paper_joint("J2").brake_s,
+      paper_joint("J1").brake_s, ctrl ? first_brake(ctrl->run("J2")) : "?");
   s += fmt::format(
-      "- **Cartesian errors** ({:.1e} m and {:.1e} m against {} m: {:.0f} to {:.0f} times "
-      "smaller). Our measurements are exact, the friction small and the control rate 1 kHz, and "
-      "the reference starts at rest. The errors grow with the control period ({:.1e} m at {} ms) "
-      "and with friction; the paper's {} mm, the same for δ = {:.1f} and {:.1f}, points to a coarser "
-      "sampling, a quantised encoder or a reaching transient that we do not have.\n",
-      c1.max_task_error_m, c2.max_task_error_m, paper_c, paper_c / c2.max_task_error_m,
-      paper_c / c1.max_task_error_m, coarse.c1_max_error_m, coarse.value, 1e3 * paper_c, c1.delta,
-      c2.delta);
+      "- **q̃_a wrapped once** into (−180°, 180°] when (21) takes over (`wrap_after_brake: "
+      "once`): the paper's J1 reaches its set-point {:.2f} s after the start, which excludes "
+      "unwinding the driving joint's turn; J1 settles at {} s here, {} s unwrapped.\n",
+      kPaperJ1SettleS, seconds(chosen.run("J1").settle_time_s),
+      seconds(rep.readings.at(5).run("J1").settle_time_s));
   s += fmt::format(
-      "- **J1-PID does not converge** although the paper's PID brings q2 to its set-point at "
-      "δ = 1.0. At the VSC's peak torque the PID's gain scale is λ = {:.2f} rad/s: its stiffness "
-      "K_p = 3λ² = {:.0f} s⁻² against the VSC's linear stiffness inside the boundary layer, "
-      "Γ P/ε = {:.0f} s⁻². The VSC's demand is capped by the reaching law (P sat(s/ε) ≤ P), the "
-      "PID's grows with the initial error, so at equal peak torque the PID is the much softer "
-      "loop. The friction of the swinging driving joint then keeps q2 oscillating by about "
-      "±0.5°, outside the {:.3f}° brake window. Stiffer PIDs under the same saturation "
-      "(the sweep above) do brake, but then the saturated PID with its integral winds up in (21) "
-      "and q1 runs away.\n",
-      j1p.gain_scale, 3 * j1p.gain_scale * j1p.gain_scale, layer_stiffness(rep.run("J1"), 0),
-      rep.run("J1-PID").scenario.controller.brake.position * kDegPerRad);
+      "- **The Cartesian sine read literally**, x^d = x0 + A sin 2πt, moving at t = 0, from "
+      "q = {}°: the paper's 5 mm for δ = 1.0 and 1.3 alike is the start-up transient (here {:.2e} "
+      "and {:.2e} m); a sine that starts at rest gives {:.1e} m.\n",
+      column(rep.run("C1").scenario.q0 * kDegPerRad, 0), chosen.run("C1").max_task_error_m,
+      chosen.run("C2").max_task_error_m, rep.readings.at(7).run("C1").max_task_error_m);
+  s += "- **The PID's fairness**: its torque saturated at the VSC's peak (§5.1, \"the same "
+       "saturation levels\") at the smallest gain scale λ whose peak reaches it (§5.2, \"the "
+       "same level of torque\"). J1-PID's peak jumps over the VSC's as λ grows, so a plain "
+       "match has no solution.\n";
+  s += "- One set for all nine runs; the angles as docs/spec.md measures them.\n";
+  return s;
+}
+
+std::string differences(const Reproduction& rep) {
+  const sim::RunSummary &j3 = rep.run("J3").summary, &j1 = rep.run("J1").summary;
+  std::string s;
   s += fmt::format(
-      "- **The Cartesian PID is as good as the VSC** (ratio {:.2f} and {:.2f}, not about {:.0f}). "
-      "With a reference that starts at rest the peak torque is the feed-forward of ẍ^d, almost "
-      "independent of the gains; matching it drives λ to {:.0f} rad/s, where K_p = 3λ² ≈ {:.0f} "
-      "s⁻² is close to the VSC's Γ P/ε = {:.0f} s⁻² inside its boundary layer. Both loops are "
-      "then linear and equally stiff, and the VSC never leaves its boundary layer, so its "
-      "switching (its robustness margin) never acts.\n",
-      pid_error_ratio(rep, "C1"), pid_error_ratio(rep, "C2"), kPaperPidErrorRatio, c1p.gain_scale,
-      3 * c1p.gain_scale * c1p.gain_scale, layer_stiffness(rep.run("C1"), 0));
+      "- **J3** {} (paper: brake {:.2f} s): with δ on the plant the driving joint q2 spins and "
+      "the model-error terms, which grow with q̇², exceed P, with both torques at the {} N·m "
+      "limit. Read with the angles clockwise it does not spin (\"The angle convention\"); with "
+      "δ on the controller it brakes later than the paper (the readings table). Not traced to a "
+      "bug; the honest number is kept.\n",
+      j3.converged ? "brakes at " + first_brake(j3) + " s" : "**never brakes and diverges**",
+      paper_joint("J3").brake_s, rep.run("J3").scenario.torque_limit[0]);
+  s += fmt::format(
+      "- **J1 settles** at {} s against {:.2f} s: closer than unwrapped, not equal; the paper's "
+      "active-joint gains after the brake are Table 2's, so the remaining gap is the driving "
+      "joint's swing at the brake.\n",
+      seconds(j1.settle_time_s), kPaperJ1SettleS);
+  s += fmt::format(
+      "- **The Cartesian PID** tracks about as well as the VSC (ratio {:.2f} and {:.2f}, not "
+      "about {:.0f}): at the same peak torque λ = {:.0f} rad/s and both loops are about as stiff "
+      "(K_p = 3λ² ≈ {:.0f} s⁻² against Γ P/ε = {:.0f} s⁻²).\n",
+      pid_error_ratio(rep, "C1"), pid_error_ratio(rep, "C2"), kPaperPidErrorRatio,
+      rep.run("C1-PID").summary.gain_scale,
+      3 * std::pow(rep.run("C1-PID").summary.gain_scale, 2), layer_stiffness(rep.run("C1"), 0));
   return s;
 }
 
@@ -302,15 +339,14 @@ std::string reproduction_report(const Reproduction& rep, const std::string& figu
        "the active joint\". Read that way (the torque limit set to the VSC's peak for the PID, "
        "its gains free), a sweep of the PID's λ:\n\n" + sweep_table(rep);
   s += "\n## The paper's claims, checked\n\n" + claims_table(rep);
+  s += "\n## The readings chosen, and why\n\n" + chosen_readings(rep);
   s += "\n## Where we differ, and why we think so\n\n" + differences(rep);
   s += "\n## The angle convention\n\nDesign §3 measures q1 counter-clockwise from the base x "
        "axis with gravity along −y. The paper does not say; read clockwise (the same as mirroring "
        "gravity to +y here), J1–J3 give:\n\n" + convention_table(rep) +
        convention_note(rep);
-  s += "\n## Wrapped errors after the brake\n\nThe paper's q̃ = q^d − q is not wrapped, so after "
-       "the brake (21) unwinds every turn the driving joint made. With the active joints' errors "
-       "wrapped to (−180°, 180°] once (21) takes over (scenario key `wrap_after_brake`), the same "
-       "runs give:\n\n" + wrapped_table(rep);
+  s += "\n## Readings of the paper: every reading against every paper number\n\n" +
+       readings_table(rep);
   s += "\n## Choices the paper leaves open\n\n" + choices_table(rep);
   s += "\n## Sensitivity\n\nJ1 and C1 rerun with one choice changed at a time (everything else "
        "as in the scenarios).\n" + sensitivity_tables(rep);

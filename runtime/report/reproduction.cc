@@ -64,7 +64,73 @@ std::vector<SensitivityAxis> sensitivity(const sim::Scenario& j1, const sim::Sce
   return {delta, friction, period};
 }
 
+/// A reading as a change to a shipped scenario (applied to a PID's matched VSC scenario too).
+struct ReadingChange {
+  Reading reading;
+  void (*apply)(sim::Scenario&);
+};
+
+void set_friction(sim::Scenario& sc, double viscous, double coulomb) {
+  for (sim::JointFriction& f : sc.friction.joints) f.viscous = viscous, f.coulomb = coulomb;
+}
+void todays_friction(sim::Scenario& sc) { set_friction(sc, 0.01, 0.02); }
+void todays_delta(sim::Scenario& sc) { sc.delta_on = sim::DeltaSide::controller; }
+void todays_wrap(sim::Scenario& sc) { sc.controller.wrap_after_brake = control::ErrorWrap::none; }
+void todays_cartesian(sim::Scenario& sc) {
+  if (!sc.controller.cartesian()) return;
+  sc.q0 = Eigen::Vector2d(M_PI / 3, -M_PI / 3);
+  const control::Reference literal = sc.controller.references[0];  // x0 + A sin(2 pi t)
+  const double A = literal.evaluate(0.25).value - literal.evaluate(0.0).value;
+  // At rest where the tip starts: x^d = x0 - A + A cos(2 pi t) (phase 90 deg, anchored).
+  sc.controller.references[0] = control::Reference::sine(0.0, A, 1.0, M_PI / 2, true);
+}
+
+const std::vector<ReadingChange>& reading_changes() {
+  static const std::vector<ReadingChange> all{
+      {{"chosen", "the shipped scenarios (README, \"Readings\")"}, [](sim::Scenario&) {}},
+      {{"before issue 12", "all four below at once: δ on the controller, friction × 10, q̃ not "
+                           "wrapped, the Cartesian sine at rest from (60°, −60°)"},
+       [](sim::Scenario& sc) {
+         todays_delta(sc), todays_friction(sc), todays_wrap(sc), todays_cartesian(sc);
+       }},
+      {{"δ on the controller", "the model = δ × the true arm (the paper's sentence read literally)"},
+       todays_delta},
+      {{"friction × 10", "viscous 0.01 N·m·s/rad, Coulomb 0.02 N·m (before issue 12)"},
+       todays_friction},
+      {{"no friction", "viscous and Coulomb 0"}, [](sim::Scenario& sc) { set_friction(sc, 0, 0); }},
+      {{"q̃ not wrapped", "(21) unwinds every turn of the driving joint (the paper's q̃ literally)"},
+       todays_wrap},
+      {{"q̃ wrapped every step", "wrap_after_brake: true"},
+       [](sim::Scenario& sc) { sc.controller.wrap_after_brake = control::ErrorWrap::every_step; }},
+      {{"Cartesian sine at rest", "x^d = x0 − A + A cos 2πt from (60°, −60°) (before issue 12)"},
+       todays_cartesian},
+  };
+  return all;
+}
+
+ReadingRow read_runs(const std::vector<ReproducedRun>& runs, const ReadingChange& change) {
+  ReadingRow row{change.reading, {}};
+  for (const ReproducedRun& r : runs) {
+    sim::Scenario sc = r.scenario;
+    change.apply(sc);
+    if (sc.match_peak_torque) {
+      sim::Scenario vsc = *sc.match_peak_torque;
+      change.apply(vsc);
+      sc.match_peak_torque = std::make_shared<const sim::Scenario>(std::move(vsc));
+    }
+    row.runs.push_back(sim::run_scenario(sc)->summary());
+  }
+  return row;
+}
+
 }  // namespace
+
+const sim::RunSummary& ReadingRow::run(const std::string& name) const {
+  const std::vector<std::string>& names = reproduction_runs();
+  for (std::size_t k = 0; k < names.size() && k < runs.size(); ++k)
+    if (names[k] == name) return runs[k];
+  throw std::out_of_range(fmt::format("reading '{}': no run named '{}'", reading.name, name));
+}
 
 const std::vector<PidPair>& pid_pairs() {
   static const std::vector<PidPair> pairs{{"J1", "J1-PID", false}, {"J2", "J2-PID", false},
@@ -139,13 +205,9 @@ Reproduction reproduce(const std::filesystem::path& scenarios_dir) {
       if (!with_friction) scale_friction(sc, 0.0);
       rep.mirrored.push_back({name, with_friction, simulate(sc)});
     }
-  // A revolute joint's set-point reached the short way round after the brake (not the paper's
-  // q~ = q^d - q, which J1's turning driving joint has to unwind).
-  for (const char* name : {"J1", "J2"}) {
-    sim::Scenario sc = rep.run(name).scenario;
-    sc.controller.wrap_after_brake = true;
-    rep.wrapped.push_back({name, true, simulate(sc)});
-  }
+  // Every reading against every run: the chosen readings (the scenarios as shipped) first.
+  for (const ReadingChange& change : reading_changes())
+    rep.readings.push_back(read_runs(rep.runs, change));
   return rep;
 }
 

@@ -67,13 +67,25 @@ struct ConventionRun {
   sim::RunSummary summary;
 };
 
+/// A reading of the paper: how a change to the shipped scenarios (the chosen readings) reads it.
+struct Reading {
+  std::string name;    ///< "chosen", "today's", "δ on the controller", ...
+  std::string change;  ///< what it changes, for the report
+};
+/// The nine runs (reproduction_runs() order) under one reading, each measured by its own run.
+struct ReadingRow {
+  Reading reading;
+  std::vector<sim::RunSummary> runs;
+  const sim::RunSummary& run(const std::string& name) const;
+};
+
 struct Reproduction {
   std::filesystem::path scenarios_dir;
   std::vector<ReproducedRun> runs;  ///< in reproduction_runs() order
   std::vector<PidSweepPoint> pid_sweep;
   std::vector<SensitivityAxis> sensitivity;  ///< delta, friction, control period
   std::vector<ConventionRun> mirrored;       ///< J1-J3 with angles read clockwise
-  std::vector<ConventionRun> wrapped;        ///< J1, J2 with q~_a wrapped once (21) takes over
+  std::vector<ReadingRow> readings;          ///< every reading x the nine runs; [0]: chosen
 
   /// The run named `name`; throws std::out_of_range if there is none.
   const ReproducedRun& run(const std::string& name) const;

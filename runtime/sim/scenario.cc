@@ -176,6 +176,16 @@ void read_tolerance(const Node& root, Scenario& sc) {
   if (t.has("task_m")) sc.task_tolerance = positive(t["task_m"]);
 }
 
+/// wrap_after_brake: false | true | once (control::ErrorWrap).
+control::ErrorWrap read_error_wrap(const Node& n) {
+  const bool scalar = n.is_scalar();
+  if (scalar && n.as_string() == "once") return control::ErrorWrap::once;
+  if (scalar && n.as_string() == "true") return control::ErrorWrap::every_step;
+  if (!scalar || n.as_string() != "false")
+    n.fail(fmt::format("expected true, false or once, got {}", n.describe()));
+  return control::ErrorWrap::none;
+}
+
 ControllerType read_controller_type(const Node& c, const Scenario& sc) {
   if (!c.is_map()) c.fail(fmt::format("expected a map, got {}", c.describe()));
   if (!c.has("type")) c.fail("missing key 'type'");
@@ -238,7 +248,7 @@ void read_joint_controller(const Node& c, Scenario& sc) {
     cs.vsc = read_vsc_gains(c["controlled"], r);
     cs.vsc_braked = read_vsc_gains(c["braked"], r);
   }
-  if (c.has("wrap_after_brake")) cs.wrap_after_brake = c["wrap_after_brake"].as_bool();
+  if (c.has("wrap_after_brake")) cs.wrap_after_brake = read_error_wrap(c["wrap_after_brake"]);
   if (c.has("brake")) {
     const Node b = c["brake"];
     b.expect_map({}, {"position_rad", "velocity_rad_s"});
@@ -268,9 +278,20 @@ void read_pid_tuning(const Node& c, Scenario& sc, bool allow_match) {
                        other.robot.actuated_count(), r));
 }
 
+/// delta, delta_on: the uncertainty and the side of the loop it scales.
+void read_uncertainty(const Node& root, Scenario& sc) {
+  if (root.has("delta")) sc.delta = positive(root["delta"]);
+  if (!root.has("delta_on")) return;
+  const Node side = root["delta_on"];
+  const std::string v = side.as_string();
+  if (v == "plant") sc.delta_on = DeltaSide::plant;
+  else if (v == "controller") sc.delta_on = DeltaSide::controller;
+  else side.fail(fmt::format("expected 'plant' or 'controller', got {}", side.describe()));
+}
+
 Scenario read_scenario(const Node& root, bool allow_match) {
   root.expect_map({"robot", "duration_s", "initial_deg", "controller"},
-                  {"name", "gravity", "delta", "control_period_s", "substeps", "log_every",
+                  {"name", "gravity", "delta", "delta_on", "control_period_s", "substeps", "log_every",
                    "initial_velocity_deg_s", "friction", "friction_smoothing_rad_s",
                    "torque_limit", "disturbance", "tolerance"});
   Scenario sc;
@@ -282,7 +303,7 @@ Scenario read_scenario(const Node& root, bool allow_match) {
   sc.params = Params::from_spec(sc.robot);
   if (root.has("gravity")) sc.params.gravity = read_vector(root["gravity"], 2);
   sc.plant_gravity = sc.params.gravity;
-  if (root.has("delta")) sc.delta = positive(root["delta"]);
+  read_uncertainty(root, sc);
   read_timing(root, sc);
   sc.q0 = read_vector(root["initial_deg"], n, kRadPerDeg);
   sc.qd0 = root.has("initial_velocity_deg_s")
@@ -302,6 +323,18 @@ Scenario read_scenario(const Node& root, bool allow_match) {
 }
 
 }  // namespace
+
+const char* delta_side_name(DeltaSide side) {
+  return side == DeltaSide::plant ? "plant" : "controller";
+}
+
+Params plant_params(const Scenario& sc) {
+  return sc.delta_on == DeltaSide::plant ? sc.params.scaled(sc.delta) : sc.params;
+}
+
+Params controller_params(const Scenario& sc) {
+  return sc.delta_on == DeltaSide::controller ? sc.params.scaled(sc.delta) : sc.params;
+}
 
 Scenario parse_scenario(const std::string& yaml, const std::string& file) {
   return read_scenario(spec::parse_yaml(yaml, file), true);

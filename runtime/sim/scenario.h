@@ -23,13 +23,22 @@ using control::controller_name;
 using control::is_cartesian;
 using control::is_pid;
 
+/// Which side of the loop the uncertainty delta scales (`delta_on`, docs/scenario.md).
+///  - plant: the true arm has delta x the model's masses and inertias (the controller knows the
+///    spec's; delta > 1: the model underestimates);
+///  - controller: the controller's model has delta x the true ones (the plant is the spec's).
+enum class DeltaSide { controller, plant };
+/// "controller" or "plant" (the key's values).
+const char* delta_side_name(DeltaSide side);
+
 struct Scenario {
   std::string file;  ///< where it was loaded from
   std::string name;  ///< the `name` key, else the file's stem
   spec::RobotSpec robot;
-  Params params;          ///< the true parameters (gravity override applied, no tilt)
+  Params params;          ///< the spec's parameters (gravity override applied, no tilt)
   Eigen::Vector2d plant_gravity;  ///< the plant's gravity: params.gravity plus the tilt
-  double delta = 1.0;     ///< controller parameters = delta x true masses and inertias (§5)
+  double delta = 1.0;     ///< masses and inertias of one side = delta x the other's (§5)
+  DeltaSide delta_on = DeltaSide::plant;  ///< the side delta scales
   double duration = 0.0;  ///< s
   double period = 0.001;  ///< control period, s
   int substeps = 4;       ///< RK4 steps per period
@@ -48,6 +57,11 @@ struct Scenario {
   double angle_tolerance = 0.1 * io::kRadPerDeg;  ///< rad: joint errors counted as settled
   double task_tolerance = 0.001;                ///< m: task errors counted as settled
 };
+
+/// The plant's parameters: `params`, times delta on the plant side (the tilt is not applied).
+Params plant_params(const Scenario& sc);
+/// The controller's parameters: `params`, times delta on the controller side.
+Params controller_params(const Scenario& sc);
 
 /// Loads and validates a scenario file; the robot path is relative to the scenario's folder.
 Scenario load_scenario(const std::string& path);

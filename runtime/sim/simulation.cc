@@ -18,15 +18,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 std::unique_ptr<Plant> make_plant(const Scenario& sc, int substeps) {
-  Params truth = sc.params;
+  Params truth = plant_params(sc);  // delta_on: plant scales the true arm (§5)
   truth.gravity = sc.plant_gravity;  // the tilt is the plant's; the controller does not know it
   PlantConfig cfg{sc.friction, sc.torque_limit, sc.disturbance, substeps > 0 ? substeps : sc.substeps};
   return std::make_unique<Plant>(make_model(sc.robot, truth), std::move(cfg));
 }
 
 std::unique_ptr<ArmModel> make_controller_model(const Scenario& sc) {
-  // Uncertainty (§5): the controller's masses and inertias are delta times the true ones.
-  return make_model(sc.robot, sc.params.scaled(sc.delta));
+  // Uncertainty (§5): delta_on: controller scales the model's masses and inertias.
+  return make_model(sc.robot, controller_params(sc));
 }
 
 int TrajectoryLog::column(const std::string& name) const {
@@ -155,19 +155,22 @@ RunSummary Simulation::summary() const {
 }
 
 std::unique_ptr<Simulation> run_scenario(const Scenario& sc) {
-  PidTuning tuning;
   if (sc.match_peak_torque) {
     Simulation vsc(*sc.match_peak_torque);
     vsc.run();
     const double target = vsc.summary().peak_torque();
-    const GainMatch m = match_peak_torque(sc, target);
+    // §5: the PID saturated at the VSC's peak torque, at the smallest gain that reaches it.
+    const Scenario pid = saturated_at(sc, target);
+    const GainMatch m = match_peak_torque(pid, target);
     if (!m.matched)
       throw std::runtime_error(fmt::format(
           "{}: no PID gain scale gives the peak torque {} N·m of {} (closest: {} N·m at scale {})",
           sc.file, target, sc.match_peak_torque->name, m.peak_torque, m.gain_scale));
-    tuning = {m.gain_scale, target};
+    auto sim = std::make_unique<Simulation>(pid, PidTuning{m.gain_scale, target});
+    sim->run();
+    return sim;
   }
-  auto sim = std::make_unique<Simulation>(sc, tuning);
+  auto sim = std::make_unique<Simulation>(sc);
   sim->run();
   return sim;
 }

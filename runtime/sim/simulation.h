@@ -41,8 +41,8 @@ struct TrajectoryLog {
 
 class Simulation {
  public:
-  /// Builds the plant (true parameters, tilt, friction, limits) and the controller (parameters
-  /// delta x the truth) of `scenario`; a PID uses the tuning's gain scale if given, else the
+  /// Builds the plant (plant_params, tilt, friction, limits) and the controller (on
+  /// controller_params: delta scales one of the two, `delta_on`) of `scenario`; a PID uses the tuning's gain scale if given, else the
   /// scenario's.
   explicit Simulation(const Scenario& scenario, PidTuning tuning = {});
 
@@ -83,14 +83,15 @@ class Simulation {
   Eigen::VectorXd q_, qd_, x_;
 };
 
-/// The true arm of a scenario: true parameters, the plant's gravity (tilt included), friction,
+/// The true arm of a scenario: plant_params(scenario), the plant's gravity (tilt included), friction,
 /// limits, disturbances; `substeps` > 0 overrides the scenario's RK4 substeps.
 std::unique_ptr<Plant> make_plant(const Scenario& scenario, int substeps = 0);
-/// The controller's model: the scenario's robot with delta x the true masses and inertias (§5).
+/// The controller's model: the scenario's robot with controller_params(scenario) (§5).
 std::unique_ptr<ArmModel> make_controller_model(const Scenario& scenario);
 
 /// Runs a scenario; a PID scenario with match_peak_torque first runs the named VSC scenario and
-/// searches the gain scale whose peak torque matches it (gain_matching.h).
+/// runs the PID saturated at its peak torque, at the smallest gain scale that reaches it
+/// (gain_matching.h).
 std::unique_ptr<Simulation> run_scenario(const Scenario& scenario);
 
 /// The CSV text of a trajectory: a header, then one row per logged step (17 digits).

@@ -2,7 +2,7 @@
 // measures, and its bad-input behaviour (exit 2 or 1, nothing written).
 //
 // The claims are asserted as they come out, including the two that do not hold here (README,
-// "Reproduction"): J1-PID at the VSC's peak torque never brakes, and the Cartesian PID tracks
+// "Reproduction"): J3 never brakes under the chosen readings, and the Cartesian PID tracks
 // about as well as the VSC instead of 5 times worse.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -68,19 +68,21 @@ TEST_CASE("reproduce writes summary.json, report.md and the figures", "[cli][rep
   }
 
   // The paper's claims, on the numbers summary.json holds.
-  for (const char* name : {"J1", "J2", "J3"}) {  // the VSC converges, errors < 0.1 deg
+  for (const char* name : {"J1", "J2"}) {  // the VSC converges, errors < 0.1 deg
     INFO(name);
     const auto& s = run_named(runs, name);
     CHECK(s["converged"] == true);
     CHECK(!s["brake_times_s"][0].is_null());
     CHECK(max_abs(s["final_error_deg"]) < 0.1);
   }
-  // J1-PID: the paper's PID converges at delta = 1.0; ours, at the VSC's peak torque, never
-  // brakes (q2 keeps oscillating by about 0.5 deg, outside the 0.086 deg brake window).
+  // J3 under the chosen readings (delta on the plant): the driving joint spins and it never
+  // brakes (an honest failure, README "Reproduction").
+  CHECK(run_named(runs, "J3")["converged"] == false);
+  CHECK(run_named(runs, "J3")["brake_times_s"][0].is_null());
+  // J1-PID: saturated at the VSC's peak torque, it converges at delta = 1.0 (as in the paper).
   const auto& j1pid = run_named(runs, "J1-PID");
-  CHECK(j1pid["converged"] == false);
-  CHECK(j1pid["brake_times_s"][0].is_null());
-  CHECK(std::abs(j1pid["final_error_deg"][1].get<double>()) < 1.0);  // near, not at, its set-point
+  CHECK(j1pid["converged"] == true);
+  CHECK(!j1pid["brake_times_s"][0].is_null());
   // J2-PID: the PID does not bring the passive joint to its set-point (as in the paper).
   const auto& j2pid = run_named(runs, "J2-PID");
   CHECK(j2pid["converged"] == false);
@@ -90,7 +92,7 @@ TEST_CASE("reproduce writes summary.json, report.md and the figures", "[cli][rep
     INFO(name);
     CHECK(run_named(runs, name)["max_task_error_m"].get<double>() < 0.01);
     // The paper: the PID's error is about 5 times the VSC's at the same torque. Ours: about
-    // the same (0.8-0.9), since the matched PID is as stiff as the VSC's boundary layer.
+    // the same (1.1-1.3), since the matched PID is about as stiff as the VSC.
     const auto& pid = run_named(runs, std::string(name) + "-PID");
     const double ratio = pid["max_task_error_m"].get<double>() /
                          run_named(runs, name)["max_task_error_m"].get<double>();
@@ -102,7 +104,8 @@ TEST_CASE("reproduce writes summary.json, report.md and the figures", "[cli][rep
 
   const std::string report = read_file(out + "/report.md");
   for (const char* text : {"## Table 3", "## Table 4", "## PID comparisons", "## Choices the paper",
-                           "## Sensitivity", "## Where we differ", "| J3 |", "| C2-PID |"})
+                           "## Sensitivity", "## Where we differ", "| J3 |", "| C2-PID |",
+                           "## The readings chosen", "| before issue 12 |"})
     CHECK(report.find(text) != std::string::npos);
   for (const char* fig : {"fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "sensitivity"}) {
     INFO(fig);
@@ -128,8 +131,8 @@ TEST_CASE("the claims of the paper, checked on the reproduction", "[report][repr
     FAIL("no claim " << key);
     return false;
   };
-  CHECK(holds("vsc_joint_converges"));
-  CHECK_FALSE(holds("pid_j1_converges"));  // a gap: see the README
+  CHECK_FALSE(holds("vsc_joint_converges"));  // J3 diverges under the chosen readings
+  CHECK(holds("pid_j1_converges"));
   CHECK(holds("pid_j2_fails"));
   CHECK(holds("pid_same_saturation"));     // the paper's reading "same saturation levels"
   CHECK(holds("vsc_tracks"));
@@ -139,6 +142,7 @@ TEST_CASE("the claims of the paper, checked on the reproduction", "[report][repr
   REQUIRE(friction.key == "friction_scale");
   CHECK(friction.points.front().value == 0.0);
   CHECK(friction.points.front().j1_brake_s == Approx(1.406).margin(0.01));
+  CHECK(friction.points.front().j1_brake_s < reproduction().run("J1").summary.brake_times_s.at(0));
 }
 
 TEST_CASE("the angle-convention check: J1-J3 with the angles read clockwise", "[report][reproduce]") {
@@ -202,16 +206,37 @@ TEST_CASE("reproduce rejects bad input with exit 2 and writes nothing", "[cli][r
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) <= 3);
 }
 
-TEST_CASE("wrapped errors after the brake: J1 and J2 settle sooner", "[report][reproduce]") {
-  const auto& wrapped = reproduction().wrapped;
-  REQUIRE(wrapped.size() == 2);
-  for (const auto& w : wrapped) {
-    INFO(w.scenario);
-    const auto& plain = reproduction().run(w.scenario).summary;
-    CHECK(w.summary.converged);
-    CHECK(w.summary.final_error_deg.cwiseAbs().maxCoeff() < 0.1);
-    // The brake instant does not change (the wrap acts after it); the settling does.
-    CHECK(w.summary.brake_times_s.at(0) == plain.brake_times_s.at(0));
-    CHECK(w.summary.settle_time_s < plain.settle_time_s - 1.0);
+TEST_CASE("every reading against every run: the chosen ones meet the paper's headline numbers",
+          "[report][reproduce]") {
+  const auto& rows = reproduction().readings;
+  REQUIRE(rows.size() == 8);
+  const auto& chosen = rows.at(0);
+  REQUIRE(chosen.reading.name == "chosen");
+  // The chosen readings row is the headline runs, measured again.
+  CHECK(chosen.run("J1").brake_times_s.at(0) == reproduction().run("J1").summary.brake_times_s.at(0));
+  // Issue 12's targets, under the chosen readings.
+  CHECK(chosen.run("J1").brake_times_s.at(0) == Approx(1.39).margin(0.05));
+  CHECK(chosen.run("J2").brake_times_s.at(0) == Approx(1.06).margin(0.15));
+  CHECK(chosen.run("J1-PID").converged);
+  CHECK_FALSE(chosen.run("J2-PID").converged);
+  for (const char* c : {"C1", "C2"}) {
+    INFO(c);
+    CHECK(chosen.run(c).max_task_error_m > 0.0025);
+    CHECK(chosen.run(c).max_task_error_m < 0.01);
   }
+  // Before issue 12 (delta on the controller, friction x 10, q~ unwrapped, the sine at rest):
+  // J1 brakes late, J2 before it only by luck of the side, the Cartesian errors 100 x smaller.
+  const auto& before = rows.at(1);
+  REQUIRE(before.reading.name == "before issue 12");
+  CHECK(before.run("J1").brake_times_s.at(0) > 1.5);
+  CHECK(before.run("J1").settle_time_s > 6.0);
+  CHECK_FALSE(before.run("J1-PID").converged);
+  CHECK(before.run("C1").max_task_error_m < 1e-4);
+  // delta on the controller: J2 brakes after J1, unlike the paper.
+  const auto& ctrl = rows.at(2);
+  REQUIRE(ctrl.reading.name == "δ on the controller");
+  CHECK(ctrl.run("J2").brake_times_s.at(0) > ctrl.run("J1").brake_times_s.at(0));
+  CHECK(chosen.run("J2").brake_times_s.at(0) < chosen.run("J1").brake_times_s.at(0));
+  // Unwrapped, J1 unwinds the driving joint's turn after the brake.
+  CHECK(rows.at(5).run("J1").settle_time_s > chosen.run("J1").settle_time_s + 2.0);
 }

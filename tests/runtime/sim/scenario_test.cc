@@ -56,7 +56,9 @@ TEST_CASE("the shipped scenarios load with the paper's gains", "[sim][scenario]"
   CHECK(j1.controller.vsc.P(0, 0) == 25.0);
   CHECK(j1.controller.vsc.eps[0] == 0.1);
   CHECK(j1.controller.brake.position == 0.0015);
-  CHECK(j1.friction.joints[1].coulomb == 0.02);
+  CHECK(j1.friction.joints[1].coulomb == 0.002);
+  CHECK(j1.delta_on == DeltaSide::plant);
+  CHECK(j1.controller.wrap_after_brake == underact::control::ErrorWrap::once);
   CHECK(load_scenario(kScenarios + "J2.yaml").delta == 1.3);
   const Scenario j3 = load_scenario(kScenarios + "J3.yaml");
   CHECK(j3.robot.dof() == 3);
@@ -139,4 +141,33 @@ TEST_CASE("references, friction lists, disturbances and tilt are read", "[sim][s
   CHECK(s.disturbance.constant[0] == 0.1);
   CHECK(s.plant_gravity[1] == Approx(-9.81 - 9.81 * std::sin(M_PI / 180)));
   CHECK(s.params.gravity[1] == -9.81);  // the controller's gravity does not tilt
+}
+
+TEST_CASE("delta_on picks the side delta scales; wrap_after_brake takes true, false or once",
+          "[sim][scenario]") {
+  using underact::control::ErrorWrap;
+  const Scenario plant = parse_scenario(base(), "/tmp/s.yaml");  // the default: the plant
+  CHECK(plant.delta_on == DeltaSide::plant);
+  CHECK(plant_params(plant).mass[0] == Approx(1.3 * plant.params.mass[0]).epsilon(1e-15));
+  CHECK(plant_params(plant).inertia[1] == Approx(1.3 * plant.params.inertia[1]).epsilon(1e-15));
+  CHECK(controller_params(plant).mass == plant.params.mass);
+  const Scenario ctrl = parse_scenario(base() + "delta_on: controller\n", "/tmp/s.yaml");
+  CHECK(ctrl.delta_on == DeltaSide::controller);
+  CHECK(plant_params(ctrl).mass == ctrl.params.mass);
+  CHECK(controller_params(ctrl).mass[1] == Approx(1.3 * ctrl.params.mass[1]).epsilon(1e-15));
+  CHECK(controller_params(ctrl).length == ctrl.params.length);  // delta leaves the lengths
+  CHECK(error_of(base() + "delta_on: both\n") ==
+        "/tmp/s.yaml:10:11: error: delta_on: expected 'plant' or 'controller', got 'both'");
+
+  CHECK(plant.controller.wrap_after_brake == ErrorWrap::none);
+  const std::string wrap = "  wrap_after_brake: ";
+  CHECK(parse_scenario(base() + wrap + "true\n", "/tmp/s.yaml").controller.wrap_after_brake ==
+        ErrorWrap::every_step);
+  CHECK(parse_scenario(base() + wrap + "once\n", "/tmp/s.yaml").controller.wrap_after_brake ==
+        ErrorWrap::once);
+  CHECK(parse_scenario(base() + wrap + "false\n", "/tmp/s.yaml").controller.wrap_after_brake ==
+        ErrorWrap::none);
+  CHECK(error_of(base() + wrap + "twice\n") ==
+        "/tmp/s.yaml:10:21: error: controller.wrap_after_brake: expected true, false or once, got "
+        "'twice'");
 }

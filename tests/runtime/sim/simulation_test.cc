@@ -89,9 +89,15 @@ TEST_CASE("C1 tracks the sine in x with the sliding condition outside the layer"
     REQUIRE(std::abs(log.rows(k, x) - log.rows(k, ref)) < 0.005);
     spread = std::max(spread, std::abs(log.rows(k, ref) - log.rows(0, ref)));
   }
-  CHECK(spread == Approx(2 * 0.136).epsilon(1e-3));
-  // From an initial error of 5 cm (s = 2.5 m/s, far outside the layer), s decreases to it.
+  // The literal sine x^d = x0 + A sin(2 pi t): it starts at the tip and swings A either side.
+  CHECK(spread == Approx(0.136).epsilon(1e-3));
+  CHECK(log.rows(0, ref) == Approx(log.rows(0, x)).epsilon(1e-12));
+  CHECK(log.rows(250, ref) - log.rows(0, ref) == Approx(0.136).epsilon(1e-9));  // t = 0.25 s
+  // From an initial error of 5 cm (s = 2.5 m/s, far outside the layer), s decreases to it: from
+  // (60, -60) deg on a sine that starts at rest (the moving sine with that error asks for more
+  // than the 50 N·m limit).
   Scenario off = sc;
+  off.q0 = Eigen::Vector2d(M_PI / 3, -M_PI / 3);
   const double x0 = 0.26 * std::cos(M_PI / 3) + 0.29;  // the tip's x at (60, -60) deg
   off.controller.references[0] = underact::control::Reference::sine(x0 - 0.136 + 0.05, 0.136, 1.0, M_PI / 2, false);
   const Simulation moved = run(off);
