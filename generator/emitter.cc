@@ -257,6 +257,13 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
   d.set("spec_file", std::filesystem::path(spec.file).filename().string());
   d.set("dof", std::to_string(spec.dof()));
   d.set("actuated", std::to_string(spec.actuated_count()));
+  d.set("passive", std::to_string(spec.passive_count()));
+  d.set("has_passive", spec.passive_count() > 0 ? mustache::data::type::bool_true
+                                                : mustache::data::type::bool_false);
+  std::vector<int> passive;
+  for (int i = 0; i < spec.dof(); ++i)
+    if (!spec.joints[i].actuated) passive.push_back(i);
+  d.set("passive_joints", "{" + join(passive) + "}");
   d.set("has_cartesian", spec.has_cartesian() ? "1" : "0");
   d.set("has_cartesian_table", spec.has_cartesian() ? mustache::data::type::bool_true
                                                     : mustache::data::type::bool_false);

@@ -36,6 +36,7 @@ __attribute__((simd("notinbranch"))) double cos(double);
 
 const int arm3_controlled[2] = {0, 2};
 const int arm3_actuated_joints[2] = {0, 1};
+const int arm3_passive_joints[1] = {2};
 const int arm3_cartesian[2] = {0, 1};
 void arm3_default_params(arm3_params* p) UNDERACT_NOEXCEPT {
   p->mass[0] = 1.0600000000000001;

@@ -36,6 +36,7 @@ __attribute__((simd("notinbranch"))) double cos(double);
 
 const int uarm2_controlled[1] = {1};
 const int uarm2_actuated_joints[1] = {0};
+const int uarm2_passive_joints[1] = {1};
 const int uarm2_cartesian[1] = {0};
 void uarm2_default_params(uarm2_params* p) UNDERACT_NOEXCEPT {
   p->mass[0] = 1.0600000000000001;

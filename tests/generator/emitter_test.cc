@@ -150,13 +150,15 @@ TEST_CASE("the header: banner, guard, ABI macros, parameter struct, prototypes, 
   for (const char* piece :
        {"#ifndef UNDERACT_GENERATED_TINY_H\n#define UNDERACT_GENERATED_TINY_H\n",
         "#define UNDERACT_NOEXCEPT noexcept\n", "extern \"C\" {\n",
-        "#define tiny_DOF 2\n#define tiny_ACTUATED 1\n#define tiny_HAS_CARTESIAN 1\n"
+        "#define tiny_DOF 2\n#define tiny_ACTUATED 1\n#define tiny_PASSIVE 1\n"
+        "#define tiny_HAS_CARTESIAN 1\n"
         "#define tiny_BAKED 0\n",
         "typedef struct tiny_params {\n"
         "  double mass[2], inertia[2], length[2], com[2], gravity[2];\n"
         "} tiny_params;\n",
         "void tiny_default_params(tiny_params* p) UNDERACT_NOEXCEPT;\n",
         "extern const int tiny_controlled[1];\n", "extern const int tiny_actuated_joints[1];\n",
+        "extern const int tiny_passive_joints[1];\n",
         "extern const int tiny_cartesian[1];\n", "#endif /* UNDERACT_GENERATED_TINY_H */\n"})
     CHECK(contains(h, piece));
   // Each kernel's prototype under its summary.
@@ -207,7 +209,7 @@ TEST_CASE("baked parameters and a robot without a Cartesian law change the text 
   const ModelSymbols s4 = make_symbols(four, false);
   const std::vector<GeneratedFile> f = emit(four, s4, {scaled_sine(s4)});
   CHECK(contains(f[0].text,
-                 "#define tiny4_DOF 4\n#define tiny4_ACTUATED 2\n"
+                 "#define tiny4_DOF 4\n#define tiny4_ACTUATED 2\n#define tiny4_PASSIVE 2\n"
                  "#define tiny4_HAS_CARTESIAN 0\n"));
   CHECK(!contains(f[0].text, "tiny4_cartesian"));
   CHECK(!contains(f[1].text, "tiny4_cartesian"));
