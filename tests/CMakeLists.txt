@@ -105,7 +105,10 @@ add_dependencies(test_kernel_cache underact underact-gen)
 underact_add_test(test_io SOURCES runtime/io/json_test.cc LIBS underact_io)
 
 # The examples, built against an install of this build (a few minutes: add_subdirectory builds
-# underact-gen again). Needs the programs built first.
-add_test(NAME "examples build and run against an install prefix"
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties("examples build and run against an install prefix" PROPERTIES TIMEOUT 900)
+# underact-gen again). Not in sanitizer builds: their libraries need the sanitizer's runtime to
+# link, which a user's project does not have.
+if(NOT UNDERACT_SANITIZE)
+  add_test(NAME "examples build and run against an install prefix"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties("examples build and run against an install prefix" PROPERTIES TIMEOUT 900)
+endif()
