@@ -20,6 +20,11 @@ target_link_libraries(step_bench PRIVATE underact_robot_chain7)
 target_link_libraries(torque_law_bench PRIVATE underact_robot_chain7)
 target_compile_definitions(step_bench PRIVATE UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Kernels loaded at run time against compiled-in ones (needs underact-gen and a C compiler).
+add_executable(loaded_kernels_bench loaded_kernels_bench.cc)
+target_link_libraries(loaded_kernels_bench PRIVATE underact_bench_support underact_robot_chain7)
+add_dependencies(loaded_kernels_bench underact-gen)
+
 # Generation speed and operation counts (links the generator, so GiNaC).
 add_executable(generate_bench generate_bench.cc)
 target_link_libraries(generate_bench PRIVATE underact_generator benchmark::benchmark)
