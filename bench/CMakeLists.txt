@@ -8,16 +8,24 @@ target_link_libraries(underact_bench_support PUBLIC underact_runtime benchmark::
 target_compile_definitions(underact_bench_support PRIVATE
   UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The 7-link chain is generated for the benchmarks only (robots/ ones come with the runtime).
+# The 7-link chain is generated for the benchmarks only (robots/ ones come with the runtime);
+# chain7aba is the same chain with its forward dynamics forced to articulated bodies (LDL^T is
+# the one chosen for it).
 underact_add_robot(chain7 ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml _chain7)
+string(REPLACE "name: chain7" "name: chain7aba" _chain7aba "${_chain7}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/chain7aba.yaml CONTENT "${_chain7aba}" @ONLY)
+underact_add_robot(chain7aba ${CMAKE_CURRENT_BINARY_DIR}/chain7aba.yaml FORWARD_DYNAMICS aba)
 
-foreach(program dynamics_bench step_bench torque_law_bench)
+foreach(program dynamics_bench step_bench torque_law_bench forward_dynamics_bench)
   add_executable(${program} ${program}.cc)
   target_link_libraries(${program} PRIVATE underact_bench_support underact_peers)
 endforeach()
 target_link_libraries(dynamics_bench PRIVATE underact_robot_chain7)
-target_link_libraries(step_bench PRIVATE underact_robot_chain7)
+target_link_libraries(step_bench PRIVATE underact_robot_chain7 underact_robot_chain7aba)
 target_link_libraries(torque_law_bench PRIVATE underact_robot_chain7)
+target_link_libraries(forward_dynamics_bench PRIVATE underact_robot_chain7
+                      underact_robot_chain7aba)
 target_compile_definitions(step_bench PRIVATE UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Generation speed and operation counts (links the generator, so GiNaC).

@@ -5,6 +5,8 @@
 //   BM_MassBias/ROBOT/kdl                KDL ChainDynParam: JntToMass, JntToCoriolis, JntToGravity
 //   BM_MassBias/ROBOT/generated          the generated NAME_mass_matrix + NAME_bias
 //   BM_MassBias/ROBOT/generated_dynamics the generated NAME_dynamics (M and b in one kernel)
+//   BM_MassBias/ROBOT/generated_batch    NAME_dynamics_batch over the 64 states at once;
+//                                        ns_per_state is the time per state
 //
 // for ROBOT = uarm2, arm3 (Table 1) and chain7 (7 links). KDL is proven equal to the numeric
 // model in tests/bench/kdl_chain_test.cc. Run: build/bench/dynamics_bench --benchmark_min_time=0.2
@@ -72,10 +74,38 @@ void register_generated(const BenchRobot& r, void (*default_params)(P*),
   });
 }
 
-#define UNDERACT_REGISTER_GENERATED(NAME, robot)                                         \
-  if (robot.name() == #NAME)                                                              \
-  register_generated<NAME##_params>(robot, NAME##_default_params, NAME##_mass_matrix,     \
-                                    NAME##_bias, NAME##_dynamics)
+// NAME_dynamics_batch over the pre-drawn states in one call, structure of arrays (element i of
+// state k at [i * count + k]).
+template <class P>
+void register_batch(const BenchRobot& r, void (*default_params)(P*),
+                    void (*dynamics_batch)(const P*, int, const double*, const double*, double*,
+                                           double*)) {
+  const std::string name = "BM_MassBias/" + r.name() + "/generated_batch";
+  benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
+    const int n = r.dof(), count = static_cast<int>(States::kCount);
+    const States s = random_states(n);
+    P p;
+    default_params(&p);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> q(n, count),
+        qd(n, count), M(n * n, count), b(n, count);
+    for (int k = 0; k < count; ++k) q.col(k) = s.q[k], qd.col(k) = s.qd[k];
+    for (auto _ : st) {
+      dynamics_batch(&p, count, q.data(), qd.data(), M.data(), b.data());
+      benchmark::DoNotOptimize(M.data());
+      benchmark::DoNotOptimize(b.data());
+      benchmark::ClobberMemory();
+    }
+    st.counters["ns_per_state"] = benchmark::Counter(
+        1e-9 * count, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  });
+}
+
+#define UNDERACT_REGISTER_GENERATED(NAME, robot)                                          \
+  if (robot.name() == #NAME) {                                                             \
+    register_generated<NAME##_params>(robot, NAME##_default_params, NAME##_mass_matrix,    \
+                                      NAME##_bias, NAME##_dynamics);                       \
+    register_batch<NAME##_params>(robot, NAME##_default_params, NAME##_dynamics_batch);    \
+  }
 
 void register_all() {
   for (const char* name : {"uarm2", "arm3", "chain7"}) {

@@ -5,6 +5,8 @@
 //   BM_Step/ROBOT/plant       the runtime plant's step (runtime/sim/plant.h): one RK4 step of
 //                             dt through ArmModel (generated kernels for uarm2 and chain7),
 //                             no friction, no brake engaged
+//   BM_Step/chain7/plant_aba  the same with chain7's forward dynamics by articulated bodies
+//                             (the robot chain7aba) instead of LDL^T, the one chosen
 //
 // and BM_Run/J1: the whole 10 s J1 scenario at 1 kHz (4 RK4 substeps, controller, log).
 //
@@ -25,8 +27,9 @@
 #include "runtime/sim/simulation.h"
 
 namespace underact {
-const KernelTable& kernel_table_chain7();  // bench/chain7.yaml, generated for the benchmarks
-}
+const KernelTable& kernel_table_chain7();     // bench/chain7.yaml, generated for the benchmarks
+const KernelTable& kernel_table_chain7aba();  // the same, forward dynamics by ABA
+}  // namespace underact
 
 namespace underact::bench {
 namespace {
@@ -34,10 +37,32 @@ namespace {
 // The generated kernels: compiled into the runtime (uarm2) or for the benchmarks (chain7).
 std::unique_ptr<ArmModel> generated_model(const BenchRobot& r) {
   if (r.name() == "chain7") return make_generated_model(kernel_table_chain7(), r.spec, r.params);
+  if (r.name() == "chain7aba")
+    return make_generated_model(kernel_table_chain7aba(), r.spec, r.params);
   return make_model(r.spec, r.params, Backend::generated);
 }
 
 constexpr double kDt = 0.001;  // s: the plant's 1 kHz
+
+void register_plant(const BenchRobot& r, const std::string& name) {
+  benchmark::RegisterBenchmark(name.c_str(), [r](benchmark::State& st) {
+    const States s = random_states(r.dof());
+    sim::PlantConfig config;
+    config.friction.joints.resize(static_cast<std::size_t>(r.dof()));  // zero friction
+    config.disturbance = sim::Disturbance::none(r.dof());
+    config.torque_limit = Eigen::VectorXd::Constant(r.spec.actuated_count(),
+                                                    std::numeric_limits<double>::infinity());
+    config.substeps = 1;
+    sim::Plant plant(generated_model(r), config);
+    plant.reset(0.0, s.q_at(0), s.qd_at(0));
+    const Eigen::VectorXd tau = Eigen::VectorXd::Zero(r.spec.actuated_count());
+    for (auto _ : st) {
+      plant.step(tau, kDt);
+      benchmark::DoNotOptimize(plant.q().data());
+      benchmark::ClobberMemory();
+    }
+  });
+}
 
 void register_all() {
   for (const char* name : {"uarm2", "chain7"}) {
@@ -54,24 +79,12 @@ void register_all() {
         benchmark::ClobberMemory();
       }
     });
-    const std::string bp = "BM_Step/" + r.name() + "/plant";
-    benchmark::RegisterBenchmark(bp.c_str(), [r](benchmark::State& st) {
-      const States s = random_states(r.dof());
-      sim::PlantConfig config;
-      config.friction.joints.resize(static_cast<std::size_t>(r.dof()));  // zero friction
-      config.disturbance = sim::Disturbance::none(r.dof());
-      config.torque_limit = Eigen::VectorXd::Constant(r.spec.actuated_count(),
-                                                      std::numeric_limits<double>::infinity());
-      config.substeps = 1;
-      sim::Plant plant(generated_model(r), config);
-      plant.reset(0.0, s.q_at(0), s.qd_at(0));
-      const Eigen::VectorXd tau = Eigen::VectorXd::Zero(r.spec.actuated_count());
-      for (auto _ : st) {
-        plant.step(tau, kDt);
-        benchmark::DoNotOptimize(plant.q().data());
-        benchmark::ClobberMemory();
-      }
-    });
+    register_plant(r, "BM_Step/" + r.name() + "/plant");
+    if (r.name() == "chain7") {
+      BenchRobot aba = r;
+      aba.spec.name = "chain7aba";
+      register_plant(aba, "BM_Step/chain7/plant_aba");
+    }
   }
   benchmark::RegisterBenchmark("BM_Run/J1", [](benchmark::State& st) {
     sim::Simulation simulation(sim::load_scenario(std::string(UNDERACT_SOURCE_DIR) + "/scenarios/J1.yaml"));

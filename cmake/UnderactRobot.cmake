@@ -1,11 +1,11 @@
-# underact_add_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS cheaper|ldlt|aba])
+# underact_add_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS auto|ldlt|aba])
 #
 # Runs underact-gen on SPEC at build time into ${PROJECT_BINARY_DIR}/generated/NAME/ and makes
 # the static library `underact_robot_NAME`: the generated C kernels (NAME.h, NAME.c) plus the
 # runtime's kernel table for them (NAME_table.cc, from cmake/kernel_table.cc.in). NAME must be
 # the spec's `name` (the C prefix of the generated code). Every robot added is recorded in the
 # global property UNDERACT_ROBOTS. FORWARD_DYNAMICS forces the method of NAME_forward_dynamics
-# (default: the cheaper).
+# (default: auto, the one with the shorter critical path).
 function(underact_add_robot NAME SPEC)
   cmake_parse_arguments(R "BAKE" "FORWARD_DYNAMICS" "" ${ARGN})
   get_filename_component(spec_abs "${SPEC}" ABSOLUTE)

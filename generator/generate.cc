@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <utility>
 
 #include "generator/kernels.h"
 
@@ -32,10 +33,14 @@ Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options) 
   for (const auto& k : kernels) {
     Kernel o = optimise(k);
     const OpCount ops = count_ops(o);
-    // A kernel derived two ways (forward_dynamics): the one with fewer operations is emitted.
+    // A kernel derived two ways (forward_dynamics): the one with the shorter critical path is
+    // emitted, or with fewer operations where the paths are equal. (By operations alone the
+    // articulated bodies would win from n = 6, but measured they are slower up to n = 10: their
+    // recursion is one long chain of dependent operations; README, "Forward dynamics in O(n)".)
     if (!optimised.empty() && optimised.back().name == o.name) {
       KernelStats& before = g.kernels.back();
-      const bool cheaper = ops.arithmetic() < before.ops.arithmetic();
+      const bool cheaper = std::pair(ops.path, ops.arithmetic()) <
+                           std::pair(before.ops.path, before.ops.arithmetic());
       if (cheaper) before.emitted = false;
       g.kernels.push_back({o.name, ops, o.method, cheaper});
       if (cheaper) optimised.back() = std::move(o);
@@ -55,13 +60,13 @@ Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options) 
 std::string format_stats(const spec::RobotSpec& spec, const Generated& g) {
   std::string s = fmt::format("{} (n = {}, r = {}){}\n", spec.name, spec.dof(),
                               spec.actuated_count(), "");
-  s += fmt::format("  {:<40} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", "kernel", "add", "mul", "div",
-                   "arith", "trig", "other");
+  s += fmt::format("  {:<40} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", "kernel", "add", "mul",
+                   "div", "arith", "trig", "other", "path");
   for (const auto& k : g.kernels) {
     const std::string name =
         k.method.empty() ? k.name : fmt::format("{} ({}{})", k.name, k.method, k.emitted ? "" : ", not emitted");
-    s += fmt::format("  {:<40} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", name, k.ops.add,
-                     k.ops.mul, k.ops.div, k.ops.arithmetic(), k.ops.trig, k.ops.other);
+    s += fmt::format("  {:<40} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", name, k.ops.add,
+                     k.ops.mul, k.ops.div, k.ops.arithmetic(), k.ops.trig, k.ops.other, k.ops.path);
   }
   s += fmt::format("  time: derive {:.3f} s, optimise {:.3f} s, emit {:.3f} s, total {:.3f} s\n",
                    g.derive_s, g.optimise_s, g.emit_s, g.derive_s + g.optimise_s + g.emit_s);

@@ -14,7 +14,7 @@ namespace underact::gen {
 struct GenerateOptions {
   bool bake = false;        ///< fold the spec's parameter values in as constants
   bool lagrangian = false;  ///< M, b and dynamics from the Lagrangian formula (for comparison)
-  ForwardDynamics forward_dynamics = ForwardDynamics::cheaper;  ///< LDL^T, ABA or the cheaper
+  ForwardDynamics forward_dynamics = ForwardDynamics::automatic;  ///< LDL^T, ABA or by critical path
 };
 
 struct KernelStats {

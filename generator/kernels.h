@@ -16,11 +16,11 @@ namespace underact::gen {
 /// in that order, derived by the recursive formulation.
 ///
 /// forward_dynamics comes in two methods (Kernel::method): "LDL^T" (of the dense M, O(n^3)) and
-/// "ABA" (articulated bodies, O(n)); with ForwardDynamics::cheaper both are returned, one after
-/// the other, and generate() keeps the one with fewer operations.
-enum class ForwardDynamics { cheaper, ldlt, aba };
+/// "ABA" (articulated bodies, O(n)); with ForwardDynamics::automatic both are returned, one after
+/// the other, and generate() keeps the one with the shorter critical path (then fewer operations).
+enum class ForwardDynamics { automatic, ldlt, aba };
 std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym,
-                                   ForwardDynamics fd = ForwardDynamics::cheaper);
+                                   ForwardDynamics fd = ForwardDynamics::automatic);
 
 /// The mass_matrix, bias and dynamics kernels from the Lagrangian formula instead (lagrangian.h):
 /// the textbook derivation, for comparing operation counts (`underact-gen --lagrangian`). It

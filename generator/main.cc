@@ -68,10 +68,11 @@ int main(int argc, char** argv) {
   app.add_flag("--stats", stats, "print operation counts per kernel and the time of each stage");
   app.add_flag("--lagrangian", lagrangian,
                "emit M, b and dynamics from the Lagrangian formula (to compare; slower, larger)");
-  std::string fd = "cheaper";
+  std::string fd = "auto";
   app.add_option("--forward-dynamics", fd,
-                 "NAME_forward_dynamics by ldlt (of M), aba (articulated bodies) or the cheaper")
-      ->check(CLI::IsMember({"cheaper", "ldlt", "aba"}));
+                 "NAME_forward_dynamics by ldlt (of M), aba (articulated bodies) or auto: the one "
+                 "with the shorter critical path")
+      ->check(CLI::IsMember({"auto", "ldlt", "aba"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
       using underact::gen::ForwardDynamics;
       const ForwardDynamics method = fd == "ldlt"  ? ForwardDynamics::ldlt
                                      : fd == "aba" ? ForwardDynamics::aba
-                                                   : ForwardDynamics::cheaper;
+                                                   : ForwardDynamics::automatic;
       const auto g = underact::gen::generate(spec, {bake, lagrangian, method});
       if (stats) std::cout << underact::gen::format_stats(spec, g);
       files.insert(files.end(), g.files.begin(), g.files.end());

@@ -17,6 +17,7 @@ OpCount& OpCount::operator+=(const OpCount& o) {
   div += o.div;
   trig += o.trig;
   other += o.other;
+  path = std::max(path, o.path);
   return *this;
 }
 
@@ -318,10 +319,29 @@ OpCount node_ops(const ex& node) {
 
 OpCount count_ops(const Kernel& k) {
   OpCount c;
+  // The depth of each temporary: its node's own operations (evaluated one after another, as C
+  // does left to right) after the deepest operand.
+  std::map<std::string, int> depth;
+  auto deepest = [&depth](const ex& e) {
+    std::set<std::string> used;
+    collect_symbols(e, used);
+    int d = 0;
+    for (const auto& u : used)
+      if (auto it = depth.find(u); it != depth.end()) d = std::max(d, it->second);
+    return d;
+  };
   for (const auto& s : k.body) {
-    if (s.kind == Statement::Kind::assign) c += node_ops(s.value);
-    else c.other += 1;  // the guard's fabs and compare
+    const OpCount own = s.kind == Statement::Kind::assign ? node_ops(s.value) : OpCount{};
+    if (s.kind == Statement::Kind::assign) {
+      c += own;
+      depth[s.target.get_name()] = deepest(s.value) + own.add + own.mul + own.other +
+                                   kDivLatency * own.div + kTrigLatency * own.trig;
+    } else {
+      c.other += 1;  // the guard's fabs and compare
+    }
   }
+  for (const auto& a : k.outputs)
+    for (const auto& e : a.elements) c.path = std::max(c.path, deepest(e));
   return c;
 }
 

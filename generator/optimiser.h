@@ -21,6 +21,9 @@ struct OpCount {
   int div = 0;
   int trig = 0;   ///< sin and cos calls
   int other = 0;  ///< fabs, fmax, selects (a > b ? x : y) and guards
+  /// The critical path: the most operations (arithmetic, fabs, fmax, selects; sin/cos count
+  /// kTrigLatency, a division kDivLatency) that depend on one another along one chain.
+  int path = 0;
   int arithmetic() const { return add + mul + div; }
   OpCount& operator+=(const OpCount& o);
 };
@@ -29,7 +32,11 @@ struct OpCount {
 /// Throws std::invalid_argument on an expression the emitter cannot write (e.g. x^(1/2)).
 Kernel optimise(const Kernel& k);
 
-/// Counts the operations of an optimised kernel (one node per statement).
+/// Latencies in additions for the critical path: a division, a sin or cos (rough figures for
+/// current x86 cores: 4-cycle add and multiply, 13-20-cycle divide, about 20 ns per sincos).
+inline constexpr int kDivLatency = 4, kTrigLatency = 15;
+
+/// Counts the operations of an optimised kernel (one node per statement), and its critical path.
 OpCount count_ops(const Kernel& k);
 
 /// Operations of one optimised node (its operands are numbers or symbols).

@@ -56,4 +56,25 @@ void KdlDynamics::bias(const Eigen::Ref<const Eigen::VectorXd>& q,
   b = coriolis_.data + gravity_.data;
 }
 
+KdlForwardDynamics::KdlForwardDynamics(const Params& p)
+    : chain_(kdl_chain(p)),
+      fd_(chain_, KDL::Vector(p.gravity.x(), p.gravity.y(), 0.0)),
+      q_(p.dof()),
+      qd_(p.dof()),
+      tau_(p.dof()),
+      qdd_(p.dof()),
+      f_ext_(static_cast<std::size_t>(p.dof()), KDL::Wrench::Zero()) {}
+
+void KdlForwardDynamics::forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                          const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                          const Eigen::Ref<const Eigen::VectorXd>& tau,
+                                          Eigen::Ref<Eigen::VectorXd> qdd) {
+  q_.data = q;
+  qd_.data = qd;
+  tau_.data = tau;
+  if (fd_.CartToJnt(q_, qd_, tau_, f_ext_, qdd_) < 0)
+    throw std::runtime_error("KDL ChainFdSolver_RNE failed");
+  qdd = qdd_.data;
+}
+
 }  // namespace underact::peers

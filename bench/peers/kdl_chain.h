@@ -1,9 +1,11 @@
 // The planar chain in Orocos KDL, a reference peer for tests and benchmarks (design §8):
-// M(q) and b(q, qd) of eq. (1) by KDL::ChainDynParam.
+// M(q) and b(q, qd) of eq. (1) by KDL::ChainDynParam, and the forward dynamics by
+// KDL::ChainFdSolver_RNE.
 #pragma once
 
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/jntarray.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 
@@ -41,6 +43,27 @@ class KdlDynamics {
   KDL::ChainDynParam dyn_;
   KDL::JntArray q_, qd_, coriolis_, gravity_;
   KDL::JntSpaceInertiaMatrix H_;
+};
+
+/// qdd = M^-1 (tau - b), eq. (1) solved, by KDL's ChainFdSolver_RNE (M by composite rigid
+/// bodies, b by Newton-Euler, an LDL^T solve). Workspaces allocated once, at construction.
+class KdlForwardDynamics {
+ public:
+  explicit KdlForwardDynamics(const Params& p);
+  KdlForwardDynamics(const KdlForwardDynamics&) = delete;  // the solver refers to the chain
+  KdlForwardDynamics& operator=(const KdlForwardDynamics&) = delete;
+
+  /// q, qd, tau, qdd: dim n.
+  void forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& qd,
+                        const Eigen::Ref<const Eigen::VectorXd>& tau,
+                        Eigen::Ref<Eigen::VectorXd> qdd);
+
+ private:
+  KDL::Chain chain_;
+  KDL::ChainFdSolver_RNE fd_;
+  KDL::JntArray q_, qd_, tau_, qdd_;
+  KDL::Wrenches f_ext_;  // zero: no external forces
 };
 
 }  // namespace underact::peers

@@ -54,6 +54,13 @@ void MujocoChain::evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) 
   mj_forward(m_, d_);
 }
 
+void MujocoChain::forward_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                   const Eigen::VectorXd& tau, Eigen::Ref<Eigen::VectorXd> qdd) {
+  for (int i = 0; i < m_->nv; ++i) d_->qfrc_applied[i] = tau[i];
+  evaluate(q, qd);
+  qdd = Eigen::Map<const Eigen::VectorXd>(d_->qacc, m_->nv);
+}
+
 Eigen::MatrixXd MujocoChain::mass_matrix() const {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M(m_->nv, m_->nv);
   mj_fullM(m_, M.data(), d_->qM);

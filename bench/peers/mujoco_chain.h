@@ -28,6 +28,10 @@ class MujocoChain {
   void evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
   Eigen::MatrixXd mass_matrix() const;  ///< mj_fullM of qM
   Eigen::VectorXd bias() const;         ///< qfrc_bias: Coriolis, centrifugal and gravity
+  /// Runs mj_forward at (q, qd) with the joint torques tau applied (qfrc_applied): qdd is
+  /// MuJoCo's qacc = M^-1 (tau - qfrc_bias). All dim n.
+  void forward_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                        const Eigen::VectorXd& tau, Eigen::Ref<Eigen::VectorXd> qdd);
 
   mjModel* model() const { return m_; }
   mjData* data() const { return d_; }

@@ -1,5 +1,6 @@
 // The KDL peer against the numeric reference model: a peer is proven equal before it is
 // benchmarked.
+#include <Eigen/Cholesky>
 #include <catch2/catch.hpp>
 
 #include "bench/peers/kdl_chain.h"
@@ -56,4 +57,25 @@ TEST_CASE("KDL's M and b equal the numeric model's on random chains, n = 2..8", 
     }
   }
   CHECK(compared == 700);
+}
+
+TEST_CASE("KDL's forward dynamics equal M^-1 (tau - b) of the numeric model, n = 2..8",
+          "[bench][kdl]") {
+  RandomArm rnd(24);
+  for (int n = 2; n <= 8; ++n) {
+    const Params p = rnd.params(n);
+    KdlForwardDynamics kdl(p);
+    NumericData d(n);
+    Eigen::MatrixXd M(n, n);
+    Eigen::VectorXd b(n), qdd(n);
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), tau = rnd.vector(n, 5);
+      mass_matrix(p, d, q, M);
+      bias(p, d, q, qd, b);
+      kdl.forward_dynamics(q, qd, tau, qdd);
+      const Eigen::VectorXd expected = M.llt().solve(tau - b);
+      INFO("n = " << n << ", state " << k);
+      CHECK((qdd - expected).cwiseAbs().maxCoeff() <= 1e-9 * (1 + expected.cwiseAbs().maxCoeff()));
+    }
+  }
 }

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <utility>
+
 #include "bench/chain_spec.h"
 #include "generator/generate.h"
 #include "generator/kernels.h"
@@ -142,22 +144,36 @@ TEST_CASE("operation counts at n = 2..12 are no worse than before factorised inv
   }
 }
 
-TEST_CASE("forward dynamics: both methods counted, the one with fewer operations emitted",
+TEST_CASE("forward dynamics: both methods counted, the one with the shorter path emitted",
           "[generator][optimiser]") {
-  for (int n : {2, 7}) {
+  for (int n : {2, 7, 16}) {
     const Generated g = generate(underact::bench::alternating_chain(n));
     const KernelStats *ldlt = nullptr, *aba = nullptr;
     for (const auto& k : g.kernels)
       if (k.name == "forward_dynamics") (k.method == "ABA" ? aba : ldlt) = &k;
     REQUIRE(ldlt);
     REQUIRE(aba);
-    INFO("n = " << n << ": LDL^T " << ldlt->ops.arithmetic() << ", ABA " << aba->ops.arithmetic());
+    INFO("n = " << n << ": LDL^T " << ldlt->ops.arithmetic() << " operations, path "
+                << ldlt->ops.path << "; ABA " << aba->ops.arithmetic() << ", path "
+                << aba->ops.path);
     CHECK(ldlt->emitted != aba->emitted);
-    const KernelStats* cheaper = aba->ops.arithmetic() < ldlt->ops.arithmetic() ? aba : ldlt;
-    CHECK(cheaper->emitted);
-    // LDL^T is O(n^3), the articulated bodies O(n): LDL^T wins at n = 2, ABA at n = 7.
-    CHECK((n == 2 ? ldlt : aba) == cheaper);
+    const KernelStats* chosen = aba->emitted ? aba : ldlt;
+    const KernelStats* other = aba->emitted ? ldlt : aba;
+    CHECK(std::pair(chosen->ops.path, chosen->ops.arithmetic()) <
+          std::pair(other->ops.path, other->ops.arithmetic()));
+    // LDL^T is O(n^3) in operations, the articulated bodies O(n) but one dependent chain: the
+    // paths cross between n = 10 and 14 (and so do the measured times, bench/README.md).
+    CHECK(chosen == (n == 16 ? aba : ldlt));
+    CHECK(aba->ops.arithmetic() < ldlt->ops.arithmetic() * (n == 2 ? 2 : 1));
     const std::string text = g.files[1].text;
-    CHECK((text.find("articulated-body algorithm") != std::string::npos) == (cheaper == aba));
+    CHECK((text.find("articulated-body algorithm") != std::string::npos) == (chosen == aba));
   }
+}
+
+TEST_CASE("the critical path counts dependent operations", "[generator][optimiser]") {
+  Builder B;
+  const ex a = B.let("a", x * y), b = B.let("b", a + z), c = B.let("c", x + y + z);
+  Kernel k = optimise(kernel_of(B, {b, c, 1 / b}));
+  const OpCount ops = count_ops(k);
+  CHECK(ops.path == 2 + kDivLatency);  // x*y, then + z, then the division
 }

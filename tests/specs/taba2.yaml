@@ -1,5 +1,5 @@
 # tchain2 under another name, generated with --forward-dynamics=aba (the test robots named
-# taba* are): the articulated-body forward dynamics where LDL^T is the cheaper.
+# taba* are): the articulated-body forward dynamics where LDL^T is the faster.
 name: taba2
 gravity: [0.0, -9.81]
 joints:

@@ -1,5 +1,5 @@
 # tchain3 under another name, generated with --forward-dynamics=aba (the test robots named
-# taba* are): the articulated-body forward dynamics where LDL^T is the cheaper.
+# taba* are): the articulated-body forward dynamics where LDL^T is the faster.
 name: taba3
 gravity: [1.5, -9.0]
 joints:

@@ -13,11 +13,11 @@
 #include "tests/support/heap_counter.h"
 #include "tests/support/random_arm.h"
 
-// tchain2..8 and 10 with NAME_forward_dynamics by the cheaper method (LDL^T up to n = 5,
-// articulated bodies beyond), taba2, taba3 forced to articulated bodies, tldlt8 to LDL^T.
+// tchain2..8 and 10 with NAME_forward_dynamics by the faster method (LDL^T up to n = 10),
+// taba2, taba3, taba8 forced to articulated bodies.
 #define UNDERACT_TEST_ROBOTS(X)                                                           \
   X(tchain2) X(tchain3) X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tchain10) \
-  X(taba2) X(taba3) X(tldlt8) X(tbaked2)
+  X(taba2) X(taba3) X(taba8) X(tbaked2)
 #define UNDERACT_DECLARE(NAME) namespace underact { const KernelTable& kernel_table_##NAME(); }
 UNDERACT_TEST_ROBOTS(UNDERACT_DECLARE)
 
@@ -169,15 +169,15 @@ TEST_CASE("generated M, b and forward dynamics equal MuJoCo's at random states",
       Eigen::VectorXd b(n), qdd(n);
       for (int k = 0; k < 40; ++k) {
         const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), tau = rnd.vector(n, 5);
-        for (int i = 0; i < n; ++i) mj.data()->qfrc_applied[i] = tau[i];
-        mj.evaluate(q, qd);  // also qacc = M^-1 (qfrc_applied - qfrc_bias)
+        Eigen::VectorXd qdd_mj(n);
+        mj.forward_dynamics(q, qd, tau, qdd_mj);  // also evaluates M and b at (q, qd)
         gen->mass_matrix(q, M);
         gen->bias(q, qd, b);
         gen->forward_dynamics(q, qd, tau, qdd);
         INFO(r.spec.name << " set " << set << " state " << k);
         CHECK(close(M, mj.mass_matrix(), 1e-10));
         CHECK(close(b, mj.bias(), 1e-10));
-        CHECK(close(qdd, Eigen::Map<const Eigen::VectorXd>(mj.data()->qacc, n), 1e-9));
+        CHECK(close(qdd, qdd_mj, 1e-9));
       }
     }
   }

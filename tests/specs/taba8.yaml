@@ -1,6 +1,6 @@
-# tchain8 under another name, generated with --forward-dynamics=ldlt (the test robots named
-# tldlt* are): the LDL^T forward dynamics where articulated bodies are the cheaper.
-name: tldlt8
+# tchain8 under another name, generated with --forward-dynamics=aba (the test robots named
+# taba* are): the articulated-body forward dynamics where LDL^T is the faster.
+name: taba8
 gravity: [0.0, -9.81]
 joints:
   - {name: q1, actuated: true, link: {mass: 0.865, inertia: 0.0305, length: 0.481, com: 0.338}}
