@@ -6,7 +6,7 @@
 //   BM_MassBias/ROBOT/generated          the generated NAME_mass_matrix + NAME_bias
 //   BM_MassBias/ROBOT/generated_dynamics the generated NAME_dynamics (M and b in one kernel)
 //   BM_MassBias/ROBOT/generated_batch    NAME_dynamics_batch over the 64 states at once;
-//                                        ns_per_state is the time per state
+//                                        time_per_state is the time per state
 //
 // for ROBOT = uarm2, arm3 (Table 1) and chain7 (7 links). KDL is proven equal to the numeric
 // model in tests/bench/kdl_chain_test.cc. Run: build/bench/dynamics_bench --benchmark_min_time=0.2
@@ -95,8 +95,8 @@ void register_batch(const BenchRobot& r, void (*default_params)(P*),
       benchmark::DoNotOptimize(b.data());
       benchmark::ClobberMemory();
     }
-    st.counters["ns_per_state"] = benchmark::Counter(
-        1e-9 * count, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    st.counters["time_per_state"] = benchmark::Counter(
+        count, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   });
 }
 

@@ -10,7 +10,7 @@
 //                                             chain7aba: chain7 generated with
 //                                             --forward-dynamics=aba)
 //   BM_ForwardDynamics/ROBOT/generated_batch  NAME_forward_dynamics_batch over the 64 states at
-//                                             once; ns_per_state is the time per state
+//                                             once; time_per_state is the time per state
 //
 // for ROBOT = uarm2, arm3 (Table 1) and chain7 (7 links). The generated kernels are called
 // through the runtime's kernel table (one indirect call). KDL and MuJoCo are proven equal to
@@ -94,8 +94,8 @@ void register_batch(const BenchRobot& r, const KernelTable& t) {
       benchmark::DoNotOptimize(qdd.data());
       benchmark::ClobberMemory();
     }
-    st.counters["ns_per_state"] = benchmark::Counter(
-        1e-9 * count, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    st.counters["time_per_state"] = benchmark::Counter(
+        count, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   });
 }
 

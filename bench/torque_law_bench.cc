@@ -6,7 +6,9 @@
 //
 // PEER: generated (the generated kernel through ArmModel), numeric (the numeric reference model
 // and runtime/model/torque_laws.h), kdl (M and b from KDL's ChainDynParam, then the same law
-// algebra as numeric; for eq. (12) J and Jdot qd from the numeric model, KDL has no Jdot qd).
+// algebra as numeric; for eq. (12) J and Jdot qd from the numeric model, KDL has no Jdot qd),
+// generated_batch (the law's NAME_*_batch kernel over the 64 states at once; time_per_state is
+// the time per state).
 // Run: build/bench/torque_law_bench --benchmark_min_time=0.2
 #include <benchmark/benchmark.h>
 
@@ -14,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "bench/bench_robots.h"
 #include "bench/peers/kdl_chain.h"
@@ -103,6 +106,38 @@ std::shared_ptr<ArmModel> generated(const BenchRobot& r) {
   return make_model(r.spec, r.params, Backend::generated);
 }
 
+const KernelTable& table_of(const BenchRobot& r) {
+  return r.name() == "chain7" ? kernel_table_chain7() : *find_compiled_robot(r.name());
+}
+
+void register_batch(const BenchRobot& r, Law law) {
+  const std::string name = std::string(law_name(law)) + "/" + r.name() + "/generated_batch";
+  benchmark::RegisterBenchmark(name.c_str(), [r, law](benchmark::State& st) {
+    const KernelTable& t = table_of(r);
+    const auto batch = law == Law::joint    ? t.joint_torque_batch
+                       : law == Law::braked ? t.braked_torque_batch
+                                            : t.cartesian_torque_batch;
+    const int n = r.dof(), nr = r.spec.actuated_count(), count = static_cast<int>(States::kCount);
+    const States s = random_states(n);
+    std::vector<double> p(t.params_size / sizeof(double));
+    t.default_params(p.data());
+    // Structure of arrays: element i of state k at [i * count + k].
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> q(n, count),
+        qd(n, count), tau(nr, count);
+    for (int k = 0; k < count; ++k) q.col(k) = s.q[k], qd.col(k) = s.qd[k];
+    const Eigen::VectorXd acc = Eigen::VectorXd::Constant(nr * count, 0.5);
+    std::vector<int> status(static_cast<std::size_t>(count));
+    for (auto _ : st) {
+      benchmark::DoNotOptimize(
+          batch(p.data(), count, q.data(), qd.data(), acc.data(), tau.data(), status.data()));
+      benchmark::DoNotOptimize(tau.data());
+      benchmark::ClobberMemory();
+    }
+    st.counters["time_per_state"] = benchmark::Counter(
+        count, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  });
+}
+
 void register_all() {
   for (const char* name : {"uarm2", "arm3", "chain7"}) {
     const BenchRobot r = bench_robot(name);
@@ -113,6 +148,7 @@ void register_all() {
         return through_model(make_model(b.spec, b.params, Backend::numeric), law);
       });
       register_law(r, law, "kdl", [law](const BenchRobot& b) { return through_kdl(b, law); });
+      register_batch(r, law);
     }
   }
 }

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <set>
 #include <kainjow/mustache.hpp>
 
 #include "generator/c_printer.h"
@@ -168,17 +170,27 @@ std::string kernel_declaration(const std::string& robot, const Kernel& k,
   return text;
 }
 
-std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym) {
+std::vector<std::string> statement_values(const Kernel& k, const ModelSymbols& sym) {
+  const CPrinter printer(sym.c_names);
+  std::vector<std::string> values;
+  for (const auto& s : k.body)
+    values.push_back(s.kind == Statement::Kind::assign ? printer.print(s.value) : "");
+  return values;
+}
+
+std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym,
+                                     const std::vector<std::string>& values) {
   const CPrinter printer(sym.c_names);
   std::vector<std::string> lines;
   std::vector<std::string> zero_outputs;
   for (const auto& out : k.outputs)
     for (std::size_t i = 0; i < out.elements.size(); ++i)
       zero_outputs.push_back(fmt::format("{}[{}] = 0.0;", out.name, i));
-  for (const auto& s : k.body) {
+  for (std::size_t i = 0; i < k.body.size(); ++i) {
+    const Statement& s = k.body[i];
     if (s.kind == Statement::Kind::assign) {
-      lines.push_back(wrap_statement(fmt::format("const double {} = ", s.target.get_name()),
-                                     printer.print(s.value), 2));
+      lines.push_back(
+          wrap_statement(fmt::format("const double {} = ", s.target.get_name()), values[i], 2));
     } else {  // guard: a singular matrix gives zero outputs and status 1
       lines.push_back(fmt::format("if (!(fabs({}) > {})) {{", printer.print(s.value),
                                   printer.print(s.bound)));
@@ -195,7 +207,8 @@ std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym) {
   return with_unused_marked(k, std::move(lines));
 }
 
-std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& sym) {
+std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& sym,
+                                           const std::vector<std::string>& values) {
   // Inputs and outputs in structure-of-arrays layout: element i of state k at [i * count + k].
   auto at = [](const std::string& array, std::size_t i) {
     return i == 0   ? fmt::format("{}[k]", array)
@@ -203,19 +216,35 @@ std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& 
                     : fmt::format("{}[{} * count + k]", array, i);
   };
   std::map<ex, std::string, GiNaC::ex_is_less> names = sym.c_names;
+  std::set<ex, GiNaC::ex_is_less> inputs;
   for (const auto& in : k.inputs)
-    for (std::size_t i = 0; i < in.elements.size(); ++i) names[in.elements[i]] = at(in.name, i);
+    for (std::size_t i = 0; i < in.elements.size(); ++i) {
+      names[in.elements[i]] = at(in.name, i);
+      inputs.insert(in.elements[i]);
+    }
   const CPrinter printer(names, true);
+  // A value that reads an input, or has a loop form (sin, max), is printed again.
+  std::function<bool(const ex&)> differs = [&](const ex& e) {
+    if (GiNaC::is_a<symbol>(e)) return inputs.count(e) > 0;
+    if (GiNaC::is_a<GiNaC::function>(e)) {
+      const std::string f = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      if (f == "sin" || f == "fmax2") return true;
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i)
+      if (differs(e.op(i))) return true;
+    return false;
+  };
   std::vector<std::string> lines;
   if (k.returns_status) lines.push_back("int failed = 0;");
   // No state's iteration depends on another's (GCC cannot prove it for [i * count + k]).
   lines.push_back("UNDERACT_SIMD_LOOP");
   lines.push_back("for (int k = 0; k < count; ++k) {");
   std::vector<std::string> flags;
-  for (const auto& s : k.body) {
+  for (std::size_t i = 0; i < k.body.size(); ++i) {
+    const Statement& s = k.body[i];
     if (s.kind == Statement::Kind::assign) {
       lines.push_back(wrap_statement(fmt::format("  const double {} = ", s.target.get_name()),
-                                     printer.print(s.value), 2));
+                                     differs(s.value) ? printer.print(s.value) : values[i], 2));
     } else {  // a guard: this state's flag, its outputs zeroed at the end
       flags.push_back(fmt::format("g{}", flags.size()));
       lines.push_back(wrap_statement(fmt::format("  const int {} = ", flags.back()),
@@ -287,24 +316,23 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
     kd.set("definition", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT {", batch, true));
     kd.set("header_comment", block_comment({comment.front()}));
     kd.set("source_comment", block_comment(comment));
-    mustache::data lines{mustache::data::type::list};
-    for (const auto& l : body) {
-      mustache::data ld;
-      ld.set("line", l);
-      lines.push_back(ld);
-    }
-    kd.set("lines", lines);
+    std::string text;  // the body's lines, indented (one string: rendering a list is slow)
+    for (const auto& l : body) text += "  " + l + "\n";
+    kd.set("body", text);
     kernels.push_back(kd);
   };
+  std::vector<std::vector<std::string>> values;  // per kernel, for its scalar and batched bodies
   for (const auto& k : optimised) {
     const OpCount c = count_ops(k);
     const std::string ops = fmt::format(
         "{}, {}, {}, {}, {} fabs/fmax/guards.", plural(c.add, "addition", "additions"),
         plural(c.mul, "multiplication", "multiplications"), plural(c.div, "division", "divisions"),
         plural(c.trig, "sin/cos", "sin/cos"), c.other);
-    add_kernel(k, false, {k.summary + ".", ops}, kernel_body(k, sym));
+    values.push_back(statement_values(k, sym));
+    add_kernel(k, false, {k.summary + ".", ops}, kernel_body(k, sym, values.back()));
   }
-  for (const auto& k : optimised) {
+  for (std::size_t i = 0; i < optimised.size(); ++i) {
+    const Kernel& k = optimised[i];
     if (!has_batch_form(k)) continue;
     const std::string summary =
         fmt::format("{}_{} over count states, structure of arrays (element i of state k at "
@@ -313,7 +341,7 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
                     k.returns_status ? "; status[k] is state k's status, the return value how "
                                        "many are 1"
                                      : "");
-    add_kernel(k, true, {summary}, kernel_batch_body(k, sym));
+    add_kernel(k, true, {summary}, kernel_batch_body(k, sym, values[i]));
   }
   d.set("kernels", kernels);
 

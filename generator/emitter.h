@@ -17,13 +17,21 @@ struct GeneratedFile {
   std::string text;
 };
 
-/// The C statements of one optimised kernel's body (without the braces).
-std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym);
+/// The C text of each statement's value (assignments; "" for a guard), printed once and shared
+/// by a kernel's scalar and batched bodies.
+std::vector<std::string> statement_values(const Kernel& k, const ModelSymbols& sym);
+
+/// The C statements of one optimised kernel's body (without the braces); `values` from
+/// statement_values.
+std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym,
+                                     const std::vector<std::string>& values);
 
 /// The batched form's body: one loop over `count` states in structure-of-arrays layout
 /// (element i of state k at [i * count + k]); guards become per-state flags that zero that
 /// state's outputs and set status[k]; the kernel returns how many states failed.
-std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& sym);
+/// `values`: statement_values, reused where a statement reads no input (and needs no loop form).
+std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& sym,
+                                           const std::vector<std::string>& values);
 
 /// The kernels that also get a batched form NAME_KERNEL_batch.
 bool has_batch_form(const Kernel& k);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -198,9 +199,10 @@ class ValueNumbering {
   int next_ = 0;
 };
 
-void collect_symbols(const ex& e, std::set<std::string>& out) {
+// The symbols in e (ordered by GiNaC's symbol serials: no string compares).
+void collect_symbols(const ex& e, std::set<ex, ex_is_less>& out) {
   if (is_a<symbol>(e)) {
-    out.insert(GiNaC::ex_to<symbol>(e).get_name());
+    out.insert(e);
     return;
   }
   for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
@@ -234,7 +236,7 @@ Kernel optimise(const Kernel& k) {
     if (i < vn.body.size()) body.push_back(vn.body[i]);
   }
   // Dead statements: keep what outputs and guards need, walking backwards.
-  std::set<std::string> live;
+  std::set<ex, ex_is_less> live;
   for (const auto& a : out.outputs)
     for (const auto& e : a.elements) collect_symbols(e, live);
   std::vector<Statement> kept;
@@ -243,7 +245,7 @@ Kernel optimise(const Kernel& k) {
       collect_symbols(it->value, live);
       collect_symbols(it->bound, live);
       kept.push_back(*it);
-    } else if (live.count(it->target.get_name())) {
+    } else if (live.count(it->target)) {
       collect_symbols(it->value, live);
       kept.push_back(*it);
     }
@@ -321,20 +323,21 @@ OpCount count_ops(const Kernel& k) {
   OpCount c;
   // The depth of each temporary: its node's own operations (evaluated one after another, as C
   // does left to right) after the deepest operand.
-  std::map<std::string, int> depth;
-  auto deepest = [&depth](const ex& e) {
-    std::set<std::string> used;
-    collect_symbols(e, used);
+  std::map<ex, int, ex_is_less> depth;  // temporaries; inputs and numbers are 0
+  std::function<int(const ex&)> deepest = [&](const ex& e) {
+    if (is_a<symbol>(e)) {
+      auto it = depth.find(e);
+      return it == depth.end() ? 0 : it->second;
+    }
     int d = 0;
-    for (const auto& u : used)
-      if (auto it = depth.find(u); it != depth.end()) d = std::max(d, it->second);
+    for (std::size_t i = 0; i < e.nops(); ++i) d = std::max(d, deepest(e.op(i)));
     return d;
   };
   for (const auto& s : k.body) {
     const OpCount own = s.kind == Statement::Kind::assign ? node_ops(s.value) : OpCount{};
     if (s.kind == Statement::Kind::assign) {
       c += own;
-      depth[s.target.get_name()] = deepest(s.value) + own.add + own.mul + own.other +
+      depth[s.target] = deepest(s.value) + own.add + own.mul + own.other +
                                    kDivLatency * own.div + kTrigLatency * own.trig;
     } else {
       c.other += 1;  // the guard's fabs and compare

@@ -138,6 +138,7 @@ int solve_cost(const std::vector<Statement>& body, const ExMatrix& X) {
 
 SolveMethod cheaper_solve(const ExMatrix& A, const ExMatrix& Rhs, const ex& scale) {
   if (A.rows > kMaxClosedFormOrder) return SolveMethod::lu;
+  if (A.rows <= 2) return SolveMethod::closed_form;  // no cheaper elimination (tested): no count
   Builder closed, lu;
   const ExMatrix Xc = guarded_solve(closed, A, Rhs, scale, "s", SolveMethod::closed_form);
   const ExMatrix Xl = guarded_solve(lu, A, Rhs, scale, "s", SolveMethod::lu);

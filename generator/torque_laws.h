@@ -28,7 +28,8 @@ DetAdj determinant_and_adjugate(Builder& B, const ExMatrix& A, const std::string
 inline constexpr int kMaxClosedFormOrder = 6;
 enum class SolveMethod { closed_form, lu };
 
-/// The method with fewer emitted operations for A^-1 Rhs (each optimised on its own).
+/// The method with fewer emitted operations for A^-1 Rhs (each optimised on its own); for
+/// k <= 2 the closed form without counting (elimination never costs less there).
 SolveMethod cheaper_solve(const ExMatrix& A, const ExMatrix& Rhs, const ex& scale);
 
 /// X = A^-1 Rhs, guarded: |det A| > 1e-12 scale^k, by cheaper_solve's method. Rhs: k x m.
