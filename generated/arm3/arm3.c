@@ -10,16 +10,18 @@
 
 /* The batched kernels (arm3_*_batch) are loops the compiler vectorises. Built with
  * UNDERACT_LIBMVEC defined (GCC on x86-64 with glibc; link libmvec, -lmvec), their sin and cos
- * are glibc's vector forms, and each is compiled for x86-64-v3 (AVX2, FMA) beside the baseline,
- * one chosen when the program loads; without it they are plain C. With GCC they do not assume
+ * are glibc's vector forms, and each is compiled for x86-64-v4 (AVX-512) and x86-64-v3 (AVX2,
+ * FMA) beside the baseline, the best the processor runs chosen when the program loads; without
+ * it they are plain C. With GCC they do not assume
  * that floating point traps (no-trapping-math): a state whose guard fails still computes its
  * divisions, whose results the flag then discards, so the laws' loops can be vectorised. */
 #if defined(UNDERACT_LIBMVEC) && defined(__GNUC__) && !defined(__clang__) && \
     defined(__x86_64__) && !defined(__cplusplus)
 __attribute__((simd("notinbranch"))) double sin(double);
 __attribute__((simd("notinbranch"))) double cos(double);
-#define UNDERACT_BATCH \
-  __attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-trapping-math")))
+#define UNDERACT_BATCH                                                         \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), \
+                 optimize("no-trapping-math")))
 #elif defined(__GNUC__) && !defined(__clang__)
 #define UNDERACT_BATCH __attribute__((optimize("no-trapping-math")))
 #else
