@@ -272,7 +272,8 @@ std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& 
 }
 
 std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols& sym,
-                                const std::vector<Kernel>& optimised) {
+                                const std::vector<Kernel>& optimised,
+                                const std::vector<OpCount>& ops) {
   mustache::data d;
   std::string upper = spec.name;
   std::transform(upper.begin(), upper.end(), upper.begin(),
@@ -322,14 +323,15 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
     kernels.push_back(kd);
   };
   std::vector<std::vector<std::string>> values;  // per kernel, for its scalar and batched bodies
-  for (const auto& k : optimised) {
-    const OpCount c = count_ops(k);
-    const std::string ops = fmt::format(
-        "{}, {}, {}, {}, {} fabs/fmax/guards.", plural(c.add, "addition", "additions"),
+  for (std::size_t i = 0; i < optimised.size(); ++i) {
+    const Kernel& k = optimised[i];
+    const OpCount& c = ops[i];
+    const std::string counts = fmt::format(
+        "{}, {}, {}, {}, {} fabs/fmax/selects/guards.", plural(c.add, "addition", "additions"),
         plural(c.mul, "multiplication", "multiplications"), plural(c.div, "division", "divisions"),
         plural(c.trig, "sin/cos", "sin/cos"), c.other);
     values.push_back(statement_values(k, sym));
-    add_kernel(k, false, {k.summary + ".", ops}, kernel_body(k, sym, values.back()));
+    add_kernel(k, false, {k.summary + ".", counts}, kernel_body(k, sym, values.back()));
   }
   for (std::size_t i = 0; i < optimised.size(); ++i) {
     const Kernel& k = optimised[i];

@@ -42,8 +42,10 @@ std::string kernel_declaration(const std::string& robot, const Kernel& k,
                                const std::string& suffix, bool batch = false,
                                bool definition = false);
 
+/// `ops`: count_ops of each kernel of `optimised` (for the comments), as generate() has them.
 std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols& sym,
-                                const std::vector<Kernel>& optimised);
+                                const std::vector<Kernel>& optimised,
+                                const std::vector<OpCount>& ops);
 
 /// The generator's version, written into every banner.
 extern const char* const kGeneratorVersion;

@@ -52,7 +52,10 @@ Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options) 
   g.optimise_s = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
-  g.files = emit(spec, sym, optimised);
+  std::vector<OpCount> ops;  // of the emitted kernels, in their order
+  for (const auto& k : g.kernels)
+    if (k.emitted) ops.push_back(k.ops);
+  g.files = emit(spec, sym, optimised, ops);
   g.emit_s = seconds_since(t0);
   return g;
 }

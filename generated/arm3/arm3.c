@@ -57,7 +57,7 @@ void arm3_default_params(arm3_params* p) UNDERACT_NOEXCEPT {
 }
 
 /* M(q), eq. (1): composite rigid bodies.
- * 24 additions, 26 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
+ * 24 additions, 26 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_mass_matrix(const arm3_params* p, const double* q, double* M) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
@@ -119,7 +119,7 @@ void arm3_mass_matrix(const arm3_params* p, const double* q, double* M) UNDERACT
 }
 
 /* b(q, qd) of eq. (1): Coriolis, centrifugal and gravity torques (Newton-Euler at qdd = 0).
- * 20 additions, 33 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 20 additions, 33 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_bias(const arm3_params* p, const double* q, const double* qd,
                double* b) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -185,7 +185,7 @@ void arm3_bias(const arm3_params* p, const double* q, const double* qd,
 }
 
 /* M(q) and b(q, qd) of eq. (1) together, sharing their work.
- * 43 additions, 59 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 43 additions, 59 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_dynamics(const arm3_params* p, const double* q, const double* qd, double* M,
                    double* b) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -303,7 +303,7 @@ void arm3_dynamics(const arm3_params* p, const double* q, const double* qd, doub
 }
 
 /* qdd = M^-1 (tau - b) of eq. (1), by an LDL^T factorisation of M.
- * 56 additions, 79 multiplications, 3 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 56 additions, 79 multiplications, 3 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_forward_dynamics(const arm3_params* p, const double* q, const double* qd,
                            const double* tau, double* qdd) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -443,7 +443,7 @@ void arm3_forward_dynamics(const arm3_params* p, const double* q, const double* 
 
 /* qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved, and the brakes' holding torques: the arm with
  * every passive joint braked.
- * 47 additions, 64 multiplications, 2 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 47 additions, 64 multiplications, 2 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_braked_forward_dynamics(const arm3_params* p, const double* q, const double* qd,
                                   const double* tau, double* qa_dd,
                                   double* hold) UNDERACT_NOEXCEPT {
@@ -562,7 +562,7 @@ void arm3_braked_forward_dynamics(const arm3_params* p, const double* q, const d
 }
 
 /* the tip's task coordinates (x, y, phi).
- * 8 additions, 6 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 8 additions, 6 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_tip(const arm3_params* p, const double* q, double* x) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
   const double t1 = sin(q[0]);
@@ -589,7 +589,7 @@ void arm3_tip(const arm3_params* p, const double* q, double* x) UNDERACT_NOEXCEP
 }
 
 /* J(q), eq. (7): xd = J qd, rows (x, y, phi).
- * 10 additions, 6 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 10 additions, 6 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_jacobian(const arm3_params* p, const double* q, double* J) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
   const double t1 = sin(q[0]);
@@ -625,7 +625,7 @@ void arm3_jacobian(const arm3_params* p, const double* q, double* J) UNDERACT_NO
 }
 
 /* Jdot(q, qd) qd, the velocity term of eq. (8).
- * 8 additions, 12 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 8 additions, 12 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* qd,
                           double* a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
@@ -660,7 +660,7 @@ void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* q
 }
 
 /* tau_a of eq. (20), qd_dd from eq. (17).
- * 51 additions, 68 multiplications, 1 division, 6 sin/cos, 12 fabs/fmax/guards. */
+ * 51 additions, 68 multiplications, 1 division, 6 sin/cos, 12 fabs/fmax/selects/guards. */
 int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, const double* qc_dd,
                       double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -798,7 +798,7 @@ int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, c
 }
 
 /* tau_a of eq. (21), passive joints braked.
- * 39 additions, 55 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 39 additions, 55 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, const double* qa_dd,
                        double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -899,7 +899,7 @@ int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, 
 }
 
 /* tau_a of eq. (12), K = J^-1 of eq. (8).
- * 91 additions, 121 multiplications, 2 divisions, 10 sin/cos, 32 fabs/fmax/guards. */
+ * 91 additions, 121 multiplications, 2 divisions, 10 sin/cos, 32 fabs/fmax/selects/guards. */
 int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* qd,
                           const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);

@@ -53,7 +53,7 @@ void uarm2_default_params(uarm2_params* p) UNDERACT_NOEXCEPT {
 }
 
 /* M(q), eq. (1): composite rigid bodies.
- * 8 additions, 11 multiplications, 0 divisions, 2 sin/cos, 0 fabs/fmax/guards. */
+ * 8 additions, 11 multiplications, 0 divisions, 2 sin/cos, 0 fabs/fmax/selects/guards. */
 void uarm2_mass_matrix(const uarm2_params* p, const double* q, double* M) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
@@ -81,7 +81,7 @@ void uarm2_mass_matrix(const uarm2_params* p, const double* q, double* M) UNDERA
 }
 
 /* b(q, qd) of eq. (1): Coriolis, centrifugal and gravity torques (Newton-Euler at qdd = 0).
- * 9 additions, 18 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
+ * 9 additions, 18 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/selects/guards. */
 void uarm2_bias(const uarm2_params* p, const double* q, const double* qd,
                 double* b) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -119,7 +119,7 @@ void uarm2_bias(const uarm2_params* p, const double* q, const double* qd,
 }
 
 /* M(q) and b(q, qd) of eq. (1) together, sharing their work.
- * 17 additions, 29 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
+ * 17 additions, 29 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/selects/guards. */
 void uarm2_dynamics(const uarm2_params* p, const double* q, const double* qd, double* M,
                     double* b) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -178,7 +178,7 @@ void uarm2_dynamics(const uarm2_params* p, const double* q, const double* qd, do
 }
 
 /* qdd = M^-1 (tau - b) of eq. (1), by an LDL^T factorisation of M.
- * 22 additions, 36 multiplications, 2 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
+ * 22 additions, 36 multiplications, 2 divisions, 4 sin/cos, 0 fabs/fmax/selects/guards. */
 void uarm2_forward_dynamics(const uarm2_params* p, const double* q, const double* qd,
                             const double* tau, double* qdd) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -247,7 +247,7 @@ void uarm2_forward_dynamics(const uarm2_params* p, const double* q, const double
 
 /* qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved, and the brakes' holding torques: the arm with
  * every passive joint braked.
- * 17 additions, 28 multiplications, 1 division, 4 sin/cos, 0 fabs/fmax/guards. */
+ * 17 additions, 28 multiplications, 1 division, 4 sin/cos, 0 fabs/fmax/selects/guards. */
 void uarm2_braked_forward_dynamics(const uarm2_params* p, const double* q, const double* qd,
                                    const double* tau, double* qa_dd,
                                    double* hold) UNDERACT_NOEXCEPT {
@@ -302,7 +302,7 @@ void uarm2_braked_forward_dynamics(const uarm2_params* p, const double* q, const
 }
 
 /* the tip's task coordinates (x, y, phi).
- * 3 additions, 4 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
+ * 3 additions, 4 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/selects/guards. */
 void uarm2_tip(const uarm2_params* p, const double* q, double* x) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
   const double t1 = sin(q[0]);
@@ -321,7 +321,7 @@ void uarm2_tip(const uarm2_params* p, const double* q, double* x) UNDERACT_NOEXC
 }
 
 /* J(q), eq. (7): xd = J qd, rows (x, y, phi).
- * 5 additions, 4 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
+ * 5 additions, 4 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/selects/guards. */
 void uarm2_jacobian(const uarm2_params* p, const double* q, double* J) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
   const double t1 = sin(q[0]);
@@ -345,7 +345,7 @@ void uarm2_jacobian(const uarm2_params* p, const double* q, double* J) UNDERACT_
 }
 
 /* Jdot(q, qd) qd, the velocity term of eq. (8).
- * 4 additions, 8 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
+ * 4 additions, 8 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/selects/guards. */
 void uarm2_jacobian_dot_qd(const uarm2_params* p, const double* q, const double* qd,
                            double* a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
@@ -370,7 +370,7 @@ void uarm2_jacobian_dot_qd(const uarm2_params* p, const double* q, const double*
 }
 
 /* tau_a of eq. (20), qd_dd from eq. (17).
- * 20 additions, 33 multiplications, 1 division, 4 sin/cos, 6 fabs/fmax/guards. */
+ * 20 additions, 33 multiplications, 1 division, 4 sin/cos, 6 fabs/fmax/selects/guards. */
 int uarm2_joint_torque(const uarm2_params* p, const double* q, const double* qd,
                        const double* qc_dd, double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -441,7 +441,7 @@ int uarm2_joint_torque(const uarm2_params* p, const double* q, const double* qd,
 }
 
 /* tau_a of eq. (21), passive joints braked.
- * 14 additions, 26 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
+ * 14 additions, 26 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/selects/guards. */
 int uarm2_braked_torque(const uarm2_params* p, const double* q, const double* qd,
                         const double* qa_dd, double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -490,7 +490,7 @@ int uarm2_braked_torque(const uarm2_params* p, const double* q, const double* qd
 }
 
 /* tau_a of eq. (12), K = J^-1 of eq. (8).
- * 36 additions, 61 multiplications, 2 divisions, 6 sin/cos, 17 fabs/fmax/guards. */
+ * 36 additions, 61 multiplications, 2 divisions, 6 sin/cos, 17 fabs/fmax/selects/guards. */
 int uarm2_cartesian_torque(const uarm2_params* p, const double* q, const double* qd,
                            const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
