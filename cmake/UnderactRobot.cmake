@@ -1,4 +1,4 @@
-# underact_add_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS cheaper|ldlt|aba] [OUTPUT_DIR dir]
+# underact_add_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS auto|ldlt|aba] [OUTPUT_DIR dir]
 #                    [TARGET target])
 #
 # Runs underact-gen on SPEC at build time (again whenever SPEC or underact-gen changes) into
@@ -7,7 +7,8 @@
 # include directory and no dependency beyond libm (and glibc's libmvec, where it is there, for
 # the batched kernels' sin and cos). NAME must be the spec's `name` (the C prefix of the
 # generated code). BAKE folds the spec's parameter values in as constants; FORWARD_DYNAMICS
-# forces the method of NAME_forward_dynamics (default: the cheaper).
+# forces the method of NAME_forward_dynamics (default: auto, the one with the shorter critical
+# path).
 #
 # It works the same from an install (find_package(underact)) and from add_subdirectory() or
 # FetchContent: the generator is the target `underact-gen` in the tree, `underact::gen` when

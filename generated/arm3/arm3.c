@@ -10,16 +10,18 @@
 
 /* The batched kernels (arm3_*_batch) are loops the compiler vectorises. Built with
  * UNDERACT_LIBMVEC defined (GCC on x86-64 with glibc; link libmvec, -lmvec), their sin and cos
- * are glibc's vector forms, and each is compiled for x86-64-v3 (AVX2, FMA) beside the baseline,
- * one chosen when the program loads; without it they are plain C. With GCC they do not assume
+ * are glibc's vector forms, and each is compiled for x86-64-v4 (AVX-512) and x86-64-v3 (AVX2,
+ * FMA) beside the baseline, the best the processor runs chosen when the program loads; without
+ * it they are plain C. With GCC they do not assume
  * that floating point traps (no-trapping-math): a state whose guard fails still computes its
  * divisions, whose results the flag then discards, so the laws' loops can be vectorised. */
 #if defined(UNDERACT_LIBMVEC) && defined(__GNUC__) && !defined(__clang__) && \
     defined(__x86_64__) && !defined(__cplusplus)
 __attribute__((simd("notinbranch"))) double sin(double);
 __attribute__((simd("notinbranch"))) double cos(double);
-#define UNDERACT_BATCH \
-  __attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-trapping-math")))
+#define UNDERACT_BATCH                                                         \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), \
+                 optimize("no-trapping-math")))
 #elif defined(__GNUC__) && !defined(__clang__)
 #define UNDERACT_BATCH __attribute__((optimize("no-trapping-math")))
 #else
@@ -56,7 +58,7 @@ void arm3_default_params(arm3_params* p) UNDERACT_NOEXCEPT {
 }
 
 /* M(q), eq. (1): composite rigid bodies.
- * 24 additions, 26 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/guards. */
+ * 24 additions, 26 multiplications, 0 divisions, 4 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_mass_matrix(const arm3_params* p, const double* q, double* M) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
   const double t1 = sin(q[1]);
@@ -118,7 +120,7 @@ void arm3_mass_matrix(const arm3_params* p, const double* q, double* M) UNDERACT
 }
 
 /* b(q, qd) of eq. (1): Coriolis, centrifugal and gravity torques (Newton-Euler at qdd = 0).
- * 20 additions, 33 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 20 additions, 33 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_bias(const arm3_params* p, const double* q, const double* qd,
                double* b) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -184,7 +186,7 @@ void arm3_bias(const arm3_params* p, const double* q, const double* qd,
 }
 
 /* M(q) and b(q, qd) of eq. (1) together, sharing their work.
- * 43 additions, 59 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 43 additions, 59 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_dynamics(const arm3_params* p, const double* q, const double* qd, double* M,
                    double* b) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -302,7 +304,7 @@ void arm3_dynamics(const arm3_params* p, const double* q, const double* qd, doub
 }
 
 /* qdd = M^-1 (tau - b) of eq. (1), by an LDL^T factorisation of M.
- * 56 additions, 79 multiplications, 3 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 56 additions, 79 multiplications, 3 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_forward_dynamics(const arm3_params* p, const double* q, const double* qd,
                            const double* tau, double* qdd) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -442,7 +444,7 @@ void arm3_forward_dynamics(const arm3_params* p, const double* q, const double* 
 
 /* qa_dd = M_aa^-1 (tau_a - b_a), eq. (21) solved, and the brakes' holding torques: the arm with
  * every passive joint braked.
- * 47 additions, 64 multiplications, 2 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 47 additions, 64 multiplications, 2 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_braked_forward_dynamics(const arm3_params* p, const double* q, const double* qd,
                                   const double* tau, double* qa_dd,
                                   double* hold) UNDERACT_NOEXCEPT {
@@ -561,7 +563,7 @@ void arm3_braked_forward_dynamics(const arm3_params* p, const double* q, const d
 }
 
 /* the tip's task coordinates (x, y, phi).
- * 8 additions, 6 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 8 additions, 6 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_tip(const arm3_params* p, const double* q, double* x) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
   const double t1 = sin(q[0]);
@@ -588,7 +590,7 @@ void arm3_tip(const arm3_params* p, const double* q, double* x) UNDERACT_NOEXCEP
 }
 
 /* J(q), eq. (7): xd = J qd, rows (x, y, phi).
- * 10 additions, 6 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 10 additions, 6 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_jacobian(const arm3_params* p, const double* q, double* J) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
   const double t1 = sin(q[0]);
@@ -624,7 +626,7 @@ void arm3_jacobian(const arm3_params* p, const double* q, double* J) UNDERACT_NO
 }
 
 /* Jdot(q, qd) qd, the velocity term of eq. (8).
- * 8 additions, 12 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 8 additions, 12 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* qd,
                           double* a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[0]);
@@ -659,7 +661,7 @@ void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* q
 }
 
 /* tau_a of eq. (20), qd_dd from eq. (17).
- * 51 additions, 68 multiplications, 1 division, 6 sin/cos, 12 fabs/fmax/guards. */
+ * 51 additions, 68 multiplications, 1 division, 6 sin/cos, 12 fabs/fmax/selects/guards. */
 int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, const double* qc_dd,
                       double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -797,7 +799,7 @@ int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, c
 }
 
 /* tau_a of eq. (21), passive joints braked.
- * 39 additions, 55 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/guards. */
+ * 39 additions, 55 multiplications, 0 divisions, 6 sin/cos, 0 fabs/fmax/selects/guards. */
 int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, const double* qa_dd,
                        double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
@@ -898,7 +900,7 @@ int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, 
 }
 
 /* tau_a of eq. (12), K = J^-1 of eq. (8).
- * 91 additions, 121 multiplications, 2 divisions, 10 sin/cos, 32 fabs/fmax/guards. */
+ * 91 additions, 121 multiplications, 2 divisions, 10 sin/cos, 32 fabs/fmax/selects/guards. */
 int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* qd,
                           const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT {
   const double t0 = cos(q[1]);
