@@ -16,5 +16,10 @@ function(underact_add_compiled_robot NAME SPEC)
   set(out "${PROJECT_BINARY_DIR}/generated/${NAME}")
   underact_add_robot(${NAME} ${SPEC} ${bake} OUTPUT_DIR "${out}" TARGET underact_robot_${NAME})
   target_sources(underact_robot_${NAME} PRIVATE "${out}/${NAME}_table.c")
+  # No include folder for those who link it (the model layer does, privately): adding a robot
+  # then compiles only that robot and the registry. A program that includes NAME.h adds
+  # ${PROJECT_BINARY_DIR}/generated/NAME itself.
+  set_property(TARGET underact_robot_${NAME} PROPERTY INTERFACE_INCLUDE_DIRECTORIES "")
+  target_include_directories(underact_robot_${NAME} PRIVATE "${out}")
   set_property(GLOBAL APPEND PROPERTY UNDERACT_ROBOTS ${NAME})
 endfunction()

@@ -15,9 +15,9 @@ get_property(_robots GLOBAL PROPERTY UNDERACT_ROBOTS)
 set(_inc "")
 foreach(robot IN LISTS _robots)
   string(APPEND _inc "UNDERACT_ROBOT(${robot})\n")
-  # LINK_ONLY: their include folders stay out of the model's flags, so adding a robot compiles
-  # only that robot and compiled_robots.cc.
-  target_link_libraries(underact_model PRIVATE "$<LINK_ONLY:underact_robot_${robot}>")
+  # The robot libraries carry no include folder (cmake/UnderactCompiledRobot.cmake), so adding
+  # a robot compiles only that robot and compiled_robots.cc.
+  target_link_libraries(underact_model PRIVATE underact_robot_${robot})
   if(UNDERACT_LAYER_CHECK)
     target_link_libraries(underact_model_linkcheck PRIVATE underact_robot_${robot})
   endif()
