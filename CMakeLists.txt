@@ -22,6 +22,11 @@ set_property(CACHE UNDERACT_SANITIZE PROPERTY STRINGS "" address thread)
 if(UNDERACT_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
+  # Eigen stops trusting malloc's alignment under ASan (__SANITIZE_ADDRESS__) and frees with its
+  # own aligned free, while a prebuilt library (KDL) allocated the same Eigen vectors with plain
+  # malloc: freeing one of KDL's in our code is then a heap-buffer-overflow. ASan's malloc is
+  # 16-byte aligned, as Eigen needs: say so, and both sides allocate alike.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 elseif(UNDERACT_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
