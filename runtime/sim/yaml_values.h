@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <string>
 
 #include "spec/yaml_node.h"
 
@@ -16,7 +15,6 @@ using spec::Node;
 using NumberCheck = double (*)(const Node&);
 inline double any_number(const Node& n) { return n.as_double(); }
 inline double positive(const Node& n) { return n.as_positive(); }
-inline double non_negative(const Node& n) { return n.as_non_negative(); }
 
 /// A whole number in [lo, hi].
 int integer_in(const Node& n, int lo, int hi);
