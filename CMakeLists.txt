@@ -78,8 +78,12 @@ if(UNDERACT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-if(UNDERACT_BUILD_TESTS)
+# enable_testing() here, in the top folder, so that ctest finds the tests of every folder (the
+# fuzz preset builds no Catch2 tests but registers one fuzz test per harness).
+if(UNDERACT_BUILD_TESTS OR UNDERACT_BUILD_FUZZERS)
   enable_testing()
+endif()
+if(UNDERACT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(UNDERACT_BUILD_TESTS OR UNDERACT_BUILD_FUZZERS)

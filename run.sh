@@ -35,7 +35,7 @@ case "$job" in
     echo "The report is in out/report.md (figures in out/figures/, numbers in out/summary.json)."
     ;;
   test)
-    ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+    ctest --no-tests=error --test-dir "$build" --output-on-failure -j "$(nproc)"
     ;;
   *)
     echo "usage: ./run.sh main|test" >&2
