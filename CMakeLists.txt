@@ -52,20 +52,20 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
 endif()
 
-# Sources include each other from the top: "spec/robot_spec.h", "runtime/model/params.h".
+# Sources include each other from the top: "description/robot_spec.h", "runtime/model/params.h".
 include_directories(${PROJECT_SOURCE_DIR})
 
-# The version generated code and the kernel cache record (spec/structure_hash.h) is this one.
-file(STRINGS "${PROJECT_SOURCE_DIR}/spec/structure_hash.h" _version_line REGEX "kUnderactVersion = ")
+# The version generated code and the kernel cache record (description/structure_hash.h) is this one.
+file(STRINGS "${PROJECT_SOURCE_DIR}/description/structure_hash.h" _version_line REGEX "kUnderactVersion = ")
 if(NOT _version_line MATCHES "\"${PROJECT_VERSION}\"")
-  message(FATAL_ERROR "spec/structure_hash.h's kUnderactVersion is not ${PROJECT_VERSION}")
+  message(FATAL_ERROR "description/structure_hash.h's kUnderactVersion is not ${PROJECT_VERSION}")
 endif()
 
 include(cmake/UnderactRobot.cmake)
 include(cmake/UnderactCompiledRobot.cmake)
 include(cmake/UnderactLayer.cmake)
 
-add_subdirectory(spec)
+add_subdirectory(description)
 add_subdirectory(generator)
 add_subdirectory(robots)
 add_subdirectory(runtime)

@@ -12,8 +12,8 @@ namespace underact::bench {
 BenchRobot bench_robot(const std::string& name) {
   const std::string folder = name == "chain7" ? "bench" : "robots";
   BenchRobot r;
-  r.spec = spec::load_robot_spec(std::string(UNDERACT_SOURCE_DIR) + "/" + folder + "/" + name +
-                                 ".yaml");
+  r.spec = description::load_robot_spec(std::string(UNDERACT_SOURCE_DIR) + "/" + folder + "/" +
+                                        name + ".yaml");
   r.params = Params::from_spec(r.spec);
   return r;
 }

@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "description/robot_spec.h"
 #include "runtime/model/params.h"
-#include "spec/robot_spec.h"
 
 namespace underact::bench {
 
 struct BenchRobot {
-  spec::RobotSpec spec;
+  description::RobotSpec spec;
   Params params;  ///< the spec's values
   const std::string& name() const { return spec.name; }
   int dof() const { return spec.dof(); }

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "spec/robot_spec.h"
+#include "description/robot_spec.h"
 
 namespace underact::bench {
 
@@ -20,8 +20,8 @@ inline std::string alternating_chain_yaml(int n) {
   return yaml;
 }
 
-inline spec::RobotSpec alternating_chain(int n) {
-  return spec::parse_robot_spec(alternating_chain_yaml(n), fmt::format("chain{}.yaml", n));
+inline description::RobotSpec alternating_chain(int n) {
+  return description::parse_robot_spec(alternating_chain_yaml(n), fmt::format("chain{}.yaml", n));
 }
 
 }  // namespace underact::bench

@@ -12,8 +12,8 @@
 #include <fmt/format.h>
 
 #include "bench/chain_spec.h"
+#include "description/robot_spec.h"
 #include "generator/generate.h"
-#include "spec/robot_spec.h"
 
 namespace {
 

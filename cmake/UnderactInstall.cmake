@@ -18,13 +18,13 @@ endforeach()
 
 set_target_properties(underact-gen PROPERTIES EXPORT_NAME gen)
 set_target_properties(underact PROPERTIES EXPORT_NAME underact)
-install(TARGETS underact underact-gen underact_spec ${_layers} ${_robot_targets}
+install(TARGETS underact underact-gen underact_description ${_layers} ${_robot_targets}
   EXPORT underactTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# The public headers keep their paths ("runtime/model/arm_model.h", "spec/robot_spec.h").
-install(DIRECTORY "${PROJECT_SOURCE_DIR}/runtime" "${PROJECT_SOURCE_DIR}/spec"
+# The public headers keep their paths ("runtime/model/arm_model.h", "description/robot_spec.h").
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/runtime" "${PROJECT_SOURCE_DIR}/description"
   DESTINATION "${UNDERACT_INCLUDE_INSTALL_DIR}"
   FILES_MATCHING PATTERN "*.h")
 install(EXPORT underactTargets NAMESPACE underact:: DESTINATION "${UNDERACT_CMAKE_INSTALL_DIR}")

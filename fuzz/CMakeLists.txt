@@ -9,7 +9,7 @@ set(_harnesses spec scenario experiment)
 set(_spec_seeds ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/tests/specs)
 set(_scenario_seeds ${PROJECT_SOURCE_DIR}/scenarios)
 set(_experiment_seeds ${PROJECT_SOURCE_DIR}/experiments)
-set(_spec_lib underact_spec)
+set(_spec_lib underact_description)
 set(_scenario_lib underact_runtime)
 set(_experiment_lib underact_runtime)
 

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "spec/yaml_node.h"
+#include "description/yaml_node.h"
 
 namespace underact::fuzz {
 
@@ -18,7 +18,7 @@ int check_loader(const std::uint8_t* data, std::size_t size, Load load) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     load(text);
-  } catch (const spec::SpecError& e) {
+  } catch (const description::SpecError& e) {
     if (std::string(e.what()).find(": error: ") == std::string::npos) std::abort();
   }
   return 0;

@@ -22,7 +22,7 @@ add_custom_command(
 add_library(underact_generator STATIC
   ir.cc symbols.cc functions.cc recursive_model.cc articulated_bodies.cc lagrangian.cc torque_laws.cc kernels.cc
   optimiser.cc c_printer.cc emitter.cc generate.cc ${_embedded})
-target_link_libraries(underact_generator PUBLIC underact_spec PkgConfig::GINAC fmt::fmt)
+target_link_libraries(underact_generator PUBLIC underact_description PkgConfig::GINAC fmt::fmt)
 target_sources(underact_generator INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.cc)
 
 add_executable(underact-gen main.cc)

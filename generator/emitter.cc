@@ -6,17 +6,17 @@
 #include <cctype>
 #include <filesystem>
 #include <functional>
+#include <kainjow/mustache.hpp>
 #include <map>
 #include <set>
-#include <kainjow/mustache.hpp>
 
+#include "description/structure_hash.h"
 #include "generator/c_printer.h"
 #include "generator/templates.h"
-#include "spec/structure_hash.h"
 
 namespace underact::gen {
 
-const char* const kGeneratorVersion = spec::kUnderactVersion;
+const char* const kGeneratorVersion = description::kUnderactVersion;
 
 namespace mustache = kainjow::mustache;
 
@@ -272,7 +272,7 @@ std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& 
   return with_unused_marked(k, std::move(lines));
 }
 
-std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols& sym,
+std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelSymbols& sym,
                                 const std::vector<Kernel>& optimised,
                                 const std::vector<OpCount>& ops) {
   mustache::data d;
@@ -282,7 +282,7 @@ std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols&
   d.set("name", spec.name);
   d.set("upper", upper);
   d.set("version", kGeneratorVersion);
-  d.set("structure_hash", spec::structure_hash(spec));
+  d.set("structure_hash", description::structure_hash(spec));
   d.set("table_header", std::string(kKernelTableHeader));
   d.set("spec_file", std::filesystem::path(spec.file).filename().string());
   d.set("dof", std::to_string(spec.dof()));

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "description/robot_spec.h"
 #include "generator/ir.h"
 #include "generator/optimiser.h"
 #include "generator/symbols.h"
-#include "spec/robot_spec.h"
 
 namespace underact::gen {
 
@@ -43,7 +43,7 @@ std::string kernel_declaration(const std::string& robot, const Kernel& k,
                                bool definition = false);
 
 /// `ops`: count_ops of each kernel of `optimised` (for the comments), as generate() has them.
-std::vector<GeneratedFile> emit(const spec::RobotSpec& spec, const ModelSymbols& sym,
+std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelSymbols& sym,
                                 const std::vector<Kernel>& optimised,
                                 const std::vector<OpCount>& ops);
 

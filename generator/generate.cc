@@ -15,7 +15,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options) {
+Generated generate(const description::RobotSpec& spec, const GenerateOptions& options) {
   Generated g;
   auto t0 = std::chrono::steady_clock::now();
   const ModelSymbols sym = make_symbols(spec, options.bake);
@@ -60,7 +60,7 @@ Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options) 
   return g;
 }
 
-std::string format_stats(const spec::RobotSpec& spec, const Generated& g) {
+std::string format_stats(const description::RobotSpec& spec, const Generated& g) {
   std::string s = fmt::format("{} (n = {}, r = {}){}\n", spec.name, spec.dof(),
                               spec.actuated_count(), "");
   s += fmt::format("  {:<40} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", "kernel", "add", "mul",

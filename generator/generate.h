@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "description/robot_spec.h"
 #include "generator/emitter.h"
 #include "generator/kernels.h"
 #include "generator/optimiser.h"
-#include "spec/robot_spec.h"
 
 namespace underact::gen {
 
@@ -30,9 +30,9 @@ struct Generated {
   double derive_s = 0, optimise_s = 0, emit_s = 0;  ///< wall time of each stage
 };
 
-Generated generate(const spec::RobotSpec& spec, const GenerateOptions& options = {});
+Generated generate(const description::RobotSpec& spec, const GenerateOptions& options = {});
 
 /// `--stats` text: per kernel the operation counts, then the time of each stage.
-std::string format_stats(const spec::RobotSpec& spec, const Generated& g);
+std::string format_stats(const description::RobotSpec& spec, const Generated& g);
 
 }  // namespace underact::gen

@@ -42,7 +42,7 @@ Dynamics dynamics(Builder& B, const ModelSymbols& sym, const std::vector<ex>& qd
 
 }  // namespace
 
-std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym,
+std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const ModelSymbols& sym,
                                    ForwardDynamics fd) {
   const ParamExprs& p = sym.params;
   const Array q{"q", sym.q}, qd{"qd", sym.qd};

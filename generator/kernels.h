@@ -3,9 +3,9 @@
 
 #include <vector>
 
+#include "description/robot_spec.h"
 #include "generator/ir.h"
 #include "generator/symbols.h"
-#include "spec/robot_spec.h"
 
 namespace underact::gen {
 
@@ -19,7 +19,7 @@ namespace underact::gen {
 /// "ABA" (articulated bodies, O(n)); with ForwardDynamics::automatic both are returned, one after
 /// the other, and generate() keeps the one with the shorter critical path (then fewer operations).
 enum class ForwardDynamics { automatic, ldlt, aba };
-std::vector<Kernel> derive_kernels(const spec::RobotSpec& spec, const ModelSymbols& sym,
+std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const ModelSymbols& sym,
                                    ForwardDynamics fd = ForwardDynamics::automatic);
 
 /// The mass_matrix, bias and dynamics kernels from the Lagrangian formula instead (lagrangian.h):

@@ -2,18 +2,18 @@
 // kernels of each robot spec.
 // Every spec is loaded and generated before anything is written; files are written to
 // temporaries and renamed, so a failure leaves nothing half-written.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
+#include "description/robot_spec.h"
 #include "generator/generate.h"
 #include "runtime/io/process.h"
-#include "spec/robot_spec.h"
 
 namespace fs = std::filesystem;
 
@@ -118,13 +118,13 @@ int main(int argc, char** argv) {
   std::vector<underact::gen::GeneratedFile> files;
   std::vector<std::string> names;
   try {
-    std::vector<underact::spec::RobotSpec> loaded;
+    std::vector<underact::description::RobotSpec> loaded;
     for (const auto& path : specs) {
-      loaded.push_back(underact::spec::load_robot_spec(path));
+      loaded.push_back(underact::description::load_robot_spec(path));
       // Two specs of one name would write the same files: an error at the second's name.
       for (std::size_t k = 0; k + 1 < loaded.size(); ++k)
         if (loaded[k].name == loaded.back().name)
-          underact::spec::load_yaml_file(path)["name"].fail(fmt::format(
+          underact::description::load_yaml_file(path)["name"].fail(fmt::format(
               "'{}' is also the name of {} (both would write {}.h and {}.c)", loaded.back().name,
               loaded[k].file, loaded.back().name, loaded.back().name));
     }
@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
       files.insert(files.end(), g.files.begin(), g.files.end());
       names.push_back(spec.name);
     }
-  } catch (const underact::spec::SpecError& e) {
+  } catch (const underact::description::SpecError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -16,7 +16,11 @@ ex exact_number(double v) {
   return GiNaC::numeric(mant) * GiNaC::pow(GiNaC::numeric(2), e - 53);
 }
 
-ModelSymbols make_symbols(const spec::RobotSpec& spec, bool bake) {
+ModelSymbols make_symbols(const description::RobotSpec& spec, bool bake) {
+  // TODO(issue 11, item 3): the general planar geometry is parsed but not yet modelled.
+  if (spec.has_general_geometry())
+    throw description::SpecError(spec.file, 0, 0,
+                                 "axis -1, zero offsets and across offsets are not modelled yet");
   ModelSymbols s;
   s.n = spec.dof();
   s.r = spec.actuated_count();

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "description/robot_spec.h"
 #include "generator/ir.h"
-#include "spec/robot_spec.h"
 
 namespace underact::gen {
 
@@ -32,7 +32,7 @@ struct ModelSymbols {
 };
 
 /// Symbols for `spec`; with `bake`, the parameters are the spec's numbers.
-ModelSymbols make_symbols(const spec::RobotSpec& spec, bool bake);
+ModelSymbols make_symbols(const description::RobotSpec& spec, bool bake);
 
 /// A GiNaC number holding exactly the double `v`.
 ex exact_number(double v);

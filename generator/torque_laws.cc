@@ -191,7 +191,7 @@ std::vector<ex> forward_dynamics_law(Builder& B, const ExMatrix& M, const std::v
   return x;
 }
 
-std::vector<ex> joint_torque_law(Builder& B, const spec::RobotSpec& spec, const ExMatrix& M,
+std::vector<ex> joint_torque_law(Builder& B, const description::RobotSpec& spec, const ExMatrix& M,
                                  const std::vector<ex>& b, const std::vector<ex>& qc_dd) {
   const auto act = spec.actuated_joints(), pas = spec.passive_joints();
   const auto& ctl = spec.controlled;
@@ -217,7 +217,7 @@ std::vector<ex> joint_torque_law(Builder& B, const spec::RobotSpec& spec, const 
   return tau;
 }
 
-std::vector<ex> braked_torque_law(const spec::RobotSpec& spec, const ExMatrix& M,
+std::vector<ex> braked_torque_law(const description::RobotSpec& spec, const ExMatrix& M,
                                   const std::vector<ex>& b_locked, const std::vector<ex>& qa_dd) {
   const auto act = spec.actuated_joints();
   const int r = static_cast<int>(act.size());
@@ -230,10 +230,9 @@ std::vector<ex> braked_torque_law(const spec::RobotSpec& spec, const ExMatrix& M
   return tau;
 }
 
-std::vector<ex> cartesian_torque_law(Builder& B, const spec::RobotSpec& spec, const ExMatrix& M,
-                                     const std::vector<ex>& b, const ExMatrix& J,
-                                     const std::vector<ex>& Jdot_qd,
-                                     const std::vector<ex>& xa_dd) {
+std::vector<ex> cartesian_torque_law(Builder& B, const description::RobotSpec& spec,
+                                     const ExMatrix& M, const std::vector<ex>& b, const ExMatrix& J,
+                                     const std::vector<ex>& Jdot_qd, const std::vector<ex>& xa_dd) {
   const int n = spec.dof();
   const auto act = spec.actuated_joints(), pas = spec.passive_joints();
   const int r = static_cast<int>(act.size()), p = static_cast<int>(pas.size());

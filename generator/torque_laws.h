@@ -9,13 +9,13 @@
 
 #include <vector>
 
+#include "description/robot_spec.h"
+#include "description/singular_tolerance.h"
 #include "generator/ir.h"
-#include "spec/robot_spec.h"
-#include "spec/singular_tolerance.h"
 
 namespace underact::gen {
 
-using underact::kSingularTolerance;  // spec/singular_tolerance.h: shared with the runtime
+using underact::kSingularTolerance;  // description/singular_tolerance.h: shared with the runtime
 
 /// det(A) and adj(A) with every minor computed once, as temporaries.
 struct DetAdj {
@@ -50,18 +50,17 @@ std::vector<ex> forward_dynamics_law(Builder& B, const ExMatrix& M, const std::v
                                      const std::vector<ex>& tau);
 
 /// eq. (20) via (17): qd_dd = M_pd^-1 (-M_pc qc_dd - b_p); tau_a = M_ac qc_dd + M_ad qd_dd + b_a.
-std::vector<ex> joint_torque_law(Builder& B, const spec::RobotSpec& spec, const ExMatrix& M,
+std::vector<ex> joint_torque_law(Builder& B, const description::RobotSpec& spec, const ExMatrix& M,
                                  const std::vector<ex>& b, const std::vector<ex>& qc_dd);
 
 /// eq. (21): tau_a = M_aa qa_dd + b_a, b with the passive velocities zero (the caller's b).
-std::vector<ex> braked_torque_law(const spec::RobotSpec& spec, const ExMatrix& M,
+std::vector<ex> braked_torque_law(const description::RobotSpec& spec, const ExMatrix& M,
                                   const std::vector<ex>& b_locked, const std::vector<ex>& qa_dd);
 
 /// eq. (12) via (8)-(11): K = J^-1 (first n task rows); rhs = K_a xa_dd - K Jdot qd;
 /// xp_dd = (M_p K_p)^-1 (-M_p rhs - b_p); tau_a = M_a (rhs + K_p xp_dd) + b_a.
-std::vector<ex> cartesian_torque_law(Builder& B, const spec::RobotSpec& spec, const ExMatrix& M,
-                                     const std::vector<ex>& b, const ExMatrix& J,
-                                     const std::vector<ex>& Jdot_qd,
-                                     const std::vector<ex>& xa_dd);
+std::vector<ex> cartesian_torque_law(Builder& B, const description::RobotSpec& spec,
+                                     const ExMatrix& M, const std::vector<ex>& b, const ExMatrix& J,
+                                     const std::vector<ex>& Jdot_qd, const std::vector<ex>& xa_dd);
 
 }  // namespace underact::gen

@@ -16,13 +16,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Bottom up. io and spec are both at the bottom and independent of each other.
+// Bottom up. io and description are both at the bottom and independent of each other.
 struct Layer {
   const char* folder;
   int rank;
 };
-const Layer kLayers[] = {{"runtime/io", 0},      {"spec", 0},          {"runtime/model", 1},
-                         {"runtime/control", 2}, {"runtime/sim", 3},   {"runtime/hw", 4},
+const Layer kLayers[] = {{"runtime/io", 0},      {"description", 0},    {"runtime/model", 1},
+                         {"runtime/control", 2}, {"runtime/sim", 3},    {"runtime/hw", 4},
                          {"runtime/rt", 5},      {"runtime/report", 6}, {"runtime/cli", 7}};
 
 /// The layer of a path relative to the source tree ("runtime/sim/plant.h"), or null.
@@ -44,7 +44,7 @@ struct Violation {
 std::vector<Violation> upward_includes(const fs::path& root) {
   std::vector<Violation> found;
   const std::regex include(R"(^\s*#\s*include\s*"([^"]+)\")");
-  for (const char* top : {"runtime", "spec"})
+  for (const char* top : {"runtime", "description"})
     for (const auto& e : fs::recursive_directory_iterator(root / top)) {
       const std::string ext = e.path().extension().string();
       if (!e.is_regular_file() || (ext != ".h" && ext != ".cc")) continue;
@@ -77,7 +77,7 @@ TEST_CASE("the include check finds a planted upward include", "[layers]") {
   const fs::path root = fs::temp_directory_path() / fmt::format("underact_layers_{}", ::getpid());
   fs::create_directories(root / "runtime/model");
   fs::create_directories(root / "runtime/sim");
-  fs::create_directories(root / "spec");
+  fs::create_directories(root / "description");
   std::ofstream(root / "runtime/sim/plant.h") << "#include \"runtime/model/arm_model.h\"\n";
   std::ofstream(root / "runtime/model/arm_model.h")
       << "#pragma once\n#include <vector>\n#include \"runtime/sim/plant.h\"\n";

@@ -3,16 +3,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "description/robot_spec.h"
 #include "myarm.h"
 #include "runtime/model/arm_model.h"
-#include "spec/robot_spec.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::fprintf(stderr, "usage: compare SPEC\n");
     return 2;
   }
-  const underact::spec::RobotSpec spec = underact::spec::load_robot_spec(argv[1]);
+  const underact::description::RobotSpec spec = underact::description::load_robot_spec(argv[1]);
   auto model = underact::make_model(spec, underact::Params::from_spec(spec),
                                     underact::Backend::numeric);
   Eigen::VectorXd q(3), qd(3), qc_dd(2), tau(2);

@@ -47,7 +47,7 @@ struct EvalOptions {
   std::string backend;  ///< "numeric", "generated", or empty: generated where compiled in
 };
 
-/// Runs the command; throws spec::SpecError or UsageError on bad input.
+/// Runs the command; throws description::SpecError or UsageError on bad input.
 void run_eval(const EvalOptions& options, std::ostream& out);
 
 }  // namespace underact::cli

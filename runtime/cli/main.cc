@@ -1,16 +1,16 @@
 // underact: the runtime's command line (design §6).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "description/yaml_node.h"
 #include "runtime/cli/cli_error.h"
 #include "runtime/cli/eval_command.h"
 #include "runtime/cli/reproduce_command.h"
 #include "runtime/cli/simulate_command.h"
 #include "runtime/cli/uarm_command.h"
 #include "runtime/model/kernel_cache.h"
-#include "spec/yaml_node.h"
 
 int main(int argc, char** argv) {
   using namespace underact;
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     if (*simulate_cmd) cli::run_simulate(simulate, std::cout);
     if (*reproduce_cmd) cli::run_reproduce(reproduce, std::cout);
     if (*uarm_cmd) return cli::run_uarm(uarm, cli::install_stop_handlers(), std::cout);
-  } catch (const spec::SpecError& e) {
+  } catch (const description::SpecError& e) {
     std::cerr << e.what() << "\n";
     return cli::kExitBadInput;
   } catch (const cli::UsageError& e) {

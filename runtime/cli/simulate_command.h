@@ -14,7 +14,7 @@ struct SimulateOptions {
   std::string backend;  ///< "numeric", "generated", or empty: generated where it can be had
 };
 
-/// Runs the command and prints summary.json to `out`; throws spec::SpecError on bad input.
+/// Runs the command and prints summary.json to `out`; throws description::SpecError on bad input.
 void run_simulate(const SimulateOptions& options, std::ostream& out);
 
 }  // namespace underact::cli

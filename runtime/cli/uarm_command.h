@@ -21,7 +21,7 @@ struct UarmOptions {
 };
 
 /// Runs the command; prints summary.json to `out` and returns the exit code. Throws
-/// spec::SpecError or UsageError on bad input. `stop_signal` is set by the signal handlers.
+/// description::SpecError or UsageError on bad input. `stop_signal` is set by the signal handlers.
 int run_uarm(const UarmOptions& options, const std::atomic<int>& stop_signal, std::ostream& out);
 
 /// Installs SIGINT and SIGTERM handlers that store the signal number in the returned flag.

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "description/robot_spec.h"
 #include "runtime/control/braking_sequence.h"
 #include "runtime/control/cartesian_controller.h"
 #include "runtime/control/joint_controller.h"
@@ -14,7 +15,6 @@
 #include "runtime/control/references.h"
 #include "runtime/control/vsc.h"
 #include "runtime/model/params.h"
-#include "spec/robot_spec.h"
 
 namespace underact::control {
 

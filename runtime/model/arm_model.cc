@@ -84,7 +84,8 @@ class NumericArmModel final : public ArmModel {
 
 }  // namespace
 
-std::unique_ptr<ArmModel> make_numeric_model(const spec::RobotSpec& spec, const Params& params) {
+std::unique_ptr<ArmModel> make_numeric_model(const description::RobotSpec& spec,
+                                             const Params& params) {
   if (params.dof() != spec.dof())
     throw std::invalid_argument(fmt::format("parameters for {} joints given to a {}-joint spec",
                                             params.dof(), spec.dof()));

@@ -78,13 +78,14 @@ class ArmModel {
 };
 
 /// The numeric reference backend (any spec).
-std::unique_ptr<ArmModel> make_numeric_model(const spec::RobotSpec& spec, const Params& params);
+std::unique_ptr<ArmModel> make_numeric_model(const description::RobotSpec& spec,
+                                             const Params& params);
 
 enum class Backend { best, numeric, generated };
 
 /// The generated backend where the spec's robot is compiled in (by name, and with the same
 /// joints and partition), else the numeric one; `generated` throws if it is not available.
-std::unique_ptr<ArmModel> make_model(const spec::RobotSpec& spec, const Params& params,
+std::unique_ptr<ArmModel> make_model(const description::RobotSpec& spec, const Params& params,
                                      Backend backend = Backend::best);
 
 }  // namespace underact

@@ -11,7 +11,7 @@
 
 namespace underact {
 
-std::string kernel_mismatch(const KernelTable& t, const spec::RobotSpec& spec) {
+std::string kernel_mismatch(const KernelTable& t, const description::RobotSpec& spec) {
   if (spec.name != t.name) return fmt::format("the kernels are for '{}'", t.name);
   if (spec.dof() != t.dof)
     return fmt::format("the kernels have n = {}, the spec n = {}", t.dof, spec.dof());
@@ -109,7 +109,8 @@ class GeneratedArmModel final : public ArmModel {
 }  // namespace
 
 std::unique_ptr<ArmModel> make_generated_model(const KernelTable& table,
-                                               const spec::RobotSpec& spec, const Params& params,
+                                               const description::RobotSpec& spec,
+                                               const Params& params,
                                                std::shared_ptr<const void> owner) {
   if (const std::string why = kernel_mismatch(table, spec); !why.empty())
     throw std::invalid_argument(fmt::format(
@@ -127,7 +128,7 @@ namespace {
 
 /// Kernels for a spec that is not compiled in: the explicit object (--kernels) or the cache's;
 /// null where run-time generation is off.
-std::shared_ptr<const LoadedKernels> runtime_kernels(const spec::RobotSpec& spec) {
+std::shared_ptr<const LoadedKernels> runtime_kernels(const description::RobotSpec& spec) {
   const KernelOptions& o = kernel_options();
   if (!o.kernels_file.empty()) return load_kernels(o.kernels_file, spec);
   if (o.generate) return cached_kernels(spec);
@@ -136,7 +137,7 @@ std::shared_ptr<const LoadedKernels> runtime_kernels(const spec::RobotSpec& spec
 
 }  // namespace
 
-std::unique_ptr<ArmModel> make_model(const spec::RobotSpec& spec, const Params& params,
+std::unique_ptr<ArmModel> make_model(const description::RobotSpec& spec, const Params& params,
                                      Backend backend) {
   if (backend == Backend::numeric) return make_numeric_model(spec, params);
   const KernelTable* t = find_compiled_robot(spec.name);

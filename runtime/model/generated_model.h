@@ -14,13 +14,14 @@ namespace underact {
 
 /// Whether `table`'s kernels were generated for this spec's structure: the same joints,
 /// actuated set, q_c and x_a. Empty if so, else the first difference.
-std::string kernel_mismatch(const KernelTable& table, const spec::RobotSpec& spec);
+std::string kernel_mismatch(const KernelTable& table, const description::RobotSpec& spec);
 
 /// An ArmModel over generated kernels. Throws std::invalid_argument if `table` does not match
 /// `spec` (kernel_mismatch) or is baked (its kernels would ignore `params`). `owner` keeps the
 /// table's code loaded (kernel_cache.h) for as long as the model lives.
 std::unique_ptr<ArmModel> make_generated_model(const KernelTable& table,
-                                               const spec::RobotSpec& spec, const Params& params,
+                                               const description::RobotSpec& spec,
+                                               const Params& params,
                                                std::shared_ptr<const void> owner = nullptr);
 
 /// The robots compiled into this runtime.

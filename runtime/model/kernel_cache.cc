@@ -14,9 +14,9 @@
 #include <map>
 #include <mutex>
 
+#include "description/structure_hash.h"
 #include "runtime/io/process.h"
 #include "runtime/model/generated_model.h"
-#include "spec/structure_hash.h"
 
 namespace underact {
 
@@ -72,7 +72,7 @@ std::string elf_problem(const std::string& path) {
 }
 
 /// Everything that can be wrong with a table before a kernel is called; empty if nothing is.
-std::string table_problem(const KernelTable& t, const spec::RobotSpec& spec) {
+std::string table_problem(const KernelTable& t, const description::RobotSpec& spec) {
   if (t.abi_version != UNDERACT_KERNEL_ABI)
     return fmt::format("it has kernel ABI {}, this underact reads {}", t.abi_version,
                        UNDERACT_KERNEL_ABI);
@@ -81,7 +81,7 @@ std::string table_problem(const KernelTable& t, const spec::RobotSpec& spec) {
                        sizeof(KernelTable));
   if (!t.name || spec.name != t.name)
     return fmt::format("it holds the kernels of '{}', not '{}'", t.name ? t.name : "?", spec.name);
-  const std::string hash = spec::structure_hash(spec);
+  const std::string hash = description::structure_hash(spec);
   if (!t.structure_hash || hash != t.structure_hash)
     return fmt::format("it was generated for another structure of '{}' or another underact "
                        "(structure hash {} {}, the spec's {})",
@@ -93,7 +93,7 @@ std::string table_problem(const KernelTable& t, const spec::RobotSpec& spec) {
 }
 
 std::shared_ptr<const LoadedKernels> load_locked(const std::string& path,
-                                                 const spec::RobotSpec& spec) {
+                                                 const description::RobotSpec& spec) {
   if (auto it = g_loaded.find(path); it != g_loaded.end()) {
     if (const std::string why = table_problem(it->second->table(), spec); !why.empty())
       throw KernelError(fmt::format("{}: not usable for the spec {}: {}", path, spec.file, why), true);
@@ -129,7 +129,8 @@ std::shared_ptr<const LoadedKernels> load_locked(const std::string& path,
 
 /// Runs underact-gen --shared on the spec into a private folder of `dir`, then renames the
 /// object to `target`.
-void build_into_cache(const spec::RobotSpec& spec, const fs::path& dir, const fs::path& target) {
+void build_into_cache(const description::RobotSpec& spec, const fs::path& dir,
+                      const fs::path& target) {
   const std::string gen = find_underact_gen();
   if (gen.empty())
     throw KernelError("cannot generate kernels: underact-gen was not found (beside this "
@@ -198,15 +199,16 @@ std::string find_underact_gen() {
 }
 
 std::shared_ptr<const LoadedKernels> load_kernels(const std::string& path,
-                                                  const spec::RobotSpec& spec) {
+                                                  const description::RobotSpec& spec) {
   std::lock_guard<std::mutex> lock(g_mutex);
   return load_locked(path, spec);
 }
 
-std::shared_ptr<const LoadedKernels> cached_kernels(const spec::RobotSpec& spec) {
+std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec& spec) {
   std::lock_guard<std::mutex> lock(g_mutex);
   const fs::path dir = kernel_cache_dir();
-  const fs::path target = dir / fmt::format("{}-{}.so", spec.name, spec::structure_hash(spec));
+  const fs::path target =
+      dir / fmt::format("{}-{}.so", spec.name, description::structure_hash(spec));
   std::error_code ec;
   if (fs::is_regular_file(target, ec)) {
     try {

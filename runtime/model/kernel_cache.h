@@ -17,8 +17,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "description/robot_spec.h"
 #include "runtime/model/kernel_table.h"
-#include "spec/robot_spec.h"
 
 namespace underact {
 
@@ -65,10 +65,10 @@ class LoadedKernels {
 /// Loads and checks the kernels of `spec` from `path` (the same object is loaded once per
 /// process). Throws KernelError (bad input) naming the file if it is not kernels for the spec.
 std::shared_ptr<const LoadedKernels> load_kernels(const std::string& path,
-                                                  const spec::RobotSpec& spec);
+                                                  const description::RobotSpec& spec);
 /// The kernels of `spec` from the cache, generated and compiled first if they are not there.
 /// Throws KernelError.
-std::shared_ptr<const LoadedKernels> cached_kernels(const spec::RobotSpec& spec);
+std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec& spec);
 
 /// The cache folder in use.
 std::string kernel_cache_dir();

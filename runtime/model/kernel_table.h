@@ -18,7 +18,7 @@ typedef struct underact_kernel_table {
   int abi_version;               /* UNDERACT_KERNEL_ABI of the generator */
   int table_size;                /* sizeof(underact_kernel_table) of the generator */
   const char* generator_version; /* underact-gen's version */
-  const char* structure_hash;    /* spec/structure_hash.h of the spec it was generated from */
+  const char* structure_hash; /* description/structure_hash.h of the spec it was generated from */
   const char* name;
   int dof;
   int actuated;

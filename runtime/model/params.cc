@@ -2,7 +2,11 @@
 
 namespace underact {
 
-Params Params::from_spec(const spec::RobotSpec& spec) {
+Params Params::from_spec(const description::RobotSpec& spec) {
+  // TODO(issue 11, item 3): the general planar geometry is parsed but not yet modelled.
+  if (spec.has_general_geometry())
+    throw description::SpecError(spec.file, 0, 0,
+                                 "axis -1, zero offsets and across offsets are not modelled yet");
   const int n = spec.dof();
   Params p;
   p.mass.resize(n);

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "spec/robot_spec.h"
+#include "description/robot_spec.h"
 
 namespace underact {
 
@@ -18,7 +18,7 @@ struct Params {
   int dof() const { return static_cast<int>(mass.size()); }
 
   /// The spec's values.
-  static Params from_spec(const spec::RobotSpec& spec);
+  static Params from_spec(const description::RobotSpec& spec);
   /// Masses and inertias scaled by delta, as in the paper's uncertainty model (§5).
   Params scaled(double delta) const;
 };

@@ -4,7 +4,7 @@
 
 namespace underact {
 
-Partition Partition::from_spec(const spec::RobotSpec& spec) {
+Partition Partition::from_spec(const description::RobotSpec& spec) {
   Partition part;
   part.n = spec.dof();
   part.actuated = spec.actuated_joints();

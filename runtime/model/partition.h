@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "spec/robot_spec.h"
+#include "description/robot_spec.h"
 
 namespace underact {
 
@@ -21,7 +21,7 @@ struct Partition {
   int p() const { return static_cast<int>(passive.size()); }
   bool has_cartesian() const { return !cartesian.empty(); }
 
-  static Partition from_spec(const spec::RobotSpec& spec);
+  static Partition from_spec(const description::RobotSpec& spec);
 };
 
 }  // namespace underact

@@ -1,13 +1,13 @@
 // Solving small dense systems in place, with the singularity test that the generated kernels
-// use too (spec/singular_tolerance.h): a k x k matrix A is singular when |det A| <= 1e-12 s^k,
-// s a scale the caller gives (the size of the entries A came from). Gaussian elimination with
+// use too (description/singular_tolerance.h): a k x k matrix A is singular when |det A| <= 1e-12
+// s^k, s a scale the caller gives (the size of the entries A came from). Gaussian elimination with
 // partial pivoting; det A is the product of the pivots. Allocation-free.
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
 
-#include "spec/singular_tolerance.h"
+#include "description/singular_tolerance.h"
 
 namespace underact {
 

@@ -94,8 +94,8 @@ struct Reproduction {
   const SensitivityAxis& axis(const std::string& key) const;
 };
 
-/// Loads every scenario first (a bad one is a spec::SpecError, before any run), then runs them
-/// all, the sweep and the grid. Throws std::runtime_error when a run fails (a PID gain that
+/// Loads every scenario first (a bad one is a description::SpecError, before any run), then runs
+/// them all, the sweep and the grid. Throws std::runtime_error when a run fails (a PID gain that
 /// cannot be matched).
 Reproduction reproduce(const std::filesystem::path& scenarios_dir);
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "description/yaml_node.h"
 #include "runtime/io/units.h"
 #include "runtime/sim/yaml_values.h"
-#include "spec/yaml_node.h"
 
 namespace underact::rt {
 
@@ -197,11 +197,11 @@ ExperimentConfig read_experiment(const Node& root) {
 }  // namespace
 
 ExperimentConfig parse_experiment(const std::string& yaml, const std::string& file) {
-  return read_experiment(spec::parse_yaml(yaml, file));
+  return read_experiment(description::parse_yaml(yaml, file));
 }
 
 ExperimentConfig load_experiment(const std::string& path) {
-  return read_experiment(spec::load_yaml_file(path));
+  return read_experiment(description::load_yaml_file(path));
 }
 
 }  // namespace underact::rt

@@ -2,8 +2,8 @@
 // the true arm's friction, tilt and torque limit, the initial pose, the controller) plus how it
 // runs in real time: the modules' rates and priorities, the encoder's velocity filter, the
 // safety limits, the virtual arm's hardware (encoder and DAC resolution, brake delay) and an
-// optional fault drill. Loaded through spec::Node: every mistake is a SpecError naming the file,
-// line, column, key and value. The schema is in the README ("U-ARM controller").
+// optional fault drill. Loaded through description::Node: every mistake is a SpecError naming the
+// file, line, column, key and value. The schema is in the README ("U-ARM controller").
 #pragma once
 
 #include <string>

@@ -4,7 +4,7 @@
 
 namespace underact::sim {
 
-std::vector<std::string> LogColumns::joint_names(const spec::RobotSpec& robot) {
+std::vector<std::string> LogColumns::joint_names(const description::RobotSpec& robot) {
   std::vector<std::string> names;
   for (const auto& j : robot.joints) names.push_back(j.name);
   return names;
@@ -42,7 +42,8 @@ LogColumns& LogColumns::tip() {
 }
 
 LogColumns& LogColumns::task_references() {
-  for (int c : part_.cartesian) names_.push_back(fmt::format("ref_{}", spec::task_coordinate_name(c)));
+  for (int c : part_.cartesian)
+    names_.push_back(fmt::format("ref_{}", description::task_coordinate_name(c)));
   return *this;
 }
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "description/robot_spec.h"
 #include "runtime/model/partition.h"
-#include "spec/robot_spec.h"
 
 namespace underact::sim {
 
@@ -17,7 +17,7 @@ class LogColumns {
   LogColumns(std::vector<std::string> joints, const Partition& partition)
       : joints_(std::move(joints)), part_(partition) {}
   /// The joints' names of a robot spec.
-  static std::vector<std::string> joint_names(const spec::RobotSpec& robot);
+  static std::vector<std::string> joint_names(const description::RobotSpec& robot);
 
   /// t, the joint angles (the joints' names), then qdot_<name> for each joint.
   LogColumns& time_and_state();

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "description/yaml_node.h"
 #include "runtime/sim/yaml_values.h"
-#include "spec/yaml_node.h"
 
 namespace underact::sim {
 
@@ -22,10 +22,10 @@ constexpr double kMaxLogValues = 1e8;  // 800 MB of doubles
 constexpr double kMaxDelta = 100.0;
 constexpr double kMaxSpeedDegS = 1e5;
 
-double gravity_value(const Node& n) { return n.as_bounded(spec::kMaxGravity); }
+double gravity_value(const Node& n) { return n.as_bounded(description::kMaxGravity); }
 double speed_deg_s(const Node& n) { return n.as_bounded(kMaxSpeedDegS); }
-double torque_value(const Node& n) { return n.as_bounded(spec::kMaxTorque); }
-double torque_limit(const Node& n) { return n.as_positive(spec::kMaxTorque); }
+double torque_value(const Node& n) { return n.as_bounded(description::kMaxTorque); }
+double torque_limit(const Node& n) { return n.as_positive(description::kMaxTorque); }
 
 control::VscGains read_vsc_gains(const Node& n, int r) {
   n.expect_map({"gamma", "P", "eps"}, {});
@@ -77,11 +77,11 @@ control::Reference read_reference(const Node& n, double scale) {
 JointFriction read_joint_friction(const Node& n) {
   n.expect_map({}, {"viscous", "coulomb", "static", "stribeck_rad_s"});
   JointFriction f;
-  if (n.has("viscous")) f.viscous = n["viscous"].as_non_negative(spec::kMaxFriction);
-  if (n.has("coulomb")) f.coulomb = n["coulomb"].as_non_negative(spec::kMaxFriction);
+  if (n.has("viscous")) f.viscous = n["viscous"].as_non_negative(description::kMaxFriction);
+  if (n.has("coulomb")) f.coulomb = n["coulomb"].as_non_negative(description::kMaxFriction);
   if (n.has("static")) {
     const Node s = n["static"];
-    f.breakaway = s.as_non_negative(spec::kMaxFriction);
+    f.breakaway = s.as_non_negative(description::kMaxFriction);
     if (f.breakaway < f.coulomb)
       s.fail(fmt::format("must be at least the Coulomb friction {}, got {}", f.coulomb, s.describe()));
   }
@@ -89,10 +89,10 @@ JointFriction read_joint_friction(const Node& n) {
   return f;
 }
 
-spec::RobotSpec load_robot(const Node& n) {
+description::RobotSpec load_robot(const Node& n) {
   std::string text;
   const std::string path = n.read_named_file("robot spec", text);
-  return spec::parse_robot_spec(text, path);  // its own errors name its own lines
+  return description::parse_robot_spec(text, path);  // its own errors name its own lines
 }
 
 Scenario read_scenario(const Node& root, bool allow_match);
@@ -100,7 +100,8 @@ Scenario read_scenario(const Node& root, bool allow_match);
 std::shared_ptr<const Scenario> load_matched(const Node& n) {
   std::string text;
   const std::string path = n.read_named_file("scenario", text);
-  return std::make_shared<const Scenario>(read_scenario(spec::parse_yaml(text, path), false));
+  return std::make_shared<const Scenario>(
+      read_scenario(description::parse_yaml(text, path), false));
 }
 
 /// duration_s, control_period_s, substeps, log_every: the run's length and its work.
@@ -238,8 +239,8 @@ void read_cartesian_controller(const Node& c, Scenario& sc) {
   const Node refs = c["reference"];
   refs.expect_sequence(r);
   for (int k = 0; k < r; ++k)  // x and y in metres, phi in degrees
-    cs.references.push_back(
-        read_reference(refs.at(k), sc.robot.cartesian[k] == spec::kTaskPhi ? kRadPerDeg : 1.0));
+    cs.references.push_back(read_reference(
+        refs.at(k), sc.robot.cartesian[k] == description::kTaskPhi ? kRadPerDeg : 1.0));
   if (cs.pid_law()) cs.pid = read_pid_gains(c["gains"], r);
   else cs.vsc = read_vsc_gains(c["gains"], r);
 }
@@ -360,11 +361,11 @@ Params controller_params(const Scenario& sc) {
 }
 
 Scenario parse_scenario(const std::string& yaml, const std::string& file) {
-  return read_scenario(spec::parse_yaml(yaml, file), true);
+  return read_scenario(description::parse_yaml(yaml, file), true);
 }
 
 Scenario load_scenario(const std::string& path) {
-  return read_scenario(spec::load_yaml_file(path), true);
+  return read_scenario(description::load_yaml_file(path), true);
 }
 
 }  // namespace underact::sim

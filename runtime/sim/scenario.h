@@ -1,6 +1,6 @@
 // A simulation scenario (scenarios/*.yaml): the robot, the true plant (friction, torque limits,
 // disturbances), the uncertainty delta, the initial state, the controller and its references and
-// gains. Loaded through spec::Node, so every mistake is a SpecError naming the file, line,
+// gains. Loaded through description::Node, so every mistake is a SpecError naming the file, line,
 // column, key and value. The schema is documented in the README ("Simulation").
 #pragma once
 
@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "description/robot_spec.h"
 #include "runtime/control/controller_factory.h"
 #include "runtime/io/units.h"
 #include "runtime/model/arm_model.h"
 #include "runtime/model/params.h"
 #include "runtime/sim/disturbance.h"
 #include "runtime/sim/friction.h"
-#include "spec/robot_spec.h"
 
 namespace underact::sim {
 
@@ -35,7 +35,7 @@ const char* delta_side_name(DeltaSide side);
 struct Scenario {
   std::string file;  ///< where it was loaded from
   std::string name;  ///< the `name` key, else the file's stem
-  spec::RobotSpec robot;
+  description::RobotSpec robot;
   Params params;          ///< the spec's parameters (gravity override applied, no tilt)
   Eigen::Vector2d plant_gravity;  ///< the plant's gravity: params.gravity plus the tilt
   double delta = 1.0;     ///< masses and inertias of one side = delta x the other's (§5)

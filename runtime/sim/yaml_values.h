@@ -1,15 +1,15 @@
-// Typed values of the runtime's input files (scenarios, experiments), read through spec::Node so
-// that every mistake names its file, line, column, key and value. The scenario loader
-// (scenario.cc) and the experiment loader (rt/experiment_config.cc) share these.
+// Typed values of the runtime's input files (scenarios, experiments), read through
+// description::Node so that every mistake names its file, line, column, key and value. The scenario
+// loader (scenario.cc) and the experiment loader (rt/experiment_config.cc) share these.
 #pragma once
 
 #include <Eigen/Core>
 
-#include "spec/yaml_node.h"
+#include "description/yaml_node.h"
 
 namespace underact::sim {
 
-using spec::Node;
+using description::Node;
 
 /// A checker of one number: its value, or a SpecError at the node.
 using NumberCheck = double (*)(const Node&);

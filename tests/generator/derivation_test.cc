@@ -1,14 +1,15 @@
 // The derivation, checked symbolically: the emitted recursive formulation equals the Lagrangian
 // (as trigonometric polynomials, exactly), M is symmetric, Mdot - 2C is skew-symmetric and
 // b - G = C qd.
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include <catch2/catch.hpp>
+
+#include "description/robot_spec.h"
 #include "generator/kernels.h"
 #include "generator/lagrangian.h"
 #include "generator/recursive_model.h"
 #include "generator/symbols.h"
-#include "spec/robot_spec.h"
 
 using namespace underact::gen;
 using GiNaC::ex_to;
@@ -16,12 +17,12 @@ using GiNaC::symbol;
 
 namespace {
 
-underact::spec::RobotSpec chain(int n) {
+underact::description::RobotSpec chain(int n) {
   std::string yaml = "name: chain\njoints:\n";
   for (int i = 0; i < n; ++i)
     yaml += fmt::format("  - {{name: q{}, actuated: {}, link: {{mass: 1, inertia: 1, length: 1, com: 1}}}}\n",
                         i + 1, i % 2 ? "false" : "true");
-  return underact::spec::parse_robot_spec(yaml, "chain.yaml");
+  return underact::description::parse_robot_spec(yaml, "chain.yaml");
 }
 
 bool same(const ex& a, const ex& b, const std::vector<ex>& q) {
@@ -33,7 +34,7 @@ struct Plain {
   ExMatrix M;
   std::vector<ex> b;
 };
-Plain plain_dynamics(const ModelSymbols& s, const underact::spec::RobotSpec& spec) {
+Plain plain_dynamics(const ModelSymbols& s, const underact::description::RobotSpec& spec) {
   const auto kernels = derive_kernels(spec, s);
   const Kernel* dyn = nullptr;
   for (const auto& k : kernels)

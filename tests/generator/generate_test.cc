@@ -1,10 +1,10 @@
 // The whole pipeline on random valid specs: every one generates, with every kernel of the ABI,
 // and the text is the same twice.
+#include "generator/generate.h"
+
 #include <catch2/catch.hpp>
 
-#include "spec/structure_hash.h"
-
-#include "generator/generate.h"
+#include "description/structure_hash.h"
 #include "tests/support/random_spec.h"
 
 TEST_CASE("random valid specs generate, n = 2..8, varied passive sets", "[generator]") {
@@ -18,7 +18,8 @@ TEST_CASE("random valid specs generate, n = 2..8, varied passive sets", "[genera
     CHECK(g.files[2].name == spec.name + "_table.c");
     CHECK(g.files[2].text.find("const underact_kernel_table " + spec.name + "_kernel_table = {") !=
           std::string::npos);
-    CHECK(g.files[2].text.find('"' + underact::spec::structure_hash(spec) + '"') != std::string::npos);
+    CHECK(g.files[2].text.find('"' + underact::description::structure_hash(spec) + '"') !=
+          std::string::npos);
     for (const char* kernel : {"_mass_matrix(", "_bias(", "_dynamics(", "_forward_dynamics(",
                                "_braked_forward_dynamics(", "_tip(", "_jacobian(",
                                "_jacobian_dot_qd(", "_joint_torque(", "_braked_torque("})

@@ -3,13 +3,12 @@
 #include "generator/optimiser.h"
 
 #include <catch2/catch.hpp>
-
 #include <utility>
 
 #include "bench/chain_spec.h"
+#include "description/robot_spec.h"
 #include "generator/generate.h"
 #include "generator/kernels.h"
-#include "spec/robot_spec.h"
 
 using namespace underact::gen;
 
@@ -31,8 +30,8 @@ int count_assigns(const Kernel& k) {
   return n;
 }
 
-underact::spec::RobotSpec spec_of(const std::string& path) {
-  return underact::spec::load_robot_spec(std::string(UNDERACT_SOURCE_DIR) + "/" + path);
+underact::description::RobotSpec spec_of(const std::string& path) {
+  return underact::description::load_robot_spec(std::string(UNDERACT_SOURCE_DIR) + "/" + path);
 }
 }  // namespace
 

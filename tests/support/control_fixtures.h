@@ -9,23 +9,23 @@
 #include <string>
 #include <vector>
 
+#include "description/robot_spec.h"
 #include "runtime/control/pid.h"
 #include "runtime/control/references.h"
 #include "runtime/control/vsc.h"
 #include "runtime/model/arm_model.h"
-#include "spec/robot_spec.h"
 
 namespace underact::testing {
 
 #ifdef UNDERACT_SOURCE_DIR
 /// robots/<name>.yaml.
-inline spec::RobotSpec robot_spec(const std::string& name) {
-  return spec::load_robot_spec(std::string(UNDERACT_SOURCE_DIR "/robots/") + name + ".yaml");
+inline description::RobotSpec robot_spec(const std::string& name) {
+  return description::load_robot_spec(std::string(UNDERACT_SOURCE_DIR "/robots/") + name + ".yaml");
 }
 #endif
 
 /// A model of `spec` with its own parameters (the generated backend where compiled in).
-inline std::unique_ptr<ArmModel> spec_model(const spec::RobotSpec& spec) {
+inline std::unique_ptr<ArmModel> spec_model(const description::RobotSpec& spec) {
   return make_model(spec, Params::from_spec(spec));
 }
 
@@ -35,7 +35,7 @@ struct TestRobot {
   explicit TestRobot(const std::string& name)
       : spec(robot_spec(name)), model(spec_model(spec)), n(spec.dof()), r(spec.actuated_count()) {}
   const Partition& partition() const { return model->partition(); }
-  spec::RobotSpec spec;
+  description::RobotSpec spec;
   std::unique_ptr<ArmModel> model;
   int n, r;
 };

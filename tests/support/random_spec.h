@@ -1,11 +1,12 @@
 // Random robot specs: n joints with a random passive set (r >= p) and a random q_c / x_a.
 #pragma once
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <string>
 
-#include "spec/robot_spec.h"
+#include "description/robot_spec.h"
 #include "tests/support/random_arm.h"
 
 namespace underact::testing {
@@ -13,8 +14,8 @@ namespace underact::testing {
 /// A valid spec with n joints: p in 0..floor(n/2) passive joints at random places, q_c the
 /// passive joints and r - p random actuated ones in random order, x_a random (n <= 3).
 /// Link values are placeholders: tests pair it with RandomArm::params.
-inline spec::RobotSpec random_spec(RandomArm& rnd, int n, int min_passive = 1) {
-  spec::RobotSpec s;
+inline description::RobotSpec random_spec(RandomArm& rnd, int n, int min_passive = 1) {
+  description::RobotSpec s;
   s.file = "random.yaml";
   s.name = fmt::format("rand{}", n);
   const int p = rnd.integer(std::min(min_passive, n / 2), n / 2);

@@ -77,11 +77,11 @@ TEST_CASE("the task error is x_a^d - x_a of the tip, the torque eq. (12) at the 
 }
 
 TEST_CASE("the two-link tip the controller measures is the closed form", "[control][cartesian]") {
-  const spec::RobotSpec spec = robot_spec("uarm2");
+  const description::RobotSpec spec = robot_spec("uarm2");
   const double l1 = spec.joints[0].link.length, l2 = spec.joints[1].link.length;
   CartesianController c(spec_model(spec), {Reference::constant(0.25)},
                         std::make_unique<VscLaw>(vsc_gains(1, 50.0, 100.0, 0.1)));
-  REQUIRE(spec.cartesian == std::vector<int>{spec::kTaskX});
+  REQUIRE(spec.cartesian == std::vector<int>{description::kTaskX});
   const Eigen::Vector2d q(0.7, -1.1), qd(0.4, -0.9);
   c.step(0.0, q, qd, kDt);
   const double x = l1 * std::cos(q[0]) + l2 * std::cos(q[0] + q[1]);
@@ -93,13 +93,13 @@ TEST_CASE("the two-link tip the controller measures is the closed form", "[contr
 
 TEST_CASE("the Cartesian controller rejects mismatched sizes and robots without its law",
           "[control][cartesian]") {
-  const spec::RobotSpec arm3 = robot_spec("arm3");
+  const description::RobotSpec arm3 = robot_spec("arm3");
   auto law = [](int r) { return std::make_unique<VscLaw>(vsc_gains(r, 1.0, 1.0, 0.1)); };
   const char* sizes = "CartesianController: r references and a law of size r needed";
   CHECK_THROWS_WITH(CartesianController(spec_model(arm3), task_references(1), law(2)), sizes);
   CHECK_THROWS_WITH(CartesianController(spec_model(arm3), task_references(2), law(1)), sizes);
-  const spec::RobotSpec chain4 =
-      spec::load_robot_spec(UNDERACT_SOURCE_DIR "/tests/specs/tchain4.yaml");
+  const description::RobotSpec chain4 =
+      description::load_robot_spec(UNDERACT_SOURCE_DIR "/tests/specs/tchain4.yaml");
   REQUIRE(!chain4.has_cartesian());
   CHECK_THROWS_WITH(CartesianController(spec_model(chain4), task_references(2), law(2)),
                     "CartesianController: this robot has no Cartesian law (n > 3)");

@@ -90,7 +90,7 @@ void check_same(Controller& made, Controller& hand, const std::vector<Sample>& s
 }  // namespace
 
 TEST_CASE("joint references are anchored at q0", "[control][factory]") {
-  const spec::RobotSpec spec = robot_spec("arm3");
+  const description::RobotSpec spec = robot_spec("arm3");
   const Eigen::Vector3d q0(-0.8, 1.2, -0.4);
   auto c =
       make_joint_controller(joint_spec(ControllerType::joint_vsc, 3, 2), spec_model(spec), q0, 1.0);
@@ -105,7 +105,7 @@ TEST_CASE("joint references are anchored at q0", "[control][factory]") {
 TEST_CASE("joint controllers are the hand-built ones: VSC gains as given, PID gains scaled",
           "[control][factory]") {
   for (const char* name : {"uarm2", "arm3"}) {
-    const spec::RobotSpec spec = robot_spec(name);
+    const description::RobotSpec spec = robot_spec(name);
     const int n = spec.dof(), r = spec.actuated_count();
     const Eigen::VectorXd q0 = Eigen::VectorXd::LinSpaced(n, -0.6, 0.9);
     const std::vector<Sample> samples = joint_samples(n, 40);
@@ -131,7 +131,7 @@ TEST_CASE("joint controllers are the hand-built ones: VSC gains as given, PID ga
 }
 
 TEST_CASE("the gain scale changes a PID's torque and not a VSC's", "[control][factory]") {
-  const spec::RobotSpec spec = robot_spec("uarm2");
+  const description::RobotSpec spec = robot_spec("uarm2");
   const Eigen::Vector2d q0(0.2, -0.1), q(0.5, 0.4), qd(0.3, -0.2);
   auto tau = [&](ControllerType type, double lambda) {
     auto c = make_controller(joint_spec(type, 2, 1), spec_model(spec), q0, lambda);
@@ -146,7 +146,7 @@ TEST_CASE("Cartesian references are anchored at the tip's initial pose x(q0)",
           "[control][factory]") {
   for (const char* name : {"uarm2", "arm3"}) {
     INFO(name);
-    const spec::RobotSpec spec = robot_spec(name);
+    const description::RobotSpec spec = robot_spec(name);
     const int n = spec.dof(), r = spec.actuated_count();
     const Eigen::VectorXd q0 = Eigen::VectorXd::LinSpaced(n, 1.0, -0.5);
     Eigen::VectorXd x0(3);
@@ -180,7 +180,7 @@ TEST_CASE("Cartesian references are anchored at the tip's initial pose x(q0)",
 
 TEST_CASE("make_controller builds the space its type names; the wrong one is an error",
           "[control][factory]") {
-  const spec::RobotSpec spec = robot_spec("uarm2");
+  const description::RobotSpec spec = robot_spec("uarm2");
   const Eigen::Vector2d q0(0.1, 0.2);
   for (ControllerType type : {ControllerType::joint_vsc, ControllerType::joint_pid,
                               ControllerType::cartesian_vsc, ControllerType::cartesian_pid}) {

@@ -192,7 +192,7 @@ TEST_CASE("a PID outer law integrates the error of q_c step by step", "[control]
 
 TEST_CASE("with wrap_after_brake the active errors of eq. (21) take the short way round",
           "[control][joint][brake]") {
-  const spec::RobotSpec spec = robot_spec("uarm2");
+  const description::RobotSpec spec = robot_spec("uarm2");
   const Eigen::Vector2d q_d(M_PI - 0.1, 0.0);
   const Eigen::Vector2d q(-M_PI + 0.1, 0.0), qd(0.0, 0.0);  // q1 0.2 rad away, the short way
   for (ErrorWrap wrap : {ErrorWrap::none, ErrorWrap::every_step, ErrorWrap::once}) {
@@ -227,7 +227,7 @@ TEST_CASE("with wrap_after_brake the active errors of eq. (21) take the short wa
 }
 
 TEST_CASE("the joint controller rejects references or laws of the wrong size", "[control][joint]") {
-  const spec::RobotSpec spec = robot_spec("arm3");
+  const description::RobotSpec spec = robot_spec("arm3");
   auto law = [](int r) { return std::make_unique<VscLaw>(vsc_gains(r, 1.0, 1.0, 0.1)); };
   CHECK_THROWS_WITH(
       JointController(spec_model(spec), moving_references(2, kAmplitude), law(2), law(2), {}),

@@ -28,19 +28,21 @@ namespace {
 
 struct Robot {
   const KernelTable* table;
-  spec::RobotSpec spec;
+  description::RobotSpec spec;
 };
 
 // The compiled-in robots of robots/ and the non-baked test robots.
 std::vector<Robot> robots_under_test() {
   std::vector<Robot> out;
   for (const char* name : {"uarm2", "arm3"})
-    out.push_back({find_compiled_robot(name),
-                   spec::load_robot_spec(fmt::format("{}/robots/{}.yaml", UNDERACT_SOURCE_DIR, name))});
-#define UNDERACT_ADD(NAME)                                                                  \
-  if (!kernel_table_##NAME().baked)                                                         \
-    out.push_back({&kernel_table_##NAME(),                                                  \
-                   spec::load_robot_spec(UNDERACT_SOURCE_DIR "/tests/specs/" #NAME ".yaml")});
+    out.push_back(
+        {find_compiled_robot(name), description::load_robot_spec(fmt::format(
+                                        "{}/robots/{}.yaml", UNDERACT_SOURCE_DIR, name))});
+#define UNDERACT_ADD(NAME)          \
+  if (!kernel_table_##NAME().baked) \
+    out.push_back(                  \
+        {&kernel_table_##NAME(),    \
+         description::load_robot_spec(UNDERACT_SOURCE_DIR "/tests/specs/" #NAME ".yaml")});
   UNDERACT_TEST_ROBOTS(UNDERACT_ADD)
 #undef UNDERACT_ADD
   return out;
@@ -69,13 +71,14 @@ TEST_CASE("every robot of robots/ is compiled in, matches its spec and is the de
   }
   CHECK(compiled_robots().size() == 2);
   for (const KernelTable* t : compiled_robots()) {
-    const auto s = spec::load_robot_spec(fmt::format("{}/robots/{}.yaml", UNDERACT_SOURCE_DIR, t->name));
+    const auto s = description::load_robot_spec(
+        fmt::format("{}/robots/{}.yaml", UNDERACT_SOURCE_DIR, t->name));
     CHECK(make_model(s, Params::from_spec(s))->backend() == std::string("generated"));
     CHECK(make_model(s, Params::from_spec(s), Backend::numeric)->backend() == std::string("numeric"));
   }
   // A spec whose structure differs from the compiled robot of its name falls back (best) or
   // is refused (generated).
-  auto s = spec::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
+  auto s = description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
   std::swap(s.joints[0].actuated, s.joints[1].actuated);
   s.controlled = {0};
   CHECK(make_model(s, Params::from_spec(s))->backend() == std::string("numeric"));
@@ -229,7 +232,8 @@ TEST_CASE("generated torque laws by their defining properties", "[generated][law
 }
 
 TEST_CASE("singular matrices: status 1 and zero torques from the generated laws", "[generated]") {
-  const spec::RobotSpec s = spec::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
+  const description::RobotSpec s =
+      description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
   auto m = make_model(s, Params::from_spec(s), Backend::generated);
   Eigen::VectorXd tau_a = Eigen::VectorXd::Constant(1, 42.0);
   // A stretched arm (q2 = 0): J is singular.

@@ -3,13 +3,12 @@
 // to the numeric model; explicit objects (--kernels); and every way an object or the tools can
 // be wrong, each with its message and exit code and nothing half-written in the cache.
 #include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
-#include "spec/robot_spec.h"
-#include "spec/structure_hash.h"
+#include "description/robot_spec.h"
+#include "description/structure_hash.h"
 #include "tests/support/run_command.h"
 
 using underact::testing::read_file;
@@ -57,8 +56,9 @@ void check_same(const nlohmann::json& a, const nlohmann::json& b) {
 TEST_CASE("a spec that is not compiled in: generated, cached, loaded, equal to numeric",
           "[model][kernel_cache]") {
   const std::string cache = temp_dir() + "/cache";
-  const auto spec = underact::spec::load_robot_spec(kArm);
-  const std::string object = cache + "/myarm-" + underact::spec::structure_hash(spec) + ".so";
+  const auto spec = underact::description::load_robot_spec(kArm);
+  const std::string object =
+      cache + "/myarm-" + underact::description::structure_hash(spec) + ".so";
   const auto first = run_command(with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));
   INFO(first.err);
   REQUIRE(first.exit_code == 0);
@@ -134,8 +134,9 @@ TEST_CASE("explicit kernel objects: one of underact-gen --shared, and objects th
 TEST_CASE("a bad cached object is rebuilt; tools that fail fall back or fail as asked",
           "[model][kernel_cache]") {
   const std::string cache = temp_dir() + "/cache";
-  const auto spec = underact::spec::load_robot_spec(kArm);
-  const std::string object = cache + "/myarm-" + underact::spec::structure_hash(spec) + ".so";
+  const auto spec = underact::description::load_robot_spec(kArm);
+  const std::string object =
+      cache + "/myarm-" + underact::description::structure_hash(spec) + ".so";
   fs::create_directories(cache);
   write_file(object, "not an ELF file");
   auto r = run_command(with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));

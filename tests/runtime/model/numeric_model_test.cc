@@ -60,7 +60,8 @@ TEST_CASE("two-link M and b match the closed form at 200 random states and param
 }
 
 TEST_CASE("the issue's uarm2 numbers", "[model]") {
-  const Params p = Params::from_spec(spec::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml"));
+  const Params p =
+      Params::from_spec(description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml"));
   NumericData d(2);
   Eigen::MatrixXd M(2, 2);
   Eigen::VectorXd b(2);

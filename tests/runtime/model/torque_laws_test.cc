@@ -37,7 +37,7 @@ TEST_CASE("eq. (20) yields the asked qc_dd in the forward dynamics", "[model][la
   int checked = 0;
   for (int n = 2; n <= 7; ++n)
     for (int k = 0; k < 30; ++k) {
-      const spec::RobotSpec s = underact::testing::random_spec(rnd, n);
+      const description::RobotSpec s = underact::testing::random_spec(rnd, n);
       auto m = make_numeric_model(s, rnd.params(n));
       const Partition& part = m->partition();
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), qc_dd = rnd.vector(part.r(), 5);
@@ -55,7 +55,7 @@ TEST_CASE("eq. (21) yields the asked qa_dd with the passive joints locked", "[mo
   RandomArm rnd(22);
   for (int n = 2; n <= 7; ++n)
     for (int k = 0; k < 30; ++k) {
-      const spec::RobotSpec s = underact::testing::random_spec(rnd, n);
+      const description::RobotSpec s = underact::testing::random_spec(rnd, n);
       auto m = make_numeric_model(s, rnd.params(n));
       const Partition& part = m->partition();
       const int r = part.r();
@@ -82,7 +82,7 @@ TEST_CASE("eq. (12) yields the asked xa_dd", "[model][laws]") {
   int checked = 0;
   for (int n = 2; n <= 3; ++n)
     for (int k = 0; k < 100; ++k) {
-      const spec::RobotSpec s = underact::testing::random_spec(rnd, n);
+      const description::RobotSpec s = underact::testing::random_spec(rnd, n);
       auto m = make_numeric_model(s, rnd.params(n));
       const Partition& part = m->partition();
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), xa_dd = rnd.vector(part.r(), 5);
@@ -103,11 +103,12 @@ TEST_CASE("eq. (12) yields the asked xa_dd", "[model][laws]") {
 
 TEST_CASE("singular matrices give status 1 and zero torque, never Inf or NaN", "[model][laws]") {
   // Two links with M_21 = m2 (lc2^2 + l1 lc2 cos q2) + I2 = 0 at cos q2 = -0.7: M_pd = 0.
-  spec::RobotSpec s = spec::parse_robot_spec(R"(name: two
+  description::RobotSpec s = description::parse_robot_spec(R"(name: two
 joints:
   - {name: a, actuated: false, link: {mass: 1, inertia: 0.1, length: 1, com: 0.5}}
   - {name: b, actuated: true, link: {mass: 1, inertia: 0.1, length: 1, com: 0.5}}
-)", "two.yaml");
+)",
+                                                           "two.yaml");
   auto m = make_numeric_model(s, Params::from_spec(s));
   Eigen::VectorXd tau_a = Eigen::VectorXd::Constant(1, 42.0);
   const Eigen::Vector2d q(0.3, std::acos(-0.7)), qd(0.5, -1.0);

@@ -1,12 +1,11 @@
 // Mutation fuzzing of the experiment loader (experiments/*.yaml): any input either loads or
 // raises a SpecError; nothing else escapes and nothing crashes.
 #include <catch2/catch.hpp>
-
 #include <random>
 #include <string>
 
+#include "description/yaml_node.h"
 #include "runtime/rt/experiment_config.h"
-#include "spec/yaml_node.h"
 #include "tests/support/mutate.h"
 #include "tests/support/run_command.h"
 
@@ -23,7 +22,7 @@ TEST_CASE("mutated experiments load or fail with a SpecError, 3000 cases", "[rt]
     try {
       underact::rt::parse_experiment(text, file);
       ++loaded;
-    } catch (const underact::spec::SpecError& e) {
+    } catch (const underact::description::SpecError& e) {
       const std::string what = e.what();
       // Errors are in this file, or in the scenario or robot it names.
       REQUIRE((what.rfind(file + ":", 0) == 0 || what.find("scenarios/") != std::string::npos ||

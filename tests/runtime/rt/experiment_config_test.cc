@@ -1,14 +1,14 @@
 // The experiment loader's limits: the controlled phase, the fault drill's times and the virtual
 // arm's work are capped, and the name names one folder; each an error at its line.
-#include <catch2/catch.hpp>
+#include "runtime/rt/experiment_config.h"
 
+#include <catch2/catch.hpp>
 #include <string>
 
-#include "runtime/rt/experiment_config.h"
-#include "spec/yaml_node.h"
+#include "description/yaml_node.h"
 
+using underact::description::SpecError;
 using underact::rt::parse_experiment;
-using underact::spec::SpecError;
 
 namespace {
 

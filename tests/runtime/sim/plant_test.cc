@@ -1,16 +1,15 @@
 // The plant: energy conservation without friction or torque, dissipation by friction, brakes
 // that hold, actuator saturation, and no heap allocation in a step.
-#include <catch2/catch.hpp>
+#include "runtime/sim/plant.h"
 
 #include <Eigen/Cholesky>
-
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 
+#include "description/robot_spec.h"
 #include "runtime/model/arm_model.h"
 #include "runtime/model/numeric_model.h"
-#include "runtime/sim/plant.h"
-#include "spec/robot_spec.h"
 #include "tests/support/heap_counter.h"
 
 using namespace underact;
@@ -18,11 +17,11 @@ using namespace underact::sim;
 
 namespace {
 
-spec::RobotSpec robot(const char* name) {
-  return spec::load_robot_spec(std::string(UNDERACT_SOURCE_DIR "/robots/") + name);
+description::RobotSpec robot(const char* name) {
+  return description::load_robot_spec(std::string(UNDERACT_SOURCE_DIR "/robots/") + name);
 }
 
-PlantConfig frictionless(const spec::RobotSpec& s) {
+PlantConfig frictionless(const description::RobotSpec& s) {
   PlantConfig c;
   c.friction.joints.assign(s.dof(), JointFriction{});
   c.torque_limit = Eigen::VectorXd::Constant(s.actuated_count(), std::numeric_limits<double>::infinity());
@@ -30,7 +29,7 @@ PlantConfig frictionless(const spec::RobotSpec& s) {
   return c;
 }
 
-Plant make_plant(const spec::RobotSpec& s, PlantConfig c, Eigen::Vector2d g) {
+Plant make_plant(const description::RobotSpec& s, PlantConfig c, Eigen::Vector2d g) {
   Params p = Params::from_spec(s);
   p.gravity = g;
   return Plant(make_model(s, p), std::move(c));

@@ -1,14 +1,12 @@
 // Mutation fuzzing of the scenario loader: any input either loads or raises a SpecError;
 // nothing else escapes and nothing crashes.
 #include <catch2/catch.hpp>
-
 #include <random>
 #include <string>
 
-#include "tests/support/mutate.h"
-
+#include "description/yaml_node.h"
 #include "runtime/sim/scenario.h"
-#include "spec/yaml_node.h"
+#include "tests/support/mutate.h"
 
 namespace {
 const std::string kSeed = R"(robot: ../robots/uarm2.yaml
@@ -43,7 +41,7 @@ TEST_CASE("mutated scenarios load or fail with a SpecError, 5000 cases", "[sim][
       REQUIRE(s.q0.size() == s.robot.dof());
       REQUIRE(s.duration >= s.period);
       ++loaded;
-    } catch (const underact::spec::SpecError& e) {
+    } catch (const underact::description::SpecError& e) {
       const std::string what = e.what();
       // Errors are in this file, or in the robot spec it names.
       REQUIRE((what.rfind(file + ":", 0) == 0 || what.find("robots/") != std::string::npos));

@@ -8,7 +8,7 @@
 #include "runtime/sim/scenario.h"
 
 using namespace underact::sim;
-using underact::spec::SpecError;
+using underact::description::SpecError;
 
 namespace {
 

@@ -7,9 +7,9 @@
 
 #include <string>
 
-#include "spec/robot_spec.h"
+#include "description/robot_spec.h"
 
-namespace underact::spec {
+namespace underact::description {
 
 /// underact's version, as generated code and the kernel cache record it.
 inline constexpr const char* kUnderactVersion = "0.2.0";
@@ -17,4 +17,4 @@ inline constexpr const char* kUnderactVersion = "0.2.0";
 /// 16 hex digits (FNV-1a, 64 bits, of a canonical text of the structure).
 std::string structure_hash(const RobotSpec& spec);
 
-}  // namespace underact::spec
+}  // namespace underact::description

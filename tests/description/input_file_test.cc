@@ -1,21 +1,21 @@
 // Input files are regular files of at most kMaxInputFileBytes: a folder, a FIFO, a device, a file
 // too large or empty each get their own message at once (a FIFO used to hang the reader, and
 // /dev/zero to grow it without bound).
-#include <catch2/catch.hpp>
 #include <sys/stat.h>
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include "spec/robot_spec.h"
-#include "spec/yaml_node.h"
+#include "description/robot_spec.h"
+#include "description/yaml_node.h"
 #include "tests/support/run_command.h"
 
-using underact::spec::kMaxInputFileBytes;
-using underact::spec::load_robot_spec;
-using underact::spec::read_text_file;
-using underact::spec::SpecError;
+using underact::description::kMaxInputFileBytes;
+using underact::description::load_robot_spec;
+using underact::description::read_text_file;
+using underact::description::SpecError;
 
 namespace {
 

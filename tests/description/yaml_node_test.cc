@@ -1,11 +1,11 @@
-// The checked YAML reader (spec/yaml_node.h).
-#include "spec/yaml_node.h"
+// The checked YAML reader (description/yaml_node.h).
+#include "description/yaml_node.h"
 
 #include <catch2/catch.hpp>
 
-using underact::spec::Node;
-using underact::spec::parse_yaml;
-using underact::spec::SpecError;
+using underact::description::Node;
+using underact::description::parse_yaml;
+using underact::description::SpecError;
 
 // expect_map walks the keys of a map. It once bound a reference to the temporary proxy that
 // yaml-cpp's iterator returns, so every key it read came from dead storage: the AddressSanitizer

@@ -1,10 +1,10 @@
-#include "spec/structure_hash.h"
+#include "description/structure_hash.h"
 
 #include <fmt/format.h>
 
 #include <cstdint>
 
-namespace underact::spec {
+namespace underact::description {
 
 std::string structure_hash(const RobotSpec& spec) {
   std::string text = fmt::format("underact {}\nname {}\njoints", kUnderactVersion, spec.name);
@@ -21,4 +21,4 @@ std::string structure_hash(const RobotSpec& spec) {
   return fmt::format("{:016x}", h);
 }
 
-}  // namespace underact::spec
+}  // namespace underact::description

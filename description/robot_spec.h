@@ -8,26 +8,30 @@
 #include <string>
 #include <vector>
 
-#include "spec/yaml_node.h"
+#include "description/yaml_node.h"
 
-namespace underact::spec {
+namespace underact::description {
 
 // Limits on a spec's values (README, "Limits"): beyond them a run is not physics any more, and
 // products of them could overflow to infinity. Each is an error at its line naming the limit.
 inline constexpr int kMaxJoints = 100;
-inline constexpr double kMaxMass = 1e6;        ///< kg
-inline constexpr double kMaxInertia = 1e6;     ///< kg m^2
-inline constexpr double kMaxLength = 1e3;      ///< m (length and com)
-inline constexpr double kMaxFriction = 1e6;    ///< N m s/rad (viscous), N m (Coulomb, static)
-inline constexpr double kMaxTorque = 1e6;      ///< N m (torque limits, disturbance torques)
-inline constexpr double kMaxGravity = 1e3;     ///< m/s^2, per component
+inline constexpr double kMaxMass = 1e6;      ///< kg
+inline constexpr double kMaxInertia = 1e6;   ///< kg m^2
+inline constexpr double kMaxLength = 1e3;    ///< m (length and com)
+inline constexpr double kMaxFriction = 1e6;  ///< N m s/rad (viscous), N m (Coulomb, static)
+inline constexpr double kMaxTorque = 1e6;    ///< N m (torque limits, disturbance torques)
+inline constexpr double kMaxGravity = 1e3;   ///< m/s^2, per component
 
-/// Link i: mass m_i, inertia I_i about its centre of mass, length l_i, COM distance l_ci.
+/// Link i: mass m_i, inertia I_i about its centre of mass, and in link i's frame (origin on
+/// joint i's axis, x axis at angle theta_i, docs/spec.md "Frames") the next joint (l_i along,
+/// its across part) and the COM (l_ci along, its across part).
 struct LinkSpec {
-  double mass = 0.0;     ///< kg
-  double inertia = 0.0;  ///< kg·m², about the COM, about the plane's normal
-  double length = 0.0;   ///< m, joint axis to the next joint (last link: to the tip)
-  double com = 0.0;      ///< m, joint axis to the COM along the link
+  double mass = 0.0;           ///< kg
+  double inertia = 0.0;        ///< kg·m², about the COM, about the plane's normal
+  double length = 0.0;         ///< m, along x: joint axis to the next joint (last: to the tip)
+  double com = 0.0;            ///< m, along x: joint axis to the COM
+  double length_across = 0.0;  ///< m, along y (x rotated +90°): the next joint's (tip's) offset
+  double com_across = 0.0;     ///< m, along y: the COM's offset from the link's x axis
 };
 
 /// Joint friction of the plant (the controllers do not know it).
@@ -39,6 +43,12 @@ struct FrictionSpec {
 struct JointSpec {
   std::string name;
   bool actuated = true;
+  /// +1: q turns link i counter-clockwise about the plane's normal; -1: clockwise (a URDF axis
+  /// pointing the other way). theta_i = theta_{i-1} + axis * q_i + zero_offset.
+  int axis = 1;
+  double zero_offset = 0.0;  ///< rad: link i's angle relative to link i-1's frame at q_i = 0
+  /// rad, [lower, upper] in the joint's own coordinate q_i; none = the full circle.
+  std::optional<std::array<double, 2>> limits;
   std::optional<double> torque_limit;  ///< N·m; actuated joints only
   FrictionSpec friction;
   LinkSpec link;
@@ -49,8 +59,8 @@ enum TaskCoordinate : int { kTaskX = 0, kTaskY = 1, kTaskPhi = 2 };
 const char* task_coordinate_name(int c);
 
 struct RobotSpec {
-  std::string file;  ///< where it was loaded from (for messages)
-  std::string name;  ///< [a-z][a-z0-9_]*: the C prefix of generated code
+  std::string file;                           ///< where it was loaded from (for messages)
+  std::string name;                           ///< [a-z][a-z0-9_]*: the C prefix of generated code
   std::array<double, 2> gravity{0.0, -9.81};  ///< m/s² in the base frame
   std::vector<JointSpec> joints;              ///< base to tip
   /// q_c of eq. (18): the r joint indices controlled first, in the order of qc_dd.
@@ -68,6 +78,9 @@ struct RobotSpec {
   /// q_d of eq. (5): the actuated joints not in q_c, in spec order (p of them).
   std::vector<int> driving_joints() const;
   bool has_cartesian() const { return !cartesian.empty(); }
+  /// True when some link has an across offset, or some joint an axis of -1 or a zero offset:
+  /// the geometry beyond the paper's links-on-a-line model (docs/spec.md, "Frames").
+  bool has_general_geometry() const;
 };
 
 /// Loads and validates a robot spec file. Throws SpecError on any problem.
@@ -77,4 +90,4 @@ RobotSpec parse_robot_spec(const std::string& yaml, const std::string& file);
 /// Validates an already-parsed document (the root node).
 RobotSpec read_robot_spec(const Node& root);
 
-}  // namespace underact::spec
+}  // namespace underact::description

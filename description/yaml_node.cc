@@ -1,8 +1,7 @@
-#include "spec/yaml_node.h"
-
-#include <fmt/format.h>
+#include "description/yaml_node.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -11,7 +10,7 @@
 #include <cmath>
 #include <filesystem>
 
-namespace underact::spec {
+namespace underact::description {
 
 SpecError::SpecError(std::string file, int line, int column, const std::string& message)
     : std::runtime_error(line > 0 ? fmt::format("{}:{}:{}: error: {}", file, line, column, message)
@@ -197,21 +196,21 @@ std::string read_text_file(const std::string& path) {
     int fd;
     ~Closer() { ::close(fd); }
   } closer{fd};
-  struct stat st{};
+  struct stat st {};
   if (::fstat(fd, &st) != 0) throw SpecError(path, 0, 0, "cannot read file");
   if (S_ISDIR(st.st_mode)) throw SpecError(path, 0, 0, "is a folder, not a file");
   if (!S_ISREG(st.st_mode))
-    throw SpecError(path, 0, 0,
-                    fmt::format("is not a regular file (it is a {})",
-                                S_ISFIFO(st.st_mode)  ? "FIFO"
-                                : S_ISCHR(st.st_mode) ? "character device"
-                                : S_ISBLK(st.st_mode) ? "block device"
-                                : S_ISSOCK(st.st_mode) ? "socket"
-                                                       : "special file"));
+    throw SpecError(
+        path, 0, 0,
+        fmt::format("is not a regular file (it is a {})", S_ISFIFO(st.st_mode)  ? "FIFO"
+                                                          : S_ISCHR(st.st_mode) ? "character device"
+                                                          : S_ISBLK(st.st_mode) ? "block device"
+                                                          : S_ISSOCK(st.st_mode) ? "socket"
+                                                                                 : "special file"));
   auto too_big = [&] {
-    return SpecError(path, 0, 0,
-                     fmt::format("larger than the limit of {} bytes on an input file",
-                                 kMaxInputFileBytes));
+    return SpecError(
+        path, 0, 0,
+        fmt::format("larger than the limit of {} bytes on an input file", kMaxInputFileBytes));
   };
   if (st.st_size > static_cast<off_t>(kMaxInputFileBytes)) throw too_big();
   std::string text;
@@ -247,4 +246,4 @@ Node parse_yaml(const std::string& text, const std::string& file) {
 
 Node load_yaml_file(const std::string& path) { return parse_yaml(read_text_file(path), path); }
 
-}  // namespace underact::spec
+}  // namespace underact::description

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-namespace underact::spec {
+namespace underact::description {
 
 /// An error in an input file. what() is the full `FILE:LINE:COL: error: MESSAGE` line.
 class SpecError : public std::runtime_error {
@@ -112,4 +112,4 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 20;
 /// read, is a folder, a FIFO, a device or a socket, or is larger than kMaxInputFileBytes.
 std::string read_text_file(const std::string& path);
 
-}  // namespace underact::spec
+}  // namespace underact::description

@@ -1,4 +1,4 @@
-#include "spec/robot_spec.h"
+#include "description/robot_spec.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <regex>
 
-namespace underact::spec {
+namespace underact::description {
 
 const char* task_coordinate_name(int c) {
   static const char* names[] = {"x", "y", "phi"};
@@ -14,8 +14,8 @@ const char* task_coordinate_name(int c) {
 }
 
 int RobotSpec::actuated_count() const {
-  return static_cast<int>(std::count_if(joints.begin(), joints.end(),
-                                        [](const JointSpec& j) { return j.actuated; }));
+  return static_cast<int>(
+      std::count_if(joints.begin(), joints.end(), [](const JointSpec& j) { return j.actuated; }));
 }
 
 std::vector<int> RobotSpec::actuated_joints() const {
@@ -39,20 +39,49 @@ std::vector<int> RobotSpec::driving_joints() const {
   return d;
 }
 
+bool RobotSpec::has_general_geometry() const {
+  return std::any_of(joints.begin(), joints.end(), [](const JointSpec& j) {
+    return j.axis != 1 || j.zero_offset != 0.0 || j.link.length_across != 0.0 ||
+           j.link.com_across != 0.0;
+  });
+}
+
 namespace {
+
+constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
 LinkSpec read_link(const Node& n) {
   n.expect_map({"mass", "inertia", "length", "com"}, {});
   LinkSpec l;
   l.mass = n["mass"].as_positive(kMaxMass);
   l.inertia = n["inertia"].as_positive(kMaxInertia);
-  l.length = n["length"].as_positive(kMaxLength);
-  l.com = n["com"].as_non_negative(kMaxLength);
+  // The next joint: a number is along the link (> 0); [along, across] anywhere in the plane,
+  // along any sign but the point not on the joint's own axis.
+  const Node len = n["length"];
+  if (len.is_sequence()) {
+    len.expect_sequence(2);
+    l.length = len.at(0).as_bounded(kMaxLength);
+    l.length_across = len.at(1).as_bounded(kMaxLength);
+    if (std::hypot(l.length, l.length_across) == 0.0)
+      len.fail("the next joint may not lie on this joint's axis (got [0, 0])");
+  } else {
+    l.length = len.as_positive(kMaxLength);
+  }
+  // The COM: a number is along the link (>= 0, the paper's l_ci); [along, across] anywhere.
+  const Node com = n["com"];
+  if (com.is_sequence()) {
+    com.expect_sequence(2);
+    l.com = com.at(0).as_bounded(kMaxLength);
+    l.com_across = com.at(1).as_bounded(kMaxLength);
+  } else {
+    l.com = com.as_non_negative(kMaxLength);
+  }
   return l;
 }
 
 JointSpec read_joint(const Node& n) {
-  n.expect_map({"name", "actuated", "link"}, {"torque_limit", "friction"});
+  n.expect_map({"name", "actuated", "link"},
+               {"torque_limit", "friction", "axis", "zero_offset_deg", "limits_deg"});
   JointSpec j;
   const Node name = n["name"];
   j.name = name.as_string();
@@ -68,6 +97,21 @@ JointSpec read_joint(const Node& n) {
     f.expect_map({}, {"viscous", "coulomb"});
     if (f.has("viscous")) j.friction.viscous = f["viscous"].as_non_negative(kMaxFriction);
     if (f.has("coulomb")) j.friction.coulomb = f["coulomb"].as_non_negative(kMaxFriction);
+  }
+  if (n.has("axis")) {
+    const Node a = n["axis"];
+    const double v = a.as_double();
+    if (v != 1.0 && v != -1.0) a.fail(fmt::format("must be 1 or -1, got {}", a.describe()));
+    j.axis = static_cast<int>(v);
+  }
+  if (n.has("zero_offset_deg")) j.zero_offset = n["zero_offset_deg"].as_bounded(360.0) * kRadPerDeg;
+  if (n.has("limits_deg")) {
+    const Node l = n["limits_deg"];
+    l.expect_sequence(2);
+    const double lo = l.at(0).as_bounded(1e4), hi = l.at(1).as_bounded(1e4);
+    if (!(lo < hi))
+      l.fail(fmt::format("the lower limit must be below the upper, got [{}, {}]", lo, hi));
+    j.limits = std::array<double, 2>{lo * kRadPerDeg, hi * kRadPerDeg};
   }
   j.link = read_link(n["link"]);
   return j;
@@ -104,8 +148,8 @@ std::vector<int> read_controlled(const RobotSpec& spec, const Node* n) {
   }
   for (int i : spec.passive_joints())
     if (std::find(qc.begin(), qc.end(), i) == qc.end())
-      n->fail(fmt::format("must contain every passive joint; '{}' is missing",
-                          spec.joints[i].name));
+      n->fail(
+          fmt::format("must contain every passive joint; '{}' is missing", spec.joints[i].name));
   return qc;
 }
 
@@ -124,8 +168,8 @@ std::vector<int> read_cartesian(const RobotSpec& spec, const Node* n) {
         spec.dof()));
   n->expect_sequence();
   if (n->size() != r)
-    n->fail(fmt::format("must list r = {} task coordinates (one per actuator), got {}", r,
-                        n->size()));
+    n->fail(
+        fmt::format("must list r = {} task coordinates (one per actuator), got {}", r, n->size()));
   for (int k = 0; k < n->size(); ++k) {
     const Node e = n->at(k);
     const std::string s = e.as_string();
@@ -157,8 +201,8 @@ RobotSpec read_robot_spec(const Node& root) {
   spec.name = name.as_string();
   static const std::regex kName("[a-z][a-z0-9_]*");
   if (!std::regex_match(spec.name, kName))
-    name.fail(fmt::format("must match [a-z][a-z0-9_]* (it is a C prefix), got {}",
-                          name.describe()));
+    name.fail(
+        fmt::format("must match [a-z][a-z0-9_]* (it is a C prefix), got {}", name.describe()));
 
   if (root.has("gravity")) {
     const Node g = root["gravity"];
@@ -174,8 +218,7 @@ RobotSpec read_robot_spec(const Node& root) {
     const Node jn = joints.at(i);
     JointSpec j = read_joint(jn);
     for (const auto& other : spec.joints)
-      if (other.name == j.name)
-        jn["name"].fail(fmt::format("duplicate joint name '{}'", j.name));
+      if (other.name == j.name) jn["name"].fail(fmt::format("duplicate joint name '{}'", j.name));
     spec.joints.push_back(std::move(j));
   }
   if (spec.dof() < 2)
@@ -204,8 +247,6 @@ RobotSpec parse_robot_spec(const std::string& yaml, const std::string& file) {
   return read_robot_spec(parse_yaml(yaml, file));
 }
 
-RobotSpec load_robot_spec(const std::string& path) {
-  return read_robot_spec(load_yaml_file(path));
-}
+RobotSpec load_robot_spec(const std::string& path) { return read_robot_spec(load_yaml_file(path)); }
 
-}  // namespace underact::spec
+}  // namespace underact::description

@@ -4,10 +4,9 @@
 #include <random>
 #include <string>
 
+#include "description/robot_spec.h"
+#include "description/yaml_node.h"
 #include "tests/support/mutate.h"
-
-#include "spec/robot_spec.h"
-#include "spec/yaml_node.h"
 
 namespace {
 const std::string kSeed = R"(name: uarm2
@@ -34,12 +33,12 @@ TEST_CASE("mutated specs load or fail with a SpecError, 20000 cases", "[spec][fu
   for (int k = 0; k < 20000; ++k) {
     const std::string text = underact::testing::mutate(kSeed, rng, 4, kAlphabet);
     try {
-      const auto spec = underact::spec::parse_robot_spec(text, "fuzz.yaml");
+      const auto spec = underact::description::parse_robot_spec(text, "fuzz.yaml");
       REQUIRE(spec.dof() >= 2);
       REQUIRE(spec.actuated_count() >= spec.passive_count());
       REQUIRE(static_cast<int>(spec.controlled.size()) == spec.actuated_count());
       ++loaded;
-    } catch (const underact::spec::SpecError& e) {
+    } catch (const underact::description::SpecError& e) {
       REQUIRE(std::string(e.what()).rfind("fuzz.yaml:", 0) == 0);
       ++rejected;
     } catch (const std::exception& e) {

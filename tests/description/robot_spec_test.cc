@@ -1,12 +1,12 @@
 // The robot spec loader: the schema of design §3, each validation rule with its message.
-#include "spec/robot_spec.h"
+#include "description/robot_spec.h"
 
 #include <catch2/catch.hpp>
 #include <string>
 
-using underact::spec::parse_robot_spec;
-using underact::spec::RobotSpec;
-using underact::spec::SpecError;
+using underact::description::parse_robot_spec;
+using underact::description::RobotSpec;
+using underact::description::SpecError;
 
 namespace {
 
@@ -75,11 +75,13 @@ joints:
 }
 
 TEST_CASE("the repository's robots load", "[spec]") {
-  const RobotSpec u = underact::spec::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
+  const RobotSpec u =
+      underact::description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
   CHECK(u.joints[0].link.mass == 1.06);
   CHECK(u.joints[1].link.inertia == 0.020);
   CHECK(u.controlled == std::vector<int>{1});
-  const RobotSpec a = underact::spec::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/arm3.yaml");
+  const RobotSpec a =
+      underact::description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/arm3.yaml");
   CHECK(a.actuated_joints() == std::vector<int>{0, 1});
   CHECK(a.controlled == std::vector<int>{0, 2});
   CHECK(a.cartesian == std::vector<int>{0, 1});
@@ -88,7 +90,7 @@ TEST_CASE("the repository's robots load", "[spec]") {
 TEST_CASE("unknown keys are errors at the key", "[spec][errors]") {
   CHECK(error_of(replace(kValid, "    actuated: false", "    actuated: false\n    brake: yes")) ==
         "robot.yaml:11:5: error: joints[1].brake: unknown key 'brake' (allowed: name, actuated, "
-        "link, torque_limit, friction)");
+        "link, torque_limit, friction, axis, zero_offset_deg, limits_deg)");
   CHECK(error_of(kValid + "colour: red\n") ==
         "robot.yaml:12:1: error: colour: unknown key 'colour' (allowed: name, joints, gravity, "
         "control)");
@@ -148,7 +150,8 @@ TEST_CASE("values beyond the documented limits are errors (no run can turn non-f
 TEST_CASE("at most 100 joints", "[spec][errors]") {
   std::string many = "name: many\njoints:\n";
   for (int i = 0; i < 101; ++i)
-    many += "  - {name: q" + std::to_string(i) + ", actuated: true, link: {mass: 1, inertia: 1, "
+    many += "  - {name: q" + std::to_string(i) +
+            ", actuated: true, link: {mass: 1, inertia: 1, "
             "length: 1, com: 0.5}}\n";
   CHECK(error_of(many) == "robot.yaml:3:3: error: joints: at most 100 joints, got 101");
 }
@@ -167,6 +170,44 @@ TEST_CASE("joint fields are checked", "[spec][errors]") {
   CHECK(error_of(replace(kValid, "coulomb: 0.2", "stiction: 0.2")) ==
         "robot.yaml:7:30: error: joints[0].friction.stiction: unknown key 'stiction' (allowed: "
         "viscous, coulomb)");
+}
+
+TEST_CASE("the general planar geometry: axis, zero offset, limits, points in the plane",
+          "[spec]") {
+  const RobotSpec d = parse_robot_spec(kValid, "robot.yaml");
+  CHECK_FALSE(d.has_general_geometry());
+  CHECK(d.joints[0].axis == 1);
+  CHECK_FALSE(d.joints[0].limits);
+  const std::string g = replace(
+      replace(kValid, "    actuated: false\n",
+              "    actuated: false\n    axis: -1\n    zero_offset_deg: 90\n"
+              "    limits_deg: [-45, 135]\n"),
+      "length: 0.29, com: 0.25", "length: [0.29, -0.01], com: [-0.02, 0.03]");
+  const RobotSpec s = parse_robot_spec(g, "robot.yaml");
+  CHECK(s.has_general_geometry());
+  CHECK(s.joints[1].axis == -1);
+  CHECK(s.joints[1].zero_offset == Approx(M_PI / 2));
+  REQUIRE(s.joints[1].limits);
+  CHECK((*s.joints[1].limits)[0] == Approx(-M_PI / 4));
+  CHECK((*s.joints[1].limits)[1] == Approx(3 * M_PI / 4));
+  CHECK(s.joints[1].link.length == 0.29);
+  CHECK(s.joints[1].link.length_across == -0.01);
+  CHECK(s.joints[1].link.com == -0.02);
+  CHECK(s.joints[1].link.com_across == 0.03);
+
+  const std::string a = "    actuated: false\n";
+  CHECK(error_of(replace(kValid, a, a + "    axis: 0\n")) ==
+        "robot.yaml:11:11: error: joints[1].axis: must be 1 or -1, got '0'");
+  CHECK(error_of(replace(kValid, a, a + "    limits_deg: [10, -10]\n")) ==
+        "robot.yaml:11:17: error: joints[1].limits_deg: the lower limit must be below the upper, "
+        "got [10, -10]");
+  CHECK(error_of(replace(kValid, a, a + "    zero_offset_deg: 400\n")) ==
+        "robot.yaml:11:22: error: joints[1].zero_offset_deg: must be within ±360, got '400'");
+  CHECK(error_of(replace(kValid, "length: 0.29", "length: [0, 0]")) ==
+        "robot.yaml:11:48: error: joints[1].link.length: the next joint may not lie on this "
+        "joint's axis (got [0, 0])");
+  CHECK(error_of(replace(kValid, "com: 0.25", "com: [0.1]")) ==
+        "robot.yaml:11:59: error: joints[1].link.com: expected 2 values, got 1");
 }
 
 TEST_CASE("duplicate joint names are errors", "[spec][errors]") {
@@ -200,7 +241,8 @@ TEST_CASE("an arm needs at least two joints", "[spec][errors]") {
 joints:
   - {name: a, actuated: true, link: {mass: 1, inertia: 1, length: 1, com: 0.5}}
 )";
-  CHECK(error_of(one) == "robot.yaml:3:3: error: joints: an underactuated arm needs n >= 2 joints, got 1");
+  CHECK(error_of(one) ==
+        "robot.yaml:3:3: error: joints: an underactuated arm needs n >= 2 joints, got 1");
 }
 
 TEST_CASE("control names must be joints, and q_c must be complete", "[spec][errors]") {
@@ -252,7 +294,7 @@ TEST_CASE("YAML syntax errors and unreadable files name the place", "[spec][erro
   CHECK(error_of("~\n") == "robot.yaml:1:1: error: expected a map, got nothing");
   CHECK(error_of("- 1\n- 2\n") == "robot.yaml:1:1: error: expected a map, got a sequence");
   try {
-    underact::spec::load_robot_spec("/nonexistent/robot.yaml");
+    underact::description::load_robot_spec("/nonexistent/robot.yaml");
     FAIL("no error");
   } catch (const SpecError& e) {
     CHECK(std::string(e.what()) == "/nonexistent/robot.yaml: error: cannot open file");

@@ -1,0 +1,10 @@
+# The robot-description layer (the YAML spec loader; the URDF reader): linked by the generator and the runtime alike.
+add_library(underact_description STATIC yaml_node.cc robot_spec.cc structure_hash.cc)
+target_link_libraries(underact_description PUBLIC yaml-cpp fmt::fmt)
+set_target_properties(underact_description PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(underact::description ALIAS underact_description)
+target_include_directories(underact_description PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>"
+                                                "$<INSTALL_INTERFACE:include/underact>")
+set_target_properties(underact_description PROPERTIES EXPORT_NAME description)
+# GCC 12 warns inside yaml-cpp 0.7's own inline headers (false positives at -O2).
+target_compile_options(underact_description PRIVATE -Wno-dangling-pointer -Wno-maybe-uninitialized -Wno-restrict)
