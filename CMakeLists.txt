@@ -14,6 +14,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(UNDERACT_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 option(UNDERACT_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(UNDERACT_LAYER_CHECK "Link each runtime layer alone with --no-undefined" ${PROJECT_IS_TOP_LEVEL})
+# The Python package (python/, docs/python.md): built when a Python 3 with NumPy and pybind11 are
+# found (python/CMakeLists.txt says which interpreter, or why not).
+option(UNDERACT_BUILD_PYTHON "Build the Python package underact (needs Python 3, NumPy, pybind11)" ON)
 option(UNDERACT_BUILD_FUZZERS "Build the libFuzzer harnesses of fuzz/ (needs clang)" OFF)
 # Sanitizers (CMakePresets.json: asan, tsan): "address" = ASan + UBSan, "thread" = TSan. Every
 # target is instrumented; a UBSan finding aborts (no recovery), so the test that met it fails.
@@ -85,6 +88,10 @@ if(UNDERACT_BUILD_TESTS OR UNDERACT_BUILD_FUZZERS)
 endif()
 if(UNDERACT_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+# After enable_testing(): it registers its pytest suite.
+if(UNDERACT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(UNDERACT_BUILD_TESTS OR UNDERACT_BUILD_FUZZERS)
   add_subdirectory(fuzz)

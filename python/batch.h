@@ -1,0 +1,85 @@
+// One state or a batch of states from NumPy: every method of underact.Robot takes its
+// arguments as vectors (one state) or as (N, width) arrays (N states), validates their shapes,
+// allocates the results and runs a per-state function over them, the GIL released for a batch.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace underact::python {
+
+namespace py = pybind11;
+
+/// float64, C order: any array-like NumPy converts (lists, other dtypes) is copied into one.
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// An argument of a method: its Python name and the number of values per state.
+struct Arg {
+  const char* name;
+  py::ssize_t width;
+};
+
+/// The inputs of one call, converted and checked: all one state (1-D, `width` values) or all N
+/// states (2-D, N x `width`), the same N for every argument.
+class Inputs {
+ public:
+  /// Throws py::value_error naming the argument for a value NumPy cannot convert to float64, a
+  /// wrong width, a mix of 1-D and 2-D arguments, or different N.
+  Inputs(std::initializer_list<std::pair<py::handle, Arg>> args);
+
+  bool batched() const { return count_ >= 0; }
+  /// N (1 for one state).
+  py::ssize_t states() const { return batched() ? count_ : 1; }
+  /// Argument i's values of state k.
+  const double* at(std::size_t i, py::ssize_t k) const { return data_[i] + k * widths_[i]; }
+
+ private:
+  std::vector<Array> arrays_;  // keep the converted arrays alive
+  std::vector<const double*> data_;
+  std::vector<py::ssize_t> widths_;
+  py::ssize_t count_ = -1;  // -1: one state
+};
+
+/// The results of one call: each has a shape per state, with a leading N for a batch.
+class Outputs {
+ public:
+  Outputs(const Inputs& in, std::vector<std::vector<py::ssize_t>> shapes, bool status);
+  Outputs(const Outputs&) = delete;
+  Outputs& operator=(const Outputs&) = delete;
+  /// Result i's values of state k (row-major).
+  double* at(std::size_t i, py::ssize_t k) { return data_[i] + k * sizes_[i]; }
+  void set_status(py::ssize_t k, int s) { status_data_[k] = s; }
+  /// One result as an array, several as a tuple; a status (int, or an (N,) int32 array) last.
+  py::object result() const;
+
+ private:
+  bool batched_;
+  std::vector<py::array_t<double>> arrays_;
+  std::vector<double*> data_;
+  std::vector<py::ssize_t> sizes_;
+  bool has_status_;
+  py::array_t<int> status_;
+  int* status_data_ = nullptr;
+  int single_status_ = 0;
+};
+
+/// Runs f(k) for every state k of `in` with `mutex` held (the model's workspace is shared); for
+/// a batch the GIL is released around the loop, so f must not touch Python objects. The mutex is
+/// released before the GIL is taken back.
+template <class F>
+void for_each_state(const Inputs& in, std::mutex& mutex, F&& f) {
+  if (!in.batched()) {
+    std::lock_guard<std::mutex> lock(mutex);
+    f(py::ssize_t{0});
+    return;
+  }
+  py::gil_scoped_release release;
+  std::lock_guard<std::mutex> lock(mutex);
+  for (py::ssize_t k = 0, n = in.states(); k < n; ++k) f(k);
+}
+
+}  // namespace underact::python

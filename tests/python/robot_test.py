@@ -1,0 +1,305 @@
+"""underact.load and underact.Robot: the two backends agree, shapes and dtypes, batches equal
+loops, array-likes, parameters, and every error with its message."""
+
+import json
+import threading
+
+import numpy
+import pytest
+
+import underact
+from conftest import run_underact
+
+ROBOTS = ["uarm2", "arm3"]  # compiled in: generated kernels without a compiler
+
+
+def states(rng, robot, count):
+    """count random states (q, qd) and accelerations for the three laws."""
+    n, r = robot.n, robot.r
+    return (rng.uniform(-numpy.pi, numpy.pi, (count, n)), rng.uniform(-3, 3, (count, n)),
+            rng.uniform(-5, 5, (count, r)), rng.uniform(-5, 5, (count, n)))
+
+
+def evaluations(robot, q, qd, acc, tau):
+    """Every method's results at the given (one or N) states, by name."""
+    out = {
+        "mass_matrix": robot.mass_matrix(q),
+        "bias": robot.bias(q, qd),
+        "dynamics": robot.dynamics(q, qd),
+        "forward_dynamics": robot.forward_dynamics(q, qd, tau),
+        "braked_forward_dynamics": robot.braked_forward_dynamics(q, qd, tau),
+        "tip": robot.tip(q),
+        "jacobian": robot.jacobian(q),
+        "jacobian_dot_qd": robot.jacobian_dot_qd(q, qd),
+        "joint_torque": robot.joint_torque(q, qd, acc),
+        "braked_torque": robot.braked_torque(q, qd, acc),
+    }
+    if robot.cartesian:
+        out["cartesian_torque"] = robot.cartesian_torque(q, qd, acc)
+    return out
+
+
+def as_tuple(result):
+    return result if isinstance(result, tuple) else (result,)
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_numeric_and_generated_agree(source_dir, rng, name):
+    spec = source_dir / "robots" / f"{name}.yaml"
+    gen = underact.load(spec)
+    num = underact.load(spec, backend="numeric")
+    assert (gen.backend, num.backend) == ("generated", "numeric")
+    q, qd, acc, tau = states(rng, gen, 500)
+    a, b = evaluations(gen, q, qd, acc, tau), evaluations(num, q, qd, acc, tau)
+    assert a.keys() == b.keys()
+    for key in a:
+        for x, y in zip(as_tuple(a[key]), as_tuple(b[key])):
+            if x.dtype == numpy.int32:  # the laws' statuses
+                numpy.testing.assert_array_equal(x, y, err_msg=key)
+            else:
+                scale = max(1.0, numpy.max(numpy.abs(y)))
+                numpy.testing.assert_allclose(x, y, rtol=0, atol=1e-10 * scale, err_msg=key)
+
+
+@pytest.mark.parametrize("backend", ["generated", "numeric"])
+def test_one_state_equals_the_command_line(source_dir, backend):
+    """`underact eval` at one state: the same numbers (JSON prints round-trip exact)."""
+    spec = source_dir / "robots/arm3.yaml"
+    robot = underact.load(spec, backend=backend)
+    q, qd, acc = [0.3, -1.1, 0.7], [0.5, 2.0, -1.5], [1.0, -2.0]
+    cli = run_underact("eval", spec, "--q", "0.3,-1.1,0.7", "--qd", "0.5,2,-1.5", "--qc-dd",
+                       "1,-2", "--qa-dd", "1,-2", "--xa-dd", "1,-2", "--backend", backend)
+    assert cli.returncode == 0, cli.stderr
+    j = json.loads(cli.stdout)
+    assert robot.mass_matrix(q).tolist() == j["M"]
+    assert robot.bias(q, qd).tolist() == j["b"]
+    assert robot.tip(q).tolist() == j["x"]
+    assert robot.jacobian(q).tolist() == j["J"]
+    assert robot.jacobian_dot_qd(q, qd).tolist() == j["Jdot_qd"]
+    for law in ["joint_torque", "braked_torque", "cartesian_torque"]:
+        tau_a, status = getattr(robot, law)(q, qd, acc)
+        assert (tau_a.tolist(), status) == (j[law]["tau"], j[law]["status"]), law
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+@pytest.mark.parametrize("backend", ["generated", "numeric"])
+def test_shapes_and_dtypes(source_dir, rng, name, backend):
+    robot = underact.load(source_dir / "robots" / f"{name}.yaml", backend=backend)
+    n, r, p = robot.n, robot.r, robot.p
+    q, qd, acc, tau = states(rng, robot, 7)
+    law = ((r,), ())
+    shapes = {"mass_matrix": ((n, n),), "bias": ((n,),), "dynamics": ((n, n), (n,)),
+              "forward_dynamics": ((n,),), "braked_forward_dynamics": ((r,), (p,)),
+              "tip": ((3,),), "jacobian": ((3, n),), "jacobian_dot_qd": ((3,),),
+              "joint_torque": law, "braked_torque": law, "cartesian_torque": law}
+    one = evaluations(robot, q[0], qd[0], acc[0], tau[0])
+    many = evaluations(robot, q, qd, acc, tau)
+    for key, result in one.items():
+        result = as_tuple(result)
+        assert tuple(numpy.shape(x) for x in result) == shapes[key], key
+        for x in result:
+            if isinstance(x, numpy.ndarray):
+                assert x.dtype == numpy.float64 and x.flags.c_contiguous, key
+            else:
+                assert type(x) is int, key  # a status
+    for key, result in many.items():
+        result = as_tuple(result)
+        assert tuple(x.shape for x in result) == tuple((7, *s) for s in shapes[key]), key
+        for x, s in zip(result, shapes[key]):
+            assert x.dtype == (numpy.int32 if s == () else numpy.float64), key
+
+
+@pytest.mark.parametrize("backend", ["generated", "numeric"])
+def test_a_batch_equals_its_states_one_by_one(source_dir, rng, backend):
+    robot = underact.load(source_dir / "robots/arm3.yaml", backend=backend)
+    q, qd, acc, tau = states(rng, robot, 50)
+    q[3, 1:] = 0.0  # the arm stretched: a singular state of eq. (12) among them
+    many = evaluations(robot, q, qd, acc, tau)
+    for k in range(len(q)):
+        one = evaluations(robot, q[k], qd[k], acc[k], tau[k])
+        for key in one:
+            for x, y in zip(as_tuple(many[key]), as_tuple(one[key])):
+                numpy.testing.assert_array_equal(x[k], y, err_msg=f"{key}, state {k}")
+
+
+def test_a_singular_state_has_status_one(source_dir):
+    """eq. (12) on arm3 with the arm stretched (q2 = q3 = 0): J is singular in (x, y)."""
+    robot = underact.load(source_dir / "robots/arm3.yaml")
+    assert robot.cartesian == ("x", "y")
+    tau_a, status = robot.cartesian_torque([0.4, 0.0, 0.0], [0, 0, 0], [1.0, 1.0])
+    assert status == 1 and tau_a.tolist() == [0.0, 0.0]
+    q = numpy.array([[0.4, 0.0, 0.0], [0.4, 0.5, -0.3]])
+    tau_a, status = robot.cartesian_torque(q, numpy.zeros((2, 3)), numpy.ones((2, 2)))
+    assert status.tolist() == [1, 0]
+
+
+def test_array_likes_are_converted(source_dir, rng):
+    robot = underact.load(source_dir / "robots/arm3.yaml")
+    q = rng.uniform(-1, 1, (6, 3))
+    expected = robot.mass_matrix(q)
+    numpy.testing.assert_array_equal(robot.mass_matrix(q.tolist()), expected)  # lists
+    numpy.testing.assert_array_equal(robot.mass_matrix(numpy.asfortranarray(q)), expected)
+    numpy.testing.assert_array_equal(robot.mass_matrix(numpy.hstack([q, q])[:, :3]), expected)
+    numpy.testing.assert_array_equal(robot.mass_matrix(q.astype(numpy.float32)),
+                                     robot.mass_matrix(q.astype(numpy.float32).astype(float)))
+    numpy.testing.assert_array_equal(robot.mass_matrix((1, 2, 3)), robot.mass_matrix([1., 2., 3.]))
+    assert robot.mass_matrix(numpy.zeros((0, 3))).shape == (0, 3, 3)
+
+
+@pytest.mark.parametrize("backend", ["generated", "numeric"])
+def test_non_finite_states_give_non_finite_results_or_status_one(source_dir, backend):
+    robot = underact.load(source_dir / "robots/uarm2.yaml", backend=backend)
+    assert numpy.isnan(robot.mass_matrix([0.0, numpy.nan])).any()  # M(q2): link 1's frame
+    assert numpy.isnan(robot.forward_dynamics([0.0, numpy.nan], [0, 0], [0, 0])).all()
+    assert numpy.isnan(robot.joint_torque([0.0, 0.1], [0, numpy.nan], [1.0])[0]).all()
+    # A non-finite M_pd fails the singularity test (its determinant is NaN): status 1, zero.
+    tau_a, status = robot.joint_torque([0.0, numpy.inf], [0, 0], [1.0])
+    assert (tau_a.tolist(), status) == ([0.0], 1)
+
+
+def test_shape_errors_name_the_argument(source_dir):
+    robot = underact.load(source_dir / "robots/uarm2.yaml")
+    cases = [
+        (lambda: robot.mass_matrix([1, 2, 3]), "q: expected shape (2,) or (N, 2), got (3,)"),
+        (lambda: robot.mass_matrix(numpy.zeros((4, 3))),
+         "q: expected shape (2,) or (N, 2), got (4, 3)"),
+        (lambda: robot.mass_matrix(numpy.zeros((2, 2, 2))),
+         "q: expected shape (2,) or (N, 2), got (2, 2, 2)"),
+        (lambda: robot.mass_matrix(1.0), "q: expected shape (2,) or (N, 2), got ()"),
+        (lambda: robot.bias([0, 0], [0, 0, 0]), "qd: expected shape (2,) or (N, 2), got (3,)"),
+        (lambda: robot.bias(numpy.zeros((5, 2)), numpy.zeros((4, 2))),
+         "qd: has 4 states, q has 5"),
+        (lambda: robot.bias(numpy.zeros((5, 2)), [0, 0]),
+         "qd: is one state while q is a batch: give one state or N states for all"),
+        (lambda: robot.joint_torque([0, 0], [0, 0], [1, 2]),
+         "qc_dd: expected shape (1,) or (N, 1), got (2,)"),
+        (lambda: robot.forward_dynamics([0, 0], [0, 0], [1]),
+         "tau: expected shape (2,) or (N, 2), got (1,)"),
+        (lambda: robot.mass_matrix("ab"), "q: expected an array of numbers, got a str"),
+        (lambda: robot.mass_matrix([[1, 2], [3]]), "q: expected an array of numbers, got a list"),
+    ]
+    for call, message in cases:
+        with pytest.raises(ValueError) as e:
+            call()
+        assert str(e.value) == message
+
+
+def test_cartesian_torque_needs_n_at_most_3(source_dir):
+    robot = underact.load(source_dir / "tests/specs/tchain4.yaml", backend="numeric")
+    assert robot.cartesian == ()
+    with pytest.raises(ValueError) as e:
+        robot.cartesian_torque([0] * 4, [0] * 4, [0] * robot.r)
+    assert str(e.value) == "cartesian_torque: robot 'tchain4' has no Cartesian law (n = 4 > 3)"
+
+
+def test_names_and_partition(source_dir):
+    robot = underact.load(source_dir / "robots/arm3.yaml")
+    assert (robot.name, robot.n, robot.r, robot.p) == ("arm3", 3, 2, 1)
+    assert robot.file == str(source_dir / "robots/arm3.yaml")
+    assert robot.joint_names == ("q1", "q2", "q3")
+    assert (robot.actuated, robot.passive, robot.controlled) == (("q1", "q2"), ("q3",),
+                                                                 ("q1", "q3"))
+    assert repr(robot) == "<underact.Robot 'arm3' n=3 r=2 backend=generated>"
+
+
+@pytest.mark.parametrize("backend", ["generated", "numeric"])
+def test_parameters_can_be_read_and_set(source_dir, rng, backend):
+    robot = underact.load(source_dir / "robots/uarm2.yaml", backend=backend)
+    p = robot.params
+    assert list(p) == ["mass", "inertia", "length", "com", "gravity"]
+    assert p["mass"].tolist() == [1.06, 0.29] and p["gravity"].tolist() == [0.0, -9.81]
+    p["mass"][0] = 99.0  # a copy: the robot keeps its own
+    assert robot.params["mass"][0] == 1.06
+    q, qd = rng.uniform(-2, 2, (20, 2)), rng.uniform(-2, 2, (20, 2))
+    M, b = robot.dynamics(q, qd)
+    # M and b are linear in the masses and inertias together (README, "Uncertainty").
+    robot.params = {"mass": [2.12, 0.58], "inertia": numpy.array([0.062, 0.04])}
+    M2, b2 = robot.dynamics(q, qd)
+    numpy.testing.assert_allclose(M2, 2 * M, rtol=1e-14)
+    numpy.testing.assert_allclose(b2, 2 * b, rtol=1e-14, atol=1e-14)
+    robot.params = {"gravity": [0.0, 0.0]}
+    assert robot.params["mass"].tolist() == [2.12, 0.58]  # the other keys kept
+    numpy.testing.assert_allclose(robot.bias(q, numpy.zeros((20, 2))), 0.0, atol=0)
+
+
+def test_bad_parameters_are_refused_and_change_nothing(source_dir):
+    robot = underact.load(source_dir / "robots/uarm2.yaml")
+    before = robot.mass_matrix([0.3, 0.4])
+    cases = [
+        ({"mass": [1.0, -0.29]}, "params['mass'][1]: must be positive and at most 1000000, got -0.29"),
+        ({"inertia": [0.0, 1.0]}, "params['inertia'][0]: must be positive and at most 1000000, got 0"),
+        ({"com": [0.1, numpy.nan]}, "params['com'][1]: must be non-negative and at most 1000, got nan"),
+        ({"length": [2000.0, 1.0]}, "params['length'][0]: must be positive and at most 1000, got 2000"),
+        ({"gravity": [0.0, -1e4]}, "params['gravity'][1]: must be within ±1000, got -10000"),
+        ({"mass": [1.0]}, "params['mass']: expected 2 numbers"),
+        ({"mass": [2.0, 2.0], "masses": [1.0, 1.0]},
+         "params: unknown key 'masses' (expected mass, inertia, length, com, gravity)"),
+    ]
+    for values, message in cases:
+        with pytest.raises(ValueError) as e:
+            robot.params = values
+        assert str(e.value) == message
+    numpy.testing.assert_array_equal(robot.mass_matrix([0.3, 0.4]), before)
+
+
+def test_spec_errors_carry_the_command_lines_message(tmp_path, source_dir):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((source_dir / "robots/uarm2.yaml").read_text().replace("mass: 0.29",
+                                                                          "mass: -0.29"))
+    cli = run_underact("eval", bad, "--q", "0,0", "--qd", "0,0")
+    assert cli.returncode == 2
+    with pytest.raises(underact.SpecError) as e:
+        underact.load(bad)
+    assert str(e.value) == cli.stderr.strip()
+    assert str(e.value) == f"{bad}:12:18: error: joints[1].link.mass: must be positive, got '-0.29'"
+    assert isinstance(e.value, ValueError)
+    assert (e.value.file, e.value.line, e.value.column) == (str(bad), 12, 18)
+    assert e.value.message == "joints[1].link.mass: must be positive, got '-0.29'"
+    with pytest.raises(underact.SpecError) as e:
+        underact.load(tmp_path / "missing.yaml")
+    assert (e.value.line, e.value.column, e.value.message) == (0, 0, "cannot open file")
+
+
+def test_backend_errors(source_dir):
+    with pytest.raises(ValueError) as e:
+        underact.load(source_dir / "robots/uarm2.yaml", backend="fast")
+    assert str(e.value) == "backend: 'fast' is not a backend (None, 'numeric' or 'generated')"
+
+
+def test_kernels_are_generated_at_run_time_for_an_arm_not_compiled_in(source_dir, rng):
+    """examples/common/myarm.yaml: underact-gen --shared and cc, cached (conftest: a private
+    cache), then the same numbers as the numeric model."""
+    spec = source_dir / "examples/common/myarm.yaml"
+    gen = underact.load(spec, backend="generated")
+    num = underact.load(spec, backend="numeric")
+    assert gen.backend == "generated"
+    q, qd, acc, tau = states(rng, gen, 100)
+    numpy.testing.assert_allclose(gen.forward_dynamics(q, qd, tau),
+                                  num.forward_dynamics(q, qd, tau), rtol=1e-10, atol=1e-10)
+    a, b = gen.joint_torque(q, qd, acc), num.joint_torque(q, qd, acc)
+    numpy.testing.assert_allclose(a[0], b[0], rtol=1e-10, atol=1e-10)
+    numpy.testing.assert_array_equal(a[1], b[1])
+
+
+@pytest.mark.parametrize("backend", ["generated", "numeric"])
+def test_threads_share_a_robot(source_dir, rng, backend):
+    """Batches release the GIL; calls on one robot from several threads are serialised on its
+    workspace, so each gets its own results."""
+    robot = underact.load(source_dir / "robots/arm3.yaml", backend=backend)
+    inputs = [states(rng, robot, 2000) for _ in range(4)]
+    expected = [robot.joint_torque(q, qd, acc) for q, qd, acc, _ in inputs]
+    results = [None] * len(inputs)
+
+    def work(i):
+        q, qd, acc, _ = inputs[i]
+        for _ in range(5):
+            results[i] = robot.joint_torque(q, qd, acc)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(len(inputs))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for got, want in zip(results, expected):
+        numpy.testing.assert_array_equal(got[0], want[0])
+        numpy.testing.assert_array_equal(got[1], want[1])
