@@ -15,8 +15,9 @@ option(UNDERACT_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL
 option(UNDERACT_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(UNDERACT_LAYER_CHECK "Link each runtime layer alone with --no-undefined" ${PROJECT_IS_TOP_LEVEL})
 # The Python package (python/, docs/python.md): built when a Python 3 with NumPy and pybind11 are
-# found (python/CMakeLists.txt says which interpreter, or why not).
-option(UNDERACT_BUILD_PYTHON "Build the Python package underact (needs Python 3, NumPy, pybind11)" ON)
+# found (python/CMakeLists.txt says which interpreter, or why not); off in a parent project.
+option(UNDERACT_BUILD_PYTHON "Build the Python package underact (needs Python 3, NumPy, pybind11)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(UNDERACT_BUILD_FUZZERS "Build the libFuzzer harnesses of fuzz/ (needs clang)" OFF)
 # Sanitizers (CMakePresets.json: asan, tsan): "address" = ASan + UBSan, "thread" = TSan. Every
 # target is instrumented; a UBSan finding aborts (no recovery), so the test that met it fails.

@@ -7,6 +7,12 @@
 //   BM_MassBias/ROBOT/generated_dynamics the generated NAME_dynamics (M and b in one kernel)
 //   BM_MassBias/ROBOT/generated_batch    NAME_dynamics_batch over the 64 states at once;
 //                                        time_per_state is the time per state
+//   BM_MassMatrix/ROBOT/generated        the generated NAME_mass_matrix alone (M without b: the
+//                                        kernel of underact.Robot.mass_matrix,
+//                                        bench/python_overhead.py)
+//   BM_MassMatrix/ROBOT/generated_stream, BM_MassBias/ROBOT/generated_dynamics_stream
+//                                        the same kernels over 10^5 distinct states in a row;
+//                                        time_per_state is the time per state
 //
 // for ROBOT = uarm2, arm3 (Table 1) and chain7 (7 links). KDL is proven equal to the numeric
 // model in tests/bench/kdl_chain_test.cc. Run: build/bench/dynamics_bench --benchmark_min_time=0.2
@@ -14,24 +20,28 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <numbers>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "arm3.h"
 #include "bench/bench_robots.h"
-#include "chain7.h"
-#include "uarm2.h"
 #include "bench/peers/kdl_chain.h"
+#include "chain7.h"
 #include "runtime/model/arm_model.h"
 #include "runtime/model/numeric_model.h"
+#include "uarm2.h"
 
 namespace underact::bench {
 namespace {
 
-/// Registers BM_MassBias/ROBOT/PEER: make(r) builds the peer and its workspace (outside the
+/// Registers BENCHMARK/ROBOT/PEER: make(r) builds the peer and its workspace (outside the
 /// timing loop) as a callable mass_bias(q, qd, M, b), timed over the robot's pre-drawn states.
 template <class MakePeer>
-void register_mass_bias(const BenchRobot& r, const std::string& peer, MakePeer make) {
-  const std::string name = "BM_MassBias/" + r.name() + "/" + peer;
+void register_mass_bias(const BenchRobot& r, const std::string& peer, MakePeer make,
+                        const std::string& benchmark = "BM_MassBias") {
+  const std::string name = benchmark + "/" + r.name() + "/" + peer;
   benchmark::RegisterBenchmark(name.c_str(), [r, make](benchmark::State& st) {
     const int n = r.dof();
     const States s = random_states(n);
@@ -65,6 +75,16 @@ void register_generated(const BenchRobot& r, void (*default_params)(P*),
       bias(&p, q.data(), qd.data(), b.data());
     };
   });
+  register_mass_bias(
+      r, "generated",
+      [=](const BenchRobot&) {
+        P p;
+        default_params(&p);
+        return [=](const auto& q, const auto&, auto& M, auto&) {
+          mass_matrix(&p, q.data(), M.data());
+        };
+      },
+      "BM_MassMatrix");
   register_mass_bias(r, "generated_dynamics", [=](const BenchRobot&) {
     P p;
     default_params(&p);
@@ -100,11 +120,52 @@ void register_batch(const BenchRobot& r, void (*default_params)(P*),
   });
 }
 
-#define UNDERACT_REGISTER_GENERATED(NAME, robot)                                          \
-  if (robot.name() == #NAME) {                                                             \
-    register_generated<NAME##_params>(robot, NAME##_default_params, NAME##_mass_matrix,    \
-                                      NAME##_bias, NAME##_dynamics);                       \
-    register_batch<NAME##_params>(robot, NAME##_default_params, NAME##_dynamics_batch);    \
+// NAME_mass_matrix and NAME_dynamics over 10^5 distinct random states stored one after another
+// (row-major, as NumPy holds an (N, n) array) into preallocated results: the kernels' time per
+// state without the warm caches and the trained branch predictor of 64 cycled states, the
+// baseline of underact.Robot's batched calls (bench/python_overhead.py).
+template <class P>
+void register_stream(const BenchRobot& r, void (*default_params)(P*),
+                     void (*mass_matrix)(const P*, const double*, double*),
+                     void (*dynamics)(const P*, const double*, const double*, double*, double*)) {
+  constexpr int kStates = 100000;
+  auto add = [=](const std::string& name, bool with_b) {
+    benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
+      const int n = r.dof();
+      std::mt19937_64 rng(2024);
+      std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+      std::uniform_real_distribution<double> rate(-3.0, 3.0);
+      std::vector<double> q(kStates * n), qd(kStates * n), M(kStates * n * n), b(kStates * n);
+      for (double& v : q) v = angle(rng);
+      for (double& v : qd) v = rate(rng);
+      P p;
+      default_params(&p);
+      for (auto _ : st) {
+        for (int k = 0; k < kStates; ++k) {
+          if (with_b)
+            dynamics(&p, &q[k * n], &qd[k * n], &M[k * n * n], &b[k * n]);
+          else
+            mass_matrix(&p, &q[k * n], &M[k * n * n]);
+        }
+        benchmark::DoNotOptimize(M.data());
+        benchmark::DoNotOptimize(b.data());
+        benchmark::ClobberMemory();
+      }
+      st.counters["time_per_state"] = benchmark::Counter(
+          kStates, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    });
+  };
+  add("BM_MassMatrix/" + r.name() + "/generated_stream", false);
+  add("BM_MassBias/" + r.name() + "/generated_dynamics_stream", true);
+}
+
+#define UNDERACT_REGISTER_GENERATED(NAME, robot)                                        \
+  if (robot.name() == #NAME) {                                                          \
+    register_generated<NAME##_params>(robot, NAME##_default_params, NAME##_mass_matrix, \
+                                      NAME##_bias, NAME##_dynamics);                    \
+    register_batch<NAME##_params>(robot, NAME##_default_params, NAME##_dynamics_batch); \
+    register_stream<NAME##_params>(robot, NAME##_default_params, NAME##_mass_matrix,    \
+                                   NAME##_dynamics);                                    \
   }
 
 void register_all() {

@@ -7,6 +7,13 @@
 # none, Debian's python3-numpy serves /usr/bin/python3). Without one, or without pybind11, the
 # package is not built and the configure step says why.
 
+# Not in sanitizer or fuzzing builds: an instrumented extension cannot be loaded into an
+# uninstrumented Python (the sanitizer's runtime must come first in the process).
+if(UNDERACT_SANITIZE OR UNDERACT_BUILD_FUZZERS)
+  message(STATUS "underact Python package not built: sanitizer or fuzzing build")
+  return()
+endif()
+
 if(NOT DEFINED Python3_EXECUTABLE)
   find_program(_underact_path_python3 python3 NO_CACHE)
   foreach(candidate IN ITEMS "${_underact_path_python3}" /usr/bin/python3)

@@ -17,6 +17,7 @@ std::string shape_text(const py::array& a) {
 
 Inputs::Inputs(std::initializer_list<std::pair<py::handle, Arg>> args) {
   const char* first = nullptr;  // the argument that fixed one state or N
+  std::size_t i = 0;
   for (const auto& [value, arg] : args) {
     Array a = Array::ensure(value);
     if (!a)
@@ -38,35 +39,38 @@ Inputs::Inputs(std::initializer_list<std::pair<py::handle, Arg>> args) {
       throw py::value_error(
           fmt::format("{}: has {} states, {} has {}", arg.name, count, first, count_));
     }
-    data_.push_back(a.data());
-    widths_.push_back(arg.width);
-    arrays_.push_back(std::move(a));
+    data_[i] = a.data();
+    widths_[i] = arg.width;
+    arrays_[i++] = std::move(a);
   }
 }
 
-Outputs::Outputs(const Inputs& in, std::vector<std::vector<py::ssize_t>> shapes, bool status)
+Outputs::Outputs(const Inputs& in, std::initializer_list<Shape> shapes, bool status)
     : batched_(in.batched()), has_status_(status) {
-  for (std::vector<py::ssize_t>& shape : shapes) {
-    py::ssize_t size = 1;
-    for (py::ssize_t d : shape) size *= d;
-    if (batched_) shape.insert(shape.begin(), in.states());
-    arrays_.emplace_back(shape);
-    data_.push_back(arrays_.back().mutable_data());
-    sizes_.push_back(size);
+  for (const Shape& s : shapes) {
+    std::vector<py::ssize_t> shape;
+    if (batched_) shape.push_back(in.states());
+    shape.push_back(s.rows);
+    if (s.cols >= 0) shape.push_back(s.cols);
+    py::array_t<double> a(std::move(shape));
+    data_[count_] = a.mutable_data();
+    sizes_[count_] = s.rows * (s.cols >= 0 ? s.cols : 1);
+    arrays_[count_++] = std::move(a);
   }
   if (status && batched_) {
-    status_ = py::array_t<int>(in.states());
-    status_data_ = status_.mutable_data();
+    py::array_t<int> a(in.states());
+    status_data_ = a.mutable_data();
+    status_ = std::move(a);
   } else {
     status_data_ = &single_status_;
   }
 }
 
 py::object Outputs::result() const {
-  if (arrays_.size() == 1 && !has_status_) return arrays_[0];
-  py::tuple t(arrays_.size() + (has_status_ ? 1 : 0));
-  for (std::size_t i = 0; i < arrays_.size(); ++i) t[i] = arrays_[i];
-  if (has_status_) t[arrays_.size()] = batched_ ? py::object(status_) : py::int_(single_status_);
+  if (count_ == 1 && !has_status_) return arrays_[0];
+  py::tuple t(count_ + (has_status_ ? 1 : 0));
+  for (std::size_t i = 0; i < count_; ++i) t[i] = arrays_[i];
+  if (has_status_) t[count_] = batched_ ? status_ : py::int_(single_status_);
   return t;
 }
 

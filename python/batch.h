@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <array>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -24,9 +25,11 @@ struct Arg {
 };
 
 /// The inputs of one call, converted and checked: all one state (1-D, `width` values) or all N
-/// states (2-D, N x `width`), the same N for every argument.
+/// states (2-D, N x `width`), the same N for every argument. At most kMaxArgs arguments; nothing
+/// is allocated but the converted copies NumPy makes of arguments that are not float64 C arrays.
 class Inputs {
  public:
+  static constexpr std::size_t kMaxArgs = 3;
   /// Throws py::value_error naming the argument for a value NumPy cannot convert to float64, a
   /// wrong width, a mix of 1-D and 2-D arguments, or different N.
   Inputs(std::initializer_list<std::pair<py::handle, Arg>> args);
@@ -38,16 +41,22 @@ class Inputs {
   const double* at(std::size_t i, py::ssize_t k) const { return data_[i] + k * widths_[i]; }
 
  private:
-  std::vector<Array> arrays_;  // keep the converted arrays alive
-  std::vector<const double*> data_;
-  std::vector<py::ssize_t> widths_;
+  std::array<py::object, kMaxArgs> arrays_;  // keep the converted arrays alive
+  std::array<const double*, kMaxArgs> data_{};
+  std::array<py::ssize_t, kMaxArgs> widths_{};
   py::ssize_t count_ = -1;  // -1: one state
 };
 
-/// The results of one call: each has a shape per state, with a leading N for a batch.
+/// The results of one call (at most kMaxResults): each has a shape per state, with a leading N
+/// for a batch, and optionally a status per state.
 class Outputs {
  public:
-  Outputs(const Inputs& in, std::vector<std::vector<py::ssize_t>> shapes, bool status);
+  static constexpr std::size_t kMaxResults = 2;
+  /// A result's shape per state: (rows,) or (rows, cols).
+  struct Shape {
+    py::ssize_t rows, cols = -1;
+  };
+  Outputs(const Inputs& in, std::initializer_list<Shape> shapes, bool status);
   Outputs(const Outputs&) = delete;
   Outputs& operator=(const Outputs&) = delete;
   /// Result i's values of state k (row-major).
@@ -58,11 +67,12 @@ class Outputs {
 
  private:
   bool batched_;
-  std::vector<py::array_t<double>> arrays_;
-  std::vector<double*> data_;
-  std::vector<py::ssize_t> sizes_;
+  std::size_t count_ = 0;
+  std::array<py::object, kMaxResults> arrays_;
+  std::array<double*, kMaxResults> data_{};
+  std::array<py::ssize_t, kMaxResults> sizes_{};
   bool has_status_;
-  py::array_t<int> status_;
+  py::object status_;
   int* status_data_ = nullptr;
   int single_status_ = 0;
 };

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
 #include "python/batch.h"
 #include "runtime/model/params.h"
@@ -48,11 +49,6 @@ void check_param(const ParamRule& rule, int i, double v) {
                                               : fmt::format("positive and at most {}", rule.max);
   throw py::value_error(fmt::format("params['{}'][{}]: must be {}, got {}", rule.key, i, what, v));
 }
-
-/// The methods' shapes, in terms of the robot.
-struct Dims {
-  py::ssize_t n, r;
-};
 
 }  // namespace
 
@@ -113,83 +109,175 @@ void Robot::set_params(const py::dict& values) {
 
 namespace {
 
-/// Evaluates `f(in, out, k)` (f returns a status, or void) at every state of the arguments.
+// The methods run through one of two adapters with the C ABI's signatures (row-major arrays,
+// docs/abi.md), so each is written once: GeneratedCalls calls a generated model's kernels
+// directly on the NumPy buffers (no copy, no virtual call per state); ModelCalls goes through
+// ArmModel (the numeric backend), copying M and J from its column-major scratch.
+
+struct GeneratedCalls {
+  const KernelTable& t;
+  const void* p;
+  void mass_matrix(const double* q, double* M) { t.mass_matrix(p, q, M); }
+  void bias(const double* q, const double* qd, double* b) { t.bias(p, q, qd, b); }
+  void dynamics(const double* q, const double* qd, double* M, double* b) {
+    t.dynamics(p, q, qd, M, b);
+  }
+  void forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd) {
+    t.forward_dynamics(p, q, qd, tau, qdd);
+  }
+  void braked_forward_dynamics(const double* q, const double* qd, const double* tau, double* qa_dd,
+                               double* hold) {
+    t.braked_forward_dynamics(p, q, qd, tau, qa_dd, hold);
+  }
+  void tip(const double* q, double* x) { t.tip(p, q, x); }
+  void jacobian(const double* q, double* J) { t.jacobian(p, q, J); }
+  void jacobian_dot_qd(const double* q, const double* qd, double* a) {
+    t.jacobian_dot_qd(p, q, qd, a);
+  }
+  int joint_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
+    return t.joint_torque(p, q, qd, acc, tau_a);  // eq. (20)
+  }
+  int braked_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
+    return t.braked_torque(p, q, qd, acc, tau_a);  // eq. (21)
+  }
+  int cartesian_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
+    return t.cartesian_torque(p, q, qd, acc, tau_a);  // eq. (12)
+  }
+};
+
+struct ModelCalls {
+  ArmModel& m;
+  Eigen::MatrixXd& M_;  // n x n scratch
+  Eigen::MatrixXd& J_;  // 3 x n scratch
+  int n = m.dof(), r = m.partition().r(), p = m.partition().p();
+
+  void mass_matrix(const double* q, double* M) {
+    m.mass_matrix(CVec(q, n), M_);
+    RowMajor(M, n, n) = M_;
+  }
+  void bias(const double* q, const double* qd, double* b) {
+    Vec bv(b, n);
+    m.bias(CVec(q, n), CVec(qd, n), bv);
+  }
+  void dynamics(const double* q, const double* qd, double* M, double* b) {
+    Vec bv(b, n);
+    m.dynamics(CVec(q, n), CVec(qd, n), M_, bv);
+    RowMajor(M, n, n) = M_;
+  }
+  void forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd) {
+    Vec v(qdd, n);
+    m.forward_dynamics(CVec(q, n), CVec(qd, n), CVec(tau, n), v);
+  }
+  void braked_forward_dynamics(const double* q, const double* qd, const double* tau, double* qa_dd,
+                               double* hold) {
+    Vec a(qa_dd, r), h(hold, p);
+    m.braked_forward_dynamics(CVec(q, n), CVec(qd, n), CVec(tau, n), a, h);
+  }
+  void tip(const double* q, double* x) {
+    Vec v(x, 3);
+    m.tip(CVec(q, n), v);
+  }
+  void jacobian(const double* q, double* J) {
+    m.jacobian(CVec(q, n), J_);
+    RowMajor(J, 3, n) = J_;
+  }
+  void jacobian_dot_qd(const double* q, const double* qd, double* a) {
+    Vec v(a, 3);
+    m.jacobian_dot_qd(CVec(q, n), CVec(qd, n), v);
+  }
+  using Law = int (ArmModel::*)(const VecRef&, const VecRef&, const VecRef&,
+                                Eigen::Ref<Eigen::VectorXd>);
+  int law(Law f, const double* q, const double* qd, const double* acc, double* tau_a) {
+    Vec v(tau_a, r);
+    return (m.*f)(CVec(q, n), CVec(qd, n), CVec(acc, r), v);
+  }
+  int joint_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
+    return law(&ArmModel::joint_torque, q, qd, acc, tau_a);  // eq. (20)
+  }
+  int braked_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
+    return law(&ArmModel::braked_torque, q, qd, acc, tau_a);  // eq. (21)
+  }
+  int cartesian_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
+    return law(&ArmModel::cartesian_torque, q, qd, acc, tau_a);  // eq. (12)
+  }
+};
+
+/// Evaluates `f(calls, in, out, k)` (returning a status, or void) at every state of `in`, with
+/// the robot's generated kernels where it has them, else through its model.
 template <class F>
-py::object evaluate(Robot& robot, const Inputs& in, std::vector<std::vector<py::ssize_t>> shapes,
+py::object evaluate(Robot& robot, const Inputs& in, std::initializer_list<Outputs::Shape> shapes,
                     F f) {
-  constexpr bool has_status = std::is_same_v<decltype(f(in, std::declval<Outputs&>(), 0)), int>;
-  Outputs out(in, std::move(shapes), has_status);
-  for_each_state(in, robot.mutex(), [&](py::ssize_t k) {
-    if constexpr (has_status)
-      out.set_status(k, f(in, out, k));
-    else
-      f(in, out, k);
-  });
+  using Status = decltype(f(std::declval<GeneratedCalls&>(), in, std::declval<Outputs&>(), 0));
+  constexpr bool has_status = std::is_same_v<Status, int>;
+  Outputs out(in, shapes, has_status);
+  auto run = [&](auto& calls) {
+    for_each_state(in, robot.mutex(), [&](py::ssize_t k) {
+      if constexpr (has_status)
+        out.set_status(k, f(calls, in, out, k));
+      else
+        f(calls, in, out, k);
+    });
+  };
+  if (const KernelTable* t = robot.model().kernels()) {
+    GeneratedCalls calls{*t, robot.model().kernel_params()};
+    run(calls);
+  } else {
+    ModelCalls calls{robot.model(), robot.M(), robot.J()};
+    run(calls);
+  }
   return out.result();
 }
 
 void bind_methods(py::class_<Robot>& c) {
   using py::arg;
-  // The state arguments.
   auto q = [](Robot& r, const py::handle& h) { return std::pair{h, Arg{"q", r.n()}}; };
   auto qd = [](Robot& r, const py::handle& h) { return std::pair{h, Arg{"qd", r.n()}}; };
+  auto tau = [](Robot& r, const py::handle& h) { return std::pair{h, Arg{"tau", r.n()}}; };
+  using O = py::object;
 
   c.def(
       "mass_matrix",
-      [=](Robot& r, const py::object& q_) {
-        const int n = r.n();
-        return evaluate(r, Inputs{q(r, q_)}, {{n, n}}, [&](const Inputs& in, Outputs& out, auto k) {
-          r.model().mass_matrix(CVec(in.at(0, k), n), r.M());
-          RowMajor(out.at(0, k), n, n) = r.M();
-        });
+      [=](Robot& r, const O& q_) {
+        return evaluate(
+            r, Inputs{q(r, q_)}, {{r.n(), r.n()}},
+            [](auto& c, auto& in, auto& out, auto k) { c.mass_matrix(in.at(0, k), out.at(0, k)); });
       },
       arg("q"), "M(q), eq. (1): (n, n), or (N, n, n) for q of shape (N, n).");
   c.def(
       "bias",
-      [=](Robot& r, const py::object& q_, const py::object& qd_) {
-        const int n = r.n();
-        return evaluate(r, Inputs{q(r, q_), qd(r, qd_)}, {{n}},
-                        [&](const Inputs& in, Outputs& out, auto k) {
-                          Vec b(out.at(0, k), n);
-                          r.model().bias(CVec(in.at(0, k), n), CVec(in.at(1, k), n), b);
+      [=](Robot& r, const O& q_, const O& qd_) {
+        return evaluate(r, Inputs{q(r, q_), qd(r, qd_)}, {{r.n()}},
+                        [](auto& c, auto& in, auto& out, auto k) {
+                          c.bias(in.at(0, k), in.at(1, k), out.at(0, k));
                         });
       },
       arg("q"), arg("qd"), "b(q, qd) of eq. (1) (Coriolis, centrifugal, gravity): (n,) or (N, n).");
   c.def(
       "dynamics",
-      [=](Robot& r, const py::object& q_, const py::object& qd_) {
-        const int n = r.n();
-        return evaluate(r, Inputs{q(r, q_), qd(r, qd_)}, {{n, n}, {n}},
-                        [&](const Inputs& in, Outputs& out, auto k) {
-                          Vec b(out.at(1, k), n);
-                          r.model().dynamics(CVec(in.at(0, k), n), CVec(in.at(1, k), n), r.M(), b);
-                          RowMajor(out.at(0, k), n, n) = r.M();
+      [=](Robot& r, const O& q_, const O& qd_) {
+        return evaluate(r, Inputs{q(r, q_), qd(r, qd_)}, {{r.n(), r.n()}, {r.n()}},
+                        [](auto& c, auto& in, auto& out, auto k) {
+                          c.dynamics(in.at(0, k), in.at(1, k), out.at(0, k), out.at(1, k));
                         });
       },
       arg("q"), arg("qd"), "(M, b) of eq. (1) in one evaluation.");
   c.def(
       "forward_dynamics",
-      [=](Robot& r, const py::object& q_, const py::object& qd_, const py::object& tau_) {
-        const int n = r.n();
-        return evaluate(r, Inputs{q(r, q_), qd(r, qd_), {tau_, Arg{"tau", n}}}, {{n}},
-                        [&](const Inputs& in, Outputs& out, auto k) {
-                          Vec qdd(out.at(0, k), n);
-                          r.model().forward_dynamics(CVec(in.at(0, k), n), CVec(in.at(1, k), n),
-                                                     CVec(in.at(2, k), n), qdd);
+      [=](Robot& r, const O& q_, const O& qd_, const O& tau_) {
+        return evaluate(r, Inputs{q(r, q_), qd(r, qd_), tau(r, tau_)}, {{r.n()}},
+                        [](auto& c, auto& in, auto& out, auto k) {
+                          c.forward_dynamics(in.at(0, k), in.at(1, k), in.at(2, k), out.at(0, k));
                         });
       },
       arg("q"), arg("qd"), arg("tau"),
       "qdd = M^-1 (tau - b), eq. (1) solved with every joint free; tau: all n joints.");
   c.def(
       "braked_forward_dynamics",
-      [=](Robot& r, const py::object& q_, const py::object& qd_, const py::object& tau_) {
-        const int n = r.n(), ra = r.r(), p = n - ra;
-        return evaluate(r, Inputs{q(r, q_), qd(r, qd_), {tau_, Arg{"tau", n}}}, {{ra}, {p}},
-                        [&](const Inputs& in, Outputs& out, auto k) {
-                          Vec qa_dd(out.at(0, k), ra), hold(out.at(1, k), p);
-                          r.model().braked_forward_dynamics(CVec(in.at(0, k), n),
-                                                            CVec(in.at(1, k), n),
-                                                            CVec(in.at(2, k), n), qa_dd, hold);
+      [=](Robot& r, const O& q_, const O& qd_, const O& tau_) {
+        return evaluate(r, Inputs{q(r, q_), qd(r, qd_), tau(r, tau_)},
+                        {{r.r()}, {r.partition().p()}}, [](auto& c, auto& in, auto& out, auto k) {
+                          c.braked_forward_dynamics(in.at(0, k), in.at(1, k), in.at(2, k),
+                                                    out.at(0, k), out.at(1, k));
                         });
       },
       arg("q"), arg("qd"), arg("tau"),
@@ -197,66 +285,58 @@ void bind_methods(py::class_<Robot>& c) {
       "torques (eq. (2)).");
   c.def(
       "tip",
-      [=](Robot& r, const py::object& q_) {
-        const int n = r.n();
-        return evaluate(r, Inputs{q(r, q_)}, {{3}}, [&](const Inputs& in, Outputs& out, auto k) {
-          Vec x(out.at(0, k), 3);
-          r.model().tip(CVec(in.at(0, k), n), x);
+      [=](Robot& r, const O& q_) {
+        return evaluate(r, Inputs{q(r, q_)}, {{3}}, [](auto& c, auto& in, auto& out, auto k) {
+          c.tip(in.at(0, k), out.at(0, k));
         });
       },
       arg("q"), "The tip (x, y, phi): (3,) or (N, 3).");
   c.def(
       "jacobian",
-      [=](Robot& r, const py::object& q_) {
-        const int n = r.n();
-        return evaluate(r, Inputs{q(r, q_)}, {{3, n}}, [&](const Inputs& in, Outputs& out, auto k) {
-          r.model().jacobian(CVec(in.at(0, k), n), r.J());
-          RowMajor(out.at(0, k), 3, n) = r.J();
-        });
+      [=](Robot& r, const O& q_) {
+        return evaluate(
+            r, Inputs{q(r, q_)}, {{3, r.n()}},
+            [](auto& c, auto& in, auto& out, auto k) { c.jacobian(in.at(0, k), out.at(0, k)); });
       },
       arg("q"), "J(q) of eq. (7): (3, n) or (N, 3, n).");
   c.def(
       "jacobian_dot_qd",
-      [=](Robot& r, const py::object& q_, const py::object& qd_) {
-        const int n = r.n();
+      [=](Robot& r, const O& q_, const O& qd_) {
         return evaluate(r, Inputs{q(r, q_), qd(r, qd_)}, {{3}},
-                        [&](const Inputs& in, Outputs& out, auto k) {
-                          Vec a(out.at(0, k), 3);
-                          r.model().jacobian_dot_qd(CVec(in.at(0, k), n), CVec(in.at(1, k), n), a);
+                        [](auto& c, auto& in, auto& out, auto k) {
+                          c.jacobian_dot_qd(in.at(0, k), in.at(1, k), out.at(0, k));
                         });
       },
       arg("q"), arg("qd"), "dJ/dt qd: (3,) or (N, 3).");
 
-  // The three torque laws share their form: accelerations of r coordinates in, (tau_a, status).
-  using Law =
-      int (ArmModel::*)(const VecRef&, const VecRef&, const VecRef&, Eigen::Ref<Eigen::VectorXd>);
-  auto law = [&c, q, qd](const char* name, const char* acc, Law f, const char* doc) {
+  // The three torque laws: the accelerations of r coordinates in, (tau_a, status) out; `call`
+  // picks the law of an adapter.
+  auto law = [&c, q, qd](const char* name, const char* acc, auto call, const char* doc) {
     c.def(
         name,
-        [=](Robot& r, const py::object& q_, const py::object& qd_, const py::object& acc_) {
-          const int n = r.n(), ra = r.r();
-          if (f == &ArmModel::cartesian_torque && !r.partition().has_cartesian())
+        [=](Robot& r, const O& q_, const O& qd_, const O& acc_) {
+          if (std::string_view(name) == "cartesian_torque" && !r.partition().has_cartesian())
             throw py::value_error(
-                fmt::format("cartesian_torque: robot '{}' has no Cartesian law "
-                            "(n = {} > 3)",
-                            r.spec().name, n));
-          return evaluate(r, Inputs{q(r, q_), qd(r, qd_), {acc_, Arg{acc, ra}}}, {{ra}},
-                          [&](const Inputs& in, Outputs& out, auto k) {
-                            Vec tau_a(out.at(0, k), ra);
-                            return (r.model().*f)(CVec(in.at(0, k), n), CVec(in.at(1, k), n),
-                                                  CVec(in.at(2, k), ra), tau_a);
+                fmt::format("cartesian_torque: robot '{}' has no Cartesian law (n = {} > 3)",
+                            r.spec().name, r.n()));
+          return evaluate(r, Inputs{q(r, q_), qd(r, qd_), {acc_, Arg{acc, r.r()}}}, {{r.r()}},
+                          [call](auto& calls, auto& in, auto& out, auto k) {
+                            return call(calls, in.at(0, k), in.at(1, k), in.at(2, k), out.at(0, k));
                           });
         },
         arg("q"), arg("qd"), arg(acc), doc);
   };
-  law("joint_torque", "qc_dd", &ArmModel::joint_torque,
+  law(
+      "joint_torque", "qc_dd", [](auto& c, auto... a) { return c.joint_torque(a...); },
       "eq. (20): tau_a for the accelerations qc_dd of q_c (order of `controlled`). Returns "
       "(tau_a, status): tau_a (r,) in the order of `actuated`, status 0, or 1 where M_pd is "
       "singular (tau_a zero there); for N states (N, r) and an (N,) int32 array.");
-  law("braked_torque", "qa_dd", &ArmModel::braked_torque,
+  law(
+      "braked_torque", "qa_dd", [](auto& c, auto... a) { return c.braked_torque(a...); },
       "eq. (21), every passive joint braked: tau_a for the accelerations qa_dd of the actuated "
       "joints (order of `actuated`). Returns (tau_a, status).");
-  law("cartesian_torque", "xa_dd", &ArmModel::cartesian_torque,
+  law(
+      "cartesian_torque", "xa_dd", [](auto& c, auto... a) { return c.cartesian_torque(a...); },
       "eq. (12): tau_a for the accelerations xa_dd of the task coordinates x_a (order of "
       "`cartesian`). Returns (tau_a, status): status 1 where J or M_p K_p is singular. n <= 3 "
       "only.");

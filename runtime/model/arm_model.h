@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "runtime/model/kernel_table.h"
 #include "runtime/model/params.h"
 #include "runtime/model/partition.h"
 
@@ -36,6 +37,11 @@ class ArmModel {
   }
   /// "numeric" or "generated".
   virtual const char* backend() const = 0;
+  /// The generated kernels behind this model and the parameter block they take (NAME_params,
+  /// kept current by set_params), for a caller that runs them over many states itself (the
+  /// Python package); null for the numeric backend. Valid while the model lives.
+  virtual const KernelTable* kernels() const { return nullptr; }
+  virtual const void* kernel_params() const { return nullptr; }
 
   virtual void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) = 0;    ///< eq. (1)
   virtual void bias(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> b) = 0;

@@ -44,6 +44,8 @@ class GeneratedArmModel final : public ArmModel {
   }
 
   const char* backend() const override { return "generated"; }
+  const KernelTable* kernels() const override { return &t_; }
+  const void* kernel_params() const override { return storage_.data(); }
 
   void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) override {
     t_.mass_matrix(storage_.data(), q.data(), M_.data());

@@ -45,4 +45,29 @@ if ! grep -q "^UNDERACT_BUILD_TESTS:BOOL=OFF" "$work/sub/CMakeCache.txt" || grep
 fi
 cmake --build "$work/sub" -j 2 >> "$work/sub.log"
 "$work/sub/eq20"
+echo "== python (the installed package)"
+python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+site=$(sed -n 's/^UNDERACT_PYTHON_INSTALL_DIR:[A-Z]*=//p' "$build/CMakeCache.txt")
+if [[ -n "$site" && -f "$build/python/underact/__init__.py" ]]; then
+  test -f "$prefix/$site/underact/__init__.py"
+  export PYTHONPATH="$prefix/$site" UNDERACT_CACHE_DIR="$work/kernel-cache"
+  # From outside the build tree: the package, and the installed underact-gen for an arm that
+  # is not compiled in.
+  (cd "$work" && env -u UNDERACT_GEN "$python" - "$prefix" "$src" <<'EOF'
+import os, sys
+import underact
+prefix, src = sys.argv[1:]
+assert underact.__file__.startswith(prefix + "/"), underact.__file__
+assert os.environ["UNDERACT_GEN"] == os.path.join(prefix, "bin", "underact-gen")
+robot = underact.load(os.path.join(src, "examples/common/myarm.yaml"), backend="generated")
+assert robot.backend == "generated" and robot.mass_matrix([0.1, 0.2, 0.3]).shape == (3, 3)
+print("installed package:", underact.__file__)
+EOF
+  )
+  "$python" "$src/examples/python/simulate_j1.py" --out "$work/j1.png"
+  test -s "$work/j1.png"
+  "$python" "$src/examples/python/compare_dynamics.py" --states 200
+else
+  echo "not built (see the configure step's message)"
+fi
 echo "all examples built and ran"
