@@ -52,6 +52,10 @@ void check_param(const ParamRule& rule, int i, double v) {
 
 }  // namespace
 
+std::string fs_path(const py::handle& path) {
+  return py::module_::import("os").attr("fsdecode")(path).cast<std::string>();
+}
+
 Backend parse_backend(const py::object& backend) {
   if (backend.is_none()) return Backend::best;
   if (py::isinstance<py::str>(backend)) {
@@ -400,9 +404,8 @@ void bind_robot(py::module_& m) {
   m.def(
       "load",
       [](const py::object& path, const py::object& backend) {
-        const std::string p = py::str(py::module_::import("os").attr("fspath")(path));
         const Backend b = parse_backend(backend);
-        return std::make_unique<Robot>(p, b);
+        return std::make_unique<Robot>(fs_path(path), b);
       },
       py::arg("path"), py::arg("backend") = py::none(),
       "Loads a robot spec (docs/spec.md). backend: None (generated kernels where available, "

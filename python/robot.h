@@ -16,6 +16,9 @@ namespace underact::python {
 
 namespace py = pybind11;
 
+/// A path argument (str, bytes or os.PathLike) as a string: os.fsdecode; TypeError otherwise.
+std::string fs_path(const py::handle& path);
+
 /// `backend=` of load() and simulate(): None (the best available), "numeric" or "generated";
 /// py::value_error otherwise.
 Backend parse_backend(const py::object& backend);

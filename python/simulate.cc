@@ -23,10 +23,6 @@ bool is_path_like(const py::handle& v) {
   return py::isinstance(v, py::module_::import("os").attr("PathLike"));
 }
 
-std::string fs_path(const py::handle& v) {
-  return py::module_::import("os").attr("fsdecode")(v).cast<std::string>();
-}
-
 void emit(YAML::Emitter& out, const py::handle& v, const std::string& path) {
   if (v.is_none()) {
     out << YAML::Null;

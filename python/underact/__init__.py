@@ -46,6 +46,11 @@ class SimulationResult:
         """The trajectory's column names, in trajectory.csv's order."""
         return list(self.trajectory)
 
+    def __repr__(self) -> str:
+        rows = len(self.trajectory["t"]) if "t" in self.trajectory else 0
+        return (f"<underact.SimulationResult {self.summary.get('scenario')!r}: {rows} rows, "
+                f"{len(self.trajectory)} columns, converged {self.summary.get('converged')}>")
+
 
 def _result(trajectory, summary) -> SimulationResult:
     columns, values = trajectory

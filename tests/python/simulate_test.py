@@ -54,6 +54,7 @@ def test_simulate_j1_equals_the_command_line(source_dir, j1_cli):
     run = underact.simulate(source_dir / "scenarios/J1.yaml")
     assert run.summary == summary
     assert run.summary["converged"] and run.summary["brake_times_s"] == [1.423]
+    assert repr(run) == "<underact.SimulationResult 'J1': 10001 rows, 14 columns, converged True>"
     assert run.columns == rows[0]
     values = numpy.array(rows[1:], dtype=float)  # 17 significant digits: exact
     for i, name in enumerate(run.columns):
