@@ -18,7 +18,8 @@ using CVec = Eigen::Map<const Eigen::VectorXd>;
 using Vec = Eigen::Map<Eigen::VectorXd>;
 using RowMajor = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
 
-/// How a parameter is checked: the spec's rule for the key (docs/spec.md, "Limits").
+/// How a parameter is checked: the spec loader's rule for its key (README, "Input files and
+/// limits").
 struct ParamRule {
   const char* key;
   Eigen::VectorXd Params::*field;  // null: gravity
