@@ -43,6 +43,7 @@ Inputs::Inputs(std::initializer_list<std::pair<py::handle, Arg>> args) {
     widths_[i] = arg.width;
     arrays_[i++] = std::move(a);
   }
+  size_ = i;
 }
 
 Outputs::Outputs(const Inputs& in, std::initializer_list<Shape> shapes, bool status)

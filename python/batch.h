@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <array>
 #include <mutex>
 #include <string>
@@ -39,8 +40,11 @@ class Inputs {
   py::ssize_t states() const { return batched() ? count_ : 1; }
   /// Argument i's values of state k.
   const double* at(std::size_t i, py::ssize_t k) const { return data_[i] + k * widths_[i]; }
+  std::size_t size() const { return size_; }
+  py::ssize_t width(std::size_t i) const { return widths_[i]; }
 
  private:
+  std::size_t size_ = 0;
   std::array<py::object, kMaxArgs> arrays_;  // keep the converted arrays alive
   std::array<const double*, kMaxArgs> data_{};
   std::array<py::ssize_t, kMaxArgs> widths_{};
@@ -62,6 +66,11 @@ class Outputs {
   /// Result i's values of state k (row-major).
   double* at(std::size_t i, py::ssize_t k) { return data_[i] + k * sizes_[i]; }
   void set_status(py::ssize_t k, int s) { status_data_[k] = s; }
+  /// The statuses from state k on (N of them for a batch); null without a status.
+  int* status(py::ssize_t k) { return has_status_ ? status_data_ + k : nullptr; }
+  std::size_t size() const { return count_; }
+  /// Result i's number of values per state.
+  py::ssize_t width(std::size_t i) const { return sizes_[i]; }
   /// One result as an array, several as a tuple; a status (int, or an (N,) int32 array) last.
   py::object result() const;
 
@@ -90,6 +99,50 @@ void for_each_state(const Inputs& in, std::mutex& mutex, F&& f) {
   py::gil_scoped_release release;
   std::lock_guard<std::mutex> lock(mutex);
   for (py::ssize_t k = 0, n = in.states(); k < n; ++k) f(k);
+}
+
+/// The most states for_each_chunk gives a batched kernel at once: its scratch stays in cache.
+inline constexpr py::ssize_t kChunk = 256;
+
+/// For a batch: runs f(count, in, out, status, extra) over chunks of at most kChunk states in
+/// the batched kernels' structure-of-arrays layout (docs/abi.md: element i of state k at
+/// [i * count + k]), transposing the arguments into scratch before each chunk and the results
+/// out of it after; `status` points at the chunk's statuses (null without), `extra` at
+/// `extra_width` * kChunk more doubles of scratch, zero until f writes them. `mutex` is held and
+/// the GIL released as in for_each_state.
+template <class F>
+void for_each_chunk(const Inputs& in, Outputs& out, std::mutex& mutex, py::ssize_t extra_width,
+                    F&& f) {
+  py::ssize_t width = extra_width;
+  for (std::size_t i = 0; i < in.size(); ++i) width += in.width(i);
+  for (std::size_t i = 0; i < out.size(); ++i) width += out.width(i);
+  std::vector<double> scratch(static_cast<std::size_t>(width * kChunk), 0.0);
+  py::gil_scoped_release release;
+  std::lock_guard<std::mutex> lock(mutex);
+  for (py::ssize_t k0 = 0, n = in.states(); k0 < n; k0 += kChunk) {
+    const py::ssize_t count = std::min(kChunk, n - k0);
+    std::array<const double*, Inputs::kMaxArgs> args{};
+    std::array<double*, Outputs::kMaxResults> results{};
+    double* region = scratch.data();  // each region at a fixed place, kChunk states wide
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      for (py::ssize_t k = 0; k < count; ++k) {
+        const double* x = in.at(i, k0 + k);
+        for (py::ssize_t j = 0; j < in.width(i); ++j) region[j * count + k] = x[j];
+      }
+      args[i] = region;
+      region += in.width(i) * kChunk;
+    }
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      results[i] = region;
+      region += out.width(i) * kChunk;
+    }
+    f(static_cast<int>(count), args.data(), results.data(), out.status(k0), region);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      for (py::ssize_t k = 0; k < count; ++k) {
+        double* y = out.at(i, k0 + k);
+        for (py::ssize_t j = 0; j < out.width(i); ++j) y[j] = results[i][j * count + k];
+      }
+  }
 }
 
 }  // namespace underact::python

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "python/batch.h"
+#include "runtime/model/generated_model.h"
 #include "runtime/model/params.h"
 
 namespace underact::python {
@@ -76,6 +77,7 @@ Robot::Robot(const std::string& path, Backend backend) : spec_(description::load
   }
   M_.resize(n(), n());
   J_.resize(3, n());
+  batch_kernels_ = model_->kernels() && model_->kernels() == find_compiled_robot(spec_.name);
 }
 
 py::dict Robot::params() const {
@@ -208,10 +210,13 @@ struct ModelCalls {
 };
 
 /// Evaluates `f(calls, in, out, k)` (returning a status, or void) at every state of `in`, with
-/// the robot's generated kernels where it has them, else through its model.
-template <class F>
+/// the robot's generated kernels where it has them, else through its model. A method with a
+/// batched kernel gives `batch(t, p, count, in, out, status, extra)`, which calls it on one
+/// chunk of states (for_each_chunk; `extra`: `extra_width` doubles of scratch per state): a
+/// batch of a robot with batch_kernels() goes through it.
+template <class F, class Batch = std::nullptr_t>
 py::object evaluate(Robot& robot, const Inputs& in, std::initializer_list<Outputs::Shape> shapes,
-                    F f) {
+                    F f, Batch batch = nullptr, py::ssize_t extra_width = 0) {
   using Status = decltype(f(std::declval<GeneratedCalls&>(), in, std::declval<Outputs&>(), 0));
   constexpr bool has_status = std::is_same_v<Status, int>;
   Outputs out(in, shapes, has_status);
@@ -224,13 +229,39 @@ py::object evaluate(Robot& robot, const Inputs& in, std::initializer_list<Output
     });
   };
   if (const KernelTable* t = robot.model().kernels()) {
-    GeneratedCalls calls{*t, robot.model().kernel_params()};
+    const void* p = robot.model().kernel_params();
+    if constexpr (!std::is_same_v<Batch, std::nullptr_t>) {
+      if (in.batched() && robot.batch_kernels()) {
+        for_each_chunk(in, out, robot.mutex(), extra_width,
+                       [&](int count, const double* const* a, double* const* r, int* status,
+                           double* extra) { batch(*t, p, count, a, r, status, extra); });
+        return out.result();
+      }
+    }
+    GeneratedCalls calls{*t, p};
     run(calls);
   } else {
     ModelCalls calls{robot.model(), robot.M(), robot.J()};
     run(calls);
   }
   return out.result();
+}
+
+// The batched kernels (docs/abi.md, "Batched kernels"), as `batch` of evaluate.
+using In = const double* const*;
+using Out = double* const*;
+
+/// M alone from NAME_dynamics_batch: q̇ = 0 from the zeroed scratch, b into the rest of it.
+void mass_matrix_batch(const KernelTable& t, const void* p, int count, In a, Out r, int*,
+                       double* extra) {
+  t.dynamics_batch(p, count, a[0], extra, r[0], extra + t.dof * kChunk);
+}
+void dynamics_batch(const KernelTable& t, const void* p, int count, In a, Out r, int*, double*) {
+  t.dynamics_batch(p, count, a[0], a[1], r[0], r[1]);
+}
+void forward_dynamics_batch(const KernelTable& t, const void* p, int count, In a, Out r, int*,
+                            double*) {
+  t.forward_dynamics_batch(p, count, a[0], a[1], a[2], r[0]);
 }
 
 void bind_methods(py::class_<Robot>& c) {
@@ -245,7 +276,8 @@ void bind_methods(py::class_<Robot>& c) {
       [=](Robot& r, const O& q_) {
         return evaluate(
             r, Inputs{q(r, q_)}, {{r.n(), r.n()}},
-            [](auto& c, auto& in, auto& out, auto k) { c.mass_matrix(in.at(0, k), out.at(0, k)); });
+            [](auto& c, auto& in, auto& out, auto k) { c.mass_matrix(in.at(0, k), out.at(0, k)); },
+            mass_matrix_batch, 2 * r.n());
       },
       arg("q"), "M(q), eq. (1): (n, n), or (N, n, n) for q of shape (N, n).");
   c.def(
@@ -260,19 +292,23 @@ void bind_methods(py::class_<Robot>& c) {
   c.def(
       "dynamics",
       [=](Robot& r, const O& q_, const O& qd_) {
-        return evaluate(r, Inputs{q(r, q_), qd(r, qd_)}, {{r.n(), r.n()}, {r.n()}},
-                        [](auto& c, auto& in, auto& out, auto k) {
-                          c.dynamics(in.at(0, k), in.at(1, k), out.at(0, k), out.at(1, k));
-                        });
+        return evaluate(
+            r, Inputs{q(r, q_), qd(r, qd_)}, {{r.n(), r.n()}, {r.n()}},
+            [](auto& c, auto& in, auto& out, auto k) {
+              c.dynamics(in.at(0, k), in.at(1, k), out.at(0, k), out.at(1, k));
+            },
+            dynamics_batch);
       },
       arg("q"), arg("qd"), "(M, b) of eq. (1) in one evaluation.");
   c.def(
       "forward_dynamics",
       [=](Robot& r, const O& q_, const O& qd_, const O& tau_) {
-        return evaluate(r, Inputs{q(r, q_), qd(r, qd_), tau(r, tau_)}, {{r.n()}},
-                        [](auto& c, auto& in, auto& out, auto k) {
-                          c.forward_dynamics(in.at(0, k), in.at(1, k), in.at(2, k), out.at(0, k));
-                        });
+        return evaluate(
+            r, Inputs{q(r, q_), qd(r, qd_), tau(r, tau_)}, {{r.n()}},
+            [](auto& c, auto& in, auto& out, auto k) {
+              c.forward_dynamics(in.at(0, k), in.at(1, k), in.at(2, k), out.at(0, k));
+            },
+            forward_dynamics_batch);
       },
       arg("q"), arg("qd"), arg("tau"),
       "qdd = M^-1 (tau - b), eq. (1) solved with every joint free; tau: all n joints.");
@@ -316,7 +352,8 @@ void bind_methods(py::class_<Robot>& c) {
 
   // The three torque laws: the accelerations of r coordinates in, (tau_a, status) out; `call`
   // picks the law of an adapter.
-  auto law = [&c, q, qd](const char* name, const char* acc, auto call, const char* doc) {
+  auto law = [&c, q, qd](const char* name, const char* acc, auto call, auto batched,
+                         const char* doc) {
     c.def(
         name,
         [=](Robot& r, const O& q_, const O& qd_, const O& acc_) {
@@ -324,24 +361,30 @@ void bind_methods(py::class_<Robot>& c) {
             throw py::value_error(
                 fmt::format("cartesian_torque: robot '{}' has no Cartesian law (n = {} > 3)",
                             r.spec().name, r.n()));
-          return evaluate(r, Inputs{q(r, q_), qd(r, qd_), {acc_, Arg{acc, r.r()}}}, {{r.r()}},
-                          [call](auto& calls, auto& in, auto& out, auto k) {
-                            return call(calls, in.at(0, k), in.at(1, k), in.at(2, k), out.at(0, k));
-                          });
+          return evaluate(
+              r, Inputs{q(r, q_), qd(r, qd_), {acc_, Arg{acc, r.r()}}}, {{r.r()}},
+              [call](auto& calls, auto& in, auto& out, auto k) {
+                return call(calls, in.at(0, k), in.at(1, k), in.at(2, k), out.at(0, k));
+              },
+              [batched](const KernelTable& t, const void* p, int count, In a, Out r, int* status,
+                        double*) { batched(t)(p, count, a[0], a[1], a[2], r[0], status); });
         },
         arg("q"), arg("qd"), arg(acc), doc);
   };
   law(
       "joint_torque", "qc_dd", [](auto& c, auto... a) { return c.joint_torque(a...); },
+      [](const KernelTable& t) { return t.joint_torque_batch; },
       "eq. (20): tau_a for the accelerations qc_dd of q_c (order of `controlled`). Returns "
       "(tau_a, status): tau_a (r,) in the order of `actuated`, status 0, or 1 where M_pd is "
       "singular (tau_a zero there); for N states (N, r) and an (N,) int32 array.");
   law(
       "braked_torque", "qa_dd", [](auto& c, auto... a) { return c.braked_torque(a...); },
+      [](const KernelTable& t) { return t.braked_torque_batch; },
       "eq. (21), every passive joint braked: tau_a for the accelerations qa_dd of the actuated "
       "joints (order of `actuated`). Returns (tau_a, status).");
   law(
       "cartesian_torque", "xa_dd", [](auto& c, auto... a) { return c.cartesian_torque(a...); },
+      [](const KernelTable& t) { return t.cartesian_torque_batch; },
       "eq. (12): tau_a for the accelerations xa_dd of the task coordinates x_a (order of "
       "`cartesian`). Returns (tau_a, status): status 1 where J or M_p K_p is singular. n <= 3 "
       "only.");

@@ -41,6 +41,10 @@ class Robot {
   /// limits (docs/spec.md): py::value_error naming the key, index and value.
   void set_params(const py::dict& values);
 
+  /// Whether batches run the batched kernels (docs/abi.md): for the robots compiled into
+  /// underact, whose batched kernels underact_add_robot vectorises; kernels loaded at run time
+  /// are compiled without libmvec, so there one state at a time is faster.
+  bool batch_kernels() const { return batch_kernels_; }
   /// The model and its scratch space; hold mutex() while using them.
   ArmModel& model() { return *model_; }
   std::mutex& mutex() { return mutex_; }
@@ -52,6 +56,7 @@ class Robot {
   std::unique_ptr<ArmModel> model_;
   mutable std::mutex mutex_;
   Eigen::MatrixXd M_, J_;
+  bool batch_kernels_ = false;
 };
 
 /// Adds Robot and load() to the module.

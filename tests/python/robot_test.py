@@ -109,17 +109,33 @@ def test_shapes_and_dtypes(source_dir, rng, name, backend):
             assert x.dtype == (numpy.int32 if s == () else numpy.float64), key
 
 
-@pytest.mark.parametrize("backend", ["generated", "numeric"])
-def test_a_batch_equals_its_states_one_by_one(source_dir, rng, backend):
-    robot = underact.load(source_dir / "robots/arm3.yaml", backend=backend)
-    q, qd, acc, tau = states(rng, robot, 50)
-    q[3, 1:] = 0.0  # the arm stretched: a singular state of eq. (12) among them
+@pytest.mark.parametrize("spec, backend, exact", [
+    ("robots/arm3.yaml", "numeric", True),
+    ("examples/common/myarm.yaml", "generated", True),  # kernels loaded at run time
+    ("robots/arm3.yaml", "generated", False),  # compiled in: the batched kernels
+])
+def test_a_batch_equals_its_states_one_by_one(source_dir, rng, spec, backend, exact):
+    """A batch of a compiled-in robot runs its batched kernels over chunks of 256 states: equal
+    to the one-state kernels within rounding (FMA contraction, another order of operations; the
+    two backends' 1e-10), the statuses exactly; any other
+    batch gives exactly the numbers of its states one by one."""
+    robot = underact.load(source_dir / spec, backend=backend)
+    q, qd, acc, tau = states(rng, robot, 600)  # two whole chunks and a part
+    q[300, 1:] = 0.0  # arm3 stretched: a singular state of eq. (12) among them
     many = evaluations(robot, q, qd, acc, tau)
     for k in range(len(q)):
         one = evaluations(robot, q[k], qd[k], acc[k], tau[k])
         for key in one:
             for x, y in zip(as_tuple(many[key]), as_tuple(one[key])):
-                numpy.testing.assert_array_equal(x[k], y, err_msg=f"{key}, state {k}")
+                if exact or x.dtype == numpy.int32:
+                    numpy.testing.assert_array_equal(x[k], y, err_msg=f"{key}, state {k}")
+                else:
+                    scale = max(1.0, numpy.max(numpy.abs(y)))
+                    # The backends' tolerance (ill-conditioned eq. (12) states amplify rounding)
+                    numpy.testing.assert_allclose(x[k], y, rtol=0, atol=1e-10 * scale,
+                                                  err_msg=f"{key}, state {k}")
+    if robot.name == "arm3":
+        assert many["cartesian_torque"][1][300] == 1
 
 
 def test_a_singular_state_has_status_one(source_dir):
