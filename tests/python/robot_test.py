@@ -171,6 +171,12 @@ def test_non_finite_states_give_non_finite_results_or_status_one(source_dir, bac
     # A non-finite M_pd fails the singularity test (its determinant is NaN): status 1, zero.
     tau_a, status = robot.joint_torque([0.0, numpy.inf], [0, 0], [1.0])
     assert (tau_a.tolist(), status) == ([0.0], 1)
+    # The same in a batch (the batched kernels: a failed guard zeroes that state only).
+    q = numpy.array([[0.0, numpy.inf], [0.0, numpy.nan], [0.1, 0.2]])
+    tau_a, status = robot.joint_torque(q, numpy.zeros((3, 2)), numpy.ones((3, 1)))
+    assert status.tolist() == [1, 1, 0] and tau_a[:2].tolist() == [[0.0], [0.0]]
+    numpy.testing.assert_allclose(tau_a[2], robot.joint_torque(q[2], [0, 0], [1.0])[0],
+                                  rtol=1e-14)
 
 
 def test_shape_errors_name_the_argument(source_dir):
