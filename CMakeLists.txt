@@ -15,6 +15,8 @@ option(UNDERACT_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL
 option(UNDERACT_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(UNDERACT_LAYER_CHECK "Link each runtime layer alone with --no-undefined" ${PROJECT_IS_TOP_LEVEL})
 option(UNDERACT_BUILD_FUZZERS "Build the libFuzzer harnesses of fuzz/ (needs clang)" OFF)
+# `mpirun -n N underact sweep …` (runtime/sweep/): on when MPI is found, OFF builds threads only.
+option(UNDERACT_WITH_MPI "Build underact sweep with MPI when it is found" ON)
 # Sanitizers (CMakePresets.json: asan, tsan): "address" = ASan + UBSan, "thread" = TSan. Every
 # target is instrumented; a UBSan finding aborts (no recovery), so the test that met it fails.
 set(UNDERACT_SANITIZE "" CACHE STRING "Sanitizers: empty, address (ASan + UBSan) or thread (TSan)")

@@ -50,6 +50,9 @@ underact_add_test(test_rt
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_test_support)
+underact_add_test(test_sweep
+  SOURCES runtime/sweep/sweep_file_test.cc runtime/sweep/runner_test.cc runtime/sweep/outputs_test.cc
+  LIBS underact_test_support)
 underact_add_test(test_control
   SOURCES runtime/control/references_test.cc runtime/control/vsc_test.cc
           runtime/control/joint_controller_test.cc runtime/control/cartesian_controller_test.cc

@@ -9,6 +9,7 @@
 #include "runtime/cli/eval_command.h"
 #include "runtime/cli/reproduce_command.h"
 #include "runtime/cli/simulate_command.h"
+#include "runtime/cli/sweep_command.h"
 #include "runtime/cli/uarm_command.h"
 #include "runtime/model/kernel_cache.h"
 
@@ -51,6 +52,20 @@ int main(int argc, char** argv) {
   reproduce_cmd->add_option("--scenarios", reproduce.scenarios_dir,
                             "folder of J1.yaml ... C2-PID.yaml (default: the source tree's)");
   reproduce_cmd->add_option("--gnuplot", reproduce.gnuplot, "the gnuplot program (default: gnuplot)");
+  cli::SweepCommandOptions sweep;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep", "Run a sweep's cases in parallel; write cases.csv, summary.json and figures/");
+  sweep_cmd->add_option("SWEEP", sweep.sweep_path, "sweep file (YAML, docs/sweep.md)")->required();
+  sweep_cmd->add_option("--out", sweep.out_dir, "output folder (default: runs/NAME)");
+  sweep_cmd->add_option(
+      "--threads", sweep.threads,
+      "threads (default 0: every core; under mpirun: the cores / the ranks here)");
+  sweep_cmd->add_flag("--resume", sweep.resume, "skip the cases in the output folder's journal");
+  sweep_cmd->add_option(
+      "--journal-block", sweep.journal_block,
+      "cases per journal block, flushed and fsync'ed (default 64; also every second)");
+  sweep_cmd->add_option("--gnuplot", sweep.gnuplot, "the gnuplot program (default: gnuplot)");
+
   cli::UarmOptions uarm;
   auto* uarm_cmd = app.add_subcommand(
       "uarm", "Run a U-ARM experiment on the real-time controller; write log.csv and summary.json");
@@ -80,6 +95,7 @@ int main(int argc, char** argv) {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
     if (*simulate_cmd) cli::run_simulate(simulate, std::cout);
     if (*reproduce_cmd) cli::run_reproduce(reproduce, std::cout);
+    if (*sweep_cmd) return cli::run_sweep_command(sweep, std::cout);
     if (*uarm_cmd) return cli::run_uarm(uarm, cli::install_stop_handlers(), std::cout);
   } catch (const description::SpecError& e) {
     std::cerr << e.what() << "\n";

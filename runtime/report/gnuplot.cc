@@ -54,10 +54,10 @@ void write_panel(std::string& s, const PlotPanel& p) {
 std::string gnuplot_script(const Figure& f) {
   const int rows = (static_cast<int>(f.panels.size()) + f.columns - 1) / f.columns;
   std::string s = fmt::format(
-      "# {}: written by `underact reproduce`; run `gnuplot {}.gp` in this folder to redraw.\n"
+      "# {}: written by `{}`; run `gnuplot {}.gp` in this folder to redraw.\n"
       "reset\nset terminal pngcairo size {},{} enhanced font \",11\"\nset output {}\n"
       "set datafile separator comma\nset datafile columnheaders\n",
-      f.name, f.name, f.width, f.height, quoted(f.name + ".png"));
+      f.name, f.source, f.name, f.width, f.height, quoted(f.name + ".png"));
   s += fmt::format("set multiplot layout {},{} title {} font \",13\"\n", rows, f.columns,
                    quoted(f.title));
   for (const PlotPanel& p : f.panels) write_panel(s, p);

@@ -42,6 +42,7 @@ struct Figure {
   std::vector<PlotPanel> panels;
   int columns = 1;    ///< panels per row
   int width = 1000, height = 700;  ///< pixels
+  std::string source = "underact reproduce";  ///< the command that wrote it (the script says)
 };
 
 /// The gnuplot script of `figure` (it starts with `reset`, so several can run in one process).

@@ -364,6 +364,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& file) {
   return read_scenario(description::parse_yaml(yaml, file), true);
 }
 
+Scenario read_scenario(const description::Node& root) { return read_scenario(root, true); }
+
 Scenario load_scenario(const std::string& path) {
   return read_scenario(description::load_yaml_file(path), true);
 }

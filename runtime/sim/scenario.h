@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "description/robot_spec.h"
+#include "description/yaml_node.h"
 #include "runtime/control/controller_factory.h"
 #include "runtime/io/units.h"
 #include "runtime/model/arm_model.h"
@@ -71,5 +72,8 @@ Params controller_params(const Scenario& sc);
 Scenario load_scenario(const std::string& path);
 /// Validates scenario text; `file` names it in messages and anchors relative paths.
 Scenario parse_scenario(const std::string& yaml, const std::string& file);
+/// Validates a scenario's parsed YAML document (`root.file()` names it and anchors relative
+/// paths): what a sweep (runtime/sweep/) calls on a copy of a scenario with keys changed.
+Scenario read_scenario(const description::Node& root);
 
 }  // namespace underact::sim
