@@ -34,6 +34,7 @@ underact_add_test(test_model
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
+  runtime/cli/sweep_command_test.cc
   runtime/cli/uarm_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
