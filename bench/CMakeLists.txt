@@ -30,6 +30,11 @@ target_link_libraries(forward_dynamics_bench PRIVATE underact_robot_chain7
                       underact_robot_chain7aba)
 target_compile_definitions(step_bench PRIVATE UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# underact sweep's cases per second on 1 and 2 threads, and its overhead per case.
+add_executable(sweep_bench sweep_bench.cc)
+target_link_libraries(sweep_bench PRIVATE underact_bench_support)
+target_compile_definitions(sweep_bench PRIVATE UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Kernels loaded at run time against compiled-in ones (needs underact-gen and a C compiler).
 add_executable(loaded_kernels_bench loaded_kernels_bench.cc)
 target_link_libraries(loaded_kernels_bench PRIVATE underact_bench_support underact_robot_chain7)

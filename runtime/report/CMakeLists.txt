@@ -3,3 +3,5 @@ underact_layer(report
   SOURCES markdown_table.cc gnuplot.cc reproduction.cc claims.cc figures.cc report_markdown.cc
           sweep_figures.cc
   LAYERS sweep sim io)
+set_source_files_properties(reproduction.cc PROPERTIES
+  COMPILE_DEFINITIONS UNDERACT_SENSITIVITY_SWEEP="${PROJECT_SOURCE_DIR}/sweeps/sensitivity.yaml")

@@ -5,15 +5,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "runtime/sweep/runner.h"
+
 namespace underact::report {
 
 namespace {
 
-// The grid of the sensitivity section: around the scenarios' values (delta 1, friction x1,
-// 1 ms), far enough to show where the results turn.
-const std::vector<double> kDeltas{0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};
-const std::vector<double> kFrictionScales{0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
-const std::vector<double> kPeriodsMs{0.5, 1.0, 2.0, 5.0, 10.0};
 // The PID gain scales of the sweep (lambda = the triple pole in rad/s, pid.h).
 const std::vector<double> kSweepScales{5.0, 10.0, 15.0, 20.0, 30.0};
 
@@ -23,17 +20,6 @@ sim::RunSummary simulate(const sim::Scenario& sc, double gain_scale = NAN) {
   return s.summary();
 }
 
-SensitivityPoint measure(double value, const sim::Scenario& j1, const sim::Scenario& c1) {
-  const sim::RunSummary j = simulate(j1), c = simulate(c1);
-  SensitivityPoint p;
-  p.value = value;
-  p.j1_brake_s = j.brake_times_s.empty() ? NAN : j.brake_times_s[0];
-  p.j1_final_error_deg = j.final_error_deg.cwiseAbs().maxCoeff();
-  p.j1_converged = j.converged;
-  p.c1_max_error_m = c.max_task_error_m;
-  return p;
-}
-
 void scale_friction(sim::Scenario& sc, double k) {
   for (sim::JointFriction& f : sc.friction.joints) {
     f.viscous *= k;
@@ -41,27 +27,64 @@ void scale_friction(sim::Scenario& sc, double k) {
   }
 }
 
-std::vector<SensitivityAxis> sensitivity(const sim::Scenario& j1, const sim::Scenario& c1) {
-  SensitivityAxis delta{"delta", "δ (controller masses and inertias / true)", {}};
-  for (double d : kDeltas) {
-    sim::Scenario j = j1, c = c1;
-    j.delta = c.delta = d;  // §5: estimated parameters = delta x the true ones
-    delta.points.push_back(measure(d, j, c));
+/// How the report names the axes of the sensitivity sweep (sweeps/sensitivity.yaml): its key
+/// (file stem and column), its label, and the factor from the sweep's unit to the report's.
+struct AxisText {
+  const char* sweep_label;
+  const char* key;
+  const char* label;
+  double scale;
+};
+const AxisText kAxisTexts[] = {
+    {"delta", "delta", "δ (controller masses and inertias / true)", 1.0},
+    {"friction_scale", "friction_scale", "friction × the scenarios' (viscous and Coulomb)", 1.0},
+    {"control_period_s", "period_ms", "control period (ms)", 1e3},
+};
+
+/// A case's summary field as a number (null: NaN).
+double field(const io::Json& summary, const char* key, int index = -1) {
+  const io::Json& v = index < 0 ? summary.at(key) : summary.at(key).at(index);
+  return v.is_number() ? v.get<double>() : NAN;
+}
+
+/// The sensitivity grid: J1 and C1 with one axis of the sweep changed at a time, each point
+/// J1's brake time and largest final error and C1's max |x~|.
+std::vector<SensitivityAxis> sensitivity(const sweep::Sweep& sw) {
+  const sweep::SweepRun run = sweep::run_sweep(sw, {});
+  auto case_of = [&](const std::string& scenario, std::size_t axis, int value) -> const io::Json& {
+    for (std::size_t i = 0; i < run.results.size(); ++i) {
+      const sweep::CaseInputs in = sw.inputs(static_cast<long>(i));
+      if (sw.scenarios[in.scenario].name == scenario && in.value_index[axis] == value) {
+        if (!run.results[i].ok) throw std::runtime_error(run.results[i].error);
+        return run.results[i].summary;
+      }
+    }
+    throw std::runtime_error(
+        fmt::format("{}: no case of {} in the sensitivity sweep", sw.file, scenario));
+  };
+  std::vector<SensitivityAxis> axes;
+  for (std::size_t a = 0; a < sw.axes.size(); ++a) {
+    AxisText text{sw.axes[a].label.c_str(), sw.axes[a].label.c_str(), sw.axes[a].label.c_str(),
+                  1.0};
+    for (const AxisText& t : kAxisTexts)
+      if (sw.axes[a].label == t.sweep_label) text = t;
+    SensitivityAxis axis{text.key, text.label, {}};
+    for (std::size_t k = 0; k < sw.axes[a].values.size(); ++k) {
+      const io::Json& j = case_of("J1", a, static_cast<int>(k));
+      const io::Json& c = case_of("C1", a, static_cast<int>(k));
+      SensitivityPoint p;
+      p.value = text.scale * sw.axes[a].values[k].number;
+      p.j1_brake_s = j.at("brake_times_s").empty() ? NAN : field(j, "brake_times_s", 0);
+      p.j1_final_error_deg = 0.0;
+      for (const io::Json& e : j.at("final_error_deg"))
+        p.j1_final_error_deg = std::max(p.j1_final_error_deg, std::abs(e.get<double>()));
+      p.j1_converged = j.at("converged").get<bool>();
+      p.c1_max_error_m = field(c, "max_task_error_m");
+      axis.points.push_back(std::move(p));
+    }
+    axes.push_back(std::move(axis));
   }
-  SensitivityAxis friction{"friction_scale", "friction × the scenarios' (viscous and Coulomb)", {}};
-  for (double k : kFrictionScales) {
-    sim::Scenario j = j1, c = c1;
-    scale_friction(j, k);
-    scale_friction(c, k);
-    friction.points.push_back(measure(k, j, c));
-  }
-  SensitivityAxis period{"period_ms", "control period (ms)", {}};
-  for (double ms : kPeriodsMs) {
-    sim::Scenario j = j1, c = c1;
-    j.period = c.period = 1e-3 * ms;
-    period.points.push_back(measure(ms, j, c));
-  }
-  return {delta, friction, period};
+  return axes;
 }
 
 /// A reading as a change to a shipped scenario (applied to a PID's matched VSC scenario too).
@@ -170,9 +193,14 @@ const ReproducedRun& Reproduction::run(const std::string& name) const {
   throw std::out_of_range(fmt::format("reproduction: no run named '{}'", name));
 }
 
-Reproduction reproduce(const std::filesystem::path& scenarios_dir) {
+std::filesystem::path default_sensitivity_sweep() { return UNDERACT_SENSITIVITY_SWEEP; }
+
+Reproduction reproduce(const std::filesystem::path& scenarios_dir,
+                       const std::filesystem::path& sensitivity_sweep) {
   Reproduction rep;
   rep.scenarios_dir = scenarios_dir;
+  // The sensitivity sweep reads J1 and C1 from the same folder as the runs.
+  const sweep::Sweep grid = sweep::load_sweep(sensitivity_sweep.string(), {scenarios_dir.string()});
   // Every file is read and checked before anything runs.
   for (const std::string& name : reproduction_runs()) {
     ReproducedRun r;
@@ -194,7 +222,7 @@ Reproduction reproduce(const std::filesystem::path& scenarios_dir) {
     for (double lambda : kSweepScales)
       rep.pid_sweep.push_back({pair.pid, lambda, limit, simulate(sc, lambda)});
   }
-  rep.sensitivity = sensitivity(rep.run("J1").scenario, rep.run("C1").scenario);
+  rep.sensitivity = sensitivity(grid);
   // The other reading of the angles: a reflection y -> -y turns every angle's sign, so reading
   // the paper's angles clockwise is the same as keeping them and mirroring gravity.
   for (const std::string& name : joint_runs())

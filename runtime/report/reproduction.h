@@ -1,8 +1,9 @@
 // The paper's simulations (§5) run as one job: the scenarios J1 J2 J3 C1 C2 and the PID
 // comparisons J1-PID J2-PID C1-PID C2-PID from a scenarios folder, a PID gain sweep under the
 // VSC's torque level as the saturation, and a sensitivity grid (delta, friction, control
-// period). The runs keep their trajectories for the figures (figures.h); report_markdown.h
-// turns the whole into report.md. No I/O here besides reading the scenario files.
+// period: the sweep sweeps/sensitivity.yaml, run by runtime/sweep/). The runs keep their
+// trajectories for the figures (figures.h); report_markdown.h turns the whole into report.md. No
+// I/O here besides reading the scenario files.
 #pragma once
 
 #include <filesystem>
@@ -94,9 +95,15 @@ struct Reproduction {
   const SensitivityAxis& axis(const std::string& key) const;
 };
 
-/// Loads every scenario first (a bad one is a description::SpecError, before any run), then runs
-/// them all, the sweep and the grid. Throws std::runtime_error when a run fails (a PID gain that
-/// cannot be matched).
-Reproduction reproduce(const std::filesystem::path& scenarios_dir);
+/// The sensitivity grid's sweep file: the source tree's sweeps/sensitivity.yaml.
+std::filesystem::path default_sensitivity_sweep();
+
+/// Loads every scenario and the sensitivity sweep first (a bad one is a description::SpecError,
+/// before any run), then runs them all, the PID sweep and the sensitivity grid (the sweep, its
+/// J1 and C1 read from `scenarios_dir`, on every core). Throws std::runtime_error when a run fails
+/// (a PID gain that cannot be matched).
+Reproduction reproduce(
+    const std::filesystem::path& scenarios_dir,
+    const std::filesystem::path& sensitivity_sweep = default_sensitivity_sweep());
 
 }  // namespace underact::report
