@@ -12,6 +12,7 @@
 // run on an otherwise idle machine:
 //   build/bench/sweep_bench --benchmark_min_time=2
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <filesystem>
