@@ -143,7 +143,10 @@ Figure heatmap(const Sweep& sw, const CaseTable& t, const sweep::FigureSpec& f,
         "unset grid",
         fmt::format("set xrange [-0.5:{}]", xt.labels.size() - 0.5),
         fmt::format("set yrange [-0.5:{}]", yt.labels.size() - 0.5),
-        "set palette defined (0 \"#b2182b\", 0.5 \"#f7f7f7\", 1 \"#2166ac\")",
+        // The share converged red to blue; other fields a sequential scale with no white, so
+        // that an empty cell (blank) stands out.
+        rate ? "set palette defined (0 \"#b2182b\", 0.5 \"#f7f7f7\", 1 \"#2166ac\")"
+             : "set palette defined (0 \"#fde725\", 0.5 \"#21918c\", 1 \"#440154\")",
         fmt::format("set cblabel \"{}\"", in_quotes(literal(rate ? "share converged" : f.value)))};
     if (rate) p.settings.push_back("set cbrange [0:1]");
     p.series.push_back({file, "\"ix\"", "\"iy\":\"value\"", "", "image"});
