@@ -138,9 +138,7 @@ Figure heatmap(const Sweep& sw, const CaseTable& t, const sweep::FigureSpec& f,
                 {},
                 "off"};
     p.settings = {
-        index_tics("x", xt),
-        index_tics("y", yt),
-        "unset grid",
+        index_tics("x", xt), index_tics("y", yt), "unset grid",
         fmt::format("set xrange [-0.5:{}]", xt.labels.size() - 0.5),
         fmt::format("set yrange [-0.5:{}]", yt.labels.size() - 0.5),
         // The share converged red to blue; other fields a sequential scale with no white, so

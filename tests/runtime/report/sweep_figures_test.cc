@@ -15,18 +15,19 @@ using underact::testing::write_sweep;
 
 TEST_CASE("a sweep's heat map and success curve from its cases", "[report][sweep]") {
   const std::string dir = temp_dir();
-  const sweep::Sweep sw = sweep::load_sweep(write_sweep(
-      dir, "fig",
-      "scenario: " + kSweepScenarios + "J1.yaml\n"
-      "axes:\n"
-      "  - {key: delta, values: [1, 2]}\n"
-      "  - {key: friction_smoothing_rad_s, values: [0.01, 0.02]}\n"
-      "  - {key: 'initial_deg[1]', uniform: [80, 100]}\n"
-      "samples: 2\n"
-      "figures:\n"
-      "  - {heatmap: [delta, friction_smoothing_rad_s]}\n"
-      "  - {heatmap: [delta, friction_smoothing_rad_s], value: settle_time_s}\n"
-      "  - {success: delta}\n"));
+  const sweep::Sweep sw = sweep::load_sweep(
+      write_sweep(dir, "fig",
+                  "scenario: " + kSweepScenarios +
+                      "J1.yaml\n"
+                      "axes:\n"
+                      "  - {key: delta, values: [1, 2]}\n"
+                      "  - {key: friction_smoothing_rad_s, values: [0.01, 0.02]}\n"
+                      "  - {key: 'initial_deg[1]', uniform: [80, 100]}\n"
+                      "samples: 2\n"
+                      "figures:\n"
+                      "  - {heatmap: [delta, friction_smoothing_rad_s]}\n"
+                      "  - {heatmap: [delta, friction_smoothing_rad_s], value: settle_time_s}\n"
+                      "  - {success: delta}\n"));
   // 8 cases: (delta, smoothing, sample) with delta slowest. Case 1 fails, case 2 does not converge.
   std::vector<sweep::CaseResult> results(8);
   for (int i = 0; i < 8; ++i)
@@ -43,12 +44,14 @@ TEST_CASE("a sweep's heat map and success curve from its cases", "[report][sweep
         "ix,iy,value\n0,0,0.5\n1,0,1\n0,1,0.5\n1,1,1\n");
   // Settle times: failed and null left out: (0,0) case 0 only (1); (0,1) case 3 (4); (1,0) cases
   // 4, 5 (5.5); (1,1) cases 6, 7 (7.5).
-  CHECK(read_file(dir + "/figures/data/heatmap_delta_friction_smoothing_rad_s_settle_time_s_J1.csv") ==
+  CHECK(read_file(dir +
+                  "/figures/data/heatmap_delta_friction_smoothing_rad_s_settle_time_s_J1.csv") ==
         "ix,iy,value\n0,0,1\n1,0,5.5\n0,1,4\n1,1,7.5\n");
   CHECK(read_file(dir + "/figures/data/success_delta.csv") == "x,s0\n1,0.5\n2,1\n");
   const std::string script = report::gnuplot_script(figs[0]);
   CHECK(script.find("with image") != std::string::npos);
   CHECK(script.find("set xtics (\"1\" 0, \"2\" 1)") != std::string::npos);
-  CHECK(script.find("friction\\\\_smoothing") != std::string::npos);  // `_` is literal, not a subscript
+  CHECK(script.find("friction\\\\_smoothing") !=
+        std::string::npos);  // `_` is literal, not a subscript
   CHECK(script.find("written by `underact sweep`") != std::string::npos);
 }
