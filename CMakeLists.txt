@@ -19,6 +19,8 @@ option(UNDERACT_LAYER_CHECK "Link each runtime layer alone with --no-undefined" 
 option(UNDERACT_BUILD_PYTHON "Build the Python package underact (needs Python 3, NumPy, pybind11)"
        ${PROJECT_IS_TOP_LEVEL})
 option(UNDERACT_BUILD_FUZZERS "Build the libFuzzer harnesses of fuzz/ (needs clang)" OFF)
+# `mpirun -n N underact sweep …` (runtime/sweep/): on when MPI is found, OFF builds threads only.
+option(UNDERACT_WITH_MPI "Build underact sweep with MPI when it is found" ON)
 # Sanitizers (CMakePresets.json: asan, tsan): "address" = ASan + UBSan, "thread" = TSan. Every
 # target is instrumented; a UBSan finding aborts (no recovery), so the test that met it fails.
 set(UNDERACT_SANITIZE "" CACHE STRING "Sanitizers: empty, address (ASan + UBSan) or thread (TSan)")

@@ -34,6 +34,7 @@ underact_add_test(test_model
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
+  runtime/cli/sweep_command_test.cc
   runtime/cli/uarm_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
@@ -50,6 +51,9 @@ underact_add_test(test_rt
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_test_support)
+underact_add_test(test_sweep
+  SOURCES runtime/sweep/sweep_file_test.cc runtime/sweep/runner_test.cc runtime/sweep/outputs_test.cc
+  LIBS underact_test_support)
 underact_add_test(test_control
   SOURCES runtime/control/references_test.cc runtime/control/vsc_test.cc
           runtime/control/joint_controller_test.cc runtime/control/cartesian_controller_test.cc
@@ -92,7 +96,7 @@ target_include_directories(test_generated_cxx PRIVATE ${PROJECT_SOURCE_DIR}/gene
 
 underact_add_test(test_report
   SOURCES runtime/report/reproduce_test.cc runtime/report/markdown_table_test.cc
-          runtime/report/gnuplot_test.cc
+          runtime/report/gnuplot_test.cc runtime/report/sweep_figures_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_report underact)
 

@@ -1,4 +1,7 @@
 # report: `underact reproduce`'s runs, claims, figures (gnuplot) and report.md.
 underact_layer(report
   SOURCES markdown_table.cc gnuplot.cc reproduction.cc claims.cc figures.cc report_markdown.cc
-  LAYERS sim io)
+          sweep_figures.cc
+  LAYERS sweep sim io)
+set_source_files_properties(reproduction.cc PROPERTIES
+  COMPILE_DEFINITIONS UNDERACT_SENSITIVITY_SWEEP="${PROJECT_SOURCE_DIR}/sweeps/sensitivity.yaml")
