@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <regex>
 
 namespace underact::description {
@@ -16,6 +17,10 @@ const char* task_coordinate_name(int c) {
 int RobotSpec::actuated_count() const {
   return static_cast<int>(
       std::count_if(joints.begin(), joints.end(), [](const JointSpec& j) { return j.actuated; }));
+}
+
+std::array<double, 2> JointSpec::range() const {
+  return limits.value_or(std::array<double, 2>{-std::numbers::pi, std::numbers::pi});
 }
 
 std::vector<int> RobotSpec::actuated_joints() const {

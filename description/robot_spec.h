@@ -49,6 +49,8 @@ struct JointSpec {
   double zero_offset = 0.0;  ///< rad: link i's angle relative to link i-1's frame at q_i = 0
   /// rad, [lower, upper] in the joint's own coordinate q_i; none = the full circle.
   std::optional<std::array<double, 2>> limits;
+  /// The range `underact check` samples: the limits, else the full circle [-pi, pi).
+  std::array<double, 2> range() const;
   std::optional<double> torque_limit;  ///< N·m; actuated joints only
   FrictionSpec friction;
   LinkSpec link;

@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "description/robot_spec.h"
+#include "generator/coupling_warning.h"
 #include "generator/generate.h"
 #include "runtime/io/process.h"
 
@@ -135,6 +136,8 @@ int main(int argc, char** argv) {
                                                    : ForwardDynamics::automatic;
       const auto g = underact::gen::generate(spec, {bake, lagrangian, method});
       if (stats) std::cout << underact::gen::format_stats(spec, g);
+      // A warning, not an error: the kernels are right, the partition may not work.
+      if (const auto w = underact::gen::weak_coupling_warning(spec)) std::cerr << *w << "\n";
       files.insert(files.end(), g.files.begin(), g.files.end());
       names.push_back(spec.name);
     }

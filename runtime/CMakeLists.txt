@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 
 add_subdirectory(io)
+add_subdirectory(coupling)
 add_subdirectory(model)
 add_subdirectory(control)
 add_subdirectory(sim)

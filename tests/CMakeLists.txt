@@ -31,14 +31,16 @@ underact_add_test(test_description SOURCES description/yaml_node_test.cc descrip
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
+          runtime/model/coupling_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
-  runtime/cli/uarm_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
+  runtime/cli/uarm_test.cc runtime/cli/check_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
   SOURCES runtime/sim/plant_test.cc runtime/sim/scenario_test.cc runtime/sim/scenario_fuzz_test.cc
           runtime/sim/simulation_test.cc runtime/sim/ideal_sliding_test.cc
+          runtime/sim/run_metrics_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_rt
@@ -80,7 +82,7 @@ underact_add_test(test_generated
 underact_add_test(test_generator
   SOURCES generator/derivation_test.cc generator/c_printer_test.cc generator/optimiser_test.cc
           generator/underact_gen_test.cc generator/generate_test.cc generator/torque_laws_test.cc
-          generator/emitter_test.cc
+          generator/emitter_test.cc generator/coupling_warning_test.cc
   LIBS underact_generator underact_test_support Eigen3::Eigen)
 add_dependencies(test_generator underact-gen)
 
@@ -101,6 +103,9 @@ underact_add_test(test_kernel_cache SOURCES runtime/model/kernel_cache_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_kernel_cache underact underact-gen)
 underact_add_test(test_io SOURCES runtime/io/json_test.cc LIBS underact_io)
+underact_add_test(test_coupling
+  SOURCES runtime/coupling/coupling_index_test.cc runtime/coupling/coupling_stats_test.cc
+  LIBS underact_coupling)
 
 # The examples, built against an install of this build (a few minutes: add_subdirectory builds
 # underact-gen again). Not in sanitizer builds: their libraries need the sanitizer's runtime to

@@ -9,7 +9,8 @@
 
 namespace underact::cli {
 
-enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2 };
+/// 3: `--require-convergence` and the run did not converge (summary.json is written all the same).
+enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitNotConverged = 3 };
 
 /// A bad command-line value; the message names the flag.
 class UsageError : public std::runtime_error {

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "description/yaml_node.h"
+#include "runtime/cli/check_command.h"
 #include "runtime/cli/cli_error.h"
 #include "runtime/cli/eval_command.h"
 #include "runtime/cli/reproduce_command.h"
@@ -33,6 +34,14 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--kernels", kernels_file,
                        "use the kernels of this object (underact-gen --shared) for the spec");
 
+  cli::CheckOptions check;
+  auto* check_cmd = app.add_subcommand(
+      "check", "Rank every choice of q_c (and x_a) by the coupling eqs. (17), (20), (12) invert");
+  check_cmd->add_option("SPEC", check.spec_path, "robot spec (YAML)")->required();
+  check_cmd->add_option("--samples", check.samples, "joint configurations sampled (default 2000)");
+  check_cmd->add_option("--seed", check.seed, "seed of the sampling (default 20260101)");
+  check_cmd->add_flag("--json", check.json, "print JSON instead of the tables");
+
   cli::SimulateOptions simulate;
   auto* simulate_cmd =
       app.add_subcommand("simulate", "Run one scenario; write trajectory.csv and summary.json");
@@ -40,6 +49,8 @@ int main(int argc, char** argv) {
   simulate_cmd->add_option("--out", simulate.out_dir, "output folder (default: runs/NAME)");
   simulate_cmd->add_option("--backend", simulate.backend,
                            "numeric or generated (default: generated, numeric if that fails)");
+  simulate_cmd->add_flag("--require-convergence", simulate.require_convergence,
+                         "exit 3 when the run does not converge (for scripts)");
   simulate_cmd->add_option("--kernels", kernels_file,
                            "use the kernels of this object (underact-gen --shared) for the robot");
 
@@ -59,6 +70,8 @@ int main(int argc, char** argv) {
   uarm_cmd->add_option("--hardware", uarm.hardware, "the arm: virtual (default)");
   uarm_cmd->add_option("--duration", uarm.duration, "controlled phase, s (default: the experiment's)");
   uarm_cmd->add_option("--out", uarm.out_dir, "output folder (default: runs/NAME)");
+  uarm_cmd->add_flag("--require-convergence", uarm.require_convergence,
+                     "exit 3 when the run ends safely but does not converge (for scripts)");
   uarm_cmd->add_option("--clock", uarm.clock,
                        "real (default: threads on CLOCK_MONOTONIC) or simulated (deterministic)");
 
@@ -78,9 +91,10 @@ int main(int argc, char** argv) {
   set_kernel_options({true, kernels_file, ""});
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
-    if (*simulate_cmd) cli::run_simulate(simulate, std::cout);
+    if (*check_cmd) cli::run_check(check, std::cout);
+    if (*simulate_cmd) return cli::run_simulate(simulate, std::cout, std::cerr);
     if (*reproduce_cmd) cli::run_reproduce(reproduce, std::cout);
-    if (*uarm_cmd) return cli::run_uarm(uarm, cli::install_stop_handlers(), std::cout);
+    if (*uarm_cmd) return cli::run_uarm(uarm, cli::install_stop_handlers(), std::cout, std::cerr);
   } catch (const description::SpecError& e) {
     std::cerr << e.what() << "\n";
     return cli::kExitBadInput;

@@ -14,7 +14,7 @@ namespace underact::cli {
 namespace fs = std::filesystem;
 using io::write_atomically;
 
-void run_simulate(const SimulateOptions& o, std::ostream& out) {
+int run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) {
   sim::Scenario sc = sim::load_scenario(o.scenario_path);
   sc.backend = parse_backend(o.backend);
   // The output folder is checked before the run, and touched only once it is done.
@@ -28,6 +28,10 @@ void run_simulate(const SimulateOptions& o, std::ostream& out) {
   const std::string json = io::dump(sim::to_json(summary)) + '\n';
   write_atomically(dir / "summary.json", [&](std::ostream& f) { f << json; });
   out << json;
+  if (summary.converged) return kExitOk;
+  err << "underact simulate: " << summary.scenario << " did not converge: " << summary.diagnosis
+      << "\n";
+  return o.require_convergence ? kExitNotConverged : kExitOk;
 }
 
 }  // namespace underact::cli

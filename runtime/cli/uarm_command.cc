@@ -54,7 +54,8 @@ const std::atomic<int>& install_stop_handlers() {
   return g_stop_signal;
 }
 
-int run_uarm(const UarmOptions& o, const std::atomic<int>& stop_signal, std::ostream& out) {
+int run_uarm(const UarmOptions& o, const std::atomic<int>& stop_signal, std::ostream& out,
+             std::ostream& err) {
   if (o.hardware != "virtual")
     throw UsageError(fmt::format(
         "--hardware: no driver '{}' is built in (only 'virtual'; see the README for what a driver "
@@ -99,8 +100,12 @@ int run_uarm(const UarmOptions& o, const std::atomic<int>& stop_signal, std::ost
   finish_file(log_tmp, log_path);
   finish_file(sum_tmp, sum_path);
   out << io::dump(rt::to_json(res)) << '\n';
+  if (!res.summary.converged)
+    err << "underact uarm: " << res.summary.scenario
+        << " did not converge: " << res.summary.diagnosis << "\n";
   if (res.fault == rt::Fault::signal) return 128 + stop_signal.load();
   if (res.fault != rt::Fault::shutdown) return kExitFailure;
+  if (!res.summary.converged && o.require_convergence) return kExitNotConverged;
   return kExitOk;
 }
 

@@ -18,11 +18,13 @@ struct UarmOptions {
   double duration = 0.0;         ///< > 0 overrides the experiment's
   std::string out_dir;           ///< empty: runs/NAME
   std::string clock = "real";    ///< real | simulated
+  bool require_convergence = false;  ///< exit 3 when the run ends safely but did not converge
 };
 
 /// Runs the command; prints summary.json to `out` and returns the exit code. Throws
 /// description::SpecError or UsageError on bad input. `stop_signal` is set by the signal handlers.
-int run_uarm(const UarmOptions& options, const std::atomic<int>& stop_signal, std::ostream& out);
+int run_uarm(const UarmOptions& options, const std::atomic<int>& stop_signal, std::ostream& out,
+             std::ostream& err);
 
 /// Installs SIGINT and SIGTERM handlers that store the signal number in the returned flag.
 const std::atomic<int>& install_stop_handlers();

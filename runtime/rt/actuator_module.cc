@@ -39,6 +39,7 @@ void ActuatorModule::cycle(double t) noexcept {
     x_[k] = dac_[k] * info.torque_per_count[k];
     x_[r_ + k] = dac_[k];
     if (!safe) max_tau_[k] = std::max(max_tau_[k], std::abs(x_[k]));
+    if (!safe && std::abs(cmd_[k]) >= lim) ++saturated_[k];
   }
   for (int k = 0; k < p_; ++k) brakes_[k] = cmd_[r_ + k] > 0.5 ? 1 : 0;
   gate_.command(std::span<const std::int32_t>(dac_.data(), r_),

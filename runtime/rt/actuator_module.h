@@ -28,6 +28,9 @@ class ActuatorModule final : public Module {
 
   /// The largest |torque| sent before the safe state, N·m (r). Read after the run.
   const std::array<double, kMax>& max_abs_torque() const { return max_tau_; }
+  /// Cycles whose command was at or beyond the limit, before the safe state (r). Read after
+  /// the run: times the actuator's period, summary.json's saturated_time_s.
+  const std::array<long, kMax>& saturated_cycles() const { return saturated_; }
 
  private:
   hw::HardwareInterface& hw_;
@@ -36,6 +39,7 @@ class ActuatorModule final : public Module {
   StateTable::Writer out_;
   int r_, p_;
   std::array<double, kMax> limit_{}, max_tau_{};
+  std::array<long, kMax> saturated_{};
   std::array<double, 3 * kMax> cmd_{};  // tau (r), brakes (p), s (r)
   std::array<double, 2 * kMax> x_{};
   std::array<std::int32_t, kMax> dac_{};

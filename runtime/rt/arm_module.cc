@@ -31,7 +31,7 @@ ArmModule::ArmModule(std::unique_ptr<control::JointController> controller, Safet
     throw std::invalid_argument("arm: too many joints for a log record");
   q_ = Eigen::VectorXd::Zero(n_);
   qd_ = Eigen::VectorXd::Zero(n_);
-  metrics_.run.reset(r_, p_);
+  metrics_.run.reset(part, controller_->braking().thresholds());
   metrics_.final_error = Eigen::VectorXd::Zero(n_);
   out_ = table.declare(kArmCommand, 2 * r_ + p_);
 }
@@ -87,6 +87,8 @@ void ArmModule::cycle(double t) noexcept {
     const Eigen::VectorXd& e = controller_->error();
     metrics_.final_error = e;
     metrics_.run.observe_error(t, e.cwiseAbs().maxCoeff(), tolerance_, false);
+    metrics_.run.observe_joints(q_);
+    metrics_.run.observe_brake_window(e, qd_);
     metrics_.last_t = t;
     ++metrics_.cycles;
   }

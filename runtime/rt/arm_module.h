@@ -31,7 +31,8 @@ namespace underact::rt {
 
 /// The arm module's metrics (summary.json): read after the run.
 struct ArmMetrics {
-  sim::RunMetrics run;          ///< brake instants and settling, as the simulator keeps them
+  sim::RunMetrics
+      run;  ///< brake instants, settling, turns, the brake window, as the simulator keeps them
   Eigen::VectorXd final_error;  ///< q^d - q at the last controlled cycle, rad (dim n)
   double last_t = 0.0;          ///< the last controlled cycle
   long cycles = 0;

@@ -137,6 +137,15 @@ ExperimentResult UarmRig::run(ClockMode clock) {
   res.safe_at_s = gate.at();
   s.converged = res.fault == Fault::shutdown && m.run.settled(m.last_t) && m.run.all_braked() &&
                 m.cycles > 0;
+  m.run.fill(s, arm_period);
+  // The actuator module saturates, at its own rate.
+  for (int k = 0; k < part.r(); ++k)
+    s.saturated_time_s[k] =
+        static_cast<double>(actuator_->saturated_cycles()[k]) / cfg_.actuator.rate_hz;
+  if (!s.converged) {
+    s.diagnosis = sim::diagnose(s, sim::diagnosis_context(sc.robot, sc.params, true));
+    if (res.fault != Fault::shutdown) s.diagnosis = res.fault_detail + "; " + s.diagnosis;
+  }
   res.timing = exec_.timing();
   res.log_rows = logger_->rows();
   res.log_dropped = ring_.dropped();

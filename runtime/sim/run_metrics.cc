@@ -1,7 +1,14 @@
 #include "runtime/sim/run_metrics.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "runtime/io/units.h"
+#include "runtime/model/coupling.h"
 
 namespace underact::sim {
 
@@ -30,16 +37,161 @@ io::Json to_json(const RunSummary& s) {
   j["matched_peak_torque"] = io::number(s.matched_peak_torque);
   j["singular_steps"] = s.singular_steps;
   j["duration_s"] = io::number(s.duration_s);
+  j["saturated_time_s"] = io::vector(s.saturated_time_s);
+  j["driving_joint_turns"] = io::vector(s.driving_joint_turns);
+  if (s.brake_window_reached.empty() && !s.min_passive_error_deg.size()) {
+    j["brake_window_reached"] = nullptr;
+    j["min_passive_error_deg"] = nullptr;
+  } else {
+    io::Json w = io::Json::array();
+    for (char b : s.brake_window_reached) w.push_back(b != 0);
+    j["brake_window_reached"] = w;
+    j["min_passive_error_deg"] = io::vector(s.min_passive_error_deg);
+  }
+  j["diagnosis"] = s.diagnosis.empty() ? io::Json(nullptr) : io::Json(s.diagnosis);
   return j;
 }
 
-void RunMetrics::reset(int r, int p) {
+DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Params& params,
+                                   bool joint_space) {
+  DiagnosisContext c;
+  auto names = [&](const std::vector<int>& idx) {
+    std::vector<std::string> v;
+    for (int i : idx) v.push_back(spec.joints[i].name);
+    return v;
+  };
+  auto tasks = [](const std::vector<int>& idx) {
+    std::vector<std::string> v;
+    for (int i : idx) v.emplace_back(description::task_coordinate_name(i));
+    return v;
+  };
+  c.actuated = names(spec.actuated_joints());
+  c.passive = names(spec.passive_joints());
+  c.driving = names(spec.driving_joints());
+  c.joint_space = joint_space;
+  if (spec.passive_count() == 0) return c;
+  const CouplingReport rep = check_coupling(spec, params);
+  const auto same = [](std::vector<int> a, std::vector<int> b) {
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    return a == b;
+  };
+  const std::vector<CouplingChoice>& all = joint_space ? rep.joint : rep.cartesian;
+  const std::vector<int>& order = joint_space ? rep.joint_rank : rep.cartesian_rank;
+  const std::vector<int>& own = joint_space ? spec.controlled : spec.cartesian;
+  if (all.empty()) return c;
+  c.choice_name = joint_space ? "q_c" : "x_a";
+  c.choice = joint_space ? names(own) : tasks(own);
+  for (const CouplingChoice& x : all)
+    if (same(x.controlled, own)) c.choice_stats = x.stats;
+  const CouplingChoice& best = all[order.front()];
+  c.recommended = joint_space ? names(best.controlled) : tasks(best.controlled);
+  // Only a strictly better 5th percentile counts: a tie is no evidence against the run's choice.
+  c.recommended_differs = !same(best.controlled, own) && best.stats.p5 > c.choice_stats.p5;
+  return c;
+}
+
+std::string diagnose(const RunSummary& s, const DiagnosisContext& c) {
+  if (s.converged) return "";
+  std::vector<std::string> why;
+  for (Eigen::Index k = 0; k < s.saturated_time_s.size(); ++k) {
+    const double share = s.duration_s > 0.0 ? s.saturated_time_s[k] / s.duration_s : 0.0;
+    if (share >= kSaturatedShare)
+      why.push_back(fmt::format("torque of {} saturated {:.0f} % of the run",
+                                c.actuated[static_cast<std::size_t>(k)], 100.0 * share));
+  }
+  for (std::size_t k = 0; k < s.brake_window_reached.size(); ++k)
+    if (!s.brake_window_reached[k])
+      why.push_back(
+          fmt::format("passive joint {} never inside the brake window (closest |q~| "
+                      "{:.3g} deg)",
+                      c.passive[k], s.min_passive_error_deg[static_cast<Eigen::Index>(k)]));
+  for (Eigen::Index k = 0; k < s.driving_joint_turns.size(); ++k)
+    if (s.driving_joint_turns[k] >= kSpinningTurns)
+      why.push_back(fmt::format("driving joint {} turned {:.3g} times",
+                                c.driving[static_cast<std::size_t>(k)], s.driving_joint_turns[k]));
+  if (s.singular_steps > 0)
+    why.push_back(fmt::format("the torque law was singular at {} steps", s.singular_steps));
+  if (!c.choice.empty()) {
+    const std::string own = fmt::format("{} = ({})", c.choice_name, fmt::join(c.choice, ", "));
+    const std::string best =
+        fmt::format("{} = ({})", c.choice_name, fmt::join(c.recommended, ", "));
+    if (c.choice_stats.weak())
+      why.push_back(
+          fmt::format("{} weakly coupled (5th percentile {:.3f}); {}", own, c.choice_stats.p5,
+                      c.recommended_differs ? fmt::format("`underact check` ranks {} first", best)
+                                            : std::string("see `underact check`")));
+    else if (c.recommended_differs)
+      why.push_back(fmt::format("`underact check` ranks {} above {}", best, own));
+  }
+  if (why.empty()) {
+    double final_error = 0.0;
+    const Eigen::VectorXd& e = c.joint_space ? s.final_error_deg : s.final_task_error_m;
+    for (Eigen::Index i = 0; i < e.size(); ++i)
+      if (std::isfinite(e[i])) final_error = std::max(final_error, std::abs(e[i]));
+    why.push_back(c.joint_space ? fmt::format("not settled: final |q~| {:.3g} deg", final_error)
+                                : fmt::format("not settled: final |x~_a| {:.3g}", final_error));
+  }
+  return fmt::format("{}", fmt::join(why, "; "));
+}
+
+void RunMetrics::reset(const Partition& part, std::optional<control::BrakeThresholds> window) {
+  const int r = part.r(), p = part.p();
   last_unsettled_ = 0.0;
   ever_unsettled_ = false;
   brake_times_.assign(p, kNaN);
   max_tau_ = Eigen::VectorXd::Zero(r);
   max_hold_ = Eigen::VectorXd::Zero(p);
   max_task_error_ = 0.0;
+  driving_ = part.driving;
+  passive_ = part.passive;
+  window_ = window;
+  have_q0_ = false;
+  q0_ = Eigen::VectorXd::Zero(part.n);
+  max_excursion_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(driving_.size()));
+  saturated_ = Eigen::VectorXi::Zero(r);
+  min_passive_error_ = Eigen::VectorXd::Constant(p, std::numeric_limits<double>::infinity());
+  window_reached_.assign(window ? p : 0, 0);
+}
+
+void RunMetrics::observe_joints(const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
+  if (!have_q0_) {
+    q0_ = q;
+    have_q0_ = true;
+  }
+  for (std::size_t k = 0; k < driving_.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    max_excursion_[i] = std::max(max_excursion_[i], std::abs(q[driving_[k]] - q0_[driving_[k]]));
+  }
+}
+
+void RunMetrics::observe_brake_window(const Eigen::Ref<const Eigen::VectorXd>& q_err,
+                                      const Eigen::Ref<const Eigen::VectorXd>& qd) noexcept {
+  if (!window_) return;
+  for (std::size_t k = 0; k < passive_.size(); ++k) {
+    const int j = passive_[k];
+    const auto i = static_cast<Eigen::Index>(k);
+    min_passive_error_[i] = std::min(min_passive_error_[i], std::abs(q_err[j]));
+    // The braking sequence's own test (braking_sequence.h).
+    if (std::abs(q_err[j]) < window_->position && std::abs(qd[j]) < window_->velocity)
+      window_reached_[k] = 1;
+  }
+}
+
+void RunMetrics::observe_command(const Eigen::Ref<const Eigen::VectorXd>& tau,
+                                 const Eigen::Ref<const Eigen::VectorXd>& limit) noexcept {
+  for (Eigen::Index k = 0; k < saturated_.size(); ++k)
+    if (std::abs(tau[k]) >= limit[k]) ++saturated_[k];
+}
+
+void RunMetrics::fill(RunSummary& s, double period) const {
+  s.saturated_time_s = saturated_.cast<double>() * period;
+  s.driving_joint_turns = max_excursion_ / (2.0 * std::numbers::pi);
+  s.brake_window_reached = window_reached_;
+  if (window_)
+    s.min_passive_error_deg = min_passive_error_ * io::kDegPerRad;
+  else
+    s.min_passive_error_deg.resize(0);
 }
 
 void RunMetrics::observe_error(double t, double err, double tol, bool cartesian) noexcept {

@@ -61,7 +61,10 @@ void Simulation::reset() {
   step_ = 0;
   log_.count = 0;
   finished_ = false;
-  metrics_.reset(plant_->model().partition().r(), plant_->model().partition().p());
+  metrics_.reset(plant_->model().partition(),
+                 scenario_.controller.cartesian()
+                     ? std::nullopt
+                     : std::optional<control::BrakeThresholds>(scenario_.controller.brake));
 }
 
 void Simulation::control_at(double t) noexcept {
@@ -97,6 +100,8 @@ void Simulation::update_metrics(double t) noexcept {
   const bool cart = controller_->cartesian();
   metrics_.observe_error(t, e.size() ? e.cwiseAbs().maxCoeff() : 0.0,
                          cart ? scenario_.task_tolerance : scenario_.angle_tolerance, cart);
+  metrics_.observe_joints(q_);
+  if (!cart) metrics_.observe_brake_window(e, qd_);
 }
 
 void Simulation::step() noexcept {
@@ -105,6 +110,7 @@ void Simulation::step() noexcept {
   control_at(t);
   update_metrics(t);
   plant_->tip(x_);
+  metrics_.observe_command(controller_->tau(), plant_->config().torque_limit);
   plant_->step(controller_->tau(), scenario_.period);
   metrics_.observe_torques(plant_->applied_torque(), plant_->holding_torque());
   if (step_ % scenario_.log_every == 0) log_row(t, q_, qd_);
@@ -151,6 +157,9 @@ RunSummary Simulation::summary() const {
   s.singular_steps = controller_->singular_steps();
   if (scenario_.controller.pid_law()) s.gain_scale = gain_scale_;
   s.matched_peak_torque = matched_peak_torque_;
+  metrics_.fill(s, scenario_.period);
+  if (!s.converged)
+    s.diagnosis = diagnose(s, diagnosis_context(scenario_.robot, scenario_.params, !cart));
   return s;
 }
 

@@ -42,6 +42,21 @@ TEST_CASE("simulate J1 writes trajectory.csv and summary.json", "[cli][simulate]
   CHECK(!std::filesystem::exists(out + "/summary.json.tmp"));
 }
 
+TEST_CASE("simulate J1 converges with no diagnosis, also under --require-convergence",
+          "[cli][simulate]") {
+  const std::string out = temp_dir() + "/j1";
+  const auto r = run_command(kUnderact + " simulate " + kScenarios +
+                             "J1.yaml --require-convergence --out " + out);
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  const auto j = nlohmann::json::parse(read_file(out + "/summary.json"));
+  CHECK(j["converged"] == true);
+  CHECK(j["diagnosis"].is_null());
+  CHECK(j["brake_window_reached"] == nlohmann::json({true}));
+  CHECK(j["saturated_time_s"] == nlohmann::json({0.0}));  // 50 N·m does not bind in J1
+  CHECK(j["driving_joint_turns"].size() == 1);            // uarm2: q_d = (q1)
+}
+
 TEST_CASE("simulate C1 reports the task error", "[cli][simulate]") {
   const std::string out = temp_dir() + "/c1";
   const auto r = run_command(kUnderact + " simulate " + kScenarios + "C1.yaml --out " + out);

@@ -1,0 +1,59 @@
+#include "runtime/coupling/coupling_stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "runtime/coupling/configuration_sampler.h"
+
+namespace underact::coupling {
+
+namespace {
+/// The nearest-rank quantile: the ceil(f N)-th smallest of the sorted v.
+double quantile(const std::vector<double>& sorted, double f) {
+  const auto n = static_cast<double>(sorted.size());
+  const auto k = static_cast<std::size_t>(std::max(1.0, std::ceil(f * n)));
+  return sorted[std::min(k, sorted.size()) - 1];
+}
+}  // namespace
+
+CouplingStats summarize(std::vector<double> v) {
+  CouplingStats s;
+  s.samples = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.p5 = quantile(v, 0.05);
+  s.median = quantile(v, 0.5);
+  const auto near = std::lower_bound(v.begin(), v.end(), kNearSingular) - v.begin();
+  s.near_singular = static_cast<double>(near) / static_cast<double>(v.size());
+  return s;
+}
+
+CouplingStats sample_coupling(const std::vector<std::array<double, 2>>& ranges, int samples,
+                              std::uint64_t seed,
+                              const std::function<double(const Eigen::VectorXd& q)>& index_at) {
+  ConfigurationSampler sampler(ranges, seed);
+  Eigen::VectorXd q(static_cast<Eigen::Index>(ranges.size()));
+  std::vector<double> values;
+  values.reserve(static_cast<std::size_t>(samples));
+  for (int k = 0; k < samples; ++k) {
+    sampler.next(q);
+    values.push_back(index_at(q));
+  }
+  return summarize(std::move(values));
+}
+
+std::vector<int> rank(const std::vector<CouplingStats>& stats) {
+  std::vector<int> order(stats.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const CouplingStats &x = stats[a], &y = stats[b];
+    if (x.p5 != y.p5) return x.p5 > y.p5;
+    if (x.median != y.median) return x.median > y.median;
+    return x.min > y.min;
+  });
+  return order;
+}
+
+}  // namespace underact::coupling

@@ -1,0 +1,42 @@
+// The statistics of a coupling index over sampled configurations, the thresholds that call a
+// partition weak, and the ranking rule of `underact check` (README, "Coupling check").
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace underact::coupling {
+
+/// A configuration counts as near singular where the index is below this. For p = 1 the
+/// driving acceleration eq. (17) asks for, per unit of passive acceleration, is
+/// sqrt(M_pp / M_dd) / c: below c = 0.05 the driving joint must move more than 20 times as hard
+/// as the inertias alone would need (README, "Coupling check").
+inline constexpr double kNearSingular = 0.05;
+
+struct CouplingStats {
+  int samples = 0;
+  double min = 0.0, p5 = 0.0, median = 0.0;  ///< of the index over the samples
+  double near_singular = 0.0;                ///< fraction of the samples with index < kNearSingular
+  /// Weakly coupled: more than one configuration in 20 of the range is near singular (the 5th
+  /// percentile is below kNearSingular). underact-gen warns, and a failed run says so.
+  bool weak() const { return p5 < kNearSingular; }
+};
+
+/// min, nearest-rank 5th percentile (the ceil(0.05 N)-th smallest) and median (the
+/// ceil(0.5 N)-th smallest), and the near-singular fraction of `values` (N > 0).
+CouplingStats summarize(std::vector<double> values);
+
+/// The index at `samples` configurations drawn by ConfigurationSampler(ranges, seed).
+CouplingStats sample_coupling(const std::vector<std::array<double, 2>>& ranges, int samples,
+                              std::uint64_t seed,
+                              const std::function<double(const Eigen::VectorXd& q)>& index_at);
+
+/// The ranking of `underact check`: by the 5th percentile (the coupling the arm can count on
+/// over 95 % of its range), higher first; ties by the median, then the minimum, then the order
+/// given. Returns indices into `stats`.
+std::vector<int> rank(const std::vector<CouplingStats>& stats);
+
+}  // namespace underact::coupling

@@ -1,0 +1,122 @@
+// The run metrics that say why a run failed: saturated time, driving-joint turns, the brake
+// window, and the diagnosis rules, with the summary.json keys they write.
+#include "runtime/sim/run_metrics.h"
+
+#include <catch2/catch.hpp>
+#include <numbers>
+
+#include "tests/support/heap_counter.h"
+
+using namespace underact;
+using sim::RunMetrics;
+using sim::RunSummary;
+
+namespace {
+
+/// 3 joints: 0 and 2 actuated, 1 passive; q_c = (0, 1), q_d = (2).
+Partition middle_passive() {
+  Partition part;
+  part.n = 3;
+  part.actuated = {0, 2};
+  part.passive = {1};
+  part.controlled = {0, 1};
+  part.driving = {2};
+  return part;
+}
+
+sim::DiagnosisContext context() {
+  sim::DiagnosisContext c;
+  c.actuated = {"shoulder", "wrist"};
+  c.passive = {"elbow"};
+  c.driving = {"wrist"};
+  c.choice_name = "q_c";
+  c.choice = {"shoulder", "elbow"};
+  c.choice_stats.p5 = 0.3;
+  c.recommended = {"wrist", "elbow"};
+  c.recommended_differs = true;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("run metrics: saturated time, driving-joint turns and the brake window",
+          "[sim][metrics]") {
+  RunMetrics m;
+  m.reset(middle_passive(), control::BrakeThresholds{0.01, 0.02});
+  const Eigen::Vector2d limit(20.0, 5.0);
+  Eigen::Vector3d q(0.1, 0.5, -1.0), qd(0.0, 0.5, 0.0), err(0.0, 0.3, 0.0);
+  Eigen::Vector2d tau(3.0, -5.0);
+  {
+    testing::HeapCounter heap;
+    for (int k = 0; k < 100; ++k) {
+      m.observe_joints(q);
+      m.observe_brake_window(err, qd);
+      m.observe_command(tau, limit);
+      q[2] -= 0.1;  // the wrist turns -10 rad in all
+    }
+    CHECK(heap.calls() == 0);
+  }
+  RunSummary s;
+  m.fill(s, 0.001);
+  CHECK(s.saturated_time_s[0] == 0.0);
+  CHECK(s.saturated_time_s[1] == Approx(0.1));  // |-5| is at the limit 5 every period
+  CHECK(s.driving_joint_turns[0] == Approx(9.9 / (2.0 * std::numbers::pi)));
+  CHECK(s.brake_window_reached == std::vector<char>{0});
+  CHECK(s.min_passive_error_deg[0] == Approx(0.3 * 180.0 / std::numbers::pi));
+  // Inside the window: |q~| < 0.01 and |qd| < 0.02.
+  err[1] = 0.005;
+  qd[1] = 0.03;
+  m.observe_brake_window(err, qd);
+  m.fill(s, 0.001);
+  CHECK(s.brake_window_reached == std::vector<char>{0});  // too fast
+  qd[1] = -0.01;
+  m.observe_brake_window(err, qd);
+  m.fill(s, 0.001);
+  CHECK(s.brake_window_reached == std::vector<char>{1});
+  // Cartesian space: no window.
+  m.reset(middle_passive(), std::nullopt);
+  m.observe_brake_window(err, qd);
+  m.fill(s, 0.001);
+  CHECK(s.brake_window_reached.empty());
+  CHECK(sim::to_json(s)["brake_window_reached"].is_null());
+}
+
+TEST_CASE("the diagnosis names what the evidence shows", "[sim][metrics]") {
+  RunSummary s;
+  s.duration_s = 10.0;
+  s.converged = false;
+  s.saturated_time_s = Eigen::Vector2d(0.5, 6.2);  // 5 % and 62 %
+  s.driving_joint_turns = Eigen::VectorXd::Constant(1, 27.4);
+  s.brake_window_reached = {0};
+  s.min_passive_error_deg = Eigen::VectorXd::Constant(1, 12.3);
+  s.final_error_deg = Eigen::Vector3d(1.0, 2.0, 3.0);
+  CHECK(sim::diagnose(s, context()) ==
+        "torque of wrist saturated 62 % of the run; passive joint elbow never inside the brake "
+        "window (closest |q~| 12.3 deg); driving joint wrist turned 27.4 times; `underact "
+        "check` ranks q_c = (wrist, elbow) above q_c = (shoulder, elbow)");
+  // A weak choice says so instead of the ranking.
+  sim::DiagnosisContext weak = context();
+  weak.choice_stats.p5 = 0.02;
+  s.saturated_time_s.setZero();
+  s.driving_joint_turns[0] = 0.5;
+  s.singular_steps = 4;
+  CHECK(sim::diagnose(s, weak) ==
+        "passive joint elbow never inside the brake window (closest |q~| 12.3 deg); the torque "
+        "law was singular at 4 steps; q_c = (shoulder, elbow) weakly coupled (5th percentile "
+        "0.020); `underact check` ranks q_c = (wrist, elbow) first");
+  weak.recommended_differs = false;
+  CHECK(sim::diagnose(s, weak).find("q_c = (shoulder, elbow) weakly coupled (5th percentile "
+                                    "0.020); see `underact check`") != std::string::npos);
+  // Nothing else: the final error.
+  sim::DiagnosisContext best = context();
+  best.recommended_differs = false;
+  s.brake_window_reached = {1};
+  s.singular_steps = 0;
+  CHECK(sim::diagnose(s, best) == "not settled: final |q~| 3 deg");
+  // A converged run has none, and summary.json writes null.
+  s.converged = true;
+  CHECK(sim::diagnose(s, context()).empty());
+  CHECK(sim::to_json(s)["diagnosis"].is_null());
+  s.diagnosis = "x";
+  CHECK(sim::to_json(s)["diagnosis"] == "x");
+}
