@@ -1,6 +1,7 @@
 # A 3-link arm whose middle joint is passive (braked): the example arm of examples/.
-# q_c = (elbow, wrist): the passive elbow and the wrist (`underact check` would say why this
-# choice converges under gravity where (shoulder, elbow) does not).
+# q_c = (elbow, wrist): the passive elbow and the wrist. `underact check myarm.yaml` ranks it
+# first (coupling index of M_pd, 5th percentile 0.057, against 0.043 for the default
+# (shoulder, elbow), which is weak); under gravity this choice converges and the default diverges.
 name: myarm
 gravity: [0.0, -9.81]
 joints:

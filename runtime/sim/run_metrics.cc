@@ -39,14 +39,14 @@ io::Json to_json(const RunSummary& s) {
   j["duration_s"] = io::number(s.duration_s);
   j["saturated_time_s"] = io::vector(s.saturated_time_s);
   j["driving_joint_turns"] = io::vector(s.driving_joint_turns);
-  if (s.brake_window_reached.empty() && !s.min_passive_error_deg.size()) {
+  if (s.brake_window_reached.empty() && !s.brake_window_closest.size()) {
     j["brake_window_reached"] = nullptr;
-    j["min_passive_error_deg"] = nullptr;
+    j["brake_window_closest"] = nullptr;
   } else {
     io::Json w = io::Json::array();
     for (char b : s.brake_window_reached) w.push_back(b != 0);
     j["brake_window_reached"] = w;
-    j["min_passive_error_deg"] = io::vector(s.min_passive_error_deg);
+    j["brake_window_closest"] = io::vector(s.brake_window_closest);
   }
   j["diagnosis"] = s.diagnosis.empty() ? io::Json(nullptr) : io::Json(s.diagnosis);
   return j;
@@ -103,9 +103,9 @@ std::string diagnose(const RunSummary& s, const DiagnosisContext& c) {
   for (std::size_t k = 0; k < s.brake_window_reached.size(); ++k)
     if (!s.brake_window_reached[k])
       why.push_back(
-          fmt::format("passive joint {} never inside the brake window (closest |q~| "
-                      "{:.3g} deg)",
-                      c.passive[k], s.min_passive_error_deg[static_cast<Eigen::Index>(k)]));
+          fmt::format("passive joint {} never inside the brake window (at best {:.3g} "
+                      "times its size)",
+                      c.passive[k], s.brake_window_closest[static_cast<Eigen::Index>(k)]));
   for (Eigen::Index k = 0; k < s.driving_joint_turns.size(); ++k)
     if (s.driving_joint_turns[k] >= kSpinningTurns)
       why.push_back(fmt::format("driving joint {} turned {:.3g} times",
@@ -150,7 +150,7 @@ void RunMetrics::reset(const Partition& part, std::optional<control::BrakeThresh
   q0_ = Eigen::VectorXd::Zero(part.n);
   max_excursion_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(driving_.size()));
   saturated_ = Eigen::VectorXi::Zero(r);
-  min_passive_error_ = Eigen::VectorXd::Constant(p, std::numeric_limits<double>::infinity());
+  window_closest_ = Eigen::VectorXd::Constant(p, std::numeric_limits<double>::infinity());
   window_reached_.assign(window ? p : 0, 0);
 }
 
@@ -171,10 +171,11 @@ void RunMetrics::observe_brake_window(const Eigen::Ref<const Eigen::VectorXd>& q
   for (std::size_t k = 0; k < passive_.size(); ++k) {
     const int j = passive_[k];
     const auto i = static_cast<Eigen::Index>(k);
-    min_passive_error_[i] = std::min(min_passive_error_[i], std::abs(q_err[j]));
+    const double pos = std::abs(q_err[j]) / window_->position;
+    const double vel = std::abs(qd[j]) / window_->velocity;
+    window_closest_[i] = std::min(window_closest_[i], std::max(pos, vel));
     // The braking sequence's own test (braking_sequence.h).
-    if (std::abs(q_err[j]) < window_->position && std::abs(qd[j]) < window_->velocity)
-      window_reached_[k] = 1;
+    if (pos < 1.0 && vel < 1.0) window_reached_[k] = 1;
   }
 }
 
@@ -189,9 +190,9 @@ void RunMetrics::fill(RunSummary& s, double period) const {
   s.driving_joint_turns = max_excursion_ / (2.0 * std::numbers::pi);
   s.brake_window_reached = window_reached_;
   if (window_)
-    s.min_passive_error_deg = min_passive_error_ * io::kDegPerRad;
+    s.brake_window_closest = window_closest_;
   else
-    s.min_passive_error_deg.resize(0);
+    s.brake_window_closest.resize(0);
 }
 
 void RunMetrics::observe_error(double t, double err, double tol, bool cartesian) noexcept {

@@ -40,7 +40,9 @@ struct RunSummary {
   /// Joint space, per passive joint (dim p): ever inside the braking sequence's window; empty
   /// (null) in Cartesian space.
   std::vector<char> brake_window_reached;
-  Eigen::VectorXd min_passive_error_deg;  ///< joint space (dim p): the smallest |q~| of the run
+  /// Joint space (dim p): how close each passive joint came to the window, the smallest
+  /// max(|q~_j| / position, |qd_j| / velocity) of the run (below 1: inside).
+  Eigen::VectorXd brake_window_closest;
   std::string diagnosis;  ///< why the run did not converge (one line); empty when it did
 
   double peak_torque() const { return max_abs_torque.size() ? max_abs_torque.maxCoeff() : 0.0; }
@@ -72,7 +74,7 @@ inline constexpr double kSpinningTurns = 1.0;    ///< a driving joint more than 
 
 /// One line, the findings separated by "; ", for a run that did not converge (empty if it
 /// did): every actuator at its limit for at least kSaturatedShare of the run; every passive
-/// joint never inside the brake window (with its closest |q~|); every driving joint that
+/// joint never inside the brake window (with brake_window_closest); every driving joint that
 /// turned kSpinningTurns or more; singular steps; a weakly coupled choice
 /// (CouplingStats::weak()) and the choice `underact check` ranks first where that is another,
 /// or a choice that is not weak but ranked below another; and, when
@@ -110,7 +112,7 @@ class RunMetrics {
   void observe_command(const Eigen::Ref<const Eigen::VectorXd>& tau,
                        const Eigen::Ref<const Eigen::VectorXd>& limit) noexcept;
   /// Writes the metrics above into the summary's saturated_time_s (the saturated periods times
-  /// `period`), driving_joint_turns, brake_window_reached and min_passive_error_deg.
+  /// `period`), driving_joint_turns, brake_window_reached and brake_window_closest.
   void fill(RunSummary& s, double period) const;
 
   /// The settling time of a run that ended at `end` with control period `period`: 0 if it was
@@ -132,7 +134,7 @@ class RunMetrics {
   std::vector<int> driving_, passive_;
   std::optional<control::BrakeThresholds> window_;
   bool have_q0_ = false;
-  Eigen::VectorXd q0_, max_excursion_, min_passive_error_;
+  Eigen::VectorXd q0_, max_excursion_, window_closest_;
   Eigen::VectorXi saturated_;  // periods, per actuator
   std::vector<char> window_reached_;
 };

@@ -25,6 +25,22 @@ const std::string kUnderact = underact::testing::kUnderactProgram;
 const std::string kSource = UNDERACT_SOURCE_DIR;
 }  // namespace
 
+TEST_CASE("uarm says why a run did not converge; --require-convergence exits 3", "[cli][uarm]") {
+  // 0.5 s is too short for EJ2's passive joint to reach its brake window.
+  const std::string out = temp_dir() + "/ej2";
+  const auto r = run_command(kUnderact +
+                             " uarm --experiment EJ2 --clock simulated --duration 0.5"
+                             " --require-convergence --out " +
+                             out);
+  CHECK(r.exit_code == 3);
+  const auto j = nlohmann::json::parse(read_file(out + "/summary.json"));
+  CHECK(j["converged"] == false);
+  CHECK(j["brake_window_reached"] == nlohmann::json({false}));
+  const std::string why = j["diagnosis"].get<std::string>();
+  CHECK(why.rfind("passive joint q2 never inside the brake window (at best ", 0) == 0);
+  CHECK(r.err == "underact uarm: EJ2 did not converge: " + why + "\n");
+}
+
 TEST_CASE("uarm EJ2 (simulated clock) writes log.csv and summary.json", "[cli][uarm]") {
   const std::string out = temp_dir() + "/ej2";
   const auto r = run_command(kUnderact + " uarm --experiment EJ2 --hardware virtual --clock simulated"
@@ -38,6 +54,9 @@ TEST_CASE("uarm EJ2 (simulated clock) writes log.csv and summary.json", "[cli][u
     CHECK(j.contains(key));
   CHECK(j["scenario"] == "EJ2");
   CHECK(j["converged"] == true);
+  CHECK(j["diagnosis"].is_null());
+  CHECK(j["brake_window_reached"] == nlohmann::json({true}));
+  CHECK(j["saturated_time_s"].size() == 1);
   CHECK(j["duration_s"].get<double>() == Approx(3.0));
   for (const char* m : {"plant", "encoder", "arm", "actuator", "watchdog", "logger"}) {
     CHECK(j["timing"].contains(m));

@@ -62,7 +62,7 @@ TEST_CASE("run metrics: saturated time, driving-joint turns and the brake window
   CHECK(s.saturated_time_s[1] == Approx(0.1));  // |-5| is at the limit 5 every period
   CHECK(s.driving_joint_turns[0] == Approx(9.9 / (2.0 * std::numbers::pi)));
   CHECK(s.brake_window_reached == std::vector<char>{0});
-  CHECK(s.min_passive_error_deg[0] == Approx(0.3 * 180.0 / std::numbers::pi));
+  CHECK(s.brake_window_closest[0] == Approx(30.0));  // |q~| 0.3 = 30 x 0.01, |qd| 25 x 0.02
   // Inside the window: |q~| < 0.01 and |qd| < 0.02.
   err[1] = 0.005;
   qd[1] = 0.03;
@@ -88,11 +88,11 @@ TEST_CASE("the diagnosis names what the evidence shows", "[sim][metrics]") {
   s.saturated_time_s = Eigen::Vector2d(0.5, 6.2);  // 5 % and 62 %
   s.driving_joint_turns = Eigen::VectorXd::Constant(1, 27.4);
   s.brake_window_reached = {0};
-  s.min_passive_error_deg = Eigen::VectorXd::Constant(1, 12.3);
+  s.brake_window_closest = Eigen::VectorXd::Constant(1, 12.3);
   s.final_error_deg = Eigen::Vector3d(1.0, 2.0, 3.0);
   CHECK(sim::diagnose(s, context()) ==
         "torque of wrist saturated 62 % of the run; passive joint elbow never inside the brake "
-        "window (closest |q~| 12.3 deg); driving joint wrist turned 27.4 times; `underact "
+        "window (at best 12.3 times its size); driving joint wrist turned 27.4 times; `underact "
         "check` ranks q_c = (wrist, elbow) above q_c = (shoulder, elbow)");
   // A weak choice says so instead of the ranking.
   sim::DiagnosisContext weak = context();
@@ -100,10 +100,11 @@ TEST_CASE("the diagnosis names what the evidence shows", "[sim][metrics]") {
   s.saturated_time_s.setZero();
   s.driving_joint_turns[0] = 0.5;
   s.singular_steps = 4;
-  CHECK(sim::diagnose(s, weak) ==
-        "passive joint elbow never inside the brake window (closest |q~| 12.3 deg); the torque "
-        "law was singular at 4 steps; q_c = (shoulder, elbow) weakly coupled (5th percentile "
-        "0.020); `underact check` ranks q_c = (wrist, elbow) first");
+  CHECK(
+      sim::diagnose(s, weak) ==
+      "passive joint elbow never inside the brake window (at best 12.3 times its size); the "
+      "torque law was singular at 4 steps; q_c = (shoulder, elbow) weakly coupled (5th percentile "
+      "0.020); `underact check` ranks q_c = (wrist, elbow) first");
   weak.recommended_differs = false;
   CHECK(sim::diagnose(s, weak).find("q_c = (shoulder, elbow) weakly coupled (5th percentile "
                                     "0.020); see `underact check`") != std::string::npos);
