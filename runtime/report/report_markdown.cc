@@ -298,9 +298,10 @@ std::string differences(const Reproduction& rep) {
       "the model-error terms, which grow with q̇², exceed P, with both torques at the {} N·m "
       "limit. Read with the angles clockwise it does not spin (\"The angle convention\"); with "
       "δ on the controller it brakes later than the paper (the readings table). Not traced to a "
-      "bug; the honest number is kept.\n",
+      "bug; the honest number is kept.{}\n",
       j3.converged ? "brakes at " + first_brake(j3) + " s" : "**never brakes and diverges**",
-      paper_joint("J3").brake_s, rep.run("J3").scenario.torque_limit[0]);
+      paper_joint("J3").brake_s, rep.run("J3").scenario.torque_limit[0],
+      j3.converged ? "" : " The run's own diagnosis: " + j3.diagnosis + ".");
   s += fmt::format(
       "- **J1 settles** at {} s against {:.2f} s: closer than unwrapped, not equal; the paper's "
       "active-joint gains after the brake are Table 2's, so the remaining gap is the driving "
