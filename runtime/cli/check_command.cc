@@ -14,15 +14,12 @@ namespace {
 
 std::vector<std::string> joint_names(const description::RobotSpec& spec,
                                      const std::vector<int>& idx) {
-  std::vector<std::string> v;
-  for (int i : idx) v.push_back(spec.joints[i].name);
-  return v;
+  return choice_names(spec, idx);
 }
 
-std::vector<std::string> task_names(const std::vector<int>& idx) {
-  std::vector<std::string> v;
-  for (int c : idx) v.emplace_back(description::task_coordinate_name(c));
-  return v;
+std::vector<std::string> task_names(const description::RobotSpec& spec,
+                                    const std::vector<int>& idx) {
+  return choice_names(spec, idx, true);
 }
 
 io::Json stats_json(const coupling::CouplingStats& s) {
@@ -31,13 +28,6 @@ io::Json stats_json(const coupling::CouplingStats& s) {
           {"median", io::number(s.median)},
           {"near_singular", io::number(s.near_singular)},
           {"weak", s.weak()}};
-}
-
-/// Same members, in any order: q_c's order is only the order of its gains.
-bool same_set(std::vector<int> a, std::vector<int> b) {
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  return a == b;
 }
 
 /// One row: the leading cells, then min, p5, median, the near-singular share and a note.
@@ -80,13 +70,13 @@ io::Json check_json(const description::RobotSpec& spec, const CouplingReport& re
   } else {
     io::Json cart = io::Json::array();
     for (int k : rep.cartesian_rank) {
-      io::Json e = {{"controlled", task_names(rep.cartesian[k].controlled)}};
+      io::Json e = {{"controlled", task_names(spec, rep.cartesian[k].controlled)}};
       e.update(stats_json(rep.cartesian[k].stats));
       cart.push_back(e);
     }
     j["cartesian"] = {
         {"choices", cart},
-        {"recommended", task_names(rep.cartesian[rep.cartesian_rank.front()].controlled)}};
+        {"recommended", task_names(spec, rep.cartesian[rep.cartesian_rank.front()].controlled)}};
   }
   return j;
 }
@@ -110,7 +100,7 @@ void run_check(const CheckOptions& o, std::ostream& out) {
   for (int k : rep.joint_rank) {
     const CouplingChoice& c = rep.joint[k];
     add_row(t, {joined(joint_names(spec, c.controlled)), joined(joint_names(spec, c.driving))},
-            c.stats, same_set(c.controlled, spec.controlled));
+            c.stats, same_choice(c.controlled, spec.controlled));
   }
   out << t.render();
   out << fmt::format("\nrecommended: control: {{controlled: [{}]}}\n",
@@ -120,12 +110,13 @@ void run_check(const CheckOptions& o, std::ostream& out) {
   report::MarkdownTable ct({"x_a", "min", "p5", "median", "near singular", ""}, "lrrrrl");
   for (int k : rep.cartesian_rank) {
     const CouplingChoice& c = rep.cartesian[k];
-    add_row(ct, {joined(task_names(c.controlled))}, c.stats,
-            same_set(c.controlled, spec.cartesian));
+    add_row(ct, {joined(task_names(spec, c.controlled))}, c.stats,
+            same_choice(c.controlled, spec.cartesian));
   }
   out << ct.render();
-  out << fmt::format("\nrecommended: control: {{cartesian: [{}]}}\n",
-                     joined(task_names(rep.cartesian[rep.cartesian_rank.front()].controlled)));
+  out << fmt::format(
+      "\nrecommended: control: {{cartesian: [{}]}}\n",
+      joined(task_names(spec, rep.cartesian[rep.cartesian_rank.front()].controlled)));
 }
 
 }  // namespace underact::cli

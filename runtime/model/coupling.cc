@@ -49,6 +49,20 @@ coupling::CouplingStats cartesian_coupling(const description::RobotSpec& spec, c
       });
 }
 
+std::vector<std::string> choice_names(const description::RobotSpec& spec,
+                                      const std::vector<int>& choice, bool cartesian) {
+  std::vector<std::string> v;
+  for (int i : choice)
+    v.emplace_back(cartesian ? description::task_coordinate_name(i) : spec.joints[i].name);
+  return v;
+}
+
+bool same_choice(std::vector<int> a, std::vector<int> b) {
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b;
+}
+
 CouplingReport check_coupling(const description::RobotSpec& spec, const Params& params,
                               const CouplingOptions& o) {
   CouplingReport rep;

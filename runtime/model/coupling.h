@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "description/robot_spec.h"
@@ -50,6 +51,12 @@ coupling::CouplingStats joint_coupling(const description::RobotSpec& spec, const
 coupling::CouplingStats cartesian_coupling(const description::RobotSpec& spec, const Params& params,
                                            const std::vector<int>& x_a,
                                            const CouplingOptions& options = {});
+
+/// The names of a choice: joint names, or task coordinate names (x, y, phi) for `cartesian`.
+std::vector<std::string> choice_names(const description::RobotSpec& spec,
+                                      const std::vector<int>& choice, bool cartesian = false);
+/// Two choices with the same members (the order inside q_c is only the order of its gains).
+bool same_choice(std::vector<int> a, std::vector<int> b);
 
 /// Every choice, ranked.
 CouplingReport check_coupling(const description::RobotSpec& spec, const Params& params,

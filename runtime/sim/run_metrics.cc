@@ -55,39 +55,25 @@ io::Json to_json(const RunSummary& s) {
 DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Params& params,
                                    bool joint_space) {
   DiagnosisContext c;
-  auto names = [&](const std::vector<int>& idx) {
-    std::vector<std::string> v;
-    for (int i : idx) v.push_back(spec.joints[i].name);
-    return v;
-  };
-  auto tasks = [](const std::vector<int>& idx) {
-    std::vector<std::string> v;
-    for (int i : idx) v.emplace_back(description::task_coordinate_name(i));
-    return v;
-  };
+  const auto names = [&](const std::vector<int>& idx) { return choice_names(spec, idx); };
   c.actuated = names(spec.actuated_joints());
   c.passive = names(spec.passive_joints());
   c.driving = names(spec.driving_joints());
   c.joint_space = joint_space;
   if (spec.passive_count() == 0) return c;
   const CouplingReport rep = check_coupling(spec, params);
-  const auto same = [](std::vector<int> a, std::vector<int> b) {
-    std::sort(a.begin(), a.end());
-    std::sort(b.begin(), b.end());
-    return a == b;
-  };
   const std::vector<CouplingChoice>& all = joint_space ? rep.joint : rep.cartesian;
   const std::vector<int>& order = joint_space ? rep.joint_rank : rep.cartesian_rank;
   const std::vector<int>& own = joint_space ? spec.controlled : spec.cartesian;
   if (all.empty()) return c;
   c.choice_name = joint_space ? "q_c" : "x_a";
-  c.choice = joint_space ? names(own) : tasks(own);
+  c.choice = choice_names(spec, own, !joint_space);
   for (const CouplingChoice& x : all)
-    if (same(x.controlled, own)) c.choice_stats = x.stats;
+    if (same_choice(x.controlled, own)) c.choice_stats = x.stats;
   const CouplingChoice& best = all[order.front()];
-  c.recommended = joint_space ? names(best.controlled) : tasks(best.controlled);
+  c.recommended = choice_names(spec, best.controlled, !joint_space);
   // Only a strictly better 5th percentile counts: a tie is no evidence against the run's choice.
-  c.recommended_differs = !same(best.controlled, own) && best.stats.p5 > c.choice_stats.p5;
+  c.recommended_differs = !same_choice(best.controlled, own) && best.stats.p5 > c.choice_stats.p5;
   return c;
 }
 
