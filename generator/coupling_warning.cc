@@ -16,9 +16,10 @@ namespace underact::gen {
 namespace {
 
 /// A straight-line program compiled once to a flat tape of double operations, so that M can be
-/// evaluated at thousands of samples in microseconds each (GiNaC's own subs and evalf take
-/// milliseconds at n = 20). Expressions are numbers, sums, products, powers, sin and cos over
-/// symbols bound as inputs or earlier temporaries.
+/// evaluated at thousands of samples cheaply (walking the GiNaC expressions with a map of symbol
+/// values added 2.2 s to a 20-link chain's generation, the tape about 0.1 s). Expressions are
+/// numbers, sums, products, powers, sin and cos over symbols bound as inputs or earlier
+/// temporaries.
 class Tape {
  public:
   /// A slot for the input symbol `x`.

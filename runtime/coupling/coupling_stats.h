@@ -12,8 +12,8 @@ namespace underact::coupling {
 
 /// A configuration counts as near singular where the index is below this. For p = 1 the
 /// driving acceleration eq. (17) asks for, per unit of passive acceleration, is
-/// sqrt(M_pp / M_dd) / c: below c = 0.05 the driving joint must move more than 20 times as hard
-/// as the inertias alone would need (README, "Coupling check").
+/// sqrt(M_pp / M_dd) / c (b aside): below c = 0.05 that is more than 20 times what a rigidly
+/// coupled pair (c = 1) would need (README, "Coupling check").
 inline constexpr double kNearSingular = 0.05;
 
 struct CouplingStats {
