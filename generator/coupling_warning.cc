@@ -136,7 +136,7 @@ std::optional<std::string> weak_coupling_warning(const description::RobotSpec& s
   for (int i : spec.controlled) qc.push_back(spec.joints[i].name);
   return fmt::format(
       "{}: warning: q_c = ({}) is weakly coupled: the coupling index of M_pd (eqs. (17), (20)) "
-      "has 5th percentile {:.3f} < {} over the joint ranges (minimum {:.3f}, {:.1f} % of "
+      "has 5th percentile {:.3g} < {} over the joint ranges (minimum {:.3g}, {:.1f} % of "
       "configurations near singular); see `underact check {}`",
       spec.file, fmt::join(qc, ", "), s.p5, coupling::kNearSingular, s.min, 100.0 * s.near_singular,
       spec.file);

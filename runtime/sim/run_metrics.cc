@@ -104,7 +104,7 @@ std::string diagnose(const RunSummary& s, const DiagnosisContext& c) {
         fmt::format("{} = ({})", c.choice_name, fmt::join(c.recommended, ", "));
     if (c.choice_stats.weak())
       why.push_back(
-          fmt::format("{} weakly coupled (5th percentile {:.3f}); {}", own, c.choice_stats.p5,
+          fmt::format("{} weakly coupled (5th percentile {:.3g}); {}", own, c.choice_stats.p5,
                       c.recommended_differs ? fmt::format("`underact check` ranks {} first", best)
                                             : std::string("see `underact check`")));
     else if (c.recommended_differs)

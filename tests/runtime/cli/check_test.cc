@@ -64,7 +64,7 @@ TEST_CASE("the recommended q_c converges, the default diverges and says why", "[
   CHECK(j["converged"] == false);
   const std::string why = j["diagnosis"].get<std::string>();
   CHECK(why.find("saturated") != std::string::npos);
-  CHECK(why.find("q_c = (shoulder, elbow) weakly coupled (5th percentile 0.043); `underact check` "
+  CHECK(why.find("q_c = (shoulder, elbow) weakly coupled (5th percentile 0.0428); `underact check` "
                  "ranks q_c = (wrist, elbow) first") != std::string::npos);
   CHECK(r.err == "underact simulate: myarm-joint did not converge: " + why + "\n");
   CHECK(j["brake_window_reached"] == nlohmann::json({false}));

@@ -104,10 +104,10 @@ TEST_CASE("the diagnosis names what the evidence shows", "[sim][metrics]") {
       sim::diagnose(s, weak) ==
       "passive joint elbow never inside the brake window (at best 12.3 times its size); the "
       "torque law was singular at 4 steps; q_c = (shoulder, elbow) weakly coupled (5th percentile "
-      "0.020); `underact check` ranks q_c = (wrist, elbow) first");
+      "0.02); `underact check` ranks q_c = (wrist, elbow) first");
   weak.recommended_differs = false;
   CHECK(sim::diagnose(s, weak).find("q_c = (shoulder, elbow) weakly coupled (5th percentile "
-                                    "0.020); see `underact check`") != std::string::npos);
+                                    "0.02); see `underact check`") != std::string::npos);
   // Nothing else: the final error.
   sim::DiagnosisContext best = context();
   best.recommended_differs = false;
