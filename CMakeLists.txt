@@ -44,6 +44,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# URDF import (description/urdf_reader.h): Debian's liburdfdom-dev, built on TinyXML.
+find_package(urdfdom REQUIRED CONFIG)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 warns of overlapping memcpy inside std::string's own headers at -O3: a false positive

@@ -1,6 +1,11 @@
 # The robot-description layer (the YAML spec loader; the URDF reader): linked by the generator and the runtime alike.
-add_library(underact_description STATIC yaml_node.cc robot_spec.cc structure_hash.cc)
-target_link_libraries(underact_description PUBLIC yaml-cpp fmt::fmt)
+# urdfdom (found in the top CMakeLists.txt) reads a URDF's values; TinyXML, the XML parser
+# urdfdom itself links (its imported target names libtinyxml), gives the reader each element's
+# line and the <transmission> and <ros2_control> blocks urdfdom does not keep.
+add_library(underact_description STATIC yaml_node.cc robot_spec.cc structure_hash.cc
+  urdf_reader.cc robot_description.cc)
+target_link_libraries(underact_description PUBLIC yaml-cpp fmt::fmt
+  PRIVATE urdfdom::urdfdom_model Eigen3::Eigen)
 set_target_properties(underact_description PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(underact::description ALIAS underact_description)
 target_include_directories(underact_description PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>"

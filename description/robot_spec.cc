@@ -192,17 +192,43 @@ std::vector<int> read_cartesian(const RobotSpec& spec, const Node* n) {
 
 }  // namespace
 
+std::string read_spec_name(const Node& n) {
+  const std::string name = n.as_string();
+  static const std::regex kName("[a-z][a-z0-9_]*");
+  if (!std::regex_match(name, kName))
+    n.fail(fmt::format("must match [a-z][a-z0-9_]* (it is a C prefix), got {}", n.describe()));
+  return name;
+}
+
+std::string arity_problem(const RobotSpec& spec) {
+  if (spec.dof() < 2)
+    return fmt::format("an underactuated arm needs n >= 2 joints, got {}", spec.dof());
+  const int r = spec.actuated_count();
+  const int p = spec.passive_count();
+  if (r < p)
+    return fmt::format(
+        "fewer actuated than passive joints (r = {}, p = {}): r >= p is needed to control the "
+        "passive joints (Arai and Tachi, 1991)",
+        r, p);
+  return "";
+}
+
+void read_control(RobotSpec& spec, const Node* control) {
+  std::optional<Node> controlled, cartesian;
+  if (control) {
+    control->expect_map({}, {"controlled", "cartesian"});
+    if (control->has("controlled")) controlled = (*control)["controlled"];
+    if (control->has("cartesian")) cartesian = (*control)["cartesian"];
+  }
+  spec.controlled = read_controlled(spec, controlled ? &*controlled : nullptr);
+  spec.cartesian = read_cartesian(spec, cartesian ? &*cartesian : nullptr);
+}
+
 RobotSpec read_robot_spec(const Node& root) {
   root.expect_map({"name", "joints"}, {"gravity", "control"});
   RobotSpec spec;
   spec.file = root.file();
-
-  const Node name = root["name"];
-  spec.name = name.as_string();
-  static const std::regex kName("[a-z][a-z0-9_]*");
-  if (!std::regex_match(spec.name, kName))
-    name.fail(
-        fmt::format("must match [a-z][a-z0-9_]* (it is a C prefix), got {}", name.describe()));
+  spec.name = read_spec_name(root["name"]);
 
   if (root.has("gravity")) {
     const Node g = root["gravity"];
@@ -221,25 +247,14 @@ RobotSpec read_robot_spec(const Node& root) {
       if (other.name == j.name) jn["name"].fail(fmt::format("duplicate joint name '{}'", j.name));
     spec.joints.push_back(std::move(j));
   }
-  if (spec.dof() < 2)
-    joints.fail(fmt::format("an underactuated arm needs n >= 2 joints, got {}", spec.dof()));
-  const int r = spec.actuated_count();
-  const int p = spec.passive_count();
-  if (r < p)
-    joints.fail(fmt::format(
-        "fewer actuated than passive joints (r = {}, p = {}): r >= p is needed to control the "
-        "passive joints (Arai and Tachi, 1991)",
-        r, p));
+  if (const std::string problem = arity_problem(spec); !problem.empty()) joints.fail(problem);
 
-  std::optional<Node> controlled, cartesian;
   if (root.has("control")) {
     const Node c = root["control"];
-    c.expect_map({}, {"controlled", "cartesian"});
-    if (c.has("controlled")) controlled = c["controlled"];
-    if (c.has("cartesian")) cartesian = c["cartesian"];
+    read_control(spec, &c);
+  } else {
+    read_control(spec, nullptr);
   }
-  spec.controlled = read_controlled(spec, controlled ? &*controlled : nullptr);
-  spec.cartesian = read_cartesian(spec, cartesian ? &*cartesian : nullptr);
   return spec;
 }
 

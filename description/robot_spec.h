@@ -83,11 +83,23 @@ struct RobotSpec {
   bool has_general_geometry() const;
 };
 
-/// Loads and validates a robot spec file. Throws SpecError on any problem.
+/// Loads and validates a robot spec file (YAML only; load_robot_description in
+/// description/robot_description.h takes a URDF too). Throws SpecError on any problem.
 RobotSpec load_robot_spec(const std::string& path);
 /// Validates a robot spec given as YAML text; `file` names it in messages.
 RobotSpec parse_robot_spec(const std::string& yaml, const std::string& file);
 /// Validates an already-parsed document (the root node).
 RobotSpec read_robot_spec(const Node& root);
+
+// Shared by the YAML spec and the URDF reader (description/urdf_reader.h), so both formats
+// apply the same rules.
+
+/// A spec name, `[a-z][a-z0-9_]*` (a C prefix); an error at `n` otherwise.
+std::string read_spec_name(const Node& n);
+/// Why `spec`'s joints cannot make an underactuated arm (n < 2, or r < p), or "" when they can.
+std::string arity_problem(const RobotSpec& spec);
+/// Sets spec.controlled and spec.cartesian from a `control:` map (null: the defaults of
+/// docs/spec.md, "Defaults of control"). The joints must be set.
+void read_control(RobotSpec& spec, const Node* control);
 
 }  // namespace underact::description

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "description/robot_spec.h"
+#include "description/robot_description.h"
 #include "generator/generate.h"
 #include "runtime/io/process.h"
 
@@ -91,7 +91,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> specs;
   std::string out_dir;
   bool bake = false, stats = false, lagrangian = false;
-  app.add_option("SPEC", specs, "robot spec files (YAML)")->required();
+  app.add_option("SPEC", specs,
+                 "robot specs: YAML, URDF (.urdf, .xml) or URDF overlays (docs/spec.md)")
+      ->required();
   app.add_option("-o,--out", out_dir, "output folder (created if missing)")->required();
   app.add_flag("--bake", bake, "fold the spec's parameter values in as constants");
   app.add_flag("--stats", stats, "print operation counts per kernel and the time of each stage");
@@ -120,13 +122,14 @@ int main(int argc, char** argv) {
   try {
     std::vector<underact::description::RobotSpec> loaded;
     for (const auto& path : specs) {
-      loaded.push_back(underact::description::load_robot_spec(path));
+      loaded.push_back(underact::description::load_robot_description(path));
       // Two specs of one name would write the same files: an error at the second's name.
       for (std::size_t k = 0; k + 1 < loaded.size(); ++k)
         if (loaded[k].name == loaded.back().name)
-          underact::description::load_yaml_file(path)["name"].fail(fmt::format(
-              "'{}' is also the name of {} (both would write {}.h and {}.c)", loaded.back().name,
-              loaded[k].file, loaded.back().name, loaded.back().name));
+          underact::description::fail_at_name(
+              path, fmt::format("'{}' is also the name of {} (both would write {}.h and {}.c)",
+                                loaded.back().name, loaded[k].file, loaded.back().name,
+                                loaded.back().name));
     }
     for (const auto& spec : loaded) {
       using underact::gen::ForwardDynamics;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "description/robot_spec.h"
+#include "description/robot_description.h"
 #include "myarm.h"
 #include "runtime/model/arm_model.h"
 
@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: compare SPEC\n");
     return 2;
   }
-  const underact::description::RobotSpec spec = underact::description::load_robot_spec(argv[1]);
+  const underact::description::RobotSpec spec =
+      underact::description::load_robot_description(argv[1]);
   auto model = underact::make_model(spec, underact::Params::from_spec(spec),
                                     underact::Backend::numeric);
   Eigen::VectorXd q(3), qd(3), qc_dd(2), tau(2);

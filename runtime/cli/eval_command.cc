@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "description/robot_spec.h"
+#include "description/robot_description.h"
 #include "runtime/cli/cli_error.h"
 #include "runtime/io/json.h"
 
@@ -48,7 +48,7 @@ void write_eval_json(std::ostream& out, const EvalResult& r) {
 }
 
 void run_eval(const EvalOptions& o, std::ostream& out) {
-  const description::RobotSpec spec = description::load_robot_spec(o.spec_path);
+  const description::RobotSpec spec = description::load_robot_description(o.spec_path);
   const int n = spec.dof();
   const std::vector<double> q = parse_number_list("--q", o.q, n);
   const std::vector<double> qd = parse_number_list("--qd", o.qd, n);

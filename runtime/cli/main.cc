@@ -19,7 +19,10 @@ int main(int argc, char** argv) {
 
   cli::EvalOptions eval;
   auto* eval_cmd = app.add_subcommand("eval", "Print M, b, x, J, Jdot*qd and the torque laws at one state as JSON");
-  eval_cmd->add_option("SPEC", eval.spec_path, "robot spec (YAML)")->required();
+  eval_cmd
+      ->add_option("SPEC", eval.spec_path,
+                   "robot spec: YAML, a URDF (.urdf, .xml) or a URDF overlay (docs/spec.md)")
+      ->required();
   eval_cmd->add_option("--q", eval.q, "joint angles, rad: a,b,...")->required();
   eval_cmd->add_option("--qd", eval.qd, "joint velocities, rad/s: a,b,...")->required();
   eval_cmd->add_option("--qc-dd", eval.qc_dd,

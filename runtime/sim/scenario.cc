@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "description/robot_description.h"
 #include "description/yaml_node.h"
 #include "runtime/sim/yaml_values.h"
 
@@ -92,7 +93,8 @@ JointFriction read_joint_friction(const Node& n) {
 description::RobotSpec load_robot(const Node& n) {
   std::string text;
   const std::string path = n.read_named_file("robot spec", text);
-  return description::parse_robot_spec(text, path);  // its own errors name its own lines
+  // A YAML spec, a URDF or a URDF overlay: its own errors name its own lines.
+  return description::parse_robot_description(text, path);
 }
 
 Scenario read_scenario(const Node& root, bool allow_match);

@@ -133,3 +133,42 @@ TEST_CASE("a 20-link chain with 10 passive joints generates: elimination, articu
   REQUIRE(f.exit_code == 0);
   CHECK(f.out == c);  // long sums wrapped as clang-format wraps them
 }
+
+TEST_CASE("underact-gen takes a URDF: the same kernels as the YAML spec",
+          "[generator][cli][urdf]") {
+  const std::string dir = temp_dir();
+  auto r = run_command(kGen + " " + kSrc + "/tests/urdf/uarm2.urdf -o " + dir + "/urdf");
+  REQUIRE(r.exit_code == 0);
+  r = run_command(kGen + " " + kSrc + "/robots/uarm2.yaml -o " + dir + "/yaml");
+  REQUIRE(r.exit_code == 0);
+  for (const char* file : {"uarm2.h", "uarm2.c"}) {
+    INFO(file);
+    std::string urdf = read_file(dir + "/urdf/" + file);
+    // The files name their source; everything else is the same.
+    for (auto at = urdf.find("uarm2.urdf"); at != std::string::npos; at = urdf.find("uarm2.urdf"))
+      urdf.replace(at, 10, "uarm2.yaml");
+    CHECK(urdf == read_file(dir + "/yaml/" + file));
+  }
+}
+
+TEST_CASE("a bad URDF is exit 2 at its element; a URDF of a taken name too",
+          "[generator][cli][urdf]") {
+  const std::string dir = temp_dir();
+  const std::string bad = dir + "/bad.urdf";
+  write_file(bad,
+             "<robot name=\"bad\">\n  <link name=\"a\"/>\n  <joint name=\"j\" type=\"prismatic\">"
+             "<parent link=\"a\"/><child link=\"b\"/></joint>\n  <link name=\"b\"/>\n</robot>\n");
+  auto r = run_command(kGen + " " + kSrc + "/robots/uarm2.yaml " + bad + " -o " + dir + "/out");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == bad +
+                     ":3:3: error: joint 'j' is prismatic: underact models revolute and "
+                     "continuous joints only (and fixed ones, which join links into one body)\n");
+  CHECK(!fs::exists(dir + "/out"));
+  r = run_command(kGen + " " + kSrc + "/robots/uarm2.yaml " + kSrc + "/tests/urdf/uarm2.urdf -o " +
+                  dir + "/out");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.rfind(kSrc + "/tests/urdf/uarm2.urdf:5:1: error: robot name: 'uarm2' is also the "
+                           "name of",
+                    0) == 0);
+  CHECK(!fs::exists(dir + "/out"));
+}

@@ -105,3 +105,25 @@ TEST_CASE("eval: a wrong count of accelerations is exit 2 naming the flag", "[cl
   CHECK(r.exit_code == 2);
   CHECK(r.err == "underact: error: --qc-dd: expected 1 comma-separated values, got 2 ('1,2')\n");
 }
+
+TEST_CASE("eval takes a URDF: the same JSON as the YAML spec; a bad URDF is exit 2",
+          "[cli][urdf]") {
+  const std::string args = " --q 0.3,0.7 --qd 1.1,-0.4 --qc-dd 0.5 --qa-dd -0.2 --xa-dd 0.1";
+  for (const char* backend : {"numeric", "generated"}) {
+    INFO(backend);
+    const auto urdf =
+        run_command(kUnderact + " eval " UNDERACT_SOURCE_DIR "/tests/urdf/uarm2.urdf" + args +
+                    " --backend " + backend);
+    REQUIRE(urdf.exit_code == 0);
+    CHECK(urdf.out ==
+          run_command(kUnderact + " eval " + kUarm2 + args + " --backend " + backend).out);
+  }
+  const auto dir = underact::testing::temp_dir();
+  const std::string bad = dir + "/bad.urdf";
+  underact::testing::write_file(bad, "<robot name=\"bad\">\n  <link name=\"a\">\n</robot>\n");
+  const auto r = run_command(kUnderact + " eval " + bad + " --q 0,0 --qd 0,0");
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err.rfind(bad + ":3:", 0) == 0);
+  CHECK(r.err.find("malformed XML") != std::string::npos);
+}

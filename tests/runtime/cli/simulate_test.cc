@@ -72,3 +72,26 @@ TEST_CASE("simulate on a bad scenario is exit 2 with FILE:LINE:COL and writes no
   CHECK(r.err == dir + "/missing.yaml: error: cannot open file\n");
   CHECK(!std::filesystem::exists(out));
 }
+
+TEST_CASE("simulate J1 on the URDF of uarm2: the same run as on its YAML spec",
+          "[cli][simulate][urdf]") {
+  // J1 for 3 s (its brake engages at 1.39 s), robot: the YAML spec, then the URDF.
+  const std::string dir = temp_dir();
+  std::string j1 = read_file(kScenarios + "J1.yaml");
+  j1.replace(j1.find("duration_s: 10.0"), 16, "duration_s: 3.0");
+  const std::string yaml_robot = "robot: ../robots/uarm2.yaml";
+  const std::string yaml = "robot: " UNDERACT_SOURCE_DIR "/robots/uarm2.yaml" +
+                           j1.substr(j1.find(yaml_robot) + yaml_robot.size());
+  std::string urdf = yaml;
+  urdf.replace(urdf.find("robots/uarm2.yaml"), 17, "tests/urdf/uarm2.urdf");
+  write_file(dir + "/yaml.yaml", "name: J1\n" + yaml);
+  write_file(dir + "/urdf.yaml", "name: J1\n" + urdf);
+  auto r = run_command(kUnderact + " simulate " + dir + "/yaml.yaml --out " + dir + "/yaml");
+  REQUIRE(r.exit_code == 0);
+  r = run_command(kUnderact + " simulate " + dir + "/urdf.yaml --out " + dir + "/urdf");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(read_file(dir + "/urdf/summary.json"));
+  CHECK(j["converged"] == true);
+  CHECK(j == nlohmann::json::parse(read_file(dir + "/yaml/summary.json")));
+  CHECK(read_file(dir + "/urdf/trajectory.csv") == read_file(dir + "/yaml/trajectory.csv"));
+}

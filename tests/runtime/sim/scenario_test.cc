@@ -236,3 +236,18 @@ TEST_CASE("delta_on picks the side delta scales; wrap_after_brake takes true, fa
         "/tmp/s.yaml:10:21: error: controller.wrap_after_brake: expected true, false or once, got "
         "'twice'");
 }
+
+TEST_CASE("robot: takes a URDF, whose errors name the URDF's lines", "[sim][scenario][urdf]") {
+  const std::string urdf = UNDERACT_SOURCE_DIR "/tests/urdf/uarm2.urdf";
+  const Scenario s = parse_scenario(replace(base(), kUarm2, urdf), "/tmp/s.yaml");
+  const Scenario y = parse_scenario(base(), "/tmp/s.yaml");
+  CHECK(s.robot.name == "uarm2");
+  CHECK(s.robot.file == urdf);
+  REQUIRE(s.robot.dof() == 2);
+  CHECK_FALSE(s.robot.joints[1].actuated);
+  CHECK(s.robot.joints[1].link.length == y.robot.joints[1].link.length);
+  CHECK(s.robot.joints[0].link.inertia == y.robot.joints[0].link.inertia);
+  CHECK(s.robot.controlled == y.robot.controlled);
+  CHECK(error_of(replace(base(), kUarm2, UNDERACT_SOURCE_DIR "/tests/urdf/missing.urdf"))
+            .rfind("/tmp/s.yaml:1:8: error: robot: cannot read the robot spec", 0) == 0);
+}
