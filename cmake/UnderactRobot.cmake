@@ -1,20 +1,21 @@
 # underact_add_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS auto|ldlt|aba] [OUTPUT_DIR dir]
-#                    [TARGET target])
+#                    [TARGET target] [DEPENDS file...])
 #
 # Runs underact-gen on SPEC at build time (again whenever SPEC or underact-gen changes) into
 # OUTPUT_DIR (default: ${CMAKE_CURRENT_BINARY_DIR}/underact/NAME) and makes the static C library
 # TARGET (default: NAME) of the generated kernels NAME.h and NAME.c, with that folder as its
 # include directory and no dependency beyond libm (and glibc's libmvec, where it is there, for
 # the batched kernels' sin and cos). NAME must be the spec's `name` (the C prefix of the
-# generated code). BAKE folds the spec's parameter values in as constants; FORWARD_DYNAMICS
-# forces the method of NAME_forward_dynamics (default: auto, the one with the shorter critical
-# path).
+# generated code). SPEC is a YAML spec, a URDF or a URDF overlay (docs/spec.md); DEPENDS names
+# further files it reads (an overlay's URDF), so that a change to them regenerates too. BAKE
+# folds the spec's parameter values in as constants; FORWARD_DYNAMICS forces the method of
+# NAME_forward_dynamics (default: auto, the one with the shorter critical path).
 #
 # It works the same from an install (find_package(underact)) and from add_subdirectory() or
 # FetchContent: the generator is the target `underact-gen` in the tree, `underact::gen` when
 # installed.
 function(underact_add_robot NAME SPEC)
-  cmake_parse_arguments(R "BAKE" "FORWARD_DYNAMICS;OUTPUT_DIR;TARGET" "" ${ARGN})
+  cmake_parse_arguments(R "BAKE" "FORWARD_DYNAMICS;OUTPUT_DIR;TARGET" "DEPENDS" ${ARGN})
   if(R_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "underact_add_robot: unknown arguments ${R_UNPARSED_ARGUMENTS}")
   endif()
@@ -44,7 +45,7 @@ function(underact_add_robot NAME SPEC)
   add_custom_command(
     OUTPUT "${out}/${NAME}.h" "${out}/${NAME}.c" "${out}/${NAME}_table.c"
     COMMAND ${gen} "${spec_abs}" -o "${out}" ${gen_flags}
-    DEPENDS ${gen} "${spec_abs}"
+    DEPENDS ${gen} "${spec_abs}" ${R_DEPENDS}
     COMMENT "underact-gen ${NAME}"
     VERBATIM)
   add_library(${target} STATIC "${out}/${NAME}.c" "${out}/${NAME}.h")

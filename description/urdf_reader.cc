@@ -61,6 +61,10 @@ class Document {
           fail(e, fmt::format("joint '{}' is {}: underact models revolute and continuous joints "
                               "only (and fixed ones, which join links into one body)",
                               name, j.type));
+        if (const TiXmlElement* m = e->FirstChildElement("mimic"); m && j.type != "fixed")
+          fail(m, fmt::format("joint '{}' mimics joint '{}': underact models joints that move "
+                              "independently (make it fixed, or drop the <mimic>)",
+                              name, m->Attribute("joint") ? m->Attribute("joint") : ""));
         if (j.type == "revolute" && !e->FirstChildElement("limit"))
           fail(e, fmt::format("joint '{}' is revolute but has no <limit lower upper effort "
                               "velocity> (a joint without stops is type=\"continuous\")",
@@ -323,25 +327,26 @@ class Converter {
   void walk_chain() {
     poses_[doc_.root()] = Eigen::Isometry3d::Identity();
     local_[doc_.root()] = Eigen::Isometry3d::Identity();
-    std::vector<std::string> group = collect(doc_.root(), moving_);
-    while (!moving_.empty()) {
-      if (moving_.size() > 1)
-        doc_.fail(joint_element(moving_[1]),
+    std::vector<std::string> moving;
+    collect(doc_.root(), moving);
+    while (!moving.empty()) {
+      if (moving.size() > 1)
+        doc_.fail(joint_element(moving[1]),
                   fmt::format("a branch: joints '{}' (line {}, from link '{}') and '{}' (from link "
                               "'{}') both move links of one body; underact models a serial chain",
-                              moving_[0], joint_element(moving_[0])->Row(),
-                              joint(moving_[0]).parent_link_name, moving_[1],
-                              joint(moving_[1]).parent_link_name));
+                              moving[0], joint_element(moving[0])->Row(),
+                              joint(moving[0]).parent_link_name, moving[1],
+                              joint(moving[1]).parent_link_name));
       if (bodies_.size() >= static_cast<std::size_t>(kMaxJoints))
-        doc_.fail(joint_element(moving_[0]),
+        doc_.fail(joint_element(moving[0]),
                   fmt::format("more than {} moving joints (the limit of a spec)", kMaxJoints));
       Body b;
-      b.joint = moving_[0];
+      b.joint = moving[0];
       b.head = joint(b.joint).child_link_name;
       std::vector<std::string> next;
       b.links = collect(b.head, next);
       bodies_.push_back(std::move(b));
-      moving_ = std::move(next);
+      moving = std::move(next);
     }
     if (bodies_.empty()) doc_.fail(doc_.robot(), "no revolute or continuous joint: nothing moves");
     for (std::size_t k = 0; k < bodies_.size(); ++k) axis_of(k);
@@ -410,8 +415,8 @@ class Converter {
   }
 
   // A link's reference direction in the plane: its frame's x axis projected on the plane, or
-  // its y axis when x lies within 60 degrees of the normal (one of them always projects to at
-  // least 1/2).
+  // its y axis when x lies within 30 degrees of the normal (projects shorter than 1/2; then y
+  // does not).
   Vector3d link_x(const std::string& link) const {
     const Eigen::Matrix3d& r = poses_.at(link).linear();
     const Vector3d x = plane_.project(r.col(0));
@@ -687,7 +692,6 @@ class Converter {
   std::map<std::string, Eigen::Isometry3d> poses_;      // every link's frame at q = 0, root frame
   std::map<std::string, Eigen::Isometry3d> local_;      // every link's frame in its body's head's
   std::map<std::string, Eigen::Isometry3d> next_head_;  // a body's head in the previous head's
-  std::vector<std::string> moving_;
   std::vector<Body> bodies_;
   std::vector<Vector3d> axes_;  // root frame, unit
   std::vector<int> signs_;

@@ -1,17 +1,24 @@
 # The loaders' fuzz harnesses (README, "Fuzzing"). Two ways to build them:
 #  - With clang and UNDERACT_BUILD_FUZZERS=ON (preset `fuzz`): libFuzzer programs fuzz_spec,
-#    fuzz_scenario, fuzz_experiment, and one ctest each that fuzzes for UNDERACT_FUZZ_SECONDS
-#    from the seed corpus (the shipped files) with the dictionary yaml.dict.
+#    fuzz_scenario, fuzz_experiment, fuzz_urdf, and one ctest each that fuzzes for
+#    UNDERACT_FUZZ_SECONDS from the seed corpus (the shipped files) with the dictionary yaml.dict
+#    (urdf.dict for the URDF reader).
 #  - Otherwise (the normal GCC build with tests): the same harnesses linked to replay_main.cc,
 #    and one ctest each that replays the seed corpus once, so the harnesses keep building and the
 #    shipped files stay clean inputs.
-set(_harnesses spec scenario experiment)
+set(_harnesses spec scenario experiment urdf)
 set(_spec_seeds ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/tests/specs)
 set(_scenario_seeds ${PROJECT_SOURCE_DIR}/scenarios)
 set(_experiment_seeds ${PROJECT_SOURCE_DIR}/experiments)
+set(_urdf_seeds ${PROJECT_SOURCE_DIR}/tests/urdf)
 set(_spec_lib underact_description)
 set(_scenario_lib underact_runtime)
 set(_experiment_lib underact_runtime)
+set(_urdf_lib underact_description)
+foreach(h IN LISTS _harnesses)
+  set(_${h}_dict ${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
+endforeach()
+set(_urdf_dict ${CMAKE_CURRENT_SOURCE_DIR}/urdf.dict)
 
 if(UNDERACT_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -30,7 +37,7 @@ if(UNDERACT_BUILD_FUZZERS)
     file(MAKE_DIRECTORY ${work})
     add_test(NAME fuzz_${h}
       COMMAND fuzz_${h} -max_total_time=${UNDERACT_FUZZ_SECONDS} -timeout=5 -rss_limit_mb=2048
-              -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict
+              -print_final_stats=1 -dict=${_${h}_dict}
               ${work} ${_${h}_seeds})
     set_tests_properties(fuzz_${h} PROPERTIES LABELS fuzz TIMEOUT 600)
   endforeach()

@@ -14,6 +14,7 @@
 #include "description/robot_description.h"
 #include "description/robot_spec.h"
 #include "description/yaml_node.h"
+#include "runtime/model/numeric_model.h"
 #include "tests/support/mutate.h"
 #include "tests/support/run_command.h"
 
@@ -247,6 +248,29 @@ TEST_CASE("a URDF's rotated, offset frames give the M and b MuJoCo computes from
   }
 }
 
+// Hidden ([.general-geometry]) until the numeric model handles axis -1, zero offsets and across
+// offsets (issue 11 item 3): until then Params::from_spec refuses this spec.
+TEST_CASE("the numeric model of a rotated, offset URDF gives MuJoCo's M and b",
+          "[urdf][mujoco][.general-geometry]") {
+  const std::string path = kUrdfDir + "tilted3.urdf";
+  const underact::Params p = underact::Params::from_spec(load_robot_description(path));
+  underact::NumericData d(3);
+  Mujoco mj(path);
+  std::mt19937 rng(112);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-4.0, 4.0);
+  for (int k = 0; k < 50; ++k) {
+    Eigen::VectorXd q(3), qd(3), b(3), bm;
+    for (int i = 0; i < 3; ++i) q[i] = angle(rng), qd[i] = rate(rng);
+    Eigen::MatrixXd M(3, 3), Mm;
+    underact::mass_matrix(p, d, q, M);
+    underact::bias(p, d, q, qd, b);
+    mj.evaluate(q, qd, Mm, bm);
+    INFO("q = " << q.transpose() << ", qd = " << qd.transpose());
+    CHECK((M - Mm).cwiseAbs().maxCoeff() < 1e-9 * Mm.cwiseAbs().maxCoeff());  // as above
+    CHECK((b - bm).cwiseAbs().maxCoeff() < 1e-12 * bm.cwiseAbs().maxCoeff());
+  }
+}
+
 TEST_CASE("the URDFs of uarm2 and arm3 give MuJoCo's M and b by the planar definitions",
           "[urdf][mujoco]") {
   for (const char* name : {"uarm2.urdf", "arm3.urdf"}) {
@@ -355,6 +379,10 @@ TEST_CASE("bad URDFs: an error at the element, with its line", "[urdf]") {
   CHECK_THAT(
       error_of(replaced(kTwoLink, R"(name="j1" type="continuous")", R"(name="j1" type="planar")")),
       Catch::StartsWith("arm.urdf:4:3: error: joint 'j1' is planar"));
+  CHECK(error_of(replaced(kTwoLink, "<origin xyz=\"0.2 0 0\"/>\n    <axis",
+                          "<mimic joint=\"j1\"/><origin xyz=\"0.2 0 0\"/>\n    <axis")) ==
+        "arm.urdf:16:5: error: joint 'j2' mimics joint 'j1': underact models joints that move "
+        "independently (make it fixed, or drop the <mimic>)");
   // Axes that are not parallel; reversed ones are.
   CHECK_THAT(error_of(replaced(kTwoLink, "<origin xyz=\"0.2 0 0\"/>\n    <axis xyz=\"0 0 1\"/>",
                                "<origin xyz=\"0.2 0 0\"/>\n    <axis xyz=\"0 0.01 1\"/>")),

@@ -127,3 +127,30 @@ TEST_CASE("eval takes a URDF: the same JSON as the YAML spec; a bad URDF is exit
   CHECK(r.err.rfind(bad + ":3:", 0) == 0);
   CHECK(r.err.find("malformed XML") != std::string::npos);
 }
+
+// Hidden ([.general-geometry]) until the model and the generator handle axis -1, zero offsets
+// and across offsets (issue 11 item 3).
+TEST_CASE("eval on a rotated, offset URDF: both backends agree", "[cli][urdf][.general-geometry]") {
+  const std::string state =
+      " --q 0.3,0.7,-0.2 --qd 1.1,-0.4,0.3 --qc-dd 2,1 --qa-dd -1,0.5 "
+      "--xa-dd 0.5,0.2";
+  nlohmann::json out[2];
+  int k = 0;
+  for (const char* backend : {"numeric", "generated"}) {
+    const auto r = run_command(kUnderact + " eval " UNDERACT_SOURCE_DIR "/tests/urdf/tilted3.urdf" +
+                               state + " --backend " + backend);
+    INFO(backend << ": " << r.err);
+    REQUIRE(r.exit_code == 0);
+    out[k++] = nlohmann::json::parse(r.out);
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      CHECK(out[0]["M"][i][j].get<double>() ==
+            Approx(out[1]["M"][i][j].get<double>()).margin(1e-10));
+  for (int i = 0; i < 3; ++i)
+    CHECK(out[0]["b"][i].get<double>() == Approx(out[1]["b"][i].get<double>()).margin(1e-10));
+  for (const char* law : {"joint_torque", "braked_torque", "cartesian_torque"})
+    for (int i = 0; i < 2; ++i)
+      CHECK(out[0][law]["tau"][i].get<double>() ==
+            Approx(out[1][law]["tau"][i].get<double>()).margin(1e-10));
+}
