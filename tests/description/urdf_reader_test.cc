@@ -251,7 +251,7 @@ TEST_CASE("a URDF's rotated, offset frames give the M and b MuJoCo computes from
 // Hidden ([.general-geometry]) until the numeric model handles axis -1, zero offsets and across
 // offsets (issue 11 item 3): until then Params::from_spec refuses this spec.
 TEST_CASE("the numeric model of a rotated, offset URDF gives MuJoCo's M and b",
-          "[urdf][mujoco][.general-geometry]") {
+          "[.general-geometry]") {
   const std::string path = kUrdfDir + "tilted3.urdf";
   const underact::Params p = underact::Params::from_spec(load_robot_description(path));
   underact::NumericData d(3);

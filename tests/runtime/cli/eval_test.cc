@@ -130,7 +130,7 @@ TEST_CASE("eval takes a URDF: the same JSON as the YAML spec; a bad URDF is exit
 
 // Hidden ([.general-geometry]) until the model and the generator handle axis -1, zero offsets
 // and across offsets (issue 11 item 3).
-TEST_CASE("eval on a rotated, offset URDF: both backends agree", "[cli][urdf][.general-geometry]") {
+TEST_CASE("eval on a rotated, offset URDF: both backends agree", "[.general-geometry]") {
   const std::string state =
       " --q 0.3,0.7,-0.2 --qd 1.1,-0.4,0.3 --qc-dd 2,1 --qa-dd -1,0.5 "
       "--xa-dd 0.5,0.2";

@@ -95,3 +95,23 @@ TEST_CASE("simulate J1 on the URDF of uarm2: the same run as on its YAML spec",
   CHECK(j == nlohmann::json::parse(read_file(dir + "/yaml/summary.json")));
   CHECK(read_file(dir + "/urdf/trajectory.csv") == read_file(dir + "/yaml/trajectory.csv"));
 }
+
+TEST_CASE(
+    "simulate on a scenario whose robot is a bad URDF: exit 2 at the URDF's line, nothing "
+    "written",
+    "[cli][simulate][urdf]") {
+  const std::string dir = temp_dir();
+  write_file(dir + "/arm.urdf",
+             "<robot name=\"arm\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n"
+             "</robot>\n");
+  std::string j1 = read_file(kScenarios + "J1.yaml");
+  j1.replace(j1.find("../robots/uarm2.yaml"), 20, "arm.urdf");
+  write_file(dir + "/s.yaml", j1);
+  const auto r = run_command(kUnderact + " simulate " + dir + "/s.yaml --out " + dir + "/out");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == dir +
+                     "/arm.urdf:3:3: error: more than one root link: 'a' (line 2) and 'b' are "
+                     "no joint's child; a URDF is one tree\n");
+  CHECK(r.out.empty());
+  CHECK(!std::filesystem::exists(dir + "/out"));
+}
