@@ -369,13 +369,15 @@ class Converter {
     }
   }
 
-  // The links fixed to `head` (head first); poses of each; the moving joints leaving them.
+  // The links fixed to `head` (head first, then depth first in document order); poses of each;
+  // the moving joints leaving them.
   std::vector<std::string> collect(const std::string& head, std::vector<std::string>& moving) {
     std::vector<std::string> links, stack{head};
     while (!stack.empty()) {
       const std::string l = stack.back();
       stack.pop_back();
       links.push_back(l);
+      const std::size_t first_child = stack.size();
       for (const std::string& name : doc_.children(l)) {
         const urdf::Joint& j = joint(name);
         if (!finite(j.parent_to_joint_origin_transform))
@@ -399,6 +401,7 @@ class Converter {
             doc_.fail(joint_element(name), fmt::format("joint '{}': unexpected type", name));
         }
       }
+      std::reverse(stack.begin() + static_cast<std::ptrdiff_t>(first_child), stack.end());
     }
     return links;
   }

@@ -342,6 +342,30 @@ TEST_CASE("a URDF's robot name becomes a C prefix", "[urdf]") {
   CHECK(sanitise_spec_name("") == "robot");
 }
 
+TEST_CASE("a horizontal arm: no gravity in its plane, the base frame the world's x and y",
+          "[urdf]") {
+  RobotSpec s = parse_urdf(kTwoLink, "a.urdf");
+  CHECK(s.gravity == std::array<double, 2>{0.0, 0.0});
+  CHECK(s.joints[0].zero_offset == 0.0);
+  CHECK(s.joints[1].link.length == 0.2);
+  // Joint 1's origin turned by 0.5 about z: link 1 starts at 0.5 rad from the base x axis.
+  s = parse_urdf(replaced(kTwoLink, "<axis xyz=\"0 0 1\"/>\n  </joint>\n  <link name=\"l1\">",
+                          "<origin rpy=\"0 0 0.5\"/><axis xyz=\"0 0 1\"/>\n  </joint>\n  <link "
+                          "name=\"l1\">"),
+                 "a.urdf");
+  CHECK(s.joints[0].zero_offset == Approx(0.5).margin(1e-15));
+  CHECK(s.joints[1].zero_offset == 0.0);
+  // Two childless links fixed to the last one: which is the tip must be said.
+  const std::string two_tips = replaced(kTwoLink, "</robot>", R"(
+  <joint name="cam_joint" type="fixed"><parent link="l2"/><child link="camera"/></joint>
+  <link name="camera"/>
+</robot>)");
+  CHECK_THAT(error_of(two_tips),
+             Catch::StartsWith("arm.urdf:19:3: error: which is the tip? links 'tip', 'camera' are "
+                               "all fixed to link 'l2' (the last moving link); name one with "
+                               "`tip:` in an overlay"));
+}
+
 TEST_CASE("actuation: <ros2_control> over <transmission>, all actuated without either", "[urdf]") {
   CHECK(parse_urdf(kTwoLink, "a.urdf").passive_count() == 0);
   const std::string transmission = replaced(kTwoLink, "</robot>", R"(
