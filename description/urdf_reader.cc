@@ -309,7 +309,7 @@ class Converter {
     }
     if (const std::string problem = arity_problem(spec); !problem.empty()) {
       if (overlay_.passive) overlay_.passive->fail(problem);
-      doc_.fail(doc_.robot(), problem);
+      doc_.fail(doc_.robot(), problem + actuation_source_);
     }
     read_control(spec, overlay_.control ? &*overlay_.control : nullptr);
     return spec;
@@ -429,7 +429,7 @@ class Converter {
   // Actuated joints: the overlay's `passive:` list, else the <ros2_control> blocks (a joint
   // with a <command_interface> is actuated, every other one passive), else the <transmission>
   // elements (a joint of a transmission with an <actuator> is actuated), else every joint.
-  std::vector<bool> actuation() const {
+  std::vector<bool> actuation() {
     std::set<std::string> active;
     auto index = [&](const std::string& name) {
       for (std::size_t k = 0; k < bodies_.size(); ++k)
@@ -460,6 +460,9 @@ class Converter {
       return actuated;
     }
     if (!doc_.ros2_control().empty()) {
+      actuation_source_ =
+          " (passive: the joints without a <command_interface> in <ros2_control>; an overlay's "
+          "passive: sets them)";
       for (const TiXmlElement* block : doc_.ros2_control())
         for (const TiXmlElement* j = block->FirstChildElement("joint"); j;
              j = j->NextSiblingElement("joint")) {
@@ -467,6 +470,9 @@ class Converter {
           if (j->FirstChildElement("command_interface")) active.insert(name);
         }
     } else if (!doc_.transmissions().empty()) {
+      actuation_source_ =
+          " (passive: the joints without a <transmission> <actuator>; an overlay's passive: sets "
+          "them)";
       for (const TiXmlElement* t : doc_.transmissions()) {
         const bool has_actuator = t->FirstChildElement("actuator") != nullptr;
         for (const TiXmlElement* j = t->FirstChildElement("joint"); j;
@@ -698,6 +704,7 @@ class Converter {
   std::vector<Body> bodies_;
   std::vector<Vector3d> axes_;  // root frame, unit
   std::vector<int> signs_;
+  std::string actuation_source_;  // for messages: where actuated and passive came from
   std::vector<double> angles_;  // each link's reference direction at q = 0, base frame
   Plane plane_;
 };

@@ -381,6 +381,10 @@ TEST_CASE("actuation: <ros2_control> over <transmission>, all actuated without e
   s = parse_urdf(both, "a.urdf");
   CHECK(s.joints[0].actuated);
   CHECK_FALSE(s.joints[1].actuated);
+  CHECK(error_of(replaced(both, "<command_interface name=\"effort\"/>", "")) ==
+        "arm.urdf:2:1: error: fewer actuated than passive joints (r = 0, p = 2): r >= p is needed "
+        "to control the passive joints (Arai and Tachi, 1991) (passive: the joints without a "
+        "<command_interface> in <ros2_control>; an overlay's passive: sets them)");
   CHECK(error_of(replaced(both, "<joint name=\"j2\"><state", "<joint name=\"jx\"><state")) ==
         "arm.urdf:33:5: error: <ros2_control> <joint name=\"jx\">: not a joint of this URDF");
 }
