@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "description/robot_description.h"
 #include "python/batch.h"
 #include "runtime/model/generated_model.h"
 #include "runtime/model/params.h"
@@ -69,7 +70,7 @@ Backend parse_backend(const py::object& backend) {
                                     py::repr(backend).cast<std::string>()));
 }
 
-Robot::Robot(const std::string& path, Backend backend) : spec_(description::load_robot_spec(path)) {
+Robot::Robot(const std::string& path, Backend backend) : spec_(description::load_robot_description(path)) {
   try {
     model_ = make_model(spec_, Params::from_spec(spec_), backend);
   } catch (const std::invalid_argument& e) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "description/robot_description.h"
 #include "runtime/cli/cli_error.h"
 #include "runtime/report/markdown_table.h"
 
@@ -84,7 +85,7 @@ io::Json check_json(const description::RobotSpec& spec, const CouplingReport& re
 void run_check(const CheckOptions& o, std::ostream& out) {
   if (o.samples < 1 || o.samples > 10'000'000)
     throw UsageError(fmt::format("--samples: must be from 1 to 1e7, got {}", o.samples));
-  const description::RobotSpec spec = description::load_robot_spec(o.spec_path);
+  const description::RobotSpec spec = description::load_robot_description(o.spec_path);
   const CouplingReport rep = check_coupling(spec, Params::from_spec(spec), {o.samples, o.seed});
   if (o.json) {
     out << io::dump(check_json(spec, rep, o)) << '\n';
