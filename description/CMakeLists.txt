@@ -1,5 +1,5 @@
 # The robot-description layer (the YAML spec loader; the URDF reader): linked by the generator and the runtime alike.
-add_library(underact_description STATIC yaml_node.cc robot_spec.cc structure_hash.cc)
+add_library(underact_description STATIC yaml_node.cc robot_spec.cc structure_hash.cc mjcf.cc)
 target_link_libraries(underact_description PUBLIC yaml-cpp fmt::fmt)
 set_target_properties(underact_description PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(underact::description ALIAS underact_description)

@@ -46,6 +46,21 @@ bool RobotSpec::has_general_geometry() const {
   });
 }
 
+bool RobotSpec::has_zero_offsets() const {
+  return std::any_of(joints.begin(), joints.end(),
+                     [](const JointSpec& j) { return j.zero_offset != 0.0; });
+}
+
+bool RobotSpec::has_length_across() const {
+  return std::any_of(joints.begin(), joints.end(),
+                     [](const JointSpec& j) { return j.link.length_across != 0.0; });
+}
+
+bool RobotSpec::has_com_across() const {
+  return std::any_of(joints.begin(), joints.end(),
+                     [](const JointSpec& j) { return j.link.com_across != 0.0; });
+}
+
 namespace {
 
 constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;

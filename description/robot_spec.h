@@ -81,6 +81,12 @@ struct RobotSpec {
   /// True when some link has an across offset, or some joint an axis of -1 or a zero offset:
   /// the geometry beyond the paper's links-on-a-line model (docs/spec.md, "Frames").
   bool has_general_geometry() const;
+  /// Which of the general geometry's quantities some joint or link uses (docs/abi.md,
+  /// "Parameters"): each kind is a run-time parameter of the generated kernels when present,
+  /// an exact zero folded in when absent. Axis signs are always folded in (structural).
+  bool has_zero_offsets() const;
+  bool has_length_across() const;
+  bool has_com_across() const;
 };
 
 /// Loads and validates a robot spec file. Throws SpecError on any problem.

@@ -13,6 +13,16 @@ std::string structure_hash(const RobotSpec& spec) {
   for (int k : spec.controlled) text += fmt::format(" {}", k);
   text += "\ncartesian";
   for (int k : spec.cartesian) text += fmt::format(" {}", k);
+  // The general geometry (docs/spec.md, "Frames"): the axis signs are folded into the kernels,
+  // and each kind of offset is either a parameter or an exact zero. Absent from the text of an
+  // arm without it, so that such an arm's hash (and generated code) is what it always was.
+  if (spec.has_general_geometry()) {
+    text += "\naxes";
+    for (const auto& j : spec.joints) text += j.axis > 0 ? " +" : " -";
+    text += fmt::format("\nzero_offset {}\nlength_across {}\ncom_across {}",
+                        int(spec.has_zero_offsets()), int(spec.has_length_across()),
+                        int(spec.has_com_across()));
+  }
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis
   for (unsigned char c : text) {
     h ^= c;

@@ -1,7 +1,9 @@
 // What generated kernels depend on in a spec, as a short hash: the kernels of one spec serve
 // another exactly when their structure hashes are equal (and their parameters then come in at
-// run time). It covers the name, the joints and which are actuated, q_c, x_a and underact's
-// version; not the masses, lengths, friction or limits. The runtime's kernel cache is keyed by
+// run time). It covers the name, the joints and which are actuated, q_c, x_a, underact's
+// version and, for an arm with the general geometry, the axis signs and which kinds of offset
+// (zero offsets, across offsets of the next joint and of the COM) it has; not the masses,
+// lengths, offsets' values, friction or limits. The runtime's kernel cache is keyed by
 // it, and every generated kernel table carries it (runtime/model/kernel_table.h).
 #pragma once
 

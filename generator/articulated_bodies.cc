@@ -10,19 +10,24 @@ namespace {
 
 using Vec3 = std::array<ex, 3>;  // (omega, vx, vy) or (n, fx, fy)
 
-// The joint transform X_i of link i: c, s of q_i and the parent's length l (0 at the base).
+// The joint transform X_i of link i: c, s of its angle a_i q_i + o_i relative to the parent's
+// frame and the parent's vector to joint i, (l, ly) in the parent's frame ((0, 0) at the base).
 struct Transform {
-  ex c, s, l;
-  // X m: the motion vector m of the parent's frame in link i's.
+  ex c, s, l, ly;
+  // X m: the motion vector m of the parent's frame in link i's (the velocity at joint i,
+  // (vx - ly w, vy + l w), rotated into link i's frame).
   Vec3 motion(Builder& B, const Vec3& m, const std::string& hint) const {
+    const ex vx = ly.is_zero() ? m[1] : B.let(hint + "x", m[1] - ly * m[0]);
     const ex vy = l.is_zero() ? m[2] : B.let(hint + "y", m[2] + l * m[0]);
-    return {m[0], B.let(hint + "x", c * m[1] + s * vy), B.let(hint + "y", c * vy - s * m[1])};
+    return {m[0], B.let(hint + "x", c * vx + s * vy), B.let(hint + "y", c * vy - s * vx)};
   }
-  // X^T f: the force f of link i's frame in the parent's.
+  // X^T f: the force f of link i's frame in the parent's (the moment moved to the parent's
+  // origin: n + l fy - ly fx).
   Vec3 force(Builder& B, const Vec3& f, const std::string& hint) const {
     const ex fx = B.let(hint + "x", c * f[1] - s * f[2]);
     const ex fy = B.let(hint + "y", s * f[1] + c * f[2]);
-    return {l.is_zero() ? f[0] : B.let(hint + "n", f[0] + l * fy), fx, fy};
+    return {l.is_zero() && ly.is_zero() ? f[0] : B.let(hint + "n", f[0] + l * fy - ly * fx), fx,
+            fy};
   }
 };
 
@@ -37,21 +42,29 @@ std::vector<ex> articulated_body_forward_dynamics(Builder& B, const ParamExprs& 
   std::vector<Vec3> cv(n);                 // c_i = v_i x S_i qd_i, the velocity-product term
   std::vector<std::array<ex, 6>> IA(n);    // articulated inertia: 00 10 20 11 21 22
   std::vector<Vec3> pA(n);                 // articulated bias force
+  // The recursion runs in the joints' own rotations u_i = a_i q_i + o_i (S = (1, 0, 0)):
+  // u̇_i = a_i q̇_i, the torque about joint i's axis is a_i tau_i, and qdd_i = a_i ü_i.
+  std::vector<ex> ud(n);
+  for (int i = 0; i < n; ++i) ud[i] = p.axis[i] * qd[i];
   // Pass 1, outwards: velocities, velocity products, bias forces (Featherstone Table 7.1).
   Vec3 v{0, 0, 0};
   for (int i = 0; i < n; ++i) {
-    X[i] = {B.let(fmt::format("cq{}", i), GiNaC::cos(q[i])),
-            B.let(fmt::format("sq{}", i), GiNaC::sin(q[i])), i == 0 ? ex(0) : p.length[i - 1]};
-    v = X[i].motion(B, v, fmt::format("v{}", i));  // v_i = X_i v_(i-1) + S qd_i
-    v[0] = B.let(fmt::format("om{}", i), v[0] + qd[i]);
-    cv[i] = {0, B.let("cvx", v[2] * qd[i]), B.let("cvy", -v[1] * qd[i])};
-    // The link's spatial inertia at its joint: [[I + m c^2, 0, m c], [0, m, 0], [m c, 0, m]].
+    const ex u = p.joint_angle(i, q[i]);
+    X[i] = {B.let(fmt::format("cq{}", i), GiNaC::cos(u)),
+            B.let(fmt::format("sq{}", i), GiNaC::sin(u)), i == 0 ? ex(0) : p.length[i - 1],
+            i == 0 ? ex(0) : p.length_across[i - 1]};
+    v = X[i].motion(B, v, fmt::format("v{}", i));  // v_i = X_i v_(i-1) + S u̇_i
+    v[0] = B.let(fmt::format("om{}", i), v[0] + ud[i]);
+    cv[i] = {0, B.let("cvx", v[2] * ud[i]), B.let("cvy", -v[1] * ud[i])};
+    // The link's spatial inertia at its joint, the COM at (cx, cy) in its frame:
+    // [[I + m |c|^2, -m cy, m cx], [-m cy, m, 0], [m cx, 0, m]].
     const ex m = p.mass[i], mc = B.let("mc", p.mass[i] * p.com[i]);
-    IA[i] = {B.let("io", p.inertia[i] + mc * p.com[i]), 0, mc, m, 0, m};
+    const ex mcy = B.let("mcy", p.mass[i] * p.com_across[i]);
+    IA[i] = {B.let("io", p.inertia[i] + mc * p.com[i] + mcy * p.com_across[i]), -mcy, mc, m, 0, m};
     // p_i = v_i x* (I_i v_i).
     const ex mvy = B.let("mvy", m * v[2] + mc * v[0]);
-    pA[i] = {B.let("pn", mc * v[0] * v[1]), B.let("pfx", -v[0] * mvy),
-             B.let("pfy", m * v[0] * v[1])};
+    pA[i] = {B.let("pn", mc * v[0] * v[1] + mcy * v[0] * v[2]), B.let("pfx", -v[0] * mvy),
+             B.let("pfy", m * v[0] * v[1] - mcy * v[0] * v[0])};
   }
   // Pass 2, inwards: articulated inertias and bias forces, U_i = I^A_i S, D_i = S^T U_i,
   // u_i = tau_i - S^T p^A_i.
@@ -61,28 +74,34 @@ std::vector<ex> articulated_body_forward_dynamics(Builder& B, const ParamExprs& 
     Dinv[i] = B.let("dinv", 1 / A[0]);
     k1[i] = B.let("k1", A[1] * Dinv[i]);  // U / D = (1, k1, k2)
     k2[i] = B.let("k2", A[2] * Dinv[i]);
-    u[i] = B.let("u", tau[i] - pA[i][0]);
+    u[i] = B.let("u", p.axis[i] * tau[i] - pA[i][0]);
     if (i == 0) break;
     // I^a = I^A - U U^T / D has a zero first row and column (S^T I^a = 0): its 2 x 2 block.
     const ex a11 = B.let("a11", A[3] - k1[i] * A[1]);
     const ex a12 = B.let("a12", A[4] - k1[i] * A[2]);
     const ex a22 = B.let("a22", A[5] - k2[i] * A[2]);
-    // p^a = p^A + I^a c + U u / D; its first entry is tau_i.
-    const Vec3 pa{tau[i], B.let("pax", pA[i][1] + a11 * cv[i][1] + a12 * cv[i][2] + k1[i] * u[i]),
+    // p^a = p^A + I^a c + U u / D; its first entry is the torque about the axis, a_i tau_i.
+    const Vec3 pa{p.axis[i] * tau[i],
+                  B.let("pax", pA[i][1] + a11 * cv[i][1] + a12 * cv[i][2] + k1[i] * u[i]),
                   B.let("pay", pA[i][2] + a12 * cv[i][1] + a22 * cv[i][2] + k2[i] * u[i])};
-    // I^A_(i-1) += X^T I^a X. X's rows 1, 2 have the columns (l s, l c), (c, -s), (s, c): with
-    // e = (s, c), w = (c, -s), the block gives P22 = e A e, P12 = w A e, P11 = w A w, and the
-    // first column is l times the last.
+    // I^A_(i-1) += X^T I^a X. X's rows 1, 2 have the columns l e - ly w, w = (c, -s), e = (s, c):
+    // the block gives P22 = e A e, P12 = w A e, P11 = w A w, and the first row and column
+    // P02 = l P22 - ly P12, P01 = l P12 - ly P11, P00 = l P02 - ly P01.
     const Transform& T = X[i];
     const ex gx = B.let("gx", a11 * T.s + a12 * T.c), gy = B.let("gy", a12 * T.s + a22 * T.c);
     const ex hx = B.let("hx", a11 * T.c - a12 * T.s), hy = B.let("hy", a12 * T.c - a22 * T.s);
     const ex P22 = B.let("p22", T.s * gx + T.c * gy);
     const ex P12 = B.let("p12", T.c * gx - T.s * gy);
     const ex P11 = B.let("p11", T.c * hx - T.s * hy);
-    const ex P02 = B.let("p02", T.l * P22), P01 = B.let("p01", T.l * P12);
+    const ex P02 = B.let("p02", T.l * P22 - T.ly * P12);
+    const ex P01 = B.let("p01", T.l * P12 - T.ly * P11);
     auto& Ap = IA[i - 1];
-    Ap = {B.let("ia", Ap[0] + T.l * P02), B.let("ia", Ap[1] + P01), B.let("ia", Ap[2] + P02),
-          B.let("ia", Ap[3] + P11),       B.let("ia", Ap[4] + P12), B.let("ia", Ap[5] + P22)};
+    Ap = {B.let("ia", Ap[0] + T.l * P02 - T.ly * P01),
+          B.let("ia", Ap[1] + P01),
+          B.let("ia", Ap[2] + P02),
+          B.let("ia", Ap[3] + P11),
+          B.let("ia", Ap[4] + P12),
+          B.let("ia", Ap[5] + P22)};
     const Vec3 f = T.force(B, pa, "fa");
     pA[i - 1] = {B.let("pa", pA[i - 1][0] + f[0]), B.let("pa", pA[i - 1][1] + f[1]),
                  B.let("pa", pA[i - 1][2] + f[2])};
@@ -95,8 +114,9 @@ std::vector<ex> articulated_body_forward_dynamics(Builder& B, const ParamExprs& 
     a = X[i].motion(B, a, fmt::format("a{}", i));
     a[1] = B.let("ax", a[1] + cv[i][1]);
     a[2] = B.let("ay", a[2] + cv[i][2]);
-    qdd[i] = B.let("qdd", u[i] * Dinv[i] - a[0] - k1[i] * a[1] - k2[i] * a[2]);
-    a[0] = B.let("aw", a[0] + qdd[i]);
+    const ex udd = B.let("qdd", u[i] * Dinv[i] - a[0] - k1[i] * a[1] - k2[i] * a[2]);
+    a[0] = B.let("aw", a[0] + udd);
+    qdd[i] = p.axis[i] * udd;
   }
   return qdd;
 }

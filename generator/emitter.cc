@@ -119,6 +119,24 @@ std::vector<std::string> with_unused_marked(const Kernel& k, std::vector<std::st
   return lines;
 }
 
+// `text` as the lines of a comment already open (" * word ..."), wrapped at kColumns.
+std::string comment_lines(const std::string& text) {
+  std::string out, line = " *";
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t j = text.find(' ', i);
+    if (j == std::string::npos) j = text.size();
+    const std::string word = text.substr(i, j - i);
+    if (line.size() + 1 + word.size() > kColumns && line.size() > 2) {
+      out += line + "\n";
+      line = " *";
+    }
+    line += " " + word;
+    i = j + 1;
+  }
+  return out + line;
+}
+
 std::string plural(int count, const char* one, const char* many) {
   return fmt::format("{} {}", count, count == 1 ? one : many);
 }
@@ -317,6 +335,42 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
   for (int i = 0; i < spec.dof(); ++i) add_default("com", i, spec.joints[i].link.com);
   add_default("gravity", 0, spec.gravity[0]);
   add_default("gravity", 1, spec.gravity[1]);
+  // The general geometry (docs/abi.md, "Parameters"): the kinds of offset the spec has follow
+  // gravity in NAME_params, in this order; the axis signs are built into the kernels.
+  d.set("geometry", spec.has_general_geometry() ? mustache::data::type::bool_true
+                                                : mustache::data::type::bool_false);
+  std::string fields, axes;
+  std::vector<std::string> kinds;
+  auto add_kind = [&](bool present, const char* field, const char* what, auto value) {
+    if (!present) return;
+    fields += fmt::format("{}{}[{}]", fields.empty() ? "" : ", ", field, spec.dof());
+    kinds.push_back(fmt::format("{} ({})", field, what));
+    for (int i = 0; i < spec.dof(); ++i) add_default(field, i, value(spec.joints[i]));
+  };
+  using J = description::JointSpec;
+  add_kind(spec.has_zero_offsets(), "zero_offset", "o_i, rad",
+           [](const J& j) { return j.zero_offset; });
+  add_kind(spec.has_length_across(), "length_across", "m, the next joint's across offset",
+           [](const J& j) { return j.link.length_across; });
+  add_kind(spec.has_com_across(), "com_across", "m, the COM's across offset",
+           [](const J& j) { return j.link.com_across; });
+  for (const auto& j : spec.joints) axes += fmt::format("{}{}", axes.empty() ? "" : ", ", j.axis);
+  d.set("geometry_fields", fields);
+  d.set("geometry_params",
+        fields.empty() ? mustache::data::type::bool_false : mustache::data::type::bool_true);
+  std::string held;
+  for (std::size_t k = 0; k < kinds.size(); ++k)
+    held += (k == 0 ? "" : k + 1 == kinds.size() ? " and " : ", ") + kinds[k];
+  d.set("geometry_comment",
+        comment_lines(fmt::format(
+            "General geometry (docs/spec.md, \"Frames\"): link i's angle is theta_i = theta_(i-1) "
+            "+ a_i q_i + o_i, with the axis signs a = ({}) built in, and phi = theta_n; tau_i is "
+            "the generalised force conjugate to q_i. {}",
+            axes,
+            held.empty() ? std::string("The offsets are all zero and not in p.")
+                         : fmt::format("p also holds {}; the kinds of offset the spec does not use "
+                                       "are zero and not in p.",
+                                       held))));
   d.set("defaults", defaults);
 
   mustache::data kernels{mustache::data::type::list};

@@ -118,7 +118,7 @@ std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const Mod
     Builder B;
     const Kinematics k = forward_kinematics(B, p, sym.q);
     ks.push_back(make_kernel("tip", "the tip's task coordinates (x, y, phi)", {q}, B,
-                             {{"x", tip(k, sym.q)}}, false));
+                             {{"x", tip(k)}}, false));
   }
   {
     Builder B;

@@ -36,15 +36,18 @@ LagrangianModel lagrangian_model(const ParamExprs& p, const std::vector<ex>& q,
     return v;
   };
   for (int i = 0; i < n; ++i) {
-    theta += q[i];
-    omega += qd[i];
-    const ex cx = jx + p.com[i] * GiNaC::cos(theta);
-    const ex cy = jy + p.com[i] * GiNaC::sin(theta);
+    // theta_i = theta_(i-1) + a_i q_i + o_i; the COM and the next joint at R(theta_i) (along,
+    // across) from joint i (docs/spec.md, "Frames").
+    theta += p.joint_angle(i, q[i]);
+    omega += p.axis[i] * qd[i];
+    const ex c = GiNaC::cos(theta), s = GiNaC::sin(theta);
+    const ex cx = jx + p.com[i] * c - p.com_across[i] * s;
+    const ex cy = jy + p.com[i] * s + p.com_across[i] * c;
     const ex vx = velocity(cx), vy = velocity(cy);
     T += p.mass[i] * (vx * vx + vy * vy) / 2 + p.inertia[i] * omega * omega / 2;
     V -= p.mass[i] * (p.gx * cx + p.gy * cy);
-    jx += p.length[i] * GiNaC::cos(theta);
-    jy += p.length[i] * GiNaC::sin(theta);
+    jx += p.length[i] * c - p.length_across[i] * s;
+    jy += p.length[i] * s + p.length_across[i] * c;
   }
   L.T = T;
   L.V = V;

@@ -12,16 +12,24 @@ Kinematics forward_kinematics(Builder& B, const ParamExprs& p, const std::vector
   ex theta = 0;
   ex px = 0, py = 0;
   for (int i = 0; i < n; ++i) {
+    // theta_i = theta_(i-1) + a_i q_i + o_i (docs/spec.md, "Frames").
+    k.axis.push_back(p.axis[i]);
+    k.joint_angle.push_back(p.joint_angle(i, q[i]));
     // In link 1's frame its angle is zero: cos 1, sin 0, and GiNaC folds them away.
-    if (i > 0 || frame == Frame::base) theta = B.let(fmt::format("th{}", i), theta + q[i]);
+    if (i > 0 || frame == Frame::base)
+      theta = B.let(fmt::format("th{}", i), theta + k.joint_angle[i]);
     k.c.push_back(B.let(fmt::format("c{}", i), GiNaC::cos(theta)));
     k.s.push_back(B.let(fmt::format("s{}", i), GiNaC::sin(theta)));
     k.px.push_back(px);
     k.py.push_back(py);
-    k.pcx.push_back(B.let(fmt::format("pcx{}", i), px + p.com[i] * k.c[i]));
-    k.pcy.push_back(B.let(fmt::format("pcy{}", i), py + p.com[i] * k.s[i]));
-    px = B.let(fmt::format("px{}", i + 1), px + p.length[i] * k.c[i]);
-    py = B.let(fmt::format("py{}", i + 1), py + p.length[i] * k.s[i]);
+    // The COM and the next joint at R(theta_i) (along, across) from joint i; an across offset
+    // the spec does not have is an exact zero, and its terms vanish.
+    k.pcx.push_back(
+        B.let(fmt::format("pcx{}", i), px + p.com[i] * k.c[i] - p.com_across[i] * k.s[i]));
+    k.pcy.push_back(
+        B.let(fmt::format("pcy{}", i), py + p.com[i] * k.s[i] + p.com_across[i] * k.c[i]));
+    px = B.let(fmt::format("px{}", i + 1), px + p.length[i] * k.c[i] - p.length_across[i] * k.s[i]);
+    py = B.let(fmt::format("py{}", i + 1), py + p.length[i] * k.s[i] + p.length_across[i] * k.c[i]);
   }
   k.px.push_back(px);
   k.py.push_back(py);
@@ -30,7 +38,8 @@ Kinematics forward_kinematics(Builder& B, const ParamExprs& p, const std::vector
 
 std::pair<ex, ex> gravity_in_link1(Builder& B, const ParamExprs& p, const ex& q1) {
   if (p.gx.is_zero() && p.gy.is_zero()) return {0, 0};
-  const ex c = B.let("cq1", GiNaC::cos(q1)), s = B.let("sq1", GiNaC::sin(q1));
+  const ex theta1 = p.joint_angle(0, q1);
+  const ex c = B.let("cq1", GiNaC::cos(theta1)), s = B.let("sq1", GiNaC::sin(theta1));
   return {B.let("gx1", c * p.gx + s * p.gy), B.let("gy1", c * p.gy - s * p.gx)};
 }
 
@@ -47,12 +56,13 @@ ExMatrix mass_matrix(Builder& B, const ParamExprs& p, const Kinematics& k) {
     hx = B.let(fmt::format("hx{}", j), hx + mx);
     hy = B.let(fmt::format("hy{}", j), hy + my);
     io = B.let(fmt::format("io{}", j), io + p.inertia[j] + mx * k.pcx[j] + my * k.pcy[j]);
-    // w = I^c_j S_j with S_j = (1, py_j, -px_j).
+    // w = I^c_j S_j with S_j = a_j (1, py_j, -px_j): the sign a_i a_j is applied to M_ij.
     const ex w0 = B.let(fmt::format("w0_{}", j), io - hy * k.py[j] - hx * k.px[j]);
     const ex w1 = B.let(fmt::format("w1_{}", j), mc * k.py[j] - hy);
     const ex w2 = B.let(fmt::format("w2_{}", j), hx - mc * k.px[j]);
     for (int i = 0; i <= j; ++i) {
-      const ex mij = B.let(fmt::format("M{}_{}", i, j), w0 + k.py[i] * w1 - k.px[i] * w2);
+      const ex mij = B.let(fmt::format("M{}_{}", i, j),
+                           k.axis[i] * k.axis[j] * (w0 + k.py[i] * w1 - k.px[i] * w2));
       M(i, j) = mij;
       M(j, i) = mij;
     }
@@ -64,50 +74,57 @@ std::vector<ex> bias(Builder& B, const ParamExprs& p, const Kinematics& k,
                      const std::vector<ex>& qd, const ex& gx, const ex& gy) {
   const int n = k.n;
   // Forward: angular velocities and, with the base accelerating at -g, the accelerations of the
-  // joints (a) and the COMs (ac). With qdd = 0, d²u/dt² = -omega² u.
+  // joints (a) and the COMs (ac). With qdd = 0, d²u/dt² = -omega² u for u = R(theta_i) (x, y):
+  // the (along, across) terms below; an across offset that is an exact zero drops out.
   std::vector<ex> acx(n), acy(n);
   ex omega = 0, ax = -gx, ay = -gy;
   for (int i = 0; i < n; ++i) {
-    omega = B.let(fmt::format("om{}", i), omega + qd[i]);
+    omega = B.let(fmt::format("om{}", i), omega + k.axis[i] * qd[i]);
     const ex w2 = B.let(fmt::format("omsq{}", i), omega * omega);
     const ex lcw = B.let(fmt::format("lcw{}", i), p.com[i] * w2);
-    acx[i] = B.let(fmt::format("acx{}", i), ax - lcw * k.c[i]);
-    acy[i] = B.let(fmt::format("acy{}", i), ay - lcw * k.s[i]);
+    const ex lcwy = B.let(fmt::format("lcwy{}", i), p.com_across[i] * w2);
+    acx[i] = B.let(fmt::format("acx{}", i), ax - lcw * k.c[i] + lcwy * k.s[i]);
+    acy[i] = B.let(fmt::format("acy{}", i), ay - lcw * k.s[i] - lcwy * k.c[i]);
     if (i + 1 < n) {
       const ex lw = B.let(fmt::format("lw{}", i), p.length[i] * w2);
-      ax = B.let(fmt::format("ax{}", i + 1), ax - lw * k.c[i]);
-      ay = B.let(fmt::format("ay{}", i + 1), ay - lw * k.s[i]);
+      const ex lwy = B.let(fmt::format("lwy{}", i), p.length_across[i] * w2);
+      ax = B.let(fmt::format("ax{}", i + 1), ax - lw * k.c[i] + lwy * k.s[i]);
+      ay = B.let(fmt::format("ay{}", i + 1), ay - lw * k.s[i] - lwy * k.c[i]);
     }
   }
-  // Backward: force (fx, fy) and moment nz of link i-1 on link i at joint i.
+  // Backward: force (fx, fy) and moment nz of link i-1 on link i at joint i; b_i is the moment
+  // about joint i's axis, a_i nz (the generalised force conjugate to q_i).
   std::vector<ex> b(n);
   ex fx = 0, fy = 0, nz = 0;
   for (int i = n - 1; i >= 0; --i) {
     const ex mx = B.let(fmt::format("fix{}", i), p.mass[i] * acx[i]);
     const ex my = B.let(fmt::format("fiy{}", i), p.mass[i] * acy[i]);
-    // Moment about joint i of the inertial force at the COM and of the force at joint i+1.
-    const ex arm_c = p.com[i] * (k.c[i] * my - k.s[i] * mx);
-    const ex arm_l = p.length[i] * (k.c[i] * fy - k.s[i] * fx);
+    // Moment about joint i of the inertial force at the COM and of the force at joint i+1:
+    // (R (x, y)) × f = x (c fy - s fx) - y (s fy + c fx).
+    const ex arm_c =
+        p.com[i] * (k.c[i] * my - k.s[i] * mx) - p.com_across[i] * (k.s[i] * my + k.c[i] * mx);
+    const ex arm_l = p.length[i] * (k.c[i] * fy - k.s[i] * fx) -
+                     p.length_across[i] * (k.s[i] * fy + k.c[i] * fx);
     nz = B.let(fmt::format("nz{}", i), nz + arm_c + arm_l);
     fx = B.let(fmt::format("fx{}", i), fx + mx);
     fy = B.let(fmt::format("fy{}", i), fy + my);
-    b[i] = nz;
+    b[i] = k.axis[i] * nz;
   }
   return b;
 }
 
-std::vector<ex> tip(const Kinematics& k, const std::vector<ex>& q) {
-  ex phi = 0;
-  for (const auto& qi : q) phi += qi;
+std::vector<ex> tip(const Kinematics& k) {
+  ex phi = 0;  // theta_n
+  for (const auto& angle : k.joint_angle) phi += angle;
   return {k.px[k.n], k.py[k.n], phi};
 }
 
 ExMatrix jacobian(const Kinematics& k) {
   ExMatrix J(3, k.n);
   for (int j = 0; j < k.n; ++j) {
-    J(0, j) = k.py[j] - k.py[k.n];
-    J(1, j) = k.px[k.n] - k.px[j];
-    J(2, j) = 1;
+    J(0, j) = k.axis[j] * (k.py[j] - k.py[k.n]);
+    J(1, j) = k.axis[j] * (k.px[k.n] - k.px[j]);
+    J(2, j) = k.axis[j];
   }
   return J;
 }
@@ -116,10 +133,11 @@ std::vector<ex> jacobian_dot_qd(Builder& B, const ParamExprs& p, const Kinematic
                                 const std::vector<ex>& qd) {
   ex omega = 0, ax = 0, ay = 0;
   for (int i = 0; i < k.n; ++i) {
-    omega = B.let(fmt::format("om{}", i), omega + qd[i]);
+    omega = B.let(fmt::format("om{}", i), omega + k.axis[i] * qd[i]);
     const ex lw = B.let(fmt::format("lw{}", i), p.length[i] * (omega * omega));
-    ax = B.let(fmt::format("jax{}", i), ax - lw * k.c[i]);
-    ay = B.let(fmt::format("jay{}", i), ay - lw * k.s[i]);
+    const ex lwy = B.let(fmt::format("lwy{}", i), p.length_across[i] * (omega * omega));
+    ax = B.let(fmt::format("jax{}", i), ax - lw * k.c[i] + lwy * k.s[i]);
+    ay = B.let(fmt::format("jay{}", i), ay - lw * k.s[i] - lwy * k.c[i]);
   }
   return {ax, ay, 0};
 }

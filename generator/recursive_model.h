@@ -4,7 +4,8 @@
 // (lagrangian.h) is the reference it is proven equal to.
 //
 // Frame and conventions as the runtime's numeric model (runtime/model/numeric_model.h): all
-// vectors in the base frame, theta_i = q_1 + ... + q_i.
+// vectors in the base frame, theta_i = theta_(i-1) + a_i q_i + o_i (docs/spec.md, "Frames"):
+// with the paper's geometry theta_i = q_1 + ... + q_i.
 #pragma once
 
 #include <vector>
@@ -18,24 +19,27 @@ namespace underact::gen {
 /// frame or in link 1's frame.
 struct Kinematics {
   int n = 0;
+  std::vector<ex> axis;         ///< a_i, +1 or -1
+  std::vector<ex> joint_angle;  ///< a_i q_i + o_i, link i's angle relative to link i-1's frame
   std::vector<ex> c, s;       ///< cos, sin of theta_i
   std::vector<ex> px, py;     ///< joint i position; index n is the tip
   std::vector<ex> pcx, pcy;   ///< COM i position
 };
 
 enum class Frame {
-  base,   ///< angles theta_i = q_1 + ... + q_i
-  link1,  ///< angles theta_i - q_1 = q_2 + ... + q_i: link 1 lies along x
+  base,   ///< absolute angles theta_i
+  link1,  ///< angles theta_i - theta_1: link 1 lies along x
 };
 
 Kinematics forward_kinematics(Builder& B, const ParamExprs& p, const std::vector<ex>& q,
                               Frame frame = Frame::base);
 
-/// Gravity in link 1's frame: R(-q_1) g. Zero gravity needs no trigonometry.
+/// Gravity in link 1's frame: R(-theta_1) g, theta_1 = a_1 q_1 + o_1. Zero gravity needs no
+/// trigonometry.
 std::pair<ex, ex> gravity_in_link1(Builder& B, const ParamExprs& p, const ex& q1);
 
 /// M(q) of eq. (1) by composite rigid bodies: M_ij = S_i^T I^c_j S_j (i <= j), with planar
-/// spatial inertias at the origin and S_j = (1, py_j, -px_j). M does not depend on q_1, so
+/// spatial inertias at the origin and S_j = a_j (1, py_j, -px_j). M does not depend on q_1, so
 /// kinematics in link 1's frame give the same M with one angle fewer.
 ExMatrix mass_matrix(Builder& B, const ParamExprs& p, const Kinematics& k);
 
@@ -45,10 +49,10 @@ ExMatrix mass_matrix(Builder& B, const ParamExprs& p, const Kinematics& k);
 std::vector<ex> bias(Builder& B, const ParamExprs& p, const Kinematics& k,
                      const std::vector<ex>& qd, const ex& gx, const ex& gy);
 
-/// The tip (x, y, phi).
-std::vector<ex> tip(const Kinematics& k, const std::vector<ex>& q);
+/// The tip (x, y, phi), phi = theta_n.
+std::vector<ex> tip(const Kinematics& k);
 
-/// J of eq. (7), 3 x n: rotating about joint j moves the tip along z × (tip - p_j).
+/// J of eq. (7), 3 x n: q_j turns the tip about joint j, along a_j z × (tip - p_j).
 ExMatrix jacobian(const Kinematics& k);
 
 /// Jdot qd: the tip's acceleration at qdd = 0 (eq. (8)'s K Jdot qd term).

@@ -17,10 +17,6 @@ ex exact_number(double v) {
 }
 
 ModelSymbols make_symbols(const description::RobotSpec& spec, bool bake) {
-  // TODO(issue 11, item 3): the general planar geometry is parsed but not yet modelled.
-  if (spec.has_general_geometry())
-    throw description::SpecError(spec.file, 0, 0,
-                                 "axis -1, zero offsets and across offsets are not modelled yet");
   ModelSymbols s;
   s.n = spec.dof();
   s.r = spec.actuated_count();
@@ -50,7 +46,25 @@ ModelSymbols make_symbols(const description::RobotSpec& spec, bool bake) {
     s.params.inertia.push_back(param("inertia", l.inertia));
     s.params.length.push_back(param("length", l.length));
     s.params.com.push_back(param("com", l.com));
+    s.params.axis.push_back(spec.joints[i].axis);
   }
+  // Each kind of offset is a parameter where the spec has it, else an exact zero that GiNaC
+  // folds away (docs/abi.md, "Parameters").
+  auto offsets = [&](bool present, const char* field, auto value) {
+    std::vector<ex> v;
+    for (int i = 0; i < s.n; ++i)
+      v.push_back(!present ? ex(0)
+                  : bake   ? exact_number(value(spec.joints[i]))
+                         : leaf(fmt::format("{}{}", field, i), fmt::format("p->{}[{}]", field, i)));
+    return v;
+  };
+  using J = description::JointSpec;
+  s.params.zero_offset =
+      offsets(spec.has_zero_offsets(), "zero_offset", [](const J& j) { return j.zero_offset; });
+  s.params.length_across = offsets(spec.has_length_across(), "length_across",
+                                   [](const J& j) { return j.link.length_across; });
+  s.params.com_across =
+      offsets(spec.has_com_across(), "com_across", [](const J& j) { return j.link.com_across; });
   s.params.gx = bake ? exact_number(spec.gravity[0]) : leaf("gx", "p->gravity[0]");
   s.params.gy = bake ? exact_number(spec.gravity[1]) : leaf("gy", "p->gravity[1]");
   return s;

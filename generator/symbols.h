@@ -12,10 +12,17 @@
 
 namespace underact::gen {
 
-/// Link parameters and gravity: each a symbol, or a number when baked.
+/// Link parameters and gravity: each a symbol, or a number when baked. The general geometry
+/// (docs/spec.md, "Frames"): the axis signs a_i are numbers (+1 or -1, structural); the zero
+/// offsets o_i and the across offsets of the next joint and of the COM are symbols (numbers when
+/// baked) where the spec has that kind of offset, exact zeros otherwise, so that an arm without
+/// them gives the very expressions it always did.
 struct ParamExprs {
   std::vector<ex> mass, inertia, length, com;
+  std::vector<ex> axis, zero_offset, length_across, com_across;
   ex gx, gy;
+  /// theta_i - theta_(i-1) = a_i q_i + o_i: link i's angle relative to link i-1's frame.
+  ex joint_angle(int i, const ex& qi) const { return axis[i] * qi + zero_offset[i]; }
 };
 
 struct ModelSymbols {

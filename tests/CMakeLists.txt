@@ -34,7 +34,8 @@ underact_add_test(test_model
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
-  runtime/cli/uarm_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
+  runtime/cli/uarm_test.cc runtime/cli/export_test.cc
+  LIBS underact_test_support underact_peers nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
   SOURCES runtime/sim/plant_test.cc runtime/sim/scenario_test.cc runtime/sim/scenario_fuzz_test.cc
@@ -76,6 +77,7 @@ endforeach()
 underact_add_test(test_generated
   SOURCES runtime/model/generated_model_test.cc $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers ${_test_robot_libs})
+add_dependencies(test_generated underact-gen)  # random general-geometry arms, generated at run time
 
 underact_add_test(test_generator
   SOURCES generator/derivation_test.cc generator/c_printer_test.cc generator/optimiser_test.cc

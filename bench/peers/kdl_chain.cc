@@ -11,6 +11,10 @@
 namespace underact::peers {
 
 KDL::Chain kdl_chain(const Params& p) {
+  if ((p.axis.array() != 1.0).any() || !p.zero_offset.isZero(0.0) || !p.length_across.isZero(0.0) ||
+      !p.com_across.isZero(0.0))
+    throw std::invalid_argument(
+        "the KDL peer models the paper's geometry only (axes +1, no offsets)");
   KDL::Chain chain;
   for (int i = 0; i < p.dof(); ++i) {
     const double I = p.inertia[i];

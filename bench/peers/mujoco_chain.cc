@@ -1,47 +1,63 @@
 #include "bench/peers/mujoco_chain.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
+
+#include "description/mjcf.h"
 
 namespace underact::peers {
 
 std::string mjcf_chain(const Params& p) {
-  std::string bodies, close;
+  // A spec of these values (every joint actuated, no limits or friction), through the MJCF
+  // export: the same model `underact export` writes.
+  description::RobotSpec s;
+  s.file = "chain";
+  s.name = "chain";
+  s.gravity = {p.gravity.x(), p.gravity.y()};
   for (int i = 0; i < p.dof(); ++i) {
-    const double I = p.inertia[i];
-    bodies += fmt::format(
-        R"(<body name="link{}" pos="{:.17g} 0 0"><joint name="q{}" type="hinge" axis="0 0 1"/>)"
-        R"(<inertial pos="{:.17g} 0 0" mass="{:.17g}" diaginertia="{:.17g} {:.17g} {:.17g}"/>)",
-        i + 1, i == 0 ? 0.0 : p.length[i - 1], i + 1, p.com[i], p.mass[i], I, I, I);
-    close += "</body>";
+    description::JointSpec j;
+    j.name = fmt::format("q{}", i + 1);
+    j.axis = static_cast<int>(p.axis[i]);
+    j.zero_offset = p.zero_offset[i];
+    j.link = {p.mass[i], p.inertia[i], p.length[i], p.com[i], p.length_across[i], p.com_across[i]};
+    s.joints.push_back(j);
   }
-  return fmt::format(
-      R"(<mujoco model="chain"><compiler angle="radian" inertiafromgeom="false"/>)"
-      R"(<option gravity="{:.17g} {:.17g} 0" integrator="RK4" timestep="0.001">)"
-      R"(<flag contact="disable"/></option>)"
-      R"(<worldbody>{}{}</worldbody></mujoco>)",
-      p.gravity.x(), p.gravity.y(), bodies, close);
+  return description::mjcf_model(s);
 }
 
-MujocoChain::MujocoChain(const Params& p) {
+mjModel* load_mjcf_file(const std::string& path) {
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  if (!m) throw std::runtime_error(fmt::format("MuJoCo: {}: {}", path, error));
+  return m;
+}
+
+mjModel* load_mjcf(const std::string& xml) {
   char path[] = "/tmp/underact_mjcf_XXXXXX";
   const int fd = mkstemp(path);
   if (fd < 0) throw std::runtime_error("mkstemp failed");
   close(fd);
   {
     std::ofstream out(path);
-    out << mjcf_chain(p);
+    out << xml;
   }
-  char error[1000] = "";
-  m_ = mj_loadXML(path, nullptr, error, sizeof error);
-  std::remove(path);
-  if (!m_) throw std::runtime_error(std::string("MuJoCo: ") + error);
-  d_ = mj_makeData(m_);
+  try {
+    mjModel* m = load_mjcf_file(path);
+    std::remove(path);
+    return m;
+  } catch (...) {
+    std::remove(path);
+    throw;
+  }
 }
+
+MujocoChain::MujocoChain(const Params& p) : MujocoChain(load_mjcf(mjcf_chain(p))) {}
+
+MujocoChain::MujocoChain(mjModel* model) : m_(model), d_(mj_makeData(model)) {}
 
 MujocoChain::~MujocoChain() {
   if (d_) mj_deleteData(d_);

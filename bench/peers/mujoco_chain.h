@@ -11,15 +11,25 @@
 
 namespace underact::peers {
 
-/// MJCF text for a planar chain of hinge joints about z. The spec's inertia is about the COM,
-/// which is what MJCF's <inertial> takes; the x and y moments do not enter planar motion and
-/// are set to keep MuJoCo's triangle inequality.
+/// MJCF text for a planar chain of hinge joints about z (or -z where the axis is -1), with
+/// the zero offsets as the bodies' rotations and the across offsets in the body and COM
+/// positions: description::mjcf_model of a spec with these values. The spec's inertia is about
+/// the COM, which is what MJCF's <inertial> takes; the x and y moments do not enter planar
+/// motion and are set to keep MuJoCo's triangle inequality.
 std::string mjcf_chain(const Params& p);
+
+/// An mjModel loaded from MJCF text (through a temporary file); throws std::runtime_error with
+/// MuJoCo's message if it does not load. Free it with mj_deleteModel.
+mjModel* load_mjcf(const std::string& xml);
+/// The same from an MJCF file.
+mjModel* load_mjcf_file(const std::string& path);
 
 /// An mjModel/mjData pair for a chain; loads through a temporary file.
 class MujocoChain {
  public:
   explicit MujocoChain(const Params& p);
+  /// Over a loaded model (load_mjcf_file), which it then owns.
+  explicit MujocoChain(mjModel* model);
   ~MujocoChain();
   MujocoChain(const MujocoChain&) = delete;
   MujocoChain& operator=(const MujocoChain&) = delete;

@@ -7,6 +7,7 @@
 #include "description/yaml_node.h"
 #include "runtime/cli/cli_error.h"
 #include "runtime/cli/eval_command.h"
+#include "runtime/cli/export_command.h"
 #include "runtime/cli/reproduce_command.h"
 #include "runtime/cli/simulate_command.h"
 #include "runtime/cli/uarm_command.h"
@@ -32,6 +33,12 @@ int main(int argc, char** argv) {
   std::string kernels_file;
   eval_cmd->add_option("--kernels", kernels_file,
                        "use the kernels of this object (underact-gen --shared) for the spec");
+
+  cli::ExportOptions export_options;
+  auto* export_cmd =
+      app.add_subcommand("export", "Write the arm as a MuJoCo model (MJCF), for MuJoCo's viewer");
+  export_cmd->add_option("SPEC", export_options.spec_path, "robot spec (YAML)")->required();
+  export_cmd->add_option("--mjcf", export_options.mjcf_path, "the MJCF file to write")->required();
 
   cli::SimulateOptions simulate;
   auto* simulate_cmd =
@@ -78,6 +85,7 @@ int main(int argc, char** argv) {
   set_kernel_options({true, kernels_file, ""});
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
+    if (*export_cmd) cli::run_export(export_options, std::cout);
     if (*simulate_cmd) cli::run_simulate(simulate, std::cout);
     if (*reproduce_cmd) cli::run_reproduce(reproduce, std::cout);
     if (*uarm_cmd) return cli::run_uarm(uarm, cli::install_stop_handlers(), std::cout);

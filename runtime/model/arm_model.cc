@@ -84,11 +84,20 @@ class NumericArmModel final : public ArmModel {
 
 }  // namespace
 
+void check_axes(const description::RobotSpec& spec, const Params& params) {
+  for (int i = 0; i < spec.dof() && i < params.dof(); ++i)
+    if (params.axis.size() != params.dof() || params.axis[i] != spec.joints[i].axis)
+      throw std::invalid_argument(
+          fmt::format("the parameters' axis signs are not the spec's (joint '{}' has axis {})",
+                      spec.joints[i].name, spec.joints[i].axis));
+}
+
 std::unique_ptr<ArmModel> make_numeric_model(const description::RobotSpec& spec,
                                              const Params& params) {
   if (params.dof() != spec.dof())
     throw std::invalid_argument(fmt::format("parameters for {} joints given to a {}-joint spec",
                                             params.dof(), spec.dof()));
+  check_axes(spec, params);
   return std::make_unique<NumericArmModel>(Partition::from_spec(spec), params);
 }
 

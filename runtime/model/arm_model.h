@@ -24,14 +24,21 @@ class ArmModel {
   const Partition& partition() const { return partition_; }
   const Params& params() const { return params_; }
   /// Replaces the parameters (same n); copies into storage sized at construction, so it
-  /// allocates nothing. Throws std::invalid_argument for another n.
+  /// allocates nothing. Throws std::invalid_argument for another n or other axis signs (they
+  /// are the arm's structure, built into generated kernels), and from the generated backend for
+  /// an offset of a kind its spec does not have (its kernels take that kind as zero).
   void set_params(const Params& p) {
     if (p.dof() != dof()) throw std::invalid_argument("set_params: wrong number of joints");
+    if (p.axis != params_.axis)
+      throw std::invalid_argument("set_params: the axis signs are structural and may not change");
     params_.mass = p.mass;  // same sizes: Eigen copies without allocating
     params_.inertia = p.inertia;
     params_.length = p.length;
     params_.com = p.com;
     params_.gravity = p.gravity;
+    params_.zero_offset = p.zero_offset;
+    params_.length_across = p.length_across;
+    params_.com_across = p.com_across;
     params_changed();
   }
   /// "numeric" or "generated".
@@ -76,6 +83,9 @@ class ArmModel {
   Partition partition_;
   Params params_;
 };
+
+/// Throws std::invalid_argument unless the parameters' axis signs are the spec's.
+void check_axes(const description::RobotSpec& spec, const Params& params);
 
 /// The numeric reference backend (any spec).
 std::unique_ptr<ArmModel> make_numeric_model(const description::RobotSpec& spec,

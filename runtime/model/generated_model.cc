@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <mutex>
 #include <stdexcept>
+#include <tuple>
 
+#include "description/structure_hash.h"
 #include "runtime/model/kernel_cache.h"
 
 namespace underact {
@@ -25,18 +27,41 @@ std::string kernel_mismatch(const KernelTable& t, const description::RobotSpec& 
   if (spec.has_cartesian() != t.has_cartesian) return "the Cartesian law differs";
   for (int i = 0; spec.has_cartesian() && i < t.actuated; ++i)
     if (spec.cartesian[i] != t.cartesian[i]) return "x_a differs";
+  // The rest of the structure: the axis signs and which kinds of offset are parameters.
+  if (!t.structure_hash || description::structure_hash(spec) != t.structure_hash)
+    return "the geometry differs (axis signs, or which of zero offsets, across offsets of the "
+           "next joint and of the COM the arm has)";
+  if (t.params_size != params_layout(spec).size * sizeof(double))
+    return "the parameter struct differs in size";
   return {};
+}
+
+ParamsLayout params_layout(const description::RobotSpec& spec) {
+  // docs/abi.md, "Parameters": mass, inertia, length, com (n each), gravity (2), then the kinds
+  // of offset the spec has, n each, in this order.
+  const std::size_t n = static_cast<std::size_t>(spec.dof());
+  ParamsLayout l;
+  l.size = 4 * n + 2;
+  for (auto [present, offset] : {std::pair{spec.has_zero_offsets(), &l.zero_offset},
+                                 std::pair{spec.has_length_across(), &l.length_across},
+                                 std::pair{spec.has_com_across(), &l.com_across}})
+    if (present) {
+      *offset = static_cast<std::ptrdiff_t>(l.size);
+      l.size += n;
+    }
+  return l;
 }
 
 namespace {
 
 class GeneratedArmModel final : public ArmModel {
  public:
-  GeneratedArmModel(const KernelTable& t, Partition part, const Params& params,
+  GeneratedArmModel(const KernelTable& t, Partition part, const Params& params, ParamsLayout layout,
                     std::shared_ptr<const void> owner)
       : ArmModel(std::move(part), params),
         owner_(std::move(owner)),
         t_(t),
+        layout_(layout),
         storage_((t.params_size + sizeof(double) - 1) / sizeof(double)),
         M_(static_cast<std::size_t>(t.dof * t.dof)),
         J_(static_cast<std::size_t>(3 * t.dof)) {
@@ -98,10 +123,27 @@ class GeneratedArmModel final : public ArmModel {
   void params_changed() override {
     t_.set_params(storage_.data(), params_.mass.data(), params_.inertia.data(),
                   params_.length.data(), params_.com.data(), params_.gravity.data());
+    // The offsets follow in NAME_params where the spec has them; a kind it does not have is an
+    // exact zero in the kernels, so a non-zero value there cannot be honoured.
+    const int n = dof();
+    for (auto [offset, values, what] :
+         {std::tuple{layout_.zero_offset, &params_.zero_offset, "zero offsets"},
+          std::tuple{layout_.length_across, &params_.length_across,
+                     "across offsets of the next joint"},
+          std::tuple{layout_.com_across, &params_.com_across, "across offsets of the COM"}}) {
+      if (offset >= 0)
+        std::copy(values->data(), values->data() + n, storage_.begin() + offset);
+      else if (!values->isZero(0.0))
+        throw std::invalid_argument(fmt::format(
+            "the generated kernels of '{}' have no {} (the spec has none): the parameters' are "
+            "not zero",
+            t_.name, what));
+    }
   }
 
   std::shared_ptr<const void> owner_;  // keeps a loaded object's code mapped
   const KernelTable& t_;
+  ParamsLayout layout_;
   std::vector<double> storage_;  // the NAME_params struct: doubles only
   std::vector<double> M_, J_;    // row-major results
 };
@@ -120,8 +162,9 @@ std::unique_ptr<ArmModel> make_generated_model(const KernelTable& table,
         "the kernels of '{}' are baked (--bake) and would ignore the parameters", table.name));
   if (params.dof() != spec.dof())
     throw std::invalid_argument("parameters and spec differ in the number of joints");
+  check_axes(spec, params);
   return std::make_unique<GeneratedArmModel>(table, Partition::from_spec(spec), params,
-                                             std::move(owner));
+                                             params_layout(spec), std::move(owner));
 }
 
 namespace {

@@ -2,6 +2,7 @@
 // and the registry of the robots compiled into this runtime (robots/*.yaml).
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -13,8 +14,17 @@
 namespace underact {
 
 /// Whether `table`'s kernels were generated for this spec's structure: the same joints,
-/// actuated set, q_c and x_a. Empty if so, else the first difference.
+/// actuated set, q_c and x_a, and the same structure hash (axis signs and which kinds of offset
+/// the general geometry has). Empty if so, else the first difference.
 std::string kernel_mismatch(const KernelTable& table, const description::RobotSpec& spec);
+
+/// Where the offsets of the general geometry sit in NAME_params (docs/abi.md, "Parameters"), in
+/// doubles from its start; -1 where the spec does not have that kind. size: all its doubles.
+struct ParamsLayout {
+  std::size_t size = 0;
+  std::ptrdiff_t zero_offset = -1, length_across = -1, com_across = -1;
+};
+ParamsLayout params_layout(const description::RobotSpec& spec);
 
 /// An ArmModel over generated kernels. Throws std::invalid_argument if `table` does not match
 /// `spec` (kernel_mismatch) or is baked (its kernels would ignore `params`). `owner` keeps the

@@ -31,11 +31,11 @@ void forward_kinematics(const Params& p, NumericData& d, const VecRef& q) {
   double theta = 0.0;
   d.joint.col(0).setZero();
   for (int i = 0; i < d.n; ++i) {
-    theta += q[i];
+    theta += p.axis[i] * q[i] + p.zero_offset[i];  // docs/spec.md, "Frames"
     d.theta[i] = theta;
-    const Eigen::Vector2d u = unit(theta);
-    d.com.col(i) = d.joint.col(i) + p.com[i] * u;
-    d.joint.col(i + 1) = d.joint.col(i) + p.length[i] * u;
+    const Eigen::Vector2d u = unit(theta), v = perp(u);  // link i's x and y axes
+    d.com.col(i) = d.joint.col(i) + p.com[i] * u + p.com_across[i] * v;
+    d.joint.col(i + 1) = d.joint.col(i) + p.length[i] * u + p.length_across[i] * v;
   }
 }
 
@@ -48,25 +48,27 @@ void inverse_dynamics(const Params& p, NumericData& d, const VecRef& q, const Ve
   double omega = 0.0, alpha = 0.0;
   d.a_joint.col(0) = -p.gravity;
   for (int i = 0; i < n; ++i) {
-    omega += qd[i];
-    alpha += qdd[i];
+    omega += p.axis[i] * qd[i];
+    alpha += p.axis[i] * qdd[i];
     d.omega[i] = omega;
     d.alpha[i] = alpha;
-    const Eigen::Vector2d u = unit(d.theta[i]);
-    const Eigen::Vector2d rate = alpha * perp(u) - omega * omega * u;  // d²u/dt²
-    d.a_com.col(i) = d.a_joint.col(i) + p.com[i] * rate;
-    d.a_joint.col(i + 1) = d.a_joint.col(i) + p.length[i] * rate;
+    // A vector r fixed in link i: d²r/dt² = alpha ẑ × r - omega² r.
+    auto rate = [&](const Eigen::Vector2d& r) -> Eigen::Vector2d {
+      return alpha * perp(r) - omega * omega * r;
+    };
+    d.a_com.col(i) = d.a_joint.col(i) + rate(d.com.col(i) - d.joint.col(i));
+    d.a_joint.col(i + 1) = d.a_joint.col(i) + rate(d.joint.col(i + 1) - d.joint.col(i));
   }
   // Backward pass: the force and moment that link i-1 exerts on link i at joint i.
   d.force.col(n).setZero();
   d.moment[n] = 0.0;
+  // tau_i is the moment about joint i's axis, a_i times the one about +z.
   for (int i = n - 1; i >= 0; --i) {
-    const Eigen::Vector2d u = unit(d.theta[i]);
     const Eigen::Vector2d f_inertial = p.mass[i] * d.a_com.col(i);
     d.force.col(i) = f_inertial + d.force.col(i + 1);
-    d.moment[i] = p.inertia[i] * d.alpha[i] + cross(p.com[i] * u, f_inertial) +
-                  cross(p.length[i] * u, d.force.col(i + 1)) + d.moment[i + 1];
-    tau[i] = d.moment[i];
+    d.moment[i] = p.inertia[i] * d.alpha[i] + cross(d.com.col(i) - d.joint.col(i), f_inertial) +
+                  cross(d.joint.col(i + 1) - d.joint.col(i), d.force.col(i + 1)) + d.moment[i + 1];
+    tau[i] = p.axis[i] * d.moment[i];
   }
 }
 
@@ -92,12 +94,12 @@ void mass_matrix(const Params& p, NumericData& d, const VecRef& q, Eigen::Ref<Ei
     acc += I;
     d.composite[static_cast<std::size_t>(k)] = acc;
   }
-  // Motion subspace of joint i (a unit rotation about joint i's axis), seen at the origin:
-  // S_i = (1, p_iy, -p_ix). M_ij = S_i^T Ic_max(i,j) S_j.
+  // Motion subspace of joint i (a unit rate of q_i, a rotation a_i about joint i's axis), seen
+  // at the origin: S_i = a_i (1, p_iy, -p_ix). M_ij = S_i^T Ic_max(i,j) S_j.
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d Si(1.0, d.joint(1, i), -d.joint(0, i));
+    const Eigen::Vector3d Si = p.axis[i] * Eigen::Vector3d(1.0, d.joint(1, i), -d.joint(0, i));
     for (int j = i; j < n; ++j) {
-      const Eigen::Vector3d Sj(1.0, d.joint(1, j), -d.joint(0, j));
+      const Eigen::Vector3d Sj = p.axis[j] * Eigen::Vector3d(1.0, d.joint(1, j), -d.joint(0, j));
       const double v = Si.dot(d.composite[static_cast<std::size_t>(j)] * Sj);
       M(i, j) = v;
       M(j, i) = v;
@@ -116,10 +118,10 @@ void jacobian(const Params& p, NumericData& d, const VecRef& q, Eigen::Ref<Eigen
   forward_kinematics(p, d, q);
   const Eigen::Vector2d t = d.joint.col(d.n);
   for (int j = 0; j < d.n; ++j) {
-    // Rotating about joint j moves the tip along ẑ × (tip - p_j); phi turns one for one.
-    J(0, j) = -(t.y() - d.joint(1, j));
-    J(1, j) = t.x() - d.joint(0, j);
-    J(2, j) = 1.0;
+    // q_j turns the tip about joint j: along a_j ẑ × (tip - p_j); phi turns by a_j.
+    J(0, j) = -p.axis[j] * (t.y() - d.joint(1, j));
+    J(1, j) = p.axis[j] * (t.x() - d.joint(0, j));
+    J(2, j) = p.axis[j];
   }
 }
 
@@ -129,8 +131,8 @@ void jacobian_dot_qd(const Params& p, NumericData& d, const VecRef& q, const Vec
   Eigen::Vector2d acc = Eigen::Vector2d::Zero();
   double omega = 0.0;
   for (int i = 0; i < d.n; ++i) {
-    omega += qd[i];
-    acc -= p.length[i] * omega * omega * unit(d.theta[i]);  // centripetal part of d²u/dt²
+    omega += p.axis[i] * qd[i];
+    acc -= omega * omega * (d.joint.col(i + 1) - d.joint.col(i));  // centripetal part
   }
   a[0] = acc.x();
   a[1] = acc.y();

@@ -3,9 +3,11 @@
 // It is independent of the Lagrangian derivation of the generator, so the two witness each
 // other in the tests.
 //
-// Conventions (design §3): q1 is link 1's angle from the base x axis, q_i (i > 1) link i's
-// angle relative to link i-1; absolute angles theta_i = q_1 + ... + q_i. All vectors are in the
-// base frame. Task coordinates are the tip's (x, y, phi) with phi = theta_n.
+// Conventions (docs/spec.md, "Frames"): absolute link angles theta_i = theta_(i-1) + a_i q_i + o_i
+// (the paper's geometry: a_i = 1, o_i = 0, so q1 is link 1's angle from the base x axis and q_i
+// link i's relative to link i-1); the next joint and the COM at R(theta_i) (along, across) from
+// joint i; tau_i the generalised force conjugate to q_i. All vectors are in the base frame. Task
+// coordinates are the tip's (x, y, phi) with phi = theta_n.
 //
 // Every function takes the parameters (constant) and a workspace (scratch), Pinocchio style, and
 // allocates nothing once the workspace is built.

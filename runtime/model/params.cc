@@ -2,23 +2,28 @@
 
 namespace underact {
 
-Params Params::from_spec(const description::RobotSpec& spec) {
-  // TODO(issue 11, item 3): the general planar geometry is parsed but not yet modelled.
-  if (spec.has_general_geometry())
-    throw description::SpecError(spec.file, 0, 0,
-                                 "axis -1, zero offsets and across offsets are not modelled yet");
-  const int n = spec.dof();
+Params Params::sized(int n) {
   Params p;
-  p.mass.resize(n);
-  p.inertia.resize(n);
-  p.length.resize(n);
-  p.com.resize(n);
+  for (Eigen::VectorXd* v :
+       {&p.mass, &p.inertia, &p.length, &p.com, &p.zero_offset, &p.length_across, &p.com_across})
+    *v = Eigen::VectorXd::Zero(n);
+  p.axis = Eigen::VectorXd::Ones(n);
+  return p;
+}
+
+Params Params::from_spec(const description::RobotSpec& spec) {
+  const int n = spec.dof();
+  Params p = sized(n);
   for (int i = 0; i < n; ++i) {
-    const auto& l = spec.joints[i].link;
-    p.mass[i] = l.mass;
-    p.inertia[i] = l.inertia;
-    p.length[i] = l.length;
-    p.com[i] = l.com;
+    const auto& j = spec.joints[i];
+    p.mass[i] = j.link.mass;
+    p.inertia[i] = j.link.inertia;
+    p.length[i] = j.link.length;
+    p.com[i] = j.link.com;
+    p.axis[i] = j.axis;
+    p.zero_offset[i] = j.zero_offset;
+    p.length_across[i] = j.link.length_across;
+    p.com_across[i] = j.link.com_across;
   }
   p.gravity = {spec.gravity[0], spec.gravity[1]};
   return p;

@@ -25,6 +25,27 @@ underact::description::RobotSpec chain(int n) {
   return underact::description::parse_robot_spec(yaml, "chain.yaml");
 }
 
+// The general geometry (docs/spec.md, "Frames"): axis -1 on every second joint, from the
+// first (n = 2, 4) or the second (n = 3), across offsets of the next joint and the COM on every
+// link and, with `offsets`, a zero offset on every joint; all symbols (not baked).
+underact::description::RobotSpec general_chain(int n, bool offsets) {
+  std::string yaml = "name: chain\njoints:\n";
+  for (int i = 0; i < n; ++i)
+    yaml += fmt::format(
+        "  - {{name: q{}, actuated: {}, axis: {}, zero_offset_deg: {}, link: {{mass: 1, "
+        "inertia: 1, length: [1, 1], com: [1, 1]}}}}\n",
+        i + 1, i % 2 ? "false" : "true", (i + n) % 2 ? 1 : -1, offsets ? 10 : 0);
+  return underact::description::parse_robot_spec(yaml, "chain.yaml");
+}
+
+// The angles of the trigonometric normal form: q_i, and o_i where they are symbols.
+std::vector<ex> angles(const ModelSymbols& s) {
+  std::vector<ex> a = s.q;
+  for (const auto& o : s.params.zero_offset)
+    if (GiNaC::is_a<symbol>(o)) a.push_back(o);
+  return a;
+}
+
 bool same(const ex& a, const ex& b, const std::vector<ex>& q) {
   return trig_normal_form(a - b, q).is_zero();
 }
@@ -64,6 +85,28 @@ TEST_CASE("recursive M and b equal the Lagrangian's exactly, n = 2, 3, 4", "[gen
   }
 }
 
+TEST_CASE(
+    "recursive M and b equal the Lagrangian's exactly with axis signs, zero offsets and "
+    "across offsets, n = 2, 3, 4",
+    "[generator][derivation]") {
+  for (int n = 2; n <= 4; ++n) {
+    // The zero offsets double the angles of the normal form: n = 2, 3 with them, n = 4 without.
+    const auto spec = general_chain(n, n < 4);
+    const ModelSymbols s = make_symbols(spec, false);
+    REQUIRE(GiNaC::is_a<symbol>(s.params.zero_offset[0]) == (n < 4));
+    REQUIRE(GiNaC::is_a<symbol>(s.params.length_across[0]));
+    REQUIRE(GiNaC::is_a<symbol>(s.params.com_across[0]));
+    const LagrangianModel L = lagrangian_model(s.params, s.q, s.qd);
+    const Plain R = plain_dynamics(s, spec);
+    const auto a = angles(s);
+    INFO("n = " << n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) CHECK(same(R.M(i, j), L.M(i, j), a));
+      CHECK(same(R.b[i], L.b[i], a));
+    }
+  }
+}
+
 TEST_CASE("a wrong term is caught by the normal form", "[generator][derivation]") {
   const auto spec = chain(2);
   const ModelSymbols s = make_symbols(spec, false);
@@ -76,19 +119,22 @@ TEST_CASE("a wrong term is caught by the normal form", "[generator][derivation]"
 }
 
 TEST_CASE("tip kinematics equal the Lagrangian model's x, J and Jdot qd", "[generator][derivation]") {
-  const auto spec = chain(3);
-  const ModelSymbols s = make_symbols(spec, false);
-  const LagrangianModel L = lagrangian_model(s.params, s.q, s.qd);
-  Builder B;
-  const Kinematics k = forward_kinematics(B, s.params, s.q);
-  const auto x = tip(k, s.q);
-  const ExMatrix J = jacobian(k);
-  const auto a = jacobian_dot_qd(B, s.params, k, s.qd);
-  const auto body = B.take();
-  for (int r = 0; r < 3; ++r) {
-    CHECK(same(substitute_temporaries(body, x[r]), L.x[r], s.q));
-    CHECK(same(substitute_temporaries(body, a[r]), L.Jdot_qd[r], s.q));
-    for (int j = 0; j < 3; ++j) CHECK(same(substitute_temporaries(body, J(r, j)), L.J(r, j), s.q));
+  for (const auto& spec : {chain(3), general_chain(3, true)}) {
+    const ModelSymbols s = make_symbols(spec, false);
+    const LagrangianModel L = lagrangian_model(s.params, s.q, s.qd);
+    Builder B;
+    const Kinematics k = forward_kinematics(B, s.params, s.q);
+    const auto x = tip(k);
+    const ExMatrix J = jacobian(k);
+    const auto a = jacobian_dot_qd(B, s.params, k, s.qd);
+    const auto body = B.take();
+    const auto q = angles(s);
+    INFO("general geometry: " << spec.has_general_geometry());
+    for (int r = 0; r < 3; ++r) {
+      CHECK(same(substitute_temporaries(body, x[r]), L.x[r], q));
+      CHECK(same(substitute_temporaries(body, a[r]), L.Jdot_qd[r], q));
+      for (int j = 0; j < 3; ++j) CHECK(same(substitute_temporaries(body, J(r, j)), L.J(r, j), q));
+    }
   }
 }
 

@@ -16,13 +16,10 @@ class RandomArm {
   int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
 
   /// Plausible link parameters: 0.1–3 kg, 0.001–0.1 kg·m², 0.1–1 m, COM anywhere on the link;
-  /// gravity of random direction and magnitude up to 10 m/s².
+  /// gravity of random direction and magnitude up to 10 m/s². The paper's geometry (axes +1, no
+  /// offsets).
   Params params(int n) {
-    Params p;
-    p.mass.resize(n);
-    p.inertia.resize(n);
-    p.length.resize(n);
-    p.com.resize(n);
+    Params p = Params::sized(n);
     for (int i = 0; i < n; ++i) {
       p.mass[i] = uniform(0.1, 3.0);
       p.inertia[i] = uniform(0.001, 0.1);
@@ -31,6 +28,35 @@ class RandomArm {
     }
     const double a = uniform(-M_PI, M_PI), g = uniform(0.0, 10.0);
     p.gravity = {g * std::cos(a), g * std::sin(a)};
+    return p;
+  }
+
+  /// params(n) for the spec's structure: its axis signs, and, for each kind of offset the spec
+  /// has (docs/abi.md, "Parameters"), random values: zero offsets within ±180°, across offsets
+  /// of the next joint and the COM within ±0.5 m. For a spec without the general geometry the
+  /// same draws as params(n).
+  Params params(const description::RobotSpec& spec) {
+    const int n = spec.dof();
+    Params p = params(n);
+    for (int i = 0; i < n; ++i) p.axis[i] = spec.joints[i].axis;
+    for (int i = 0; i < n; ++i) {
+      if (spec.has_zero_offsets()) p.zero_offset[i] = uniform(-M_PI, M_PI);
+      if (spec.has_length_across()) p.length_across[i] = uniform(-0.5, 0.5);
+      if (spec.has_com_across()) p.com_across[i] = uniform(-0.5, 0.5);
+    }
+    return p;
+  }
+
+  /// params(n) with every quantity of the general geometry at random: axis signs, zero offsets
+  /// within ±180°, across offsets within ±0.5 m.
+  Params general_params(int n) {
+    Params p = params(n);
+    for (int i = 0; i < n; ++i) {
+      p.axis[i] = integer(0, 1) ? 1.0 : -1.0;
+      p.zero_offset[i] = uniform(-M_PI, M_PI);
+      p.length_across[i] = uniform(-0.5, 0.5);
+      p.com_across[i] = uniform(-0.5, 0.5);
+    }
     return p;
   }
 

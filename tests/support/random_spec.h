@@ -13,8 +13,12 @@ namespace underact::testing {
 
 /// A valid spec with n joints: p in 0..floor(n/2) passive joints at random places, q_c the
 /// passive joints and r - p random actuated ones in random order, x_a random (n <= 3).
-/// Link values are placeholders: tests pair it with RandomArm::params.
-inline description::RobotSpec random_spec(RandomArm& rnd, int n, int min_passive = 1) {
+/// Link values are placeholders: tests pair it with RandomArm::params(spec).
+/// With `general`, the general geometry (docs/spec.md, "Frames"): random axis signs (at least
+/// one -1), and each kind of offset (zero offsets, across offsets of the next joint, of the COM)
+/// present or not at random, at least one present; RandomArm::params(spec) draws values for them.
+inline description::RobotSpec random_spec(RandomArm& rnd, int n, int min_passive = 1,
+                                          bool general = false) {
   description::RobotSpec s;
   s.file = "random.yaml";
   s.name = fmt::format("rand{}", n);
@@ -40,6 +44,53 @@ inline description::RobotSpec random_spec(RandomArm& rnd, int n, int min_passive
     for (int i = n - 1; i > 0; --i) std::swap(coords[i], coords[rnd.integer(0, i)]);
     s.cartesian.assign(coords.begin(), coords.begin() + r);
   }
+  if (general) {
+    for (auto& j : s.joints) j.axis = rnd.integer(0, 1) ? 1 : -1;
+    s.joints[rnd.integer(0, n - 1)].axis = -1;
+    int kinds = rnd.integer(1, 7);  // a non-empty subset of the three kinds
+    for (auto& j : s.joints) {      // placeholders, non-zero where the kind is present
+      if (kinds & 1) j.zero_offset = 0.5;
+      if (kinds & 2) j.link.length_across = 0.1;
+      if (kinds & 4) j.link.com_across = 0.1;
+    }
+  }
+  return s;
+}
+
+/// `s` as YAML text (docs/spec.md) that loads back to it (the zero offsets to within rounding
+/// of their degrees), for what reads a spec file (underact-gen, the kernel cache, the CLI).
+inline std::string spec_yaml(const description::RobotSpec& s) {
+  auto g = [](double v) { return fmt::format("{:.17g}", v); };
+  std::string y = fmt::format("name: {}\ngravity: [{}, {}]\njoints:\n", s.name, g(s.gravity[0]),
+                              g(s.gravity[1]));
+  for (const auto& j : s.joints) {
+    y +=
+        fmt::format("  - name: {}\n    actuated: {}\n    axis: {}\n    zero_offset_deg: {}\n",
+                    j.name, j.actuated ? "true" : "false", j.axis, g(j.zero_offset * 180.0 / M_PI));
+    if (j.torque_limit) y += fmt::format("    torque_limit: {}\n", g(*j.torque_limit));
+    y += fmt::format("    link: {{mass: {}, inertia: {}, length: [{}, {}], com: [{}, {}]}}\n",
+                     g(j.link.mass), g(j.link.inertia), g(j.link.length), g(j.link.length_across),
+                     g(j.link.com), g(j.link.com_across));
+  }
+  std::string qc, xa;
+  for (int i : s.controlled) qc += (qc.empty() ? "" : ", ") + s.joints[i].name;
+  for (int c : s.cartesian)
+    xa += (xa.empty() ? "" : ", ") + std::string(description::task_coordinate_name(c));
+  y += fmt::format("control:\n  controlled: [{}]\n", qc);
+  if (!xa.empty()) y += fmt::format("  cartesian: [{}]\n", xa);
+  return y;
+}
+
+/// The spec with the values of `p` (RandomArm::params(spec)), for what reads the spec's values
+/// (the generator's defaults, the MJCF export).
+inline description::RobotSpec with_values(description::RobotSpec s, const Params& p) {
+  for (int i = 0; i < s.dof(); ++i) {
+    auto& j = s.joints[static_cast<std::size_t>(i)];
+    j.link = {p.mass[i], p.inertia[i], p.length[i], p.com[i], p.length_across[i], p.com_across[i]};
+    j.axis = static_cast<int>(p.axis[i]);
+    j.zero_offset = p.zero_offset[i];
+  }
+  s.gravity = {p.gravity.x(), p.gravity.y()};
   return s;
 }
 

@@ -4,20 +4,27 @@
 // call in any kernel.
 #include "runtime/model/generated_model.h"
 
-#include <Eigen/Cholesky>
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include <Eigen/Cholesky>
+#include <catch2/catch.hpp>
+#include <filesystem>
+
 #include "bench/peers/mujoco_chain.h"
+#include "runtime/model/kernel_cache.h"
 #include "runtime/model/torque_laws.h"
 #include "tests/support/heap_counter.h"
-#include "tests/support/random_arm.h"
+#include "tests/support/random_spec.h"
+#include "tests/support/run_command.h"
 
 // tchain2..8 and 10 with NAME_forward_dynamics by the faster method (LDL^T up to n = 10),
-// taba2, taba3, taba8 forced to articulated bodies.
-#define UNDERACT_TEST_ROBOTS(X)                                                           \
-  X(tchain2) X(tchain3) X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tchain10) \
-  X(taba2) X(taba3) X(taba8) X(tbaked2)
+// taba2, taba3, taba8 forced to articulated bodies; tgeom2, tgeom3, tgeom4 and tabag3 (ABA)
+// with the general geometry (axis signs, zero offsets, across offsets; docs/spec.md "Frames").
+#define UNDERACT_TEST_ROBOTS(X)                                                                 \
+  X(tchain2)                                                                                    \
+  X(tchain3)                                                                                    \
+  X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tchain10) X(taba2) X(taba3) X(taba8) \
+      X(tbaked2) X(tgeom2) X(tgeom3) X(tgeom4) X(tabag3)
 #define UNDERACT_DECLARE(NAME) UNDERACT_DECLARE_KERNEL_TABLE(NAME)
 UNDERACT_TEST_ROBOTS(UNDERACT_DECLARE)
 
@@ -29,9 +36,40 @@ namespace {
 struct Robot {
   const KernelTable* table;
   description::RobotSpec spec;
+  std::shared_ptr<const LoadedKernels> owner = nullptr;  // run-time generated kernels
 };
 
-// The compiled-in robots of robots/ and the non-baked test robots.
+// Random arms with the general geometry (random axis signs and kinds of offset, n = 2, 3, 5),
+// their kernels generated and compiled at run time (kernel_cache.h), once per build of
+// underact-gen: the cache folder is named after its modification time, so the test cases (each
+// its own process under ctest) share the objects, and a rebuilt generator makes new ones.
+const std::vector<Robot>& random_general_robots() {
+  static const std::vector<Robot> robots = [] {
+    const std::string gen = UNDERACT_BINARY_DIR "/generator/underact-gen";
+    const auto stamp = std::filesystem::last_write_time(gen).time_since_epoch().count();
+    set_kernel_options(
+        {true, "", fmt::format("{}/tests/general-kernels-{}", UNDERACT_BINARY_DIR, stamp)});
+    RandomArm rnd(48);
+    std::vector<Robot> out;
+    const std::string dir = underact::testing::temp_dir();
+    for (int n : {2, 3, 5}) {
+      auto s = underact::testing::random_spec(rnd, n, 1, true);
+      s.name = fmt::format("rgeom{}", n);
+      const std::string file = fmt::format("{}/{}.yaml", dir, s.name);
+      underact::testing::write_file(
+          file, underact::testing::spec_yaml(underact::testing::with_values(s, rnd.params(s))));
+      const auto spec = description::load_robot_spec(file);
+      REQUIRE(spec.has_general_geometry());
+      auto k = cached_kernels(spec);
+      out.push_back({&k->table(), spec, k});
+    }
+    set_kernel_options({});
+    return out;
+  }();
+  return robots;
+}
+
+// The compiled-in robots of robots/, the non-baked test robots and the random general ones.
 std::vector<Robot> robots_under_test() {
   std::vector<Robot> out;
   for (const char* name : {"uarm2", "arm3"})
@@ -45,7 +83,17 @@ std::vector<Robot> robots_under_test() {
          description::load_robot_spec(UNDERACT_SOURCE_DIR "/tests/specs/" #NAME ".yaml")});
   UNDERACT_TEST_ROBOTS(UNDERACT_ADD)
 #undef UNDERACT_ADD
+  for (const Robot& r : random_general_robots()) out.push_back(r);
   return out;
+}
+
+// The spec a compiled-in table was generated from (robots/ or tests/specs/).
+description::RobotSpec spec_of(const KernelTable& t) {
+  const std::string robot = fmt::format("{}/robots/{}.yaml", UNDERACT_SOURCE_DIR, t.name);
+  return description::load_robot_spec(
+      std::filesystem::exists(robot)
+          ? robot
+          : fmt::format("{}/tests/specs/{}.yaml", UNDERACT_SOURCE_DIR, t.name));
 }
 
 double max_abs(const Eigen::MatrixXd& m) { return m.size() ? m.cwiseAbs().maxCoeff() : 0.0; }
@@ -84,6 +132,46 @@ TEST_CASE("every robot of robots/ is compiled in, matches its spec and is the de
   CHECK(make_model(s, Params::from_spec(s))->backend() == std::string("numeric"));
   CHECK_THROWS_WITH(make_model(s, Params::from_spec(s), Backend::generated),
                     Catch::Contains("do not fit the spec") && Catch::Contains("actuated joints differ"));
+  // Likewise a uarm2 with a zero offset or a clockwise joint: the geometry is structure.
+  for (int variant = 0; variant < 2; ++variant) {
+    auto g = description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
+    if (variant == 0) g.joints[1].zero_offset = 0.1;
+    if (variant == 1) g.joints[1].axis = -1;
+    CHECK(make_model(g, Params::from_spec(g))->backend() == std::string("numeric"));
+    CHECK_THROWS_WITH(make_model(g, Params::from_spec(g), Backend::generated),
+                      Catch::Contains("the geometry differs"));
+  }
+}
+
+TEST_CASE("the general geometry's parameters: offsets where the spec has them, axes fixed",
+          "[generated]") {
+  const auto spec = description::load_robot_spec(UNDERACT_SOURCE_DIR "/tests/specs/tgeom3.yaml");
+  auto m = make_generated_model(kernel_table_tgeom3(), spec, Params::from_spec(spec));
+  auto num = make_numeric_model(spec, Params::from_spec(spec));
+  // tgeom3 has across offsets of the COMs: a new value is honoured ...
+  Params p = Params::from_spec(spec);
+  p.com_across[0] = 0.07;
+  m->set_params(p);
+  num->set_params(p);
+  const Eigen::Vector3d q(0.3, -0.8, 1.9), qd(0.5, 1.0, -2.0);
+  Eigen::MatrixXd Mg(3, 3), Mn(3, 3);
+  m->mass_matrix(q, Mg);
+  num->mass_matrix(q, Mn);
+  CHECK(close(Mg, Mn, 1e-12));
+  // ... but it has no zero offsets and no across offsets of the next joints: its kernels take
+  // them as zero, and refuse parameters that are not.
+  Params q_off = p;
+  q_off.zero_offset[1] = 0.2;
+  CHECK_THROWS_WITH(m->set_params(q_off), Catch::Contains("no zero offsets"));
+  Params l_off = p;
+  l_off.length_across[2] = 0.01;
+  CHECK_THROWS_WITH(m->set_params(l_off), Catch::Contains("no across offsets of the next joint"));
+  // The axis signs are the arm's structure, in either backend.
+  Params flipped = p;
+  flipped.axis[0] = -1;
+  CHECK_THROWS_WITH(m->set_params(flipped), Catch::Contains("axis signs are structural"));
+  CHECK_THROWS_WITH(num->set_params(flipped), Catch::Contains("axis signs are structural"));
+  CHECK_THROWS_WITH(make_numeric_model(spec, flipped), Catch::Contains("joint 'q1' has axis 1"));
 }
 
 TEST_CASE("generated kernels equal the numeric model at 1000 states and parameter sets each",
@@ -98,7 +186,7 @@ TEST_CASE("generated kernels equal the numeric model at 1000 states and paramete
     int mismatches = 0, singular = 0;
     for (int k = 0; k < 1000; ++k) {
       bool ok = true;
-      const Params p = rnd.params(n);
+      const Params p = rnd.params(r.spec);
       gen->set_params(p);
       num->set_params(p);
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(nr, 5);
@@ -165,7 +253,7 @@ TEST_CASE("generated M, b and forward dynamics equal MuJoCo's at random states",
   for (const auto& r : robots_under_test()) {
     const int n = r.spec.dof();
     for (int set = 0; set < 5; ++set) {
-      const Params p = rnd.params(n);
+      const Params p = rnd.params(r.spec);
       auto gen = make_generated_model(*r.table, r.spec, p);
       peers::MujocoChain mj(p);
       Eigen::MatrixXd M(n, n);
@@ -195,7 +283,7 @@ TEST_CASE("generated torque laws by their defining properties", "[generated][law
     Eigen::MatrixXd M(n, n), J(3, n);
     Eigen::VectorXd b(n), tau_a(nr), a(3);
     for (int k = 0; k < 100; ++k) {
-      m->set_params(rnd.params(n));
+      m->set_params(rnd.params(r.spec));
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(nr, 5);
       m->mass_matrix(q, M);
       INFO(r.spec.name << " sample " << k);
@@ -323,7 +411,8 @@ TEST_CASE("batched kernels equal the scalar ones state by state", "[generated][b
         if (sk) mismatches += tau_a.col(k).cwiseAbs().maxCoeff() != 0.0;  // zeroed
       }
       mismatches += failed != singular;
-      if (law == t->cartesian_torque) CHECK(singular >= 1);
+      // q = 0 stretches an arm of the paper's geometry (offsets bend the general ones there).
+      if (law == t->cartesian_torque && !spec_of(*t).has_general_geometry()) CHECK(singular >= 1);
     }
     INFO(t->name);
     CHECK(mismatches == 0);

@@ -82,7 +82,8 @@ TEST_CASE("CRBA equals Newton–Euler with unit accelerations, n = 2..8", "[mode
     Eigen::MatrixXd M(n, n);
     Eigen::VectorXd tau0(n), tau(n);
     for (int k = 0; k < 20; ++k) {
-      const Params p = rnd.params(n);
+      // Every second arm with the general geometry (axis signs, zero and across offsets).
+      const Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), zero = Eigen::VectorXd::Zero(n);
       mass_matrix(p, d, q, M);
       inverse_dynamics(p, d, q, zero, zero, tau0);  // gravity only
@@ -106,7 +107,7 @@ TEST_CASE("M is symmetric positive definite", "[model]") {
     NumericData d(n);
     Eigen::MatrixXd M(n, n);
     for (int k = 0; k < 20; ++k) {
-      mass_matrix(rnd.params(n), d, rnd.angles(n), M);
+      mass_matrix(k % 2 ? rnd.general_params(n) : rnd.params(n), d, rnd.angles(n), M);
       CHECK(max_abs(M - M.transpose()) == 0.0);
       CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff() > 0.0);
     }
@@ -119,7 +120,7 @@ TEST_CASE("b - G = C qd and Mdot - 2C is skew-symmetric (Christoffel C from M)",
   for (int n = 2; n <= 6; ++n) {
     NumericData d(n);
     for (int k = 0; k < 10; ++k) {
-      const Params p = rnd.params(n);
+      const Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), zero = Eigen::VectorXd::Zero(n);
       // dM/dq_k by central differences.
       std::vector<Eigen::MatrixXd> dM(n, Eigen::MatrixXd(n, n));
@@ -148,34 +149,36 @@ TEST_CASE("b - G = C qd and Mdot - 2C is skew-symmetric (Christoffel C from M)",
 
 TEST_CASE("energy is conserved without torque or friction (RK4, 1 kHz, 2 s)", "[model]") {
   RandomArm rnd(5);
-  for (int n : {2, 3, 5}) {
-    const Params p = rnd.params(n);
-    NumericData d(n);
-    Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n) * 0.5;
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-    const double E0 = total_energy(p, d, q, qd);
-    const double dt = 1e-3;
-    auto f = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& v) {
-      return forward_dynamics(p, d, x, v, zero);
-    };
-    double scale = 0.0;
-    for (int step = 0; step < 2000; ++step) {
-      const Eigen::VectorXd a1 = f(q, qd);
-      const Eigen::VectorXd a2 = f(q + 0.5 * dt * qd, qd + 0.5 * dt * a1);
-      const Eigen::VectorXd a3 = f(q + 0.5 * dt * (qd + 0.5 * dt * a1), qd + 0.5 * dt * a2);
-      const Eigen::VectorXd a4 = f(q + dt * (qd + 0.5 * dt * a2), qd + dt * a3);
-      q += dt * (qd + dt / 6.0 * (a1 + a2 + a3));
-      qd += dt / 6.0 * (a1 + 2 * a2 + 2 * a3 + a4);
-      Eigen::MatrixXd M(n, n);
-      mass_matrix(p, d, q, M);
-      scale = std::max(scale, 0.5 * qd.dot(M * qd));
+  for (const bool general : {false, true})
+    for (int n : {2, 3, 5}) {
+      const Params p = general ? rnd.general_params(n) : rnd.params(n);
+      NumericData d(n);
+      Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n) * 0.5;
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+      const double E0 = total_energy(p, d, q, qd);
+      const double dt = 1e-3;
+      auto f = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& v) {
+        return forward_dynamics(p, d, x, v, zero);
+      };
+      double scale = 0.0;
+      for (int step = 0; step < 2000; ++step) {
+        const Eigen::VectorXd a1 = f(q, qd);
+        const Eigen::VectorXd a2 = f(q + 0.5 * dt * qd, qd + 0.5 * dt * a1);
+        const Eigen::VectorXd a3 = f(q + 0.5 * dt * (qd + 0.5 * dt * a1), qd + 0.5 * dt * a2);
+        const Eigen::VectorXd a4 = f(q + dt * (qd + 0.5 * dt * a2), qd + dt * a3);
+        q += dt * (qd + dt / 6.0 * (a1 + a2 + a3));
+        qd += dt / 6.0 * (a1 + 2 * a2 + 2 * a3 + a4);
+        Eigen::MatrixXd M(n, n);
+        mass_matrix(p, d, q, M);
+        scale = std::max(scale, 0.5 * qd.dot(M * qd));
+      }
+      INFO("n = " << n << (general ? ", general geometry" : ""));
+      CHECK(std::abs(total_energy(p, d, q, qd) - E0) < 1e-6 * (scale + std::abs(E0)));
     }
-    INFO("n = " << n);
-    CHECK(std::abs(total_energy(p, d, q, qd) - E0) < 1e-6 * (scale + std::abs(E0)));
-  }
 }
 
-TEST_CASE("J and Jdot*qd match finite differences of the tip", "[model]") {
+TEST_CASE("J and Jdot*qd match finite differences of the tip (every second arm general)",
+          "[model]") {
   RandomArm rnd(6);
   const double h = 1e-6;
   for (int n = 2; n <= 8; ++n) {
@@ -183,7 +186,7 @@ TEST_CASE("J and Jdot*qd match finite differences of the tip", "[model]") {
     Eigen::MatrixXd J(3, n), Jp(3, n), Jm(3, n);
     Eigen::VectorXd xp(3), xm(3), a(3);
     for (int k = 0; k < 10; ++k) {
-      const Params p = rnd.params(n);
+      const Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n);
       jacobian(p, d, q, J);
       for (int j = 0; j < n; ++j) {

@@ -1,0 +1,57 @@
+#include "runtime/cli/export_command.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "description/mjcf.h"
+#include "description/robot_spec.h"
+#include "runtime/cli/cli_error.h"
+#include "runtime/io/write_file.h"
+
+namespace underact::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// MuJoCo refuses a moving body whose mass or inertia is below its mjMINVAL (1e-15).
+constexpr double kMujocoMinimum = 1e-15;
+
+// FILE must be a file (or nothing yet) in an existing, writable folder.
+void check_out_file(const std::string& path, const char* flag) {
+  if (path.empty()) throw UsageError(fmt::format("{}: empty path", flag));
+  std::error_code ec;
+  const fs::path file = fs::absolute(path).lexically_normal();
+  if (!file.has_filename() || fs::is_directory(file, ec))
+    throw UsageError(fmt::format("{}: '{}' is a folder, not a file", flag, path));
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    throw UsageError(fmt::format("{}: '{}' exists and is not a regular file", flag, path));
+  const fs::path dir = file.parent_path();
+  if (!fs::is_directory(dir, ec))
+    throw UsageError(
+        fmt::format("{}: '{}': the folder '{}' does not exist", flag, path, dir.string()));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UsageError(
+        fmt::format("{}: '{}': the folder '{}' is not writable", flag, path, dir.string()));
+}
+
+}  // namespace
+
+void run_export(const ExportOptions& o, std::ostream& out) {
+  const description::RobotSpec spec = description::load_robot_spec(o.spec_path);
+  for (const auto& j : spec.joints)
+    if (j.link.mass < kMujocoMinimum || j.link.inertia < kMujocoMinimum)
+      throw UsageError(
+          fmt::format("{}: joint '{}': MuJoCo needs a link mass and inertia of at least {:g}, got "
+                      "{:g} and {:g}",
+                      spec.file, j.name, kMujocoMinimum, j.link.mass, j.link.inertia));
+  check_out_file(o.mjcf_path, "--mjcf");
+  const std::string xml = description::mjcf_model(spec);
+  io::write_atomically(o.mjcf_path, [&](std::ostream& f) { f << xml; });
+  out << fmt::format("underact export: {} ({} joints, {} actuated) -> {} (MJCF)\n", spec.name,
+                     spec.dof(), spec.actuated_count(), o.mjcf_path);
+}
+
+}  // namespace underact::cli
