@@ -27,7 +27,7 @@ endfunction()
 underact_add_test(test_support SOURCES support/heap_counter_test.cc
   $<TARGET_OBJECTS:underact_heap_counter> LIBS Eigen3::Eigen)
 underact_add_test(test_description SOURCES description/yaml_node_test.cc description/input_file_test.cc description/robot_spec_test.cc
-  description/robot_spec_fuzz_test.cc LIBS underact_description underact_test_support)
+  description/robot_spec_fuzz_test.cc description/mjcf_test.cc description/structure_hash_test.cc LIBS underact_description underact_test_support)
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
