@@ -19,12 +19,13 @@
 
 // tchain2..8 and 10 with NAME_forward_dynamics by the faster method (LDL^T up to n = 10),
 // taba2, taba3, taba8 forced to articulated bodies; tgeom2, tgeom3, tgeom4 and tabag3 (ABA)
-// with the general geometry (axis signs, zero offsets, across offsets; docs/spec.md "Frames").
-#define UNDERACT_TEST_ROBOTS(X)                                                                 \
-  X(tchain2)                                                                                    \
-  X(tchain3)                                                                                    \
-  X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tchain10) X(taba2) X(taba3) X(taba8) \
-      X(tbaked2) X(tgeom2) X(tgeom3) X(tgeom4) X(tabag3)
+// with the general geometry (axis signs, zero offsets, across offsets; docs/spec.md "Frames"),
+// tbakedg3 (tabag3 baked).
+// clang-format off
+#define UNDERACT_TEST_ROBOTS(X)                                                           \
+  X(tchain2) X(tchain3) X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tchain10) \
+  X(taba2) X(taba3) X(taba8) X(tbaked2) X(tgeom2) X(tgeom3) X(tgeom4) X(tabag3) X(tbakedg3)
+// clang-format on
 #define UNDERACT_DECLARE(NAME) UNDERACT_DECLARE_KERNEL_TABLE(NAME)
 UNDERACT_TEST_ROBOTS(UNDERACT_DECLARE)
 
@@ -331,31 +332,36 @@ TEST_CASE("singular matrices: status 1 and zero torques from the generated laws"
 }
 
 TEST_CASE("baked kernels equal the parametric ones at the spec's values", "[generated][bake]") {
-  const KernelTable& baked = kernel_table_tbaked2();
-  const KernelTable* plain = find_compiled_robot("uarm2");
-  REQUIRE(baked.baked);
-  REQUIRE(plain);
-  REQUIRE(!plain->baked);
-  std::vector<double> pb(baked.params_size / sizeof(double)), pp(plain->params_size / sizeof(double));
-  baked.default_params(pb.data());
-  plain->default_params(pp.data());
-  CHECK(pb == pp);
-  std::vector<double> zero(pb.size(), 0.0);  // the baked kernels must not read p
-  RandomArm rnd(44);
-  for (int k = 0; k < 200; ++k) {
-    const Eigen::VectorXd q = rnd.angles(2), qd = rnd.velocities(2), acc = rnd.vector(1, 5);
-    Eigen::Vector4d Mb, Mp;
-    Eigen::Vector2d bb, bp;
-    Eigen::VectorXd tb(1), tp(1);
-    baked.mass_matrix(zero.data(), q.data(), Mb.data());
-    plain->mass_matrix(pp.data(), q.data(), Mp.data());
-    baked.bias(zero.data(), q.data(), qd.data(), bb.data());
-    plain->bias(pp.data(), q.data(), qd.data(), bp.data());
-    baked.joint_torque(zero.data(), q.data(), qd.data(), acc.data(), tb.data());
-    plain->joint_torque(pp.data(), q.data(), qd.data(), acc.data(), tp.data());
-    CHECK(close(Mb, Mp, 1e-12));
-    CHECK(close(bb, bp, 1e-12));
-    CHECK(close(tb, tp, 1e-12));
+  // tbaked2 is uarm2 baked; tbakedg3 is tabag3 (the general geometry) baked.
+  for (const auto& [baked, plain] :
+       {std::pair{&kernel_table_tbaked2(), find_compiled_robot("uarm2")},
+        std::pair{&kernel_table_tbakedg3(), &kernel_table_tabag3()}}) {
+    REQUIRE(baked->baked);
+    REQUIRE(plain);
+    REQUIRE(!plain->baked);
+    const int n = plain->dof;
+    std::vector<double> pb(baked->params_size / sizeof(double)),
+        pp(plain->params_size / sizeof(double));
+    baked->default_params(pb.data());
+    plain->default_params(pp.data());
+    CHECK(pb == pp);
+    std::vector<double> zero(pb.size(), 0.0);  // the baked kernels must not read p
+    RandomArm rnd(44);
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n),
+                            acc = rnd.vector(plain->actuated, 5);
+      Eigen::VectorXd Mb(n * n), Mp(n * n), bb(n), bp(n), tb(plain->actuated), tp(plain->actuated);
+      baked->mass_matrix(zero.data(), q.data(), Mb.data());
+      plain->mass_matrix(pp.data(), q.data(), Mp.data());
+      baked->bias(zero.data(), q.data(), qd.data(), bb.data());
+      plain->bias(pp.data(), q.data(), qd.data(), bp.data());
+      baked->joint_torque(zero.data(), q.data(), qd.data(), acc.data(), tb.data());
+      plain->joint_torque(pp.data(), q.data(), qd.data(), acc.data(), tp.data());
+      INFO(baked->name << " state " << k);
+      CHECK(close(Mb, Mp, 1e-12));
+      CHECK(close(bb, bp, 1e-12));
+      CHECK(close(tb, tp, 1e-12));
+    }
   }
 }
 
