@@ -89,6 +89,24 @@ struct RobotSpec {
   bool has_com_across() const;
 };
 
+/// The three kinds of offset of the general geometry (docs/abi.md, "Parameters"), in the order
+/// the generated NAME_params holds those an arm has: each is absent from an arm (zero for every
+/// joint) or present (a run-time parameter of every link).
+struct OffsetKind {
+  const char* field;                        ///< NAME_params' member: "zero_offset", ...
+  const char* what;                         ///< its unit and meaning, for comments
+  bool (RobotSpec::*present)() const;       ///< whether an arm has it
+  double (*value)(const JointSpec& joint);  ///< its value at a joint
+};
+inline constexpr std::array<OffsetKind, 3> kOffsetKinds{{
+    {"zero_offset", "o_i, rad", &RobotSpec::has_zero_offsets,
+     [](const JointSpec& j) { return j.zero_offset; }},
+    {"length_across", "m, the next joint's across offset", &RobotSpec::has_length_across,
+     [](const JointSpec& j) { return j.link.length_across; }},
+    {"com_across", "m, the COM's across offset", &RobotSpec::has_com_across,
+     [](const JointSpec& j) { return j.link.com_across; }},
+}};
+
 /// Loads and validates a robot spec file. Throws SpecError on any problem.
 RobotSpec load_robot_spec(const std::string& path);
 /// Validates a robot spec given as YAML text; `file` names it in messages.

@@ -19,9 +19,8 @@ std::string structure_hash(const RobotSpec& spec) {
   if (spec.has_general_geometry()) {
     text += "\naxes";
     for (const auto& j : spec.joints) text += j.axis > 0 ? " +" : " -";
-    text += fmt::format("\nzero_offset {}\nlength_across {}\ncom_across {}",
-                        int(spec.has_zero_offsets()), int(spec.has_length_across()),
-                        int(spec.has_com_across()));
+    for (const auto& kind : kOffsetKinds)
+      text += fmt::format("\n{} {}", kind.field, int((spec.*kind.present)()));
   }
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis
   for (unsigned char c : text) {

@@ -341,19 +341,12 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
                                                 : mustache::data::type::bool_false);
   std::string fields, axes;
   std::vector<std::string> kinds;
-  auto add_kind = [&](bool present, const char* field, const char* what, auto value) {
-    if (!present) return;
-    fields += fmt::format("{}{}[{}]", fields.empty() ? "" : ", ", field, spec.dof());
-    kinds.push_back(fmt::format("{} ({})", field, what));
-    for (int i = 0; i < spec.dof(); ++i) add_default(field, i, value(spec.joints[i]));
-  };
-  using J = description::JointSpec;
-  add_kind(spec.has_zero_offsets(), "zero_offset", "o_i, rad",
-           [](const J& j) { return j.zero_offset; });
-  add_kind(spec.has_length_across(), "length_across", "m, the next joint's across offset",
-           [](const J& j) { return j.link.length_across; });
-  add_kind(spec.has_com_across(), "com_across", "m, the COM's across offset",
-           [](const J& j) { return j.link.com_across; });
+  for (const auto& kind : description::kOffsetKinds) {
+    if (!(spec.*kind.present)()) continue;
+    fields += fmt::format("{}{}[{}]", fields.empty() ? "" : ", ", kind.field, spec.dof());
+    kinds.push_back(fmt::format("{} ({})", kind.field, kind.what));
+    for (int i = 0; i < spec.dof(); ++i) add_default(kind.field, i, kind.value(spec.joints[i]));
+  }
   for (const auto& j : spec.joints) axes += fmt::format("{}{}", axes.empty() ? "" : ", ", j.axis);
   d.set("geometry_fields", fields);
   d.set("geometry_params",

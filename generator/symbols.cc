@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 
 namespace underact::gen {
@@ -50,21 +51,17 @@ ModelSymbols make_symbols(const description::RobotSpec& spec, bool bake) {
   }
   // Each kind of offset is a parameter where the spec has it, else an exact zero that GiNaC
   // folds away (docs/abi.md, "Parameters").
-  auto offsets = [&](bool present, const char* field, auto value) {
-    std::vector<ex> v;
+  for (std::size_t k = 0; k < description::kOffsetKinds.size(); ++k) {
+    const auto& kind = description::kOffsetKinds[k];
+    const bool present = (spec.*kind.present)();
+    std::vector<ex>& v =
+        *std::array{&s.params.zero_offset, &s.params.length_across, &s.params.com_across}[k];
     for (int i = 0; i < s.n; ++i)
       v.push_back(!present ? ex(0)
-                  : bake   ? exact_number(value(spec.joints[i]))
-                         : leaf(fmt::format("{}{}", field, i), fmt::format("p->{}[{}]", field, i)));
-    return v;
-  };
-  using J = description::JointSpec;
-  s.params.zero_offset =
-      offsets(spec.has_zero_offsets(), "zero_offset", [](const J& j) { return j.zero_offset; });
-  s.params.length_across = offsets(spec.has_length_across(), "length_across",
-                                   [](const J& j) { return j.link.length_across; });
-  s.params.com_across =
-      offsets(spec.has_com_across(), "com_across", [](const J& j) { return j.link.com_across; });
+                  : bake   ? exact_number(kind.value(spec.joints[i]))
+                           : leaf(fmt::format("{}{}", kind.field, i),
+                                  fmt::format("p->{}[{}]", kind.field, i)));
+  }
   s.params.gx = bake ? exact_number(spec.gravity[0]) : leaf("gx", "p->gravity[0]");
   s.params.gy = bake ? exact_number(spec.gravity[1]) : leaf("gy", "p->gravity[1]");
   return s;

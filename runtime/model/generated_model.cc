@@ -42,11 +42,10 @@ ParamsLayout params_layout(const description::RobotSpec& spec) {
   const std::size_t n = static_cast<std::size_t>(spec.dof());
   ParamsLayout l;
   l.size = 4 * n + 2;
-  for (auto [present, offset] : {std::pair{spec.has_zero_offsets(), &l.zero_offset},
-                                 std::pair{spec.has_length_across(), &l.length_across},
-                                 std::pair{spec.has_com_across(), &l.com_across}})
-    if (present) {
-      *offset = static_cast<std::ptrdiff_t>(l.size);
+  std::ptrdiff_t* offsets[] = {&l.zero_offset, &l.length_across, &l.com_across};
+  for (std::size_t k = 0; k < description::kOffsetKinds.size(); ++k)
+    if ((spec.*description::kOffsetKinds[k].present)()) {
+      *offsets[k] = static_cast<std::ptrdiff_t>(l.size);
       l.size += n;
     }
   return l;
