@@ -2,7 +2,7 @@
 # urdfdom (found in the top CMakeLists.txt) reads a URDF's values; TinyXML, the XML parser
 # urdfdom itself links (its imported target names libtinyxml), gives the reader each element's
 # line and the <transmission> and <ros2_control> blocks urdfdom does not keep.
-add_library(underact_description STATIC yaml_node.cc robot_spec.cc structure_hash.cc
+add_library(underact_description STATIC yaml_node.cc robot_spec.cc structure_hash.cc mjcf.cc
   urdf_reader.cc robot_description.cc)
 target_link_libraries(underact_description PUBLIC yaml-cpp fmt::fmt
   PRIVATE urdfdom::urdfdom_model Eigen3::Eigen)

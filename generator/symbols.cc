@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 
 namespace underact::gen {
@@ -17,10 +18,6 @@ ex exact_number(double v) {
 }
 
 ModelSymbols make_symbols(const description::RobotSpec& spec, bool bake) {
-  // TODO(issue 11, item 3): the general planar geometry is parsed but not yet modelled.
-  if (spec.has_general_geometry())
-    throw description::SpecError(spec.file, 0, 0,
-                                 "axis -1, zero offsets and across offsets are not modelled yet");
   ModelSymbols s;
   s.n = spec.dof();
   s.r = spec.actuated_count();
@@ -50,6 +47,20 @@ ModelSymbols make_symbols(const description::RobotSpec& spec, bool bake) {
     s.params.inertia.push_back(param("inertia", l.inertia));
     s.params.length.push_back(param("length", l.length));
     s.params.com.push_back(param("com", l.com));
+    s.params.axis.push_back(spec.joints[i].axis);
+  }
+  // Each kind of offset is a parameter where the spec has it, else an exact zero that GiNaC
+  // folds away (docs/abi.md, "Parameters").
+  for (std::size_t k = 0; k < description::kOffsetKinds.size(); ++k) {
+    const auto& kind = description::kOffsetKinds[k];
+    const bool present = (spec.*kind.present)();
+    std::vector<ex>& v =
+        *std::array{&s.params.zero_offset, &s.params.length_across, &s.params.com_across}[k];
+    for (int i = 0; i < s.n; ++i)
+      v.push_back(!present ? ex(0)
+                  : bake   ? exact_number(kind.value(spec.joints[i]))
+                           : leaf(fmt::format("{}{}", kind.field, i),
+                                  fmt::format("p->{}[{}]", kind.field, i)));
   }
   s.params.gx = bake ? exact_number(spec.gravity[0]) : leaf("gx", "p->gravity[0]");
   s.params.gy = bake ? exact_number(spec.gravity[1]) : leaf("gy", "p->gravity[1]");

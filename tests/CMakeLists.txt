@@ -27,7 +27,8 @@ endfunction()
 underact_add_test(test_support SOURCES support/heap_counter_test.cc
   $<TARGET_OBJECTS:underact_heap_counter> LIBS Eigen3::Eigen)
 underact_add_test(test_description SOURCES description/yaml_node_test.cc description/input_file_test.cc description/robot_spec_test.cc
-  description/robot_spec_fuzz_test.cc description/urdf_reader_test.cc
+  description/robot_spec_fuzz_test.cc description/urdf_reader_test.cc description/mjcf_test.cc
+  description/structure_hash_test.cc
   LIBS underact_description underact_test_support underact_mujoco)
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
@@ -36,8 +37,8 @@ underact_add_test(test_model
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
-  runtime/cli/sweep_command_test.cc runtime/cli/check_test.cc
-  runtime/cli/uarm_test.cc LIBS underact_test_support nlohmann_json::nlohmann_json)
+  runtime/cli/sweep_command_test.cc runtime/cli/check_test.cc runtime/cli/export_test.cc
+  runtime/cli/uarm_test.cc LIBS underact_test_support underact_peers nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
   SOURCES runtime/sim/plant_test.cc runtime/sim/scenario_test.cc runtime/sim/scenario_fuzz_test.cc
@@ -83,6 +84,7 @@ endforeach()
 underact_add_test(test_generated
   SOURCES runtime/model/generated_model_test.cc $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers ${_test_robot_libs})
+add_dependencies(test_generated underact-gen)  # random general-geometry arms, generated at run time
 
 underact_add_test(test_generator
   SOURCES generator/derivation_test.cc generator/c_printer_test.cc generator/optimiser_test.cc

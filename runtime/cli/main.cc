@@ -8,6 +8,7 @@
 #include "runtime/cli/check_command.h"
 #include "runtime/cli/cli_error.h"
 #include "runtime/cli/eval_command.h"
+#include "runtime/cli/export_command.h"
 #include "runtime/cli/reproduce_command.h"
 #include "runtime/cli/simulate_command.h"
 #include "runtime/cli/sweep_command.h"
@@ -41,10 +42,17 @@ int main(int argc, char** argv) {
   cli::CheckOptions check;
   auto* check_cmd = app.add_subcommand(
       "check", "Rank every choice of q_c (and x_a) by the coupling eqs. (17), (20), (12) invert");
-  check_cmd->add_option("SPEC", check.spec_path, "robot spec (YAML)")->required();
+  check_cmd->add_option("SPEC", check.spec_path, "robot spec: YAML, a URDF (.urdf, .xml) or a URDF overlay (docs/spec.md)")
+      ->required();
   check_cmd->add_option("--samples", check.samples, "joint configurations sampled (default 2000)");
   check_cmd->add_option("--seed", check.seed, "seed of the sampling (default 20260101)");
   check_cmd->add_flag("--json", check.json, "print JSON instead of the tables");
+  cli::ExportOptions export_options;
+  auto* export_cmd =
+      app.add_subcommand("export", "Write the arm as a MuJoCo model (MJCF), for MuJoCo's viewer");
+  export_cmd->add_option("SPEC", export_options.spec_path, "robot spec: YAML, a URDF (.urdf, .xml) or a URDF overlay (docs/spec.md)")
+      ->required();
+  export_cmd->add_option("--mjcf", export_options.mjcf_path, "the MJCF file to write")->required();
 
   cli::SimulateOptions simulate;
   auto* simulate_cmd =
@@ -110,6 +118,7 @@ int main(int argc, char** argv) {
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
     if (*check_cmd) cli::run_check(check, std::cout);
+    if (*export_cmd) cli::run_export(export_options, std::cout);
     if (*simulate_cmd) return cli::run_simulate(simulate, std::cout, std::cerr);
     if (*reproduce_cmd) cli::run_reproduce(reproduce, std::cout);
     if (*sweep_cmd) return cli::run_sweep_command(sweep, std::cout);
