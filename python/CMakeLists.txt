@@ -46,13 +46,14 @@ message(STATUS "underact Python package: ${Python3_EXECUTABLE} (Python ${Python3
 
 include(GNUInstallDirs)
 set(_package_dir ${CMAKE_BINARY_DIR}/python/underact)
-pybind11_add_module(underact_python MODULE NO_EXTRAS underact_module.cc robot.cc simulate.cc batch.cc)
+pybind11_add_module(underact_python MODULE NO_EXTRAS underact_module.cc robot.cc simulate.cc sweep.cc
+  batch.cc)
 set_target_properties(underact_python PROPERTIES
   OUTPUT_NAME _underact
   LIBRARY_OUTPUT_DIRECTORY ${_package_dir}
   # Found beside the static layers it links; nothing else of underact's is loaded.
   CXX_VISIBILITY_PRESET hidden)
-target_link_libraries(underact_python PRIVATE underact_sim yaml-cpp fmt::fmt)
+target_link_libraries(underact_python PRIVATE underact_sweep underact_sim yaml-cpp fmt::fmt)
 
 # The pure-Python part, copied next to the extension (again whenever it changes).
 file(GLOB _package_py CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/underact/*.py)

@@ -6,6 +6,7 @@
 #include "description/yaml_node.h"
 #include "python/robot.h"
 #include "python/simulate.h"
+#include "python/sweep.h"
 #include "runtime/model/kernel_cache.h"
 
 namespace py = pybind11;
@@ -48,4 +49,5 @@ PYBIND11_MODULE(_underact, m) {
 
   python::bind_robot(m);
   python::bind_simulate(m);
+  python::bind_sweep(m);
 }

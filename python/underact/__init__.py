@@ -28,9 +28,11 @@ if _install_paths is not None and "UNDERACT_GEN" not in os.environ:
 
 import numpy
 
-from ._underact import Robot, SpecError, load, to_yaml, _simulate
+from ._underact import Robot, SpecError, load, to_yaml, _simulate, _sweep
 
-__all__ = ["Robot", "SpecError", "SimulationResult", "load", "simulate", "to_yaml"]
+__all__ = [
+    "Robot", "SpecError", "SimulationResult", "SweepResult", "load", "simulate", "sweep", "to_yaml"
+]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -70,5 +72,35 @@ def simulate(scenario, backend=None) -> SimulationResult:
     return _result(*_simulate(scenario, backend))
 
 
-# underact.sweep (the sweep issue) is not here yet: it will be one more binding beside
-# _simulate, returning its runs' summaries through the same conversion (simulate.h, to_python).
+@dataclasses.dataclass(frozen=True)
+class SweepResult:
+    """A sweep's cases and summary (docs/sweep.md, "Outputs"). `cases` maps each column of
+    cases.csv to its values over the cases, in case order: a float64 array where every cell is
+    a number or a bool (1.0, 0.0) or empty (NaN), else a list (str and None: `scenario`, `status`,
+    `error`, `diagnosis`). `case_summaries[i]` is case i's summary.json dict (None for a case
+    that failed at run time); `summary` is the sweep's summary.json dict."""
+
+    cases: typing.Dict[str, typing.Any]
+    case_summaries: typing.List[typing.Optional[typing.Dict[str, typing.Any]]]
+    summary: typing.Dict[str, typing.Any]
+
+    @property
+    def columns(self) -> typing.List[str]:
+        """cases.csv's column names, in its order."""
+        return list(self.cases)
+
+    def __len__(self) -> int:
+        return len(self.case_summaries)
+
+    def __repr__(self) -> str:
+        return (f"<underact.SweepResult {self.summary.get('sweep')!r}: {len(self)} cases, "
+                f"{len(self.cases)} columns>")
+
+
+def sweep(path, threads=0) -> SweepResult:
+    """Runs a sweep file, as `underact sweep` does, on `threads` threads (0: every core),
+    writing nothing (no journal, outputs or figures). The cases are the same whatever the thread
+    count. Raises SpecError for a bad sweep file or a value a scenario rejects (every case is
+    checked before any runs); a case that fails at run time is recorded, not raised."""
+    columns, cases, summaries, summary = _sweep(path, threads)
+    return SweepResult({name: cases[name] for name in columns}, summaries, summary)
