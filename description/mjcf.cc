@@ -29,8 +29,8 @@ std::string escaped(const std::string& s) {
   return out;
 }
 
-// A number as MJCF reads it back exactly (17 significant digits).
-std::string num(double v) { return fmt::format("{:.17g}", v); }
+// A number as MJCF reads it back exactly: the shortest text that round-trips (fmt's default).
+std::string num(double v) { return fmt::format("{}", v); }
 
 }  // namespace
 

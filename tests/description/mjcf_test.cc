@@ -25,7 +25,7 @@ joints:
   // The paper's geometry: no rotations, points on the links' x axes.
   CHECK(xml.find("euler") == std::string::npos);
   CHECK(xml.find(R"(<body name="link2" pos="0.5 0 0">)") != std::string::npos);
-  CHECK(xml.find(R"(<inertial pos="0.20000000000000001 0 0" mass="1")") != std::string::npos);
+  CHECK(xml.find(R"(<inertial pos="0.2 0 0" mass="1")") != std::string::npos);
   CHECK(xml.find("<motor name=\"a&amp;b") != std::string::npos);
   CHECK(xml.find("<motor name=\"e--f") == std::string::npos);  // passive: no motor
   // Axis -1, a zero offset and across offsets.
@@ -36,5 +36,5 @@ joints:
   xml = mjcf_model(s);
   CHECK(xml.find(R"(<body name="link2" pos="0.5 0.125 0" euler="0 0 0.25">)") != std::string::npos);
   CHECK(xml.find(R"(type="hinge" axis="0 0 -1")") != std::string::npos);
-  CHECK(xml.find(R"(<inertial pos="0.20000000000000001 -0.5 0" mass="1")") != std::string::npos);
+  CHECK(xml.find(R"(<inertial pos="0.2 -0.5 0" mass="1")") != std::string::npos);
 }
