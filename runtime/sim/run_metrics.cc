@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <map>
+#include <mutex>
 #include <numbers>
+#include <string_view>
 
 #include "runtime/io/units.h"
 #include "runtime/model/coupling.h"
@@ -14,6 +18,52 @@ namespace underact::sim {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Everything check_coupling reads, as bytes: the partition, the ranges and the parameters.
+std::string coupling_key(const description::RobotSpec& spec, const Params& p) {
+  std::string key;
+  const auto add = [&key](const void* data, std::size_t size) {
+    key.append(static_cast<const char*>(data), size);
+  };
+  const auto add_ints = [&](const std::vector<int>& v) {
+    const std::size_t n = v.size();
+    add(&n, sizeof n);
+    add(v.data(), n * sizeof(int));
+  };
+  add_ints(spec.actuated_joints());
+  add_ints(spec.controlled);
+  add_ints(spec.cartesian);
+  for (const description::JointSpec& j : spec.joints) {
+    const std::array<double, 2> r = j.range();
+    add(r.data(), sizeof r);
+  }
+  for (const Eigen::VectorXd* v : {&p.mass, &p.inertia, &p.length, &p.com, &p.axis,
+                                   &p.zero_offset, &p.length_across, &p.com_across}) {
+    const Eigen::Index n = v->size();
+    add(&n, sizeof n);
+    add(v->data(), static_cast<std::size_t>(n) * sizeof(double));
+  }
+  add(p.gravity.data(), 2 * sizeof(double));
+  return key;
+}
+
+/// check_coupling of one arm, once per process: a sweep's cases of one arm that do not converge
+/// (and a PID gain matching's trial runs) share it. The check is deterministic (seeded), so a
+/// cached report is the one a fresh check would give. Bounded: cleared beyond 64 arms; a copy
+/// is returned, so a clear by another thread never pulls it away.
+CouplingReport cached_coupling(const description::RobotSpec& spec, const Params& params) {
+  static std::mutex mutex;
+  static std::map<std::string, CouplingReport, std::less<>> cache;
+  std::string key = coupling_key(spec, params);
+  {
+    std::lock_guard lock(mutex);
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  CouplingReport report = check_coupling(spec, params);  // outside the lock: milliseconds
+  std::lock_guard lock(mutex);
+  if (cache.size() >= 64) cache.clear();
+  return cache.try_emplace(std::move(key), std::move(report)).first->second;
+}
 }  // namespace
 
 io::Json to_json(const RunSummary& s) {
@@ -61,7 +111,7 @@ DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Par
   c.driving = names(spec.driving_joints());
   c.joint_space = joint_space;
   if (spec.passive_count() == 0) return c;
-  const CouplingReport rep = check_coupling(spec, params);
+  const CouplingReport rep = cached_coupling(spec, params);
   const std::vector<CouplingChoice>& all = joint_space ? rep.joint : rep.cartesian;
   const std::vector<int>& order = joint_space ? rep.joint_rank : rep.cartesian_rank;
   const std::vector<int>& own = joint_space ? spec.controlled : spec.cartesian;

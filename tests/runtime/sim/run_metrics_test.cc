@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <numbers>
 
+#include "runtime/model/coupling.h"
 #include "tests/support/heap_counter.h"
 
 using namespace underact;
@@ -120,4 +121,31 @@ TEST_CASE("the diagnosis names what the evidence shows", "[sim][metrics]") {
   CHECK(sim::to_json(s)["diagnosis"].is_null());
   s.diagnosis = "x";
   CHECK(sim::to_json(s)["diagnosis"] == "x");
+}
+
+TEST_CASE("the diagnosis's coupling check: once per arm, the same as a fresh check",
+          "[sim][metrics]") {
+  const description::RobotSpec spec =
+      description::load_robot_spec(UNDERACT_SOURCE_DIR "/examples/common/myarm.yaml");
+  const Params p = Params::from_spec(spec);
+  const CouplingReport fresh = check_coupling(spec, p);
+  const auto stats_of = [&](const CouplingReport& r) {
+    for (const CouplingChoice& c : r.joint)
+      if (same_choice(c.controlled, spec.controlled)) return c.stats;
+    FAIL("the spec's q_c is not among the choices");
+    return coupling::CouplingStats{};
+  };
+  for (int round = 0; round < 2; ++round) {  // the first computes, the second is cached
+    const sim::DiagnosisContext c = sim::diagnosis_context(spec, p, true);
+    CHECK(c.choice_stats.p5 == stats_of(fresh).p5);
+    CHECK(c.choice_stats.median == stats_of(fresh).median);
+    CHECK(c.choice_stats.min == stats_of(fresh).min);
+  }
+  // Other parameters are another arm: not the cached report.
+  Params heavy = p;
+  heavy.mass[2] *= 20.0;
+  heavy.inertia[2] *= 20.0;
+  const sim::DiagnosisContext h = sim::diagnosis_context(spec, heavy, true);
+  CHECK(h.choice_stats.p5 == stats_of(check_coupling(spec, heavy)).p5);
+  CHECK(h.choice_stats.p5 != stats_of(fresh).p5);
 }
