@@ -137,7 +137,16 @@ TEST_CASE("sweep under mpirun -n 2 is byte-identical to the threaded run", "[cli
   const std::string path = small_sweep(dir);
   REQUIRE(run_command(kUnderact + " sweep " + path + " --out " + dir + "/threads").exit_code == 0);
   // As root mpirun needs --allow-run-as-root; --oversubscribe lets 2 ranks run on 1 core too.
-  const std::string mpirun = "OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun " +
+  // Under ASan the ranks do not check leaks: OpenMPI's components leak at MPI_Finalize and are
+  // unloaded before the check, so LeakSanitizer can neither name nor suppress them (our own
+  // code's leaks are checked by the threaded runs of this file).
+#if defined(__SANITIZE_ADDRESS__)
+  const std::string no_leak_check = "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" ";
+#else
+  const std::string no_leak_check;
+#endif
+  const std::string mpirun = no_leak_check +
+                             "OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun " +
                              std::string(::geteuid() == 0 ? "--allow-run-as-root " : "") +
                              "--oversubscribe -n 2 ";
   const auto r = run_command(mpirun + kUnderact + " sweep " + path + " --out " + dir + "/mpi");
