@@ -56,10 +56,12 @@ function(underact_add_robot NAME SPEC)
     target_link_libraries(${target} PUBLIC ${UNDERACT_LIBM})
   endif()
   # The batched kernels' sin and cos from glibc's libmvec, and an AVX2 build of each beside the
-  # baseline (NAME.c's head), where GCC targets x86-64 and libmvec is there.
+  # baseline (NAME.c's head), where GCC targets x86-64 and libmvec is there. Not under TSan:
+  # target_clones dispatch through ifunc resolvers that the dynamic loader runs before TSan's
+  # runtime is up, and TSan instruments them (a crash at load, before main).
   find_library(UNDERACT_LIBMVEC_LIBRARY mvec)
   if(UNDERACT_LIBMVEC_LIBRARY AND CMAKE_C_COMPILER_ID STREQUAL "GNU"
-     AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+     AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT UNDERACT_SANITIZE STREQUAL "thread")
     target_compile_definitions(${target} PRIVATE UNDERACT_LIBMVEC)
     target_link_libraries(${target} PUBLIC ${UNDERACT_LIBMVEC_LIBRARY})
   endif()
