@@ -31,11 +31,22 @@ struct XmlJoint {
   std::string type, parent, child;
 };
 
+/// The text as TinyXML (here and inside urdfdom) is given it: followed by NULs. TinyXML 2.6's
+/// UTF-8 parsing skips a multi-byte character's whole length from its lead byte, so a lead byte
+/// at the end of the text steps it past the terminating NUL and reads beyond the buffer (found
+/// by fuzz_urdf); with kTinyXmlPadding NULs after the text every such read stays inside it.
+constexpr std::size_t kTinyXmlPadding = 16;
+std::string padded_for_tinyxml(const std::string& xml) {
+  std::string p = xml;
+  p.append(kTinyXmlPadding, '\0');
+  return p;
+}
+
 /// The parsed document and an index of its links and joints (document order kept).
 class Document {
  public:
   Document(const std::string& xml, std::string file) : file_(std::move(file)) {
-    doc_.Parse(xml.c_str());
+    doc_.Parse(padded_for_tinyxml(xml).c_str());
     if (doc_.Error())
       throw SpecError(file_, std::max(doc_.ErrorRow(), 1), std::max(doc_.ErrorCol(), 1),
                       fmt::format("malformed XML: {}", doc_.ErrorDesc()));
@@ -204,7 +215,7 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const D
   ConsoleCapture capture;
   urdf::ModelInterfaceSharedPtr model;
   try {
-    model = urdf::parseURDF(xml);
+    model = urdf::parseURDF(padded_for_tinyxml(xml));  // its c_str() is what TinyXML reads
   } catch (const std::exception& e) {
     if (capture.error.empty()) capture.error = e.what();
   }

@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -527,4 +529,17 @@ TEST_CASE("mutated URDFs load or fail with a SpecError, 3000 cases", "[urdf][fuz
   }
   CHECK(loaded > 100);
   CHECK(rejected > 100);
+}
+
+TEST_CASE("a UTF-8 lead byte at the end of the text is malformed XML, read within the buffer",
+          "[urdf][errors]") {
+  // TinyXML 2.6 steps a multi-byte character's length from its lead byte, past the text's NUL
+  // (a heap-buffer-overflow under ASan before the reader padded the text); found by fuzz_urdf.
+  std::ifstream in(kUrdfDir + "regressions/tinyxml-utf8-lead-byte-at-end.urdf", std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(text.size() > 2000);
+  CHECK_THAT(error_of(text), Catch::Matchers::StartsWith("arm.urdf:1:1: error: malformed XML"));
+  for (const char* text : {"<robot name=\"x\"><link\xc8", "<robot name=\"x\"><l\xe2\x82",
+                           "<robot name=\"x\"><\xf0\x9f\x98", "<robot name=\"x\xf0"})
+    CHECK_THAT(error_of(text), Catch::Matchers::Contains("malformed XML"));
 }
