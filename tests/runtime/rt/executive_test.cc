@@ -78,6 +78,10 @@ TEST_CASE("real clock: tasks run on threads at absolute release times", "[rt][ex
   exec.add(a, 0.001, 10);
   exec.add(b, 0.0025, 20);
   exec.run(ClockMode::real, [](double t) { return t < 0.1; });
+  // The run's clock once the threads are joined: no release after it was consumed. (The main
+  // thread polls every millisecond but may itself be late, under a sanitizer or a loaded machine,
+  // so the bound is this instant, not the 0.1 s the predicate names.)
+  const double ended = exec.now();
   // Releases are k T exactly (skipped ones are missing, never duplicated or reordered).
   REQUIRE(!a.times.empty());
   REQUIRE(!b.times.empty());
@@ -86,7 +90,10 @@ TEST_CASE("real clock: tasks run on threads at absolute release times", "[rt][ex
   for (double t : b.times) CHECK(std::abs(t / 0.0025 - std::round(t / 0.0025)) < 1e-6);
   const auto timing = exec.timing();
   CHECK(timing[0].cycles == static_cast<long>(a.times.size()));
-  CHECK(timing[0].cycles + timing[0].missed <= 101);
+  // Every release index consumed (run or counted missed) was due by the end: none counted twice.
+  CHECK(timing[0].cycles + timing[0].missed <= static_cast<long>(std::floor(ended / 0.001)) + 1);
+  CHECK(timing[1].cycles + timing[1].missed <= static_cast<long>(std::floor(ended / 0.0025)) + 1);
+  CHECK(ended >= 0.1);
   CHECK(timing[0].jitter_p50_us <= timing[0].jitter_p99_us);
   CHECK(timing[0].jitter_p99_us <= timing[0].jitter_max_us + 1.0);
 }
