@@ -128,7 +128,8 @@ JointSpec read_joint(const Node& n) {
   if (n.has("limits_deg")) {
     const Node l = n["limits_deg"];
     l.expect_sequence(2);
-    const double lo = l.at(0).as_bounded(1e4), hi = l.at(1).as_bounded(1e4);
+    const double lo = l.at(0).as_bounded(kMaxJointLimitDeg),
+                 hi = l.at(1).as_bounded(kMaxJointLimitDeg);
     if (!(lo < hi))
       l.fail(fmt::format("the lower limit must be below the upper, got [{}, {}]", lo, hi));
     j.limits = std::array<double, 2>{lo * kRadPerDeg, hi * kRadPerDeg};

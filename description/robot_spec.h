@@ -15,12 +15,13 @@ namespace underact::description {
 // Limits on a spec's values (README, "Limits"): beyond them a run is not physics any more, and
 // products of them could overflow to infinity. Each is an error at its line naming the limit.
 inline constexpr int kMaxJoints = 100;
-inline constexpr double kMaxMass = 1e6;      ///< kg
-inline constexpr double kMaxInertia = 1e6;   ///< kg m^2
-inline constexpr double kMaxLength = 1e3;    ///< m (length and com)
-inline constexpr double kMaxFriction = 1e6;  ///< N m s/rad (viscous), N m (Coulomb, static)
-inline constexpr double kMaxTorque = 1e6;    ///< N m (torque limits, disturbance torques)
-inline constexpr double kMaxGravity = 1e3;   ///< m/s^2, per component
+inline constexpr double kMaxMass = 1e6;           ///< kg
+inline constexpr double kMaxInertia = 1e6;        ///< kg m^2
+inline constexpr double kMaxLength = 1e3;         ///< m (length and com)
+inline constexpr double kMaxFriction = 1e6;       ///< N m s/rad (viscous), N m (Coulomb, static)
+inline constexpr double kMaxTorque = 1e6;         ///< N m (torque limits, disturbance torques)
+inline constexpr double kMaxGravity = 1e3;        ///< m/s^2, per component
+inline constexpr double kMaxJointLimitDeg = 1e4;  ///< degrees, each end of limits_deg
 
 /// Link i: mass m_i, inertia I_i about its centre of mass, and in link i's frame (origin on
 /// joint i's axis, x axis at angle theta_i, docs/spec.md "Frames") the next joint (l_i along,

@@ -19,8 +19,8 @@ namespace underact::description {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-/// Joint limits as the YAML's limits_deg bound them (1e4 degrees).
-constexpr double kMaxJointLimit = 1e4 * kPi / 180.0;
+/// Joint limits as the YAML's limits_deg bound them.
+constexpr double kMaxJointLimit = kMaxJointLimitDeg * kPi / 180.0;
 
 using Eigen::Vector3d;
 
@@ -716,7 +716,7 @@ class Converter {
   std::vector<Vector3d> axes_;  // root frame, unit
   std::vector<int> signs_;
   std::string actuation_source_;  // for messages: where actuated and passive came from
-  std::vector<double> angles_;  // each link's reference direction at q = 0, base frame
+  std::vector<double> angles_;    // each link's reference direction at q = 0, base frame
   Plane plane_;
 };
 
