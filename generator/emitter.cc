@@ -58,11 +58,11 @@ std::string block_comment(const std::vector<std::string>& paragraphs) {
   return out + " */";
 }
 
-// `prefix expr;` at `indent` columns (plus the prefix's leading spaces), wrapped as clang-format does with the checked-in
-// .clang-format where it is too long: the expression alone on a continuation line (4 more
-// columns) if it fits there, else packed term by term, each line ending at a binary operator and
-// the next aligned after the prefix. Terms split at top-level " + " and " - " (or " * " in a
-// product); continuation lines carry their full indentation.
+// `prefix expr;` at `indent` columns (plus the prefix's leading spaces), wrapped as clang-format
+// does with the checked-in .clang-format where it is too long: the expression alone on a
+// continuation line (4 more columns) if it fits there, else packed term by term, each line ending
+// at a binary operator and the next aligned after the prefix. Terms split at top-level " + " and "
+// - " (or " * " in a product); continuation lines carry their full indentation.
 std::string wrap_statement(const std::string& prefix, const std::string& expr, std::size_t indent) {
   if (indent + prefix.size() + expr.size() + 1 <= kColumns) return prefix + expr + ";";
   const std::size_t lead = prefix.find_first_not_of(' ');  // the prefix's own indentation
@@ -141,25 +141,11 @@ std::string plural(int count, const char* one, const char* many) {
   return fmt::format("{} {}", count, count == 1 ? one : many);
 }
 
-}  // namespace
-
-bool has_batch_form(const Kernel& k) {
-  return k.name == "dynamics" || k.name == "forward_dynamics" || k.name == "joint_torque" ||
-         k.name == "braked_torque" || k.name == "cartesian_torque";
-}
-
-std::string kernel_declaration(const std::string& robot, const Kernel& k,
-                               const std::string& suffix, bool batch, bool definition) {
-  // The batched forms' pointers do not alias (restrict): so the compiler vectorises the loop.
-  const std::string ptr = batch ? "* UNDERACT_RESTRICT " : "* ";
-  std::vector<std::string> args{fmt::format("const {}_params{}p", robot, ptr)};
-  if (batch) args.push_back("int count");
-  for (const auto& in : k.inputs) args.push_back(fmt::format("const double{}{}", ptr, in.name));
-  for (const auto& out : k.outputs) args.push_back(fmt::format("double{}{}", ptr, out.name));
-  if (batch && k.returns_status) args.push_back(fmt::format("int{}status", ptr));
-  const std::string head = fmt::format("{}{} {}_{}{}(", batch && definition ? "UNDERACT_BATCH " : "",
-                                       k.returns_status ? "int" : "void", robot, k.name,
-                                       batch ? "_batch" : "");
+// `head` (up to its '(') and `args` + `suffix`, as clang-format lays them out with the checked-in
+// .clang-format: continuations aligned after the '(', or, where that overflows, every argument on
+// lines of their own indented by 4.
+std::string function_head(const std::string& head, const std::vector<std::string>& args,
+                          const std::string& suffix) {
   // Arguments packed into lines of at most kColumns after `start`, each continuation indented
   // by `indent`; false where one does not fit.
   auto pack = [&](std::string text, std::size_t indent, std::string& out) {
@@ -182,11 +168,31 @@ std::string kernel_declaration(const std::string& robot, const Kernel& k,
     out = text;
     return fits;
   };
-  // As clang-format does with the checked-in .clang-format: continuations aligned after the
-  // '(', or, where that overflows, every argument on lines of their own indented by 4.
   std::string text;
   if (!pack(head, head.size(), text)) pack(head + "\n    ", 4, text);
   return text;
+}
+
+}  // namespace
+
+bool has_batch_form(const Kernel& k) {
+  return k.name == "dynamics" || k.name == "forward_dynamics" || k.name == "joint_torque" ||
+         k.name == "braked_torque" || k.name == "cartesian_torque";
+}
+
+std::string kernel_declaration(const std::string& robot, const Kernel& k, const std::string& suffix,
+                               bool batch, bool definition) {
+  // The batched forms' pointers do not alias (restrict): so the compiler vectorises the loop.
+  const std::string ptr = batch ? "* UNDERACT_RESTRICT " : "* ";
+  std::vector<std::string> args{fmt::format("const {}_params{}p", robot, ptr)};
+  if (batch) args.push_back("int count");
+  for (const auto& in : k.inputs) args.push_back(fmt::format("const double{}{}", ptr, in.name));
+  for (const auto& out : k.outputs) args.push_back(fmt::format("double{}{}", ptr, out.name));
+  if (batch && k.returns_status) args.push_back(fmt::format("int{}status", ptr));
+  const std::string head =
+      fmt::format("{}{} {}_{}{}(", batch && definition ? "UNDERACT_BATCH " : "",
+                  k.returns_status ? "int" : "void", robot, k.name, batch ? "_batch" : "");
+  return function_head(head, args, suffix);
 }
 
 std::vector<std::string> statement_values(const Kernel& k, const ModelSymbols& sym) {
@@ -197,7 +203,60 @@ std::vector<std::string> statement_values(const Kernel& k, const ModelSymbols& s
   return values;
 }
 
-std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym,
+// Fewer angles stay inline sin and cos (GCC merges each pair into one sincos): measured on
+// bench/'s robots, one call for 2 angles (uarm2) made M + b slower, for 3 (arm3) no faster, for
+// 7 (chain7) 1.4 times faster (bench/README.md): inline, the calls overlap with the arithmetic
+// that needs only the first angles.
+constexpr std::size_t kMinSincosAngles = 4;
+
+int sincos_width(std::size_t angles) {
+  if (angles < kMinSincosAngles) return 0;
+  return static_cast<int>((angles + 3) / 4 * 4);
+}
+
+TrigBlock trig_block(const Kernel& k, const ModelSymbols& sym) {
+  TrigBlock t;
+  std::map<std::string, std::size_t> defined_by;  // a temporary's name -> its statement
+  for (std::size_t i = 0; i < k.body.size(); ++i)
+    if (k.body[i].kind == Statement::Kind::assign) defined_by[k.body[i].target.get_name()] = i;
+  auto trig_of = [&](const Statement& s) -> std::string {
+    if (s.kind != Statement::Kind::assign || !GiNaC::is_a<GiNaC::function>(s.value)) return "";
+    const std::string f = GiNaC::ex_to<GiNaC::function>(s.value).get_name();
+    return f == "sin" || f == "cos" ? f : "";
+  };
+  std::vector<ex> angles;
+  std::vector<std::pair<std::size_t, std::string>> uses;  // statement, "sine[j]" / "cosine[j]"
+  for (std::size_t i = 0; i < k.body.size(); ++i) {
+    const std::string f = trig_of(k.body[i]);
+    if (f.empty()) continue;
+    const ex a = k.body[i].value.op(0);
+    auto at =
+        std::find_if(angles.begin(), angles.end(), [&](const ex& x) { return x.is_equal(a); });
+    const std::size_t j = static_cast<std::size_t>(at - angles.begin());
+    if (at == angles.end()) angles.push_back(a);
+    uses.emplace_back(i, fmt::format("{}[{}]", f == "sin" ? "sine" : "cosine", j));
+  }
+  t.width = sincos_width(angles.size());
+  if (t.width == 0) return t;
+  // The temporaries the angles read (sums of q), in their order: computed first.
+  std::set<std::size_t> hoisted;
+  std::function<void(const ex&)> need = [&](const ex& e) {
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+      if (!GiNaC::is_a<symbol>(*it)) continue;
+      auto d = defined_by.find(GiNaC::ex_to<symbol>(*it).get_name());
+      if (d != defined_by.end() && hoisted.insert(d->second).second) need(k.body[d->second].value);
+    }
+  };
+  for (const ex& a : angles) need(a);
+  t.hoisted.assign(hoisted.begin(), hoisted.end());
+  const CPrinter printer(sym.c_names);
+  for (const ex& a : angles) t.angles.push_back(printer.print(a));
+  for (auto& [i, v] : uses) t.replaced[i] = std::move(v);
+  return t;
+}
+
+std::vector<std::string> kernel_body(const std::string& robot, const Kernel& k,
+                                     const ModelSymbols& sym,
                                      const std::vector<std::string>& values) {
   const CPrinter printer(sym.c_names);
   std::vector<std::string> lines;
@@ -205,14 +264,32 @@ std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym,
   for (const auto& out : k.outputs)
     for (std::size_t i = 0; i < out.elements.size(); ++i)
       zero_outputs.push_back(fmt::format("{}[{}] = 0.0;", out.name, i));
+  // Every sin and cos in one call (README, "Code generation"): first the angles.
+  const TrigBlock trig = trig_block(k, sym);
+  auto assign = [&](std::size_t i, const std::string& value) {
+    lines.push_back(
+        wrap_statement(fmt::format("const double {} = ", k.body[i].target.get_name()), value, 2));
+  };
+  if (trig.width > 0) {
+    for (std::size_t i : trig.hoisted) assign(i, values[i]);
+    lines.push_back(fmt::format("double angle[{0}], sine[{0}], cosine[{0}];", trig.width));
+    for (int j = 0; j < trig.width; ++j)  // padded with zeros to the call's width
+      lines.push_back(
+          wrap_statement(fmt::format("angle[{}] = ", j),
+                         j < static_cast<int>(trig.angles.size()) ? trig.angles[j] : "0.0", 2));
+    lines.push_back(fmt::format("{}_sincos{}(angle, sine, cosine);", robot, trig.width));
+  }
+  const std::set<std::size_t> hoisted(trig.hoisted.begin(), trig.hoisted.end());
   for (std::size_t i = 0; i < k.body.size(); ++i) {
     const Statement& s = k.body[i];
-    if (s.kind == Statement::Kind::assign) {
-      lines.push_back(
-          wrap_statement(fmt::format("const double {} = ", s.target.get_name()), values[i], 2));
+    if (hoisted.count(i)) continue;
+    if (auto r = trig.replaced.find(i); r != trig.replaced.end()) {
+      assign(i, r->second);
+    } else if (s.kind == Statement::Kind::assign) {
+      assign(i, values[i]);
     } else {  // guard: a singular matrix gives zero outputs and status 1
-      lines.push_back(fmt::format("if (!(fabs({}) > {})) {{", printer.print(s.value),
-                                  printer.print(s.bound)));
+      lines.push_back(
+          fmt::format("if (!(fabs({}) > {})) {{", printer.print(s.value), printer.print(s.bound)));
       for (const auto& z : zero_outputs) lines.push_back("  " + z);
       lines.push_back("  return 1;");
       lines.push_back("}");
@@ -266,15 +343,15 @@ std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& 
                                      differs(s.value) ? printer.print(s.value) : values[i], 2));
     } else {  // a guard: this state's flag, its outputs zeroed at the end
       flags.push_back(fmt::format("g{}", flags.size()));
-      lines.push_back(wrap_statement(fmt::format("  const int {} = ", flags.back()),
-                                     fmt::format("!(fabs({}) > {})", printer.print(s.value),
-                                                 printer.print(s.bound)),
-                                     2));
+      lines.push_back(wrap_statement(
+          fmt::format("  const int {} = ", flags.back()),
+          fmt::format("!(fabs({}) > {})", printer.print(s.value), printer.print(s.bound)), 2));
     }
   }
   std::string fail;
   for (const auto& f : flags) fail += (fail.empty() ? "" : " | ") + f;
-  if (k.returns_status) lines.push_back(wrap_statement("  const int fail = ", fail.empty() ? "0" : fail, 2));
+  if (k.returns_status)
+    lines.push_back(wrap_statement("  const int fail = ", fail.empty() ? "0" : fail, 2));
   for (const auto& out : k.outputs)
     for (std::size_t i = 0; i < out.elements.size(); ++i) {
       const std::string v = printer.print(out.elements[i]);
@@ -313,8 +390,8 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
     if (!spec.joints[i].actuated) passive.push_back(i);
   d.set("passive_joints", "{" + join(passive) + "}");
   d.set("has_cartesian", spec.has_cartesian() ? "1" : "0");
-  d.set("has_cartesian_table", spec.has_cartesian() ? mustache::data::type::bool_true
-                                                    : mustache::data::type::bool_false);
+  d.set("has_cartesian_table",
+        spec.has_cartesian() ? mustache::data::type::bool_true : mustache::data::type::bool_false);
   d.set("baked_flag", sym.baked ? "1" : "0");
   d.set("baked", sym.baked ? mustache::data::type::bool_true : mustache::data::type::bool_false);
   d.set("controlled", "{" + join(spec.controlled) + "}");
@@ -380,6 +457,7 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
     kernels.push_back(kd);
   };
   std::vector<std::vector<std::string>> values;  // per kernel, for its scalar and batched bodies
+  std::set<int> widths;                          // of the NAME_sincosW the scalar kernels call
   for (std::size_t i = 0; i < optimised.size(); ++i) {
     const Kernel& k = optimised[i];
     const OpCount& c = ops[i];
@@ -388,26 +466,42 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
         plural(c.mul, "multiplication", "multiplications"), plural(c.div, "division", "divisions"),
         plural(c.trig, "sin/cos", "sin/cos"), c.other);
     values.push_back(statement_values(k, sym));
-    add_kernel(k, false, {k.summary + ".", counts}, kernel_body(k, sym, values.back()));
+    add_kernel(k, false, {k.summary + ".", counts}, kernel_body(spec.name, k, sym, values.back()));
+    widths.insert(trig_block(k, sym).width);
   }
+  widths.erase(0);
+  mustache::data sincos{mustache::data::type::list};
+  for (int w : widths) {
+    mustache::data row;
+    row.set("width", std::to_string(w));
+    row.set("head",
+            function_head(fmt::format("static UNDERACT_SINCOS void {}_sincos{}(", spec.name, w),
+                          {"const double* UNDERACT_RESTRICT x", "double* UNDERACT_RESTRICT s",
+                           "double* UNDERACT_RESTRICT c"},
+                          " {"));
+    sincos.push_back(row);
+  }
+  d.set("sincos", sincos);
+  d.set("has_sincos",
+        widths.empty() ? mustache::data::type::bool_false : mustache::data::type::bool_true);
   for (std::size_t i = 0; i < optimised.size(); ++i) {
     const Kernel& k = optimised[i];
     if (!has_batch_form(k)) continue;
-    const std::string summary =
-        fmt::format("{}_{} over count states, structure of arrays (element i of state k at "
-                    "[i * count + k]){}.",
-                    spec.name, k.name,
-                    k.returns_status ? "; status[k] is state k's status, the return value how "
-                                       "many are 1"
-                                     : "");
+    const std::string summary = fmt::format(
+        "{}_{} over count states, structure of arrays (element i of state k at "
+        "[i * count + k]){}.",
+        spec.name, k.name,
+        k.returns_status ? "; status[k] is state k's status, the return value how "
+                           "many are 1"
+                         : "");
     add_kernel(k, true, {summary}, kernel_batch_body(k, sym, values[i]));
   }
   d.set("kernels", kernels);
 
   std::vector<GeneratedFile> files;
-  for (const auto& [suffix, text] : {std::pair{".h", kRobotHeaderTemplate},
-                                     std::pair{".c", kRobotSourceTemplate},
-                                     std::pair{"_table.c", kRobotTableTemplate}}) {
+  for (const auto& [suffix, text] :
+       {std::pair{".h", kRobotHeaderTemplate}, std::pair{".c", kRobotSourceTemplate},
+        std::pair{"_table.c", kRobotTableTemplate}}) {
     mustache::mustache tmpl{std::string(text)};
     if (!tmpl.is_valid()) throw std::logic_error("template: " + tmpl.error_message());
     files.push_back({spec.name + suffix, tmpl.render(d)});

@@ -2,6 +2,8 @@
 // templates/ (layout only; every expression is printed by CPrinter).
 #pragma once
 
+#include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,9 +23,23 @@ struct GeneratedFile {
 /// by a kernel's scalar and batched bodies.
 std::vector<std::string> statement_values(const Kernel& k, const ModelSymbols& sym);
 
+/// A scalar kernel's sines and cosines taken in one call of `NAME_sincosW` (NAME.c; with
+/// libmvec, glibc's vector sin and cos), where it has four or more distinct angles: the angles,
+/// padded with zeros to `width` (a multiple of 4; 0: no call, fewer angles), the
+/// statements they read (sums of q, computed first, in their order), and each sin/cos
+/// statement's value in the call's results ("sine[j]", "cosine[j]").
+struct TrigBlock {
+  int width = 0;
+  std::vector<std::string> angles;  ///< C text of each distinct angle
+  std::vector<std::size_t> hoisted;
+  std::map<std::size_t, std::string> replaced;
+};
+TrigBlock trig_block(const Kernel& k, const ModelSymbols& sym);
+
 /// The C statements of one optimised kernel's body (without the braces); `values` from
-/// statement_values.
-std::vector<std::string> kernel_body(const Kernel& k, const ModelSymbols& sym,
+/// statement_values. `robot`: the name its NAME_sincosW call carries (TrigBlock).
+std::vector<std::string> kernel_body(const std::string& robot, const Kernel& k,
+                                     const ModelSymbols& sym,
                                      const std::vector<std::string>& values);
 
 /// The batched form's body: one loop over `count` states in structure-of-arrays layout
@@ -38,9 +54,8 @@ bool has_batch_form(const Kernel& k);
 
 /// `int NAME_kernel(args)` + suffix, wrapped at 100 columns as clang-format would; `batch`: the
 /// batched form's `[UNDERACT_BATCH] int NAME_kernel_batch(p, count, args, [status])`.
-std::string kernel_declaration(const std::string& robot, const Kernel& k,
-                               const std::string& suffix, bool batch = false,
-                               bool definition = false);
+std::string kernel_declaration(const std::string& robot, const Kernel& k, const std::string& suffix,
+                               bool batch = false, bool definition = false);
 
 /// `ops`: count_ops of each kernel of `optimised` (for the comments), as generate() has them.
 std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelSymbols& sym,

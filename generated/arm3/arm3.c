@@ -19,6 +19,7 @@
     defined(__x86_64__) && !defined(__cplusplus)
 __attribute__((simd("notinbranch"))) double sin(double);
 __attribute__((simd("notinbranch"))) double cos(double);
+#define UNDERACT_VECTOR_TRIG
 #define UNDERACT_BATCH                                                         \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), \
                  optimize("no-trapping-math")))
@@ -35,6 +36,27 @@ __attribute__((simd("notinbranch"))) double cos(double);
 #else
 #define UNDERACT_SIMD_LOOP
 #endif
+/* A scalar kernel takes all its sines and cosines in one call of arm3_sincosW (W angles).
+ * With UNDERACT_LIBMVEC they are glibc's vector forms (4 angles a call), the call compiled
+ * for x86-64-v3 (AVX2) beside the baseline (not AVX-512: among scalar code its 8 lanes measured
+ * slower, bench/README.md); sin's argument is x + 0.0 so that GCC does not merge sin and cos
+ * into sincos, which has no vector form. Otherwise a loop of sin and cos. */
+#if defined(UNDERACT_VECTOR_TRIG)
+#define UNDERACT_SINCOS __attribute__((target_clones("arch=x86-64-v3", "default"), noinline))
+#define UNDERACT_SIN_OF(x) sin((x) + 0.0)
+#else
+#define UNDERACT_SINCOS
+#define UNDERACT_SIN_OF(x) sin(x)
+#endif
+
+static UNDERACT_SINCOS void arm3_sincos8(const double* UNDERACT_RESTRICT x,
+                                         double* UNDERACT_RESTRICT s, double* UNDERACT_RESTRICT c) {
+  UNDERACT_SIMD_LOOP
+  for (int k = 0; k < 8; ++k) {
+    s[k] = UNDERACT_SIN_OF(x[k]);
+    c[k] = cos(x[k]);
+  }
+}
 
 const int arm3_controlled[2] = {0, 2};
 const int arm3_actuated_joints[2] = {0, 1};
@@ -903,17 +925,29 @@ int arm3_braked_torque(const arm3_params* p, const double* q, const double* qd, 
  * 91 additions, 121 multiplications, 2 divisions, 10 sin/cos, 32 fabs/fmax/selects/guards. */
 int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* qd,
                           const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT {
-  const double t0 = cos(q[1]);
-  const double t1 = sin(q[1]);
+  const double t8 = q[1] + q[2];
+  const double t102 = q[0] + q[1];
+  const double t109 = q[2] + t102;
+  double angle[8], sine[8], cosine[8];
+  angle[0] = q[1];
+  angle[1] = t8;
+  angle[2] = q[0];
+  angle[3] = t102;
+  angle[4] = t109;
+  angle[5] = 0.0;
+  angle[6] = 0.0;
+  angle[7] = 0.0;
+  arm3_sincos8(angle, sine, cosine);
+  const double t0 = cosine[0];
+  const double t1 = sine[0];
   const double t2 = p->com[1] * t0;
   const double t3 = p->length[0] + t2;
   const double t4 = p->com[1] * t1;
   const double t5 = p->length[1] * t0;
   const double t6 = p->length[0] + t5;
   const double t7 = p->length[1] * t1;
-  const double t8 = q[1] + q[2];
-  const double t9 = cos(t8);
-  const double t10 = sin(t8);
+  const double t9 = cosine[1];
+  const double t10 = sine[1];
   const double t11 = p->com[2] * t9;
   const double t12 = t11 + t6;
   const double t13 = p->com[2] * t10;
@@ -951,8 +985,8 @@ int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* q
   const double t45 = p->com[0] * p->mass[0];
   const double t46 = p->com[0] * t45;
   const double t47 = p->inertia[0] + t38 + t46;
-  const double t48 = cos(q[0]);
-  const double t49 = sin(q[0]);
+  const double t48 = cosine[2];
+  const double t49 = sine[2];
   const double t50 = p->gravity[0] * t48;
   const double t51 = p->gravity[1] * t49;
   const double t52 = t50 + t51;
@@ -1005,16 +1039,14 @@ int arm3_cartesian_torque(const arm3_params* p, const double* q, const double* q
   const double t99 = t94 - t97 - t98;
   const double t100 = p->length[0] * t48;
   const double t101 = p->length[0] * t49;
-  const double t102 = q[0] + q[1];
-  const double t103 = cos(t102);
-  const double t104 = sin(t102);
+  const double t103 = cosine[3];
+  const double t104 = sine[3];
   const double t105 = p->length[1] * t103;
   const double t106 = t100 + t105;
   const double t107 = p->length[1] * t104;
   const double t108 = t101 + t107;
-  const double t109 = q[2] + t102;
-  const double t110 = cos(t109);
-  const double t111 = sin(t109);
+  const double t110 = cosine[4];
+  const double t111 = sine[4];
   const double t112 = p->length[2] * t110;
   const double t113 = t106 + t112;
   const double t114 = p->length[2] * t111;

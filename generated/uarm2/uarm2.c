@@ -19,6 +19,7 @@
     defined(__x86_64__) && !defined(__cplusplus)
 __attribute__((simd("notinbranch"))) double sin(double);
 __attribute__((simd("notinbranch"))) double cos(double);
+#define UNDERACT_VECTOR_TRIG
 #define UNDERACT_BATCH                                                         \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), \
                  optimize("no-trapping-math")))

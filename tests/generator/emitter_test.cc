@@ -5,6 +5,9 @@
 // kernel definitions; baked and Cartesian-less variants; the same text on every run.
 #include "generator/emitter.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <sstream>
 #include <string>
@@ -72,6 +75,27 @@ Kernel inverse(const ModelSymbols& s) {
   return k;
 }
 
+/// out = sum of sin and cos of `angles` of the sums q1 + q2 (t0) and the joints: angles
+/// q1, t0, q2, and (four or more) 2 q1.
+Kernel trigonometric(const ModelSymbols& s, int angles) {
+  Kernel k;
+  k.name = "trigonometric";
+  k.summary = "Angles";
+  k.inputs = {{"q", s.q}};
+  const symbol t0("t0");
+  k.body.push_back({Statement::Kind::assign, t0, s.q[0] + s.q[1], {}});
+  const std::vector<ex> angle{s.q[0], t0, s.q[1], 2 * s.q[0]};
+  ex sum = 0;
+  for (int j = 0; j < angles; ++j) {
+    const symbol c(fmt::format("t{}", 2 * j + 1)), si(fmt::format("t{}", 2 * j + 2));
+    k.body.push_back({Statement::Kind::assign, c, GiNaC::cos(angle[j]), {}});
+    k.body.push_back({Statement::Kind::assign, si, GiNaC::sin(angle[j]), {}});
+    sum += c + si;
+  }
+  k.outputs = {{"out", {sum}}};
+  return k;
+}
+
 bool contains(const std::string& text, const std::string& piece) {
   return text.find(piece) != std::string::npos;
 }
@@ -82,7 +106,7 @@ namespace {
 
 /// A kernel's body as emit() prints it.
 std::vector<std::string> body_of(const Kernel& k, const ModelSymbols& s) {
-  return kernel_body(k, s, statement_values(k, s));
+  return kernel_body("tiny", k, s, statement_values(k, s));
 }
 
 /// emit() with each kernel's operation counts, as generate() gives them.
@@ -109,10 +133,45 @@ TEST_CASE("a kernel's body: temporaries, outputs, unused arguments marked",
 TEST_CASE("a guard zeroes every output and returns 1; a status kernel returns 0",
           "[generator][emitter]") {
   const ModelSymbols s = make_symbols(tiny(), false);
-  CHECK(body_of(inverse(s), s) ==
-        std::vector<std::string>{"(void)p;", "(void)qd;", "if (!(fabs(q[1]) > 0.5)) {",
-                                 "  out[0] = 0.0;", "  return 1;", "}", "out[0] = 1.0 / q[1];",
-                                 "return 0;"});
+  CHECK(body_of(inverse(s), s) == std::vector<std::string>{"(void)p;", "(void)qd;",
+                                                           "if (!(fabs(q[1]) > 0.5)) {",
+                                                           "  out[0] = 0.0;", "  return 1;", "}",
+                                                           "out[0] = 1.0 / q[1];", "return 0;"});
+}
+
+TEST_CASE("four or more angles: every sin and cos in one call, the sums they read first",
+          "[generator][emitter]") {
+  const ModelSymbols s = make_symbols(tiny(), false);
+  const std::vector<std::string> body = body_of(trigonometric(s, 4), s);
+  const std::vector<std::string> head{"(void)p;",
+                                      "const double t0 = q[0] + q[1];",
+                                      "double angle[4], sine[4], cosine[4];",
+                                      "angle[0] = q[0];",
+                                      "angle[1] = t0;",
+                                      "angle[2] = q[1];",
+                                      "angle[3] = 2.0 * q[0];",
+                                      "tiny_sincos4(angle, sine, cosine);",
+                                      "const double t1 = cosine[0];",
+                                      "const double t2 = sine[0];",
+                                      "const double t3 = cosine[1];"};
+  REQUIRE(body.size() > head.size());
+  CHECK(std::vector<std::string>(body.begin(), body.begin() + head.size()) == head);
+  CHECK(body[head.size() + 4] == "const double t8 = sine[3];");
+  CHECK(std::count(body.begin(), body.end(), "const double t0 = q[0] + q[1];") == 1);
+  // Fewer angles: sin and cos inline, as before (GCC pairs them into sincos).
+  const std::vector<std::string> three = body_of(trigonometric(s, 3), s);
+  CHECK(three[1] == "const double t0 = q[0] + q[1];");
+  CHECK(three[2] == "const double t1 = cos(q[0]);");
+  CHECK(std::none_of(three.begin(), three.end(),
+                     [](const std::string& l) { return contains(l, "sincos"); }));
+  // The file defines the helper once, only where a kernel calls it.
+  const description::RobotSpec spec = tiny();
+  const std::string with = emit_all(spec, s, {trigonometric(s, 4), trigonometric(s, 4)})[1].text;
+  CHECK(contains(with,
+                 "static UNDERACT_SINCOS void tiny_sincos4(const double* UNDERACT_RESTRICT x,"));
+  CHECK(with.find("void tiny_sincos4(") == with.rfind("void tiny_sincos4("));
+  const std::string without = emit_all(spec, s, {trigonometric(s, 3)})[1].text;
+  CHECK(!contains(without, "sincos"));
 }
 
 TEST_CASE("declarations: one line when it fits, else wrapped at 100 aligned after '('",
@@ -175,8 +234,8 @@ TEST_CASE("the header: banner, guard, ABI macros, parameter struct, prototypes, 
         "} tiny_params;\n",
         "void tiny_default_params(tiny_params* p) UNDERACT_NOEXCEPT;\n",
         "extern const int tiny_controlled[1];\n", "extern const int tiny_actuated_joints[1];\n",
-        "extern const int tiny_passive_joints[1];\n",
-        "extern const int tiny_cartesian[1];\n", "#endif /* UNDERACT_GENERATED_TINY_H */\n"})
+        "extern const int tiny_passive_joints[1];\n", "extern const int tiny_cartesian[1];\n",
+        "#endif /* UNDERACT_GENERATED_TINY_H */\n"})
     CHECK(contains(h, piece));
   // Each kernel's prototype under its summary.
   for (const Kernel& k : {scaled_sine(s), inverse(s)})
