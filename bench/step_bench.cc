@@ -7,6 +7,9 @@
 //                             no friction, no brake engaged
 //   BM_Step/chain7/plant_aba  the same with chain7's forward dynamics by articulated bodies
 //                             (the robot chain7aba) instead of LDL^T, the one chosen
+//   BM_StepBatch/ROBOT/64     the batched plant (runtime/sim/plant_batch.h) stepping 64 such
+//                             arms at once through NAME_forward_dynamics_batch; its counter
+//                             time_per_arm (CPU time / 64) compares with the plant row
 //
 // and BM_Run/J1: the whole 10 s J1 scenario at 1 kHz (4 RK4 substeps, controller, log).
 //
@@ -23,6 +26,7 @@
 #include "bench/peers/mujoco_step.h"
 #include "runtime/model/generated_model.h"
 #include "runtime/sim/plant.h"
+#include "runtime/sim/plant_batch.h"
 #include "runtime/sim/scenario.h"
 #include "runtime/sim/simulation.h"
 
@@ -42,16 +46,48 @@ std::unique_ptr<ArmModel> generated_model(const BenchRobot& r) {
 
 constexpr double kDt = 0.001;  // s: the plant's 1 kHz
 
+// No friction, no torque limit, one RK4 step a period.
+sim::PlantConfig bare_config(const BenchRobot& r) {
+  sim::PlantConfig config;
+  config.friction.joints.resize(static_cast<std::size_t>(r.dof()));  // zero friction
+  config.disturbance = sim::Disturbance::none(r.dof());
+  config.torque_limit =
+      Eigen::VectorXd::Constant(r.spec.actuated_count(), std::numeric_limits<double>::infinity());
+  config.substeps = 1;
+  return config;
+}
+
+constexpr int kBatchArms = 64;
+
+void register_plant_batch(const BenchRobot& r) {
+  const std::string name = "BM_StepBatch/" + r.name() + "/" + std::to_string(kBatchArms);
+  benchmark::RegisterBenchmark(name.c_str(), [r](benchmark::State& st) {
+    const States s = random_states(r.dof());
+    const int n = r.dof();
+    sim::PlantBatch plant(generated_model(r), bare_config(r), kBatchArms);
+    Eigen::VectorXd q(n * kBatchArms), qd(n * kBatchArms);
+    for (int a = 0; a < kBatchArms; ++a)
+      for (int i = 0; i < n; ++i) {
+        q[i * kBatchArms + a] = s.q_at(a)[i];
+        qd[i * kBatchArms + a] = s.qd_at(a)[i];
+      }
+    plant.reset(0.0, q, qd);
+    const Eigen::VectorXd tau = Eigen::VectorXd::Zero(r.spec.actuated_count() * kBatchArms);
+    for (auto _ : st) {
+      plant.step(tau, kDt);
+      benchmark::DoNotOptimize(plant.q().data());
+      benchmark::ClobberMemory();
+    }
+    st.counters["time_per_arm"] =
+        benchmark::Counter(static_cast<double>(st.iterations()) * kBatchArms,
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  });
+}
+
 void register_plant(const BenchRobot& r, const std::string& name) {
   benchmark::RegisterBenchmark(name.c_str(), [r](benchmark::State& st) {
     const States s = random_states(r.dof());
-    sim::PlantConfig config;
-    config.friction.joints.resize(static_cast<std::size_t>(r.dof()));  // zero friction
-    config.disturbance = sim::Disturbance::none(r.dof());
-    config.torque_limit = Eigen::VectorXd::Constant(r.spec.actuated_count(),
-                                                    std::numeric_limits<double>::infinity());
-    config.substeps = 1;
-    sim::Plant plant(generated_model(r), config);
+    sim::Plant plant(generated_model(r), bare_config(r));
     plant.reset(0.0, s.q_at(0), s.qd_at(0));
     const Eigen::VectorXd tau = Eigen::VectorXd::Zero(r.spec.actuated_count());
     for (auto _ : st) {
@@ -78,6 +114,7 @@ void register_all() {
       }
     });
     register_plant(r, "BM_Step/" + r.name() + "/plant");
+    register_plant_batch(r);
     if (r.name() == "chain7") {
       BenchRobot aba = r;
       aba.spec.name = "chain7aba";
@@ -85,7 +122,8 @@ void register_all() {
     }
   }
   benchmark::RegisterBenchmark("BM_Run/J1", [](benchmark::State& st) {
-    sim::Simulation simulation(sim::load_scenario(std::string(UNDERACT_SOURCE_DIR) + "/scenarios/J1.yaml"));
+    sim::Simulation simulation(
+        sim::load_scenario(std::string(UNDERACT_SOURCE_DIR) + "/scenarios/J1.yaml"));
     for (auto _ : st) {
       simulation.run();
       benchmark::DoNotOptimize(simulation.plant().q().data());

@@ -1,5 +1,5 @@
 # sim: the plant, scenarios, the simulation loop, run metrics and summaries, gain matching.
 underact_layer(sim
-  SOURCES plant.cc yaml_values.cc scenario.cc run_metrics.cc log_columns.cc simulation.cc
+  SOURCES plant.cc plant_batch.cc yaml_values.cc scenario.cc run_metrics.cc log_columns.cc simulation.cc
           gain_matching.cc
   LAYERS control io)

@@ -8,6 +8,21 @@
 
 namespace underact::sim {
 
+void check_plant_config(const PlantConfig& c, int n, int r) {
+  if (static_cast<int>(c.friction.joints.size()) != n)
+    throw std::invalid_argument("Plant: one friction entry per joint is needed");
+  if (!(c.friction.smoothing > 0.0))
+    throw std::invalid_argument("Plant: the friction smoothing velocity must be positive");
+  for (const JointFriction& f : c.friction.joints)
+    if (!(f.stribeck > 0.0))
+      throw std::invalid_argument("Plant: the Stribeck velocity must be positive");
+  if (c.torque_limit.size() != r)
+    throw std::invalid_argument("Plant: one torque limit per actuated joint is needed");
+  if (c.disturbance.constant.size() != n || c.disturbance.sine_amplitude.size() != n)
+    throw std::invalid_argument("Plant: disturbances need one value per joint");
+  if (c.substeps < 1) throw std::invalid_argument("Plant: substeps must be at least 1");
+}
+
 Plant::Plant(std::unique_ptr<ArmModel> truth, PlantConfig config)
     : truth_(std::move(truth)),
       config_(std::move(config)),
@@ -26,21 +41,9 @@ Plant::Plant(std::unique_ptr<ArmModel> truth, PlantConfig config)
       qdd_r_(truth_->partition().r()),
       hold_(truth_->partition().p()),
       free_(truth_->dof()) {
-  const int n = dof(), r = truth_->partition().r();
-  if (static_cast<int>(config_.friction.joints.size()) != n)
-    throw std::invalid_argument("Plant: one friction entry per joint is needed");
-  if (!(config_.friction.smoothing > 0.0))
-    throw std::invalid_argument("Plant: the friction smoothing velocity must be positive");
-  for (const JointFriction& f : config_.friction.joints)
-    if (!(f.stribeck > 0.0))
-      throw std::invalid_argument("Plant: the Stribeck velocity must be positive");
-  if (config_.torque_limit.size() != r)
-    throw std::invalid_argument("Plant: one torque limit per actuated joint is needed");
-  if (config_.disturbance.constant.size() != n || config_.disturbance.sine_amplitude.size() != n)
-    throw std::invalid_argument("Plant: disturbances need one value per joint");
-  if (config_.substeps < 1) throw std::invalid_argument("Plant: substeps must be at least 1");
-  has_disturbance_ = !config_.disturbance.constant.isZero(0.0) ||
-                     !config_.disturbance.sine_amplitude.isZero(0.0);
+  check_plant_config(config_, dof(), truth_->partition().r());
+  has_disturbance_ =
+      !config_.disturbance.constant.isZero(0.0) || !config_.disturbance.sine_amplitude.isZero(0.0);
   update_held();
 }
 

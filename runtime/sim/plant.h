@@ -27,8 +27,12 @@ struct PlantConfig {
   FrictionModel friction;        ///< one entry per joint
   Eigen::VectorXd torque_limit;  ///< N·m per actuated joint (dim r); +inf = none
   Disturbance disturbance;
-  int substeps = 4;              ///< RK4 steps per control period
+  int substeps = 4;  ///< RK4 steps per control period
 };
+
+/// Throws std::invalid_argument naming what is wrong with `c` for an arm of n joints, r of them
+/// actuated (sizes, smoothing and Stribeck velocities, substeps).
+void check_plant_config(const PlantConfig& c, int n, int r);
 
 class Plant {
  public:
@@ -76,10 +80,10 @@ class Plant {
   PlantConfig config_;
   Rk4 rk4_;
   double t_ = 0.0;
-  Eigen::VectorXd y_;                  // (q, qd), 2n
-  std::vector<char> braked_;           // p
-  std::vector<char> held_;             // n: the joint is braked
-  Eigen::VectorXd tau_a_, holding_;    // r, p
+  Eigen::VectorXd y_;                // (q, qd), 2n
+  std::vector<char> braked_;         // p
+  std::vector<char> held_;           // n: the joint is braked
+  Eigen::VectorXd tau_a_, holding_;  // r, p
   bool record_holding_ = false;
   bool has_disturbance_ = false;
   // Workspace.

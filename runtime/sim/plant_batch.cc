@@ -1,0 +1,97 @@
+#include "runtime/sim/plant_batch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace underact::sim {
+
+PlantBatch::PlantBatch(std::unique_ptr<ArmModel> truth, PlantConfig config, int count)
+    : truth_(std::move(truth)),
+      config_(std::move(config)),
+      count_(count),
+      rk4_(2 * truth_->dof() * std::max(count, 1)),
+      y_(Eigen::VectorXd::Zero(2 * truth_->dof() * std::max(count, 1))),
+      tau_a_(Eigen::VectorXd::Zero(truth_->partition().r() * std::max(count, 1))),
+      force_(truth_->dof() * std::max(count, 1)),
+      dist_(truth_->dof()),
+      q1_(truth_->dof()),
+      qd1_(truth_->dof()),
+      f1_(truth_->dof()),
+      a1_(truth_->dof()) {
+  if (count < 1) throw std::invalid_argument("PlantBatch: count must be at least 1");
+  check_plant_config(config_, dof(), truth_->partition().r());  // as Plant's
+  has_disturbance_ =
+      !config_.disturbance.constant.isZero(0.0) || !config_.disturbance.sine_amplitude.isZero(0.0);
+  if (const KernelTable* k = truth_->kernels(); k && k->forward_dynamics_batch) {
+    batch_ = k->forward_dynamics_batch;
+    params_ = truth_->kernel_params();
+  }
+}
+
+void PlantBatch::reset(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& qd) {
+  const Eigen::Index m = static_cast<Eigen::Index>(dof()) * count_;
+  if (q.size() != m || qd.size() != m)
+    throw std::invalid_argument("PlantBatch::reset: q and qd need n x count values");
+  t_ = t;
+  y_.head(m) = q;
+  y_.tail(m) = qd;
+  tau_a_.setZero();
+}
+
+void PlantBatch::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy) noexcept {
+  const Partition& part = truth_->partition();
+  const int n = dof(), c = count_;
+  const Eigen::Index m = static_cast<Eigen::Index>(n) * c;
+  const double* q = y.data();
+  const double* qd = y.data() + m;
+  // Generalised force besides the brakes: tau (tau_p = 0, eq. (2)) - f + d, as Plant's.
+  if (has_disturbance_) config_.disturbance.torque(t, dist_);
+  for (int i = 0; i < n; ++i) {
+    const double d = has_disturbance_ ? dist_[i] : 0.0;
+    double* f = force_.data() + static_cast<Eigen::Index>(i) * c;
+    for (int a = 0; a < c; ++a) f[a] = d - config_.friction.torque(i, qd[i * c + a]);
+  }
+  for (int k = 0; k < part.r(); ++k) {
+    double* f = force_.data() + static_cast<Eigen::Index>(part.actuated[k]) * c;
+    const double* tau = tau_a_.data() + static_cast<Eigen::Index>(k) * c;
+    for (int a = 0; a < c; ++a) f[a] += tau[a];
+  }
+  for (Eigen::Index i = 0; i < m; ++i) dy[i] = qd[i];  // dq/dt
+  double* qdd = dy.data() + m;
+  if (batch_) {  // eq. (1) solved for every arm in one call
+    batch_(params_, c, q, qd, force_.data(), qdd);
+    return;
+  }
+  for (int a = 0; a < c; ++a) {  // arm by arm through the model
+    for (int i = 0; i < n; ++i) {
+      q1_[i] = q[i * c + a];
+      qd1_[i] = qd[i * c + a];
+      f1_[i] = force_[i * c + a];
+    }
+    truth_->forward_dynamics(q1_, qd1_, f1_, a1_);
+    for (int i = 0; i < n; ++i) qdd[i * c + a] = a1_[i];
+  }
+}
+
+void PlantBatch::step(const Eigen::Ref<const Eigen::VectorXd>& tau_a, double period) noexcept {
+  const Partition& part = truth_->partition();
+  for (int k = 0; k < part.r(); ++k) {
+    const double lim = config_.torque_limit[k];
+    for (int a = 0; a < count_; ++a) {
+      const Eigen::Index j = static_cast<Eigen::Index>(k) * count_ + a;
+      const double cmd = std::isfinite(tau_a[j]) ? tau_a[j] : 0.0;
+      tau_a_[j] = cmd > lim ? lim : (cmd < -lim ? -lim : cmd);  // actuator saturation
+    }
+  }
+  const double h = period / config_.substeps;
+  auto f = [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy) {
+    derivative(t, y, dy);
+  };
+  const double t0 = t_;
+  for (int s = 0; s < config_.substeps; ++s) rk4_.step(f, t0 + s * h, y_, h);
+  t_ = t0 + period;
+}
+
+}  // namespace underact::sim
