@@ -78,9 +78,8 @@ void register_plant_batch(const BenchRobot& r) {
       benchmark::DoNotOptimize(plant.q().data());
       benchmark::ClobberMemory();
     }
-    st.counters["time_per_arm"] =
-        benchmark::Counter(static_cast<double>(st.iterations()) * kBatchArms,
-                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    st.counters["time_per_arm"] = benchmark::Counter(
+        kBatchArms, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   });
 }
 
