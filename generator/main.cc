@@ -1,7 +1,6 @@
-// underact-gen SPEC... -o DIR [--bake] [--stats] [--lagrangian] [--forward-dynamics M] [--shared]: emit the
-// kernels of each robot spec.
-// Every spec is loaded and generated before anything is written; files are written to
-// temporaries and renamed, so a failure leaves nothing half-written.
+// underact-gen SPEC... -o DIR [--bake] [--stats] [--lagrangian] [--forward-dynamics M] [--shared]:
+// emit the kernels of each robot spec. Every spec is loaded and generated before anything is
+// written; files are written to temporaries and renamed, so a failure leaves nothing half-written.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -52,8 +51,8 @@ void write_all(const fs::path& dir, const std::vector<underact::gen::GeneratedFi
     fs::rename(temps[i], dir / files[i].name, ec);
     if (ec) {
       discard();
-      throw WriteError(fmt::format("cannot write '{}': {}", (dir / files[i].name).string(),
-                                   ec.message()));
+      throw WriteError(
+          fmt::format("cannot write '{}': {}", (dir / files[i].name).string(), ec.message()));
     }
   }
 }
@@ -66,13 +65,25 @@ void build_shared_object(const fs::path& dir, const std::string& name) {
   if (underact::io::find_program(cc[0]).empty())
     throw WriteError(fmt::format("--shared: no C compiler '{}' on the PATH (set CC)", cc[0]));
   const fs::path so = dir / (name + ".so"), tmp = dir / (name + ".so.tmp");
-  std::vector<std::string> argv = cc;
-  for (const char* flag : {"-std=c99", "-O3", "-fPIC", "-shared", "-o"}) argv.push_back(flag);
-  argv.push_back(tmp.string());
-  argv.push_back((dir / (name + ".c")).string());
-  argv.push_back((dir / (name + "_table.c")).string());
-  argv.push_back("-lm");
-  const underact::io::ProcessResult r = underact::io::run_process(argv);
+  auto compile = [&](bool libmvec) {
+    std::vector<std::string> argv = cc;
+    for (const char* flag : {"-std=c99", "-O3", "-fPIC", "-shared", "-o"}) argv.push_back(flag);
+    argv.push_back(tmp.string());
+    if (libmvec) argv.push_back("-DUNDERACT_LIBMVEC");
+    argv.push_back((dir / (name + ".c")).string());
+    argv.push_back((dir / (name + "_table.c")).string());
+    if (libmvec) argv.push_back("-lmvec");
+    argv.push_back("-lm");
+    return underact::io::run_process(argv);
+  };
+  // As CMake builds the robots compiled in (cmake/UnderactRobot.cmake): with glibc's vector sin
+  // and cos on x86-64 (NAME.c's head), plain C where that does not compile or link.
+#if defined(__x86_64__) && defined(__GLIBC__)
+  underact::io::ProcessResult r = compile(true);
+  if (!r.started || r.exit_code != 0) r = compile(false);
+#else
+  const underact::io::ProcessResult r = compile(false);
+#endif
   std::error_code ec;
   if (!r.started || r.exit_code != 0) {
     fs::remove(tmp, ec);

@@ -78,7 +78,7 @@ Robot::Robot(const std::string& path, Backend backend) : spec_(description::load
   }
   M_.resize(n(), n());
   J_.resize(3, n());
-  batch_kernels_ = model_->kernels() && model_->kernels() == find_compiled_robot(spec_.name);
+  batch_kernels_ = model_->kernels() != nullptr;
 }
 
 py::dict Robot::params() const {

@@ -41,9 +41,9 @@ class Robot {
   /// limits (docs/spec.md): py::value_error naming the key, index and value.
   void set_params(const py::dict& values);
 
-  /// Whether batches run the batched kernels (docs/abi.md): for the robots compiled into
-  /// underact, whose batched kernels underact_add_robot vectorises; kernels loaded at run time
-  /// are compiled without libmvec, so there one state at a time is faster.
+  /// Whether batches run the batched kernels (docs/abi.md): for generated kernels, compiled in
+  /// (underact_add_robot) or loaded at run time (underact-gen --shared), both built with
+  /// libmvec's vector sin and cos where the platform has it.
   bool batch_kernels() const { return batch_kernels_; }
   /// The model and its scratch space; hold mutex() while using them.
   ArmModel& model() { return *model_; }

@@ -111,14 +111,14 @@ def test_shapes_and_dtypes(source_dir, rng, name, backend):
 
 @pytest.mark.parametrize("spec, backend, exact", [
     ("robots/arm3.yaml", "numeric", True),
-    ("examples/common/myarm.yaml", "generated", True),  # kernels loaded at run time
+    ("examples/common/myarm.yaml", "generated", False),  # loaded at run time: batched kernels
     ("robots/arm3.yaml", "generated", False),  # compiled in: the batched kernels
 ])
 def test_a_batch_equals_its_states_one_by_one(source_dir, rng, spec, backend, exact):
-    """A batch of a compiled-in robot runs its batched kernels over chunks of 256 states: equal
-    to the one-state kernels within rounding (FMA contraction, another order of operations; the
-    two backends' 1e-10), the statuses exactly; any other
-    batch gives exactly the numbers of its states one by one."""
+    """A batch of generated kernels (compiled in or loaded at run time) runs the batched kernels
+    over chunks of 256 states: equal to the one-state kernels within rounding (FMA contraction,
+    another order of operations; the two backends' 1e-10), the statuses exactly; a batch of the
+    numeric model gives exactly the numbers of its states one by one."""
     robot = underact.load(source_dir / spec, backend=backend)
     q, qd, acc, tau = states(rng, robot, 600)  # two whole chunks and a part
     q[300, 1:] = 0.0  # arm3 stretched: a singular state of eq. (12) among them
