@@ -35,7 +35,7 @@ typedef struct underact_kernel_table {
   const int* controlled;      /* r joint indices of q_c */
   const int* actuated_joints; /* r joint indices of q_a */
   const int* cartesian;       /* r indices into (x, y, phi) of x_a; null without Cartesian law */
-  size_t params_size;         /* sizeof(NAME_params): 4n + 2 doubles */
+  size_t params_size;         /* sizeof(NAME_params): 4n + 2 doubles, n more per offset kind */
   void (*default_params)(void* p);
   void (*set_params)(void* p, const double* mass, const double* inertia, const double* length,
                      const double* com, const double* gravity);
