@@ -23,7 +23,8 @@ const std::string kUnderact = underact::testing::kUnderactProgram;
 const std::string kGen = underact::testing::kGeneratorProgram;
 const std::string kArm = UNDERACT_SOURCE_DIR "/examples/common/myarm.yaml";
 const std::string kScenario = UNDERACT_SOURCE_DIR "/examples/common/myarm-joint.yaml";
-const std::string kState = " --q 0.3,-0.6,0.2 --qd 0.1,0,-0.2 --qc-dd 1,-0.5 --qa-dd 0.2,0.3 --xa-dd 0.1,0.4";
+const std::string kState =
+    " --q 0.3,-0.6,0.2 --qd 0.1,0,-0.2 --qc-dd 1,-0.5 --qa-dd 0.2,0.3 --xa-dd 0.1,0.4";
 
 std::string with_cache(const std::string& cache, const std::string& command) {
   return "UNDERACT_CACHE_DIR=" + cache + " " + command;
@@ -33,7 +34,8 @@ std::string with_cache(const std::string& cache, const std::string& command) {
 std::vector<std::string> cache_files(const std::string& cache) {
   std::vector<std::string> names;
   if (fs::exists(cache))
-    for (const auto& e : fs::directory_iterator(cache)) names.push_back(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(cache))
+      names.push_back(e.path().filename().string());
   return names;
 }
 
@@ -59,7 +61,8 @@ TEST_CASE("a spec that is not compiled in: generated, cached, loaded, equal to n
   const auto spec = underact::description::load_robot_spec(kArm);
   const std::string object =
       cache + "/myarm-" + underact::description::structure_hash(spec) + ".so";
-  const auto first = run_command(with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));
+  const auto first =
+      run_command(with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));
   INFO(first.err);
   REQUIRE(first.exit_code == 0);
   REQUIRE(fs::exists(object));
@@ -75,15 +78,18 @@ TEST_CASE("a spec that is not compiled in: generated, cached, loaded, equal to n
 
   // simulate runs the arm on them: the summary says so, and agrees with the numeric model.
   const std::string out = temp_dir();
-  const auto gen = run_command(with_cache(cache, kUnderact + " simulate " + kScenario + " --out " + out + "/g"));
-  const auto num = run_command(kUnderact + " simulate " + kScenario + " --backend numeric --out " + out + "/n");
+  const auto gen =
+      run_command(with_cache(cache, kUnderact + " simulate " + kScenario + " --out " + out + "/g"));
+  const auto num =
+      run_command(kUnderact + " simulate " + kScenario + " --backend numeric --out " + out + "/n");
   REQUIRE(gen.exit_code == 0);
   REQUIRE(num.exit_code == 0);
   const auto g = nlohmann::json::parse(gen.out), n = nlohmann::json::parse(num.out);
   CHECK(g["backend"] == "generated");
   CHECK(n["backend"] == "numeric");
   CHECK(g["converged"] == n["converged"]);
-  CHECK(g["brake_times_s"][0].get<double>() == Approx(n["brake_times_s"][0].get<double>()).margin(2e-3));
+  CHECK(g["brake_times_s"][0].get<double>() ==
+        Approx(n["brake_times_s"][0].get<double>()).margin(2e-3));
 }
 
 TEST_CASE("explicit kernel objects: one of underact-gen --shared, and objects that do not fit",
@@ -98,17 +104,22 @@ TEST_CASE("explicit kernel objects: one of underact-gen --shared, and objects th
   check_same(nlohmann::json::parse(ok.out), nlohmann::json::parse(numeric.out));
 
   // Another robot's object.
-  REQUIRE(run_command(kGen + " " + UNDERACT_SOURCE_DIR "/robots/arm3.yaml -o " + dir + "/arm3 --shared").exit_code == 0);
-  auto r = run_command(kUnderact + " eval " + kArm + kState + " --kernels " + dir + "/arm3/arm3.so");
+  REQUIRE(
+      run_command(kGen + " " + UNDERACT_SOURCE_DIR "/robots/arm3.yaml -o " + dir + "/arm3 --shared")
+          .exit_code == 0);
+  auto r =
+      run_command(kUnderact + " eval " + kArm + kState + " --kernels " + dir + "/arm3/arm3.so");
   CHECK(r.exit_code == 2);
-  CHECK(r.err == "underact: error: " + dir + "/arm3/arm3.so: has no 'myarm_kernel_table': not the kernels of 'myarm'\n");
+  CHECK(r.err == "underact: error: " + dir +
+                     "/arm3/arm3.so: has no 'myarm_kernel_table': not the kernels of 'myarm'\n");
   CHECK(r.out.empty());
 
   // A stale object: generated from the same arm with another q_c.
   std::string text = read_file(kArm);
   text.replace(text.find("controlled: [elbow, wrist]"), 26, "controlled: [shoulder, elbow]");
   write_file(dir + "/other.yaml", text);
-  REQUIRE(run_command(kGen + " " + dir + "/other.yaml -o " + dir + "/other --shared").exit_code == 0);
+  REQUIRE(run_command(kGen + " " + dir + "/other.yaml -o " + dir + "/other --shared").exit_code ==
+          0);
   r = run_command(kUnderact + " eval " + kArm + kState + " --kernels " + dir + "/other/myarm.so");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find(dir + "/other/myarm.so: not usable for the spec " + kArm +
@@ -128,7 +139,37 @@ TEST_CASE("explicit kernel objects: one of underact-gen --shared, and objects th
   }
   r = run_command(kUnderact + " eval " + kArm + kState + " --kernels " + dir + "/missing.so");
   CHECK(r.exit_code == 2);
-  CHECK(r.err == "underact: error: " + dir + "/missing.so: no such kernel object (a file from underact-gen --shared)\n");
+  CHECK(r.err == "underact: error: " + dir +
+                     "/missing.so: no such kernel object (a file from underact-gen --shared)\n");
+}
+
+TEST_CASE("underact-gen --shared links libmvec where the platform has it, else plain C",
+          "[model][kernel_cache]") {
+  const std::string dir = temp_dir();
+  auto needed = [](const std::string& object) {  // the dynamic section: its NEEDED libraries
+    return run_command("readelf -d " + object).out;
+  };
+  REQUIRE(run_command(kGen + " " + kArm + " -o " + dir + "/vector --shared").exit_code == 0);
+#if defined(__x86_64__) && defined(__GLIBC__)
+  CHECK(needed(dir + "/vector/myarm.so").find("libmvec") != std::string::npos);
+#endif
+  // A C compiler whose link refuses -lmvec: the plain build, with the same numbers.
+  write_file(dir + "/cc",
+             "#!/bin/sh\nfor a in \"$@\"; do [ \"$a\" = -lmvec ] && exit 1; done\n"
+             "exec cc \"$@\"\n");
+  fs::permissions(dir + "/cc", fs::perms::owner_all);
+  const auto r =
+      run_command("CC=" + dir + "/cc " + kGen + " " + kArm + " -o " + dir + "/plain --shared");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(needed(dir + "/plain/myarm.so").find("libmvec") == std::string::npos);
+  const auto numeric = run_command(kUnderact + " eval " + kArm + kState + " --backend numeric");
+  for (const char* object : {"/vector/myarm.so", "/plain/myarm.so"}) {
+    const auto e = run_command(kUnderact + " eval " + kArm + kState + " --kernels " + dir + object);
+    INFO(object << ": " << e.err);
+    REQUIRE(e.exit_code == 0);
+    check_same(nlohmann::json::parse(e.out), nlohmann::json::parse(numeric.out));
+  }
 }
 
 TEST_CASE("a bad cached object is rebuilt; tools that fail fall back or fail as asked",
@@ -139,7 +180,8 @@ TEST_CASE("a bad cached object is rebuilt; tools that fail fall back or fail as 
       cache + "/myarm-" + underact::description::structure_hash(spec) + ".so";
   fs::create_directories(cache);
   write_file(object, "not an ELF file");
-  auto r = run_command(with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));
+  auto r =
+      run_command(with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));
   CHECK(r.exit_code == 0);
   CHECK(r.err.find("underact: warning: rebuilding a bad cached kernel object: " + object) == 0);
   CHECK(read_file(object).substr(1, 3) == "ELF");
@@ -148,36 +190,48 @@ TEST_CASE("a bad cached object is rebuilt; tools that fail fall back or fail as 
   // kernels, else one warning and the numeric model.
   const std::string blocked = temp_dir() + "/file";
   write_file(blocked, "");
-  r = run_command(with_cache(blocked + "/cache", kUnderact + " eval " + kArm + kState + " --backend generated"));
+  r = run_command(with_cache(blocked + "/cache",
+                             kUnderact + " eval " + kArm + kState + " --backend generated"));
   CHECK(r.exit_code == 1);
-  CHECK(r.err.rfind("underact: failure: cannot write the kernel cache folder '" + blocked + "/cache'", 0) == 0);
-  r = run_command(with_cache(blocked + "/cache", kUnderact + " simulate " + kScenario + " --out " + temp_dir()));
+  CHECK(r.err.rfind(
+            "underact: failure: cannot write the kernel cache folder '" + blocked + "/cache'", 0) ==
+        0);
+  r = run_command(with_cache(blocked + "/cache",
+                             kUnderact + " simulate " + kScenario + " --out " + temp_dir()));
   CHECK(r.exit_code == 0);
   CHECK(nlohmann::json::parse(r.out)["backend"] == "numeric");
-  CHECK(r.err.rfind("underact: warning: using the numeric model for 'myarm': cannot write the kernel cache folder", 0) == 0);
+  CHECK(r.err.rfind("underact: warning: using the numeric model for 'myarm': cannot write the "
+                    "kernel cache folder",
+                    0) == 0);
   CHECK(r.err.find("warning", 11) == std::string::npos);  // once, though three models were made
 
   // No C compiler, and one that fails: nothing is left in the cache.
   const std::string fresh = temp_dir() + "/cache";
-  r = run_command("CC=/nonexistent/cc " + with_cache(fresh, kUnderact + " eval " + kArm + kState + " --backend generated"));
+  r = run_command("CC=/nonexistent/cc " +
+                  with_cache(fresh, kUnderact + " eval " + kArm + kState + " --backend generated"));
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("no C compiler '/nonexistent/cc' on the PATH (set CC)") != std::string::npos);
   CHECK(cache_files(fresh).empty());
-  r = run_command("CC=false " + with_cache(fresh, kUnderact + " eval " + kArm + kState + " --backend generated"));
+  r = run_command("CC=false " +
+                  with_cache(fresh, kUnderact + " eval " + kArm + kState + " --backend generated"));
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("'false' failed to compile") != std::string::npos);
   CHECK(cache_files(fresh).empty());
   r = run_command("CC=false " + with_cache(fresh, kUnderact + " eval " + kArm + kState));
   CHECK(r.exit_code == 0);
-  CHECK(r.err.rfind("underact: warning: using the numeric model for 'myarm': generating the kernels of", 0) == 0);
+  CHECK(r.err.rfind(
+            "underact: warning: using the numeric model for 'myarm': generating the kernels of",
+            0) == 0);
 }
 
-TEST_CASE("processes that build the same spec at once share one whole object", "[model][kernel_cache]") {
+TEST_CASE("processes that build the same spec at once share one whole object",
+          "[model][kernel_cache]") {
   const std::string cache = temp_dir() + "/cache", out = temp_dir();
   std::string cmd;
   for (int k = 0; k < 3; ++k)
-    cmd += with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated > " + out +
-                                 "/" + std::to_string(k) + ".json") + " & ";
+    cmd += with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated > " +
+                                 out + "/" + std::to_string(k) + ".json") +
+           " & ";
   const auto r = run_command(cmd + "wait");
   REQUIRE(r.exit_code == 0);
   CHECK(cache_files(cache).size() == 1);  // the object only: no temporary folder left
