@@ -61,8 +61,8 @@ std::string block_comment(const std::vector<std::string>& paragraphs) {
 // `prefix expr;` at `indent` columns (plus the prefix's leading spaces), wrapped as clang-format
 // does with the checked-in .clang-format where it is too long: the expression alone on a
 // continuation line (4 more columns) if it fits there, else packed term by term, each line ending
-// at a binary operator and the next aligned after the prefix. Terms split at top-level " + " and "
-// - " (or " * " in a product); continuation lines carry their full indentation.
+// at a binary operator and the next aligned after the prefix. Terms split at top-level " + "
+// and " - " (or " * " in a product); continuation lines carry their full indentation.
 std::string wrap_statement(const std::string& prefix, const std::string& expr, std::size_t indent) {
   if (indent + prefix.size() + expr.size() + 1 <= kColumns) return prefix + expr + ";";
   const std::size_t lead = prefix.find_first_not_of(' ');  // the prefix's own indentation
