@@ -257,7 +257,8 @@ TrigBlock trig_block(const Kernel& k, const ModelSymbols& sym) {
 
 std::vector<std::string> kernel_body(const std::string& robot, const Kernel& k,
                                      const ModelSymbols& sym,
-                                     const std::vector<std::string>& values) {
+                                     const std::vector<std::string>& values,
+                                     const TrigBlock& trig) {
   const CPrinter printer(sym.c_names);
   std::vector<std::string> lines;
   std::vector<std::string> zero_outputs;
@@ -265,7 +266,6 @@ std::vector<std::string> kernel_body(const std::string& robot, const Kernel& k,
     for (std::size_t i = 0; i < out.elements.size(); ++i)
       zero_outputs.push_back(fmt::format("{}[{}] = 0.0;", out.name, i));
   // Every sin and cos in one call (README, "Code generation"): first the angles.
-  const TrigBlock trig = trig_block(k, sym);
   auto assign = [&](std::size_t i, const std::string& value) {
     lines.push_back(
         wrap_statement(fmt::format("const double {} = ", k.body[i].target.get_name()), value, 2));
@@ -466,8 +466,10 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
         plural(c.mul, "multiplication", "multiplications"), plural(c.div, "division", "divisions"),
         plural(c.trig, "sin/cos", "sin/cos"), c.other);
     values.push_back(statement_values(k, sym));
-    add_kernel(k, false, {k.summary + ".", counts}, kernel_body(spec.name, k, sym, values.back()));
-    widths.insert(trig_block(k, sym).width);
+    const TrigBlock trig = trig_block(k, sym);
+    add_kernel(k, false, {k.summary + ".", counts},
+               kernel_body(spec.name, k, sym, values.back(), trig));
+    widths.insert(trig.width);
   }
   widths.erase(0);
   mustache::data sincos{mustache::data::type::list};

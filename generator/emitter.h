@@ -37,10 +37,10 @@ struct TrigBlock {
 TrigBlock trig_block(const Kernel& k, const ModelSymbols& sym);
 
 /// The C statements of one optimised kernel's body (without the braces); `values` from
-/// statement_values. `robot`: the name its NAME_sincosW call carries (TrigBlock).
+/// statement_values, `trig` from trig_block. `robot`: the name its NAME_sincosW call carries.
 std::vector<std::string> kernel_body(const std::string& robot, const Kernel& k,
                                      const ModelSymbols& sym,
-                                     const std::vector<std::string>& values);
+                                     const std::vector<std::string>& values, const TrigBlock& trig);
 
 /// The batched form's body: one loop over `count` states in structure-of-arrays layout
 /// (element i of state k at [i * count + k]); guards become per-state flags that zero that

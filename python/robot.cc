@@ -70,7 +70,8 @@ Backend parse_backend(const py::object& backend) {
                                     py::repr(backend).cast<std::string>()));
 }
 
-Robot::Robot(const std::string& path, Backend backend) : spec_(description::load_robot_description(path)) {
+Robot::Robot(const std::string& path, Backend backend)
+    : spec_(description::load_robot_description(path)) {
   try {
     model_ = make_model(spec_, Params::from_spec(spec_), backend);
   } catch (const std::invalid_argument& e) {
@@ -78,7 +79,6 @@ Robot::Robot(const std::string& path, Backend backend) : spec_(description::load
   }
   M_.resize(n(), n());
   J_.resize(3, n());
-  batch_kernels_ = model_->kernels() != nullptr;
 }
 
 py::dict Robot::params() const {
@@ -213,8 +213,10 @@ struct ModelCalls {
 /// Evaluates `f(calls, in, out, k)` (returning a status, or void) at every state of `in`, with
 /// the robot's generated kernels where it has them, else through its model. A method with a
 /// batched kernel gives `batch(t, p, count, in, out, status, extra)`, which calls it on one
-/// chunk of states (for_each_chunk; `extra`: `extra_width` doubles of scratch per state): a
-/// batch of a robot with batch_kernels() goes through it.
+/// chunk of states (for_each_chunk; `extra`: `extra_width` doubles of scratch per state): every
+/// batch of generated kernels, compiled in (underact_add_robot) or loaded at run time
+/// (underact-gen --shared), both built with libmvec's vector sin and cos where the platform has
+/// it, goes through it.
 template <class F, class Batch = std::nullptr_t>
 py::object evaluate(Robot& robot, const Inputs& in, std::initializer_list<Outputs::Shape> shapes,
                     F f, Batch batch = nullptr, py::ssize_t extra_width = 0) {
@@ -232,7 +234,7 @@ py::object evaluate(Robot& robot, const Inputs& in, std::initializer_list<Output
   if (const KernelTable* t = robot.model().kernels()) {
     const void* p = robot.model().kernel_params();
     if constexpr (!std::is_same_v<Batch, std::nullptr_t>) {
-      if (in.batched() && robot.batch_kernels()) {
+      if (in.batched()) {
         for_each_chunk(in, out, robot.mutex(), extra_width,
                        [&](int count, const double* const* a, double* const* r, int* status,
                            double* extra) { batch(*t, p, count, a, r, status, extra); });

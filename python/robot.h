@@ -41,10 +41,6 @@ class Robot {
   /// limits (docs/spec.md): py::value_error naming the key, index and value.
   void set_params(const py::dict& values);
 
-  /// Whether batches run the batched kernels (docs/abi.md): for generated kernels, compiled in
-  /// (underact_add_robot) or loaded at run time (underact-gen --shared), both built with
-  /// libmvec's vector sin and cos where the platform has it.
-  bool batch_kernels() const { return batch_kernels_; }
   /// The model and its scratch space; hold mutex() while using them.
   ArmModel& model() { return *model_; }
   std::mutex& mutex() { return mutex_; }
@@ -56,7 +52,6 @@ class Robot {
   std::unique_ptr<ArmModel> model_;
   mutable std::mutex mutex_;
   Eigen::MatrixXd M_, J_;
-  bool batch_kernels_ = false;
 };
 
 /// Adds Robot and load() to the module.

@@ -20,12 +20,12 @@ int main(int argc, char** argv) {
   CLI::App app{"underact: simulate and control underactuated planar manipulators"};
   app.require_subcommand(1);
 
+  // The SPEC argument of eval, check and export.
+  const char* const kSpecHelp =
+      "robot spec: YAML, a URDF (.urdf, .xml) or a URDF overlay (docs/spec.md)";
   cli::EvalOptions eval;
   auto* eval_cmd = app.add_subcommand("eval", "Print M, b, x, J, Jdot*qd and the torque laws at one state as JSON");
-  eval_cmd
-      ->add_option("SPEC", eval.spec_path,
-                   "robot spec: YAML, a URDF (.urdf, .xml) or a URDF overlay (docs/spec.md)")
-      ->required();
+  eval_cmd->add_option("SPEC", eval.spec_path, kSpecHelp)->required();
   eval_cmd->add_option("--q", eval.q, "joint angles, rad: a,b,...")->required();
   eval_cmd->add_option("--qd", eval.qd, "joint velocities, rad/s: a,b,...")->required();
   eval_cmd->add_option("--qc-dd", eval.qc_dd,
@@ -42,16 +42,14 @@ int main(int argc, char** argv) {
   cli::CheckOptions check;
   auto* check_cmd = app.add_subcommand(
       "check", "Rank every choice of q_c (and x_a) by the coupling eqs. (17), (20), (12) invert");
-  check_cmd->add_option("SPEC", check.spec_path, "robot spec: YAML, a URDF (.urdf, .xml) or a URDF overlay (docs/spec.md)")
-      ->required();
+  check_cmd->add_option("SPEC", check.spec_path, kSpecHelp)->required();
   check_cmd->add_option("--samples", check.samples, "joint configurations sampled (default 2000)");
   check_cmd->add_option("--seed", check.seed, "seed of the sampling (default 20260101)");
   check_cmd->add_flag("--json", check.json, "print JSON instead of the tables");
   cli::ExportOptions export_options;
   auto* export_cmd =
       app.add_subcommand("export", "Write the arm as a MuJoCo model (MJCF), for MuJoCo's viewer");
-  export_cmd->add_option("SPEC", export_options.spec_path, "robot spec: YAML, a URDF (.urdf, .xml) or a URDF overlay (docs/spec.md)")
-      ->required();
+  export_cmd->add_option("SPEC", export_options.spec_path, kSpecHelp)->required();
   export_cmd->add_option("--mjcf", export_options.mjcf_path, "the MJCF file to write")->required();
 
   cli::SimulateOptions simulate;

@@ -22,6 +22,9 @@ struct Disturbance {
       d = constant + std::sin(2.0 * M_PI * t / sine_period + sine_phase) * sine_amplitude;
   }
 
+  /// No disturbance at any time (every constant and amplitude zero).
+  bool is_zero() const noexcept { return constant.isZero(0.0) && sine_amplitude.isZero(0.0); }
+
   static Disturbance none(int n) {
     return {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), 1.0, 0.0};
   }

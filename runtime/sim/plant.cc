@@ -42,8 +42,7 @@ Plant::Plant(std::unique_ptr<ArmModel> truth, PlantConfig config)
       hold_(truth_->partition().p()),
       free_(truth_->dof()) {
   check_plant_config(config_, dof(), truth_->partition().r());
-  has_disturbance_ =
-      !config_.disturbance.constant.isZero(0.0) || !config_.disturbance.sine_amplitude.isZero(0.0);
+  has_disturbance_ = !config_.disturbance.is_zero();
   update_held();
 }
 

@@ -1,28 +1,34 @@
 #include "runtime/sim/plant_batch.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace underact::sim {
 
+namespace {
+
+int checked_count(int count) {
+  if (count < 1) throw std::invalid_argument("PlantBatch: count must be at least 1");
+  return count;
+}
+
+}  // namespace
+
 PlantBatch::PlantBatch(std::unique_ptr<ArmModel> truth, PlantConfig config, int count)
     : truth_(std::move(truth)),
       config_(std::move(config)),
-      count_(count),
-      rk4_(2 * truth_->dof() * std::max(count, 1)),
-      y_(Eigen::VectorXd::Zero(2 * truth_->dof() * std::max(count, 1))),
-      tau_a_(Eigen::VectorXd::Zero(truth_->partition().r() * std::max(count, 1))),
-      force_(truth_->dof() * std::max(count, 1)),
+      count_(checked_count(count)),
+      rk4_(2 * truth_->dof() * count_),
+      y_(Eigen::VectorXd::Zero(2 * truth_->dof() * count_)),
+      tau_a_(Eigen::VectorXd::Zero(truth_->partition().r() * count_)),
+      force_(truth_->dof() * count_),
       dist_(truth_->dof()),
       q1_(truth_->dof()),
       qd1_(truth_->dof()),
       f1_(truth_->dof()),
       a1_(truth_->dof()) {
-  if (count < 1) throw std::invalid_argument("PlantBatch: count must be at least 1");
   check_plant_config(config_, dof(), truth_->partition().r());  // as Plant's
-  has_disturbance_ =
-      !config_.disturbance.constant.isZero(0.0) || !config_.disturbance.sine_amplitude.isZero(0.0);
+  has_disturbance_ = !config_.disturbance.is_zero();
   if (const KernelTable* k = truth_->kernels(); k && k->forward_dynamics_batch) {
     batch_ = k->forward_dynamics_batch;
     params_ = truth_->kernel_params();

@@ -106,7 +106,7 @@ namespace {
 
 /// A kernel's body as emit() prints it.
 std::vector<std::string> body_of(const Kernel& k, const ModelSymbols& s) {
-  return kernel_body("tiny", k, s, statement_values(k, s));
+  return kernel_body("tiny", k, s, statement_values(k, s), trig_block(k, s));
 }
 
 /// emit() with each kernel's operation counts, as generate() gives them.

@@ -11,16 +11,13 @@
 #include "description/robot_spec.h"
 #include "runtime/model/arm_model.h"
 #include "runtime/sim/plant.h"
+#include "tests/support/control_fixtures.h"
 #include "tests/support/heap_counter.h"
 
 using namespace underact;
 using namespace underact::sim;
 
 namespace {
-
-description::RobotSpec robot(const char* name) {
-  return description::load_robot_spec(std::string(UNDERACT_SOURCE_DIR "/robots/") + name);
-}
 
 // Friction with a Stribeck peak, finite torque limits, a constant and a sine disturbance.
 PlantConfig rough(const description::RobotSpec& s) {
@@ -43,10 +40,10 @@ double relative_gap(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }  // namespace
 
 TEST_CASE("each arm of a batch follows the scalar plant stepped alone", "[sim][plant_batch]") {
-  for (const char* name : {"uarm2.yaml", "arm3.yaml"}) {
+  for (const char* name : {"uarm2", "arm3"}) {
     for (Backend backend : {Backend::generated, Backend::numeric}) {
       INFO(name << (backend == Backend::generated ? " generated" : " numeric"));
-      const auto s = robot(name);
+      const auto s = testing::robot_spec(name);
       const Params p = Params::from_spec(s);
       const int n = s.dof(), r = s.actuated_count(), count = 7;  // not a multiple of 4 or 8
       PlantBatch batch(make_model(s, p, backend), rough(s), count);
@@ -93,7 +90,7 @@ TEST_CASE("each arm of a batch follows the scalar plant stepped alone", "[sim][p
 }
 
 TEST_CASE("a batched step allocates nothing", "[sim][plant_batch][heap]") {
-  const auto s = robot("arm3.yaml");
+  const auto s = testing::robot_spec("arm3");
   const int n = s.dof(), count = 16;
   for (Backend backend : {Backend::generated, Backend::numeric}) {
     PlantBatch batch(make_model(s, Params::from_spec(s), backend), rough(s), count);
@@ -107,7 +104,7 @@ TEST_CASE("a batched step allocates nothing", "[sim][plant_batch][heap]") {
 
 TEST_CASE("the batched plant refuses a count below one and states of the wrong size",
           "[sim][plant_batch]") {
-  const auto s = robot("uarm2.yaml");
+  const auto s = testing::robot_spec("uarm2");
   const Params p = Params::from_spec(s);
   CHECK_THROWS_WITH(PlantBatch(make_model(s, p), rough(s), 0),
                     "PlantBatch: count must be at least 1");
