@@ -60,7 +60,7 @@ void register_mass_bias(const BenchRobot& r, const std::string& peer, MakePeer m
 }
 
 // ---- Generated kernels ------------------------------------------------------------------------
-// The C ABI of design §4, called directly with the robot's default parameters.
+// The C ABI (docs/abi.md), called directly with the robot's default parameters.
 template <class P>
 void register_generated(const BenchRobot& r, void (*default_params)(P*),
                         void (*mass_matrix)(const P*, const double*, double*),

@@ -1,6 +1,6 @@
 // MJCF, MuJoCo's XML model format, of a robot spec: the arm as a chain of hinges in MuJoCo's
 // x-y plane, for MuJoCo's viewer and as an independent check of underact's dynamics
-// (`underact export SPEC --mjcf FILE`; what maps to what is in README, "Command line").
+// (`underact export SPEC --mjcf FILE`; what maps to what is in docs/cli.md, "MJCF export").
 #pragma once
 
 #include <string>

@@ -145,8 +145,9 @@ int joint_index(const RobotSpec& spec, const Node& n) {
   n.fail(fmt::format("'{}' is not a joint of this robot", name));
 }
 
-// q_c, eq. (4) and (18): by default the r - p actuated joints nearest the base, then every
-// passive joint, so that q_d (eq. (5)) holds p actuated joints and M_pd can be inverted.
+// q_c, eq. (5): by default the r - p actuated joints nearest the base, then every passive joint
+// (the rule of the paper's §2; eq. (4) is its example), so that q_d holds p actuated joints and
+// M_pd can be inverted.
 std::vector<int> read_controlled(const RobotSpec& spec, const Node* n) {
   const int r = spec.actuated_count();
   const int p = spec.passive_count();
@@ -174,7 +175,7 @@ std::vector<int> read_controlled(const RobotSpec& spec, const Node* n) {
   return qc;
 }
 
-// x_a of eq. (23): r of the first n task coordinates (x, y, phi); by default the first r.
+// x_a of eq. (9): r of the first n task coordinates (x, y, phi); by default the first r.
 std::vector<int> read_cartesian(const RobotSpec& spec, const Node* n) {
   const int r = spec.actuated_count();
   std::vector<int> xa;

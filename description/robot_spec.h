@@ -1,5 +1,5 @@
 // Robot spec: a planar serial arm with actuated and passive (braked) revolute joints
-// (design §3). Loaded from YAML and validated; every error is a SpecError naming the file,
+// (docs/spec.md). Loaded from YAML and validated; every error is a SpecError naming the file,
 // line, column, key and value.
 #pragma once
 
@@ -12,8 +12,9 @@
 
 namespace underact::description {
 
-// Limits on a spec's values (README, "Limits"): beyond them a run is not physics any more, and
-// products of them could overflow to infinity. Each is an error at its line naming the limit.
+// Limits on a spec's values (docs/cli.md, "Input files and limits"): beyond them a run is not
+// physics any more, and products of them could overflow to infinity. Each is an error at its
+// line naming the limit.
 inline constexpr int kMaxJoints = 100;
 inline constexpr double kMaxMass = 1e6;           ///< kg
 inline constexpr double kMaxInertia = 1e6;        ///< kg m^2
@@ -66,9 +67,9 @@ struct RobotSpec {
   std::string name;                           ///< [a-z][a-z0-9_]*: the C prefix of generated code
   std::array<double, 2> gravity{0.0, -9.81};  ///< m/s² in the base frame
   std::vector<JointSpec> joints;              ///< base to tip
-  /// q_c of eq. (18): the r joint indices controlled first, in the order of qc_dd.
+  /// q_c of eq. (5): the r joint indices controlled first, in the order of qc_dd.
   std::vector<int> controlled;
-  /// x_a of eq. (23): r indices into (x, y, phi); empty when n > 3 (no Cartesian law).
+  /// x_a of eq. (9): r indices into (x, y, phi); empty when n > 3 (no Cartesian law).
   std::vector<int> cartesian;
 
   int dof() const { return static_cast<int>(joints.size()); }

@@ -1,7 +1,7 @@
 # EJ2 (Table 5) on the real-time U-ARM controller: scenarios/EJ2.yaml (the arm, its friction and
 # tilt, the initial pose, the VSC) run by the modules of §6 against the virtual U-ARM.
 # Paper: brake at 1.025 s, steady-state errors (-0.057, -0.343) deg.
-# Rates, filter, limits and the virtual hardware are ours (README, "U-ARM controller").
+# Rates, filter, limits and the virtual hardware are ours (docs/uarm.md).
 scenario: ../scenarios/EJ2.yaml
 duration_s: 8.0                 # the controlled phase; then the safe state
 rates_hz: {plant: 10000, encoder: 2000, arm: 1000, actuator: 2000, watchdog: 1000, logger: 50}

@@ -1,4 +1,4 @@
-// underact-gen's weak-coupling warning (README, "Coupling check"): the coupling index of the
+// underact-gen's weak-coupling warning (docs/coupling.md): the coupling index of the
 // spec's own q_c (runtime/coupling/coupling_index.h: M_pd of eqs. (17), (20), made
 // dimensionless) over the same seeded samples as `underact check`, from the generator's own M:
 // the recursive mass matrix (recursive_model.h) with the spec's values baked in, evaluated in

@@ -265,7 +265,7 @@ std::vector<std::string> kernel_body(const std::string& robot, const Kernel& k,
   for (const auto& out : k.outputs)
     for (std::size_t i = 0; i < out.elements.size(); ++i)
       zero_outputs.push_back(fmt::format("{}[{}] = 0.0;", out.name, i));
-  // Every sin and cos in one call (README, "Code generation"): first the angles.
+  // Every sin and cos in one call (docs/generator.md, "Trigonometry"): first the angles.
   auto assign = [&](std::size_t i, const std::string& value) {
     lines.push_back(
         wrap_statement(fmt::format("const double {} = ", k.body[i].target.get_name()), value, 2));

@@ -36,7 +36,8 @@ Generated generate(const description::RobotSpec& spec, const GenerateOptions& op
     // A kernel derived two ways (forward_dynamics): the one with the shorter critical path is
     // emitted, or with fewer operations where the paths are equal. (By operations alone the
     // articulated bodies would win from n = 6, but measured they are slower up to n = 10: their
-    // recursion is one long chain of dependent operations; README, "Forward dynamics in O(n)".)
+    // recursion is one long chain of dependent operations; docs/generator.md, "Forward dynamics in
+    // O(n)".)
     if (!optimised.empty() && optimised.back().name == o.name) {
       KernelStats& before = g.kernels.back();
       const bool cheaper = std::pair(ops.path, ops.arithmetic()) <

@@ -1,4 +1,4 @@
-// The derivation stage: a robot spec's symbols → the kernels of the C ABI (design §4) as IR.
+// The derivation stage: a robot spec's symbols → the kernels of the C ABI (docs/abi.md) as IR.
 #pragma once
 
 #include <vector>
@@ -10,10 +10,10 @@
 namespace underact::gen {
 
 /// mass_matrix, bias, dynamics (M and b together), forward_dynamics (M^-1 (tau - b)) and
-/// braked_forward_dynamics (eq. (21) solved for qa_dd, with the brakes' holding torques) (these three are additions to the ABI of
-/// design §4), tip,
+/// braked_forward_dynamics (eq. (21) solved for qa_dd, with the brakes' holding torques), tip,
 /// jacobian, jacobian_dot_qd, joint_torque, braked_torque and, where n <= 3, cartesian_torque,
-/// in that order, derived by the recursive formulation.
+/// in that order, derived by the recursive formulation (docs/generator.md, "The C ABI in short",
+/// says why dynamics and both forward dynamics are in the ABI).
 ///
 /// forward_dynamics comes in two methods (Kernel::method): "LDL^T" (of the dense M, O(n^3)) and
 /// "ABA" (articulated bodies, O(n)); with ForwardDynamics::automatic both are returned, one after

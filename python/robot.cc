@@ -20,8 +20,8 @@ using CVec = Eigen::Map<const Eigen::VectorXd>;
 using Vec = Eigen::Map<Eigen::VectorXd>;
 using RowMajor = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
 
-/// How a parameter is checked: the spec loader's rule for its key (README, "Input files and
-/// limits").
+/// How a parameter is checked: the spec loader's rule for its key (docs/cli.md, "Input files
+/// and limits").
 struct ParamRule {
   const char* key;
   Eigen::VectorXd Params::*field;  // null: gravity

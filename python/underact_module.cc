@@ -44,7 +44,7 @@ PYBIND11_MODULE(_underact, m) {
   });
 
   // As the command line does: kernels for an arm that is not compiled in are generated,
-  // compiled and cached on first use (runtime/model/kernel_cache.h, README).
+  // compiled and cached on first use (runtime/model/kernel_cache.h, docs/generator.md).
   set_kernel_options({true, "", ""});
 
   python::bind_robot(m);

@@ -1,6 +1,7 @@
 # C1 (Table 4): the U-ARM in the horizontal plane, x active, y passive (uarm2.yaml's
 # control.cartesian), delta = 1.0. x^d is the paper's sine of amplitude 0.136 m and period 1 s, read
-# literally: x^d(t) = x0 + A sin(2 pi t), moving at t = 0, from q1 = 90 deg (README, "Readings").
+# literally: x^d(t) = x0 + A sin(2 pi t), moving at t = 0, from q1 = 90 deg
+# (docs/reproduction.md, "The readings chosen").
 # Paper: max |x~_a| = 0.005 m.
 robot: ../robots/uarm2.yaml
 gravity: [0.0, 0.0]

@@ -5,7 +5,7 @@
 robot: ../robots/uarm2.yaml
 gravity: [0.0, 0.0]
 delta: 1.3
-delta_on: plant   # the true arm is 1.3 x the model (README, "Readings")
+delta_on: plant   # the true arm is 1.3 x the model (docs/reproduction.md, "The readings chosen")
 duration_s: 5.0
 control_period_s: 0.001
 substeps: 4

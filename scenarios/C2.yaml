@@ -1,11 +1,12 @@
 # C2 (Table 4): C1 with the model error delta = 1.3: the U-ARM in the horizontal plane,
 # x active, y passive (uarm2.yaml's control.cartesian). x^d is the paper's sine of amplitude 0.136 m and period 1 s, read
-# literally: x^d(t) = x0 + A sin(2 pi t), moving at t = 0, from q1 = 90 deg (README, "Readings").
+# literally: x^d(t) = x0 + A sin(2 pi t), moving at t = 0, from q1 = 90 deg
+# (docs/reproduction.md, "The readings chosen").
 # Paper: max |x~_a| = 0.005 m.
 robot: ../robots/uarm2.yaml
 gravity: [0.0, 0.0]
 delta: 1.3
-delta_on: plant   # the true arm is 1.3 x the model (README, "Readings")
+delta_on: plant   # the true arm is 1.3 x the model (docs/reproduction.md, "The readings chosen")
 duration_s: 5.0
 control_period_s: 0.001
 substeps: 4

@@ -1,8 +1,8 @@
 # EJ3 (Table 5): the real U-ARM in the horizontal plane, joint 1 with a large static friction,
 # the table slightly tilted. Initial (-50, 88) deg, set-point (0, 0).
 # Paper: brake at 3.675 s, steady-state errors (0.057, 0.000) deg.
-# The paper gives neither friction, tilt nor gains: the values here are ours (README, "U-ARM
-# controller"); experiments/EJ3.yaml runs this on the real-time controller.
+# The paper gives neither friction, tilt nor gains: the values here are ours (docs/uarm.md, "The
+# virtual U-ARM"); experiments/EJ3.yaml runs this on the real-time controller.
 robot: ../robots/uarm2.yaml
 gravity: [0.0, 0.0]                       # horizontal plane (§6)
 delta: 1.0
@@ -23,4 +23,4 @@ controller:
   setpoint_deg: [0, 0]
   controlled: {gamma: 12, P: 25, eps: 0.1}   # q_c = (q2): eqs. (18) (19) (20)
   braked: {gamma: 12, P: 25, eps: 0.1}       # q_a = (q1) once q2 is braked: eq. (21)
-  brake: {position_rad: 0.004, velocity_rad_s: 0.02}   # 4 counts of the 1 mrad encoder (README)
+  brake: {position_rad: 0.004, velocity_rad_s: 0.02}   # 4 counts of the 1 mrad encoder

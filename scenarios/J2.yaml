@@ -2,7 +2,7 @@
 # Paper: brake at 1.06 s, steady-state errors (0.000, -0.053) deg.
 robot: ../robots/uarm2.yaml
 delta: 1.3
-delta_on: plant   # the true arm is 1.3 x the model (README, "Readings")
+delta_on: plant   # the true arm is 1.3 x the model (docs/reproduction.md, "The readings chosen")
 duration_s: 10.0
 control_period_s: 0.001
 substeps: 4

@@ -1,7 +1,7 @@
 # J1 and J1-PID (the PID's gain scale matched to the VSC's peak torque case by case) over the
 # uncertainty delta and the friction of every joint (x the scenarios' viscous and Coulomb
 # friction): 2 x 12 x 10 = 240 cases. `underact sweep sweeps/J1-robustness.yaml` draws the map
-# of README's "Sweeps".
+# of docs/sweep.md, "J1 and J1-PID over δ × friction".
 name: J1-robustness
 scenarios: [../scenarios/J1.yaml, ../scenarios/J1-PID.yaml]
 axes:

@@ -1,4 +1,4 @@
-// The planar chain in Orocos KDL, a reference peer for tests and benchmarks (design §8):
+// The planar chain in Orocos KDL, a reference peer for tests and benchmarks:
 // M(q) and b(q, qd) of eq. (1) by KDL::ChainDynParam, and the forward dynamics by
 // KDL::ChainFdSolver_RNE.
 #pragma once

@@ -124,13 +124,13 @@ int arm3_cartesian_torque_batch(const arm3_params* UNDERACT_RESTRICT p, int coun
                                 double* UNDERACT_RESTRICT tau_a,
                                 int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT;
 
-/* r joint indices of q_c, in the order qc_dd uses (eq. 18). */
+/* r joint indices of q_c, in the order qc_dd uses (eq. 5). */
 extern const int arm3_controlled[2];
 /* r joint indices of q_a, the order of tau_a and qa_dd (eq. 2). */
 extern const int arm3_actuated_joints[2];
 /* p joint indices of the passive (braked) joints, the order of hold. */
 extern const int arm3_passive_joints[1];
-/* r indices into (x, y, phi) of x_a, in the order xa_dd uses (eq. 23). */
+/* r indices into (x, y, phi) of x_a, in the order xa_dd uses (eq. 9). */
 extern const int arm3_cartesian[2];
 #ifdef __cplusplus
 }

@@ -1,4 +1,4 @@
-// `underact check SPEC [--samples N] [--seed S] [--json]` (README, "Coupling check"): for every
+// `underact check SPEC [--samples N] [--seed S] [--json]` (docs/coupling.md): for every
 // admissible q_c the coupling index of M_pd (eqs. (17), (20)), and for every x_a (n <= 3) that
 // of M_p K_p (eq. (12)), over seeded samples of the joint ranges; a table (or JSON) and the
 // recommended choice.

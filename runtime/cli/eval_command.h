@@ -1,5 +1,5 @@
 // `underact eval SPEC --q a,b,... --qd a,b,... [--qc-dd ...] [--qa-dd ...] [--xa-dd ...]
-// [--backend numeric|generated]` (design §6): prints M, b, the tip x, J and Jdot*qd, and the
+// [--backend numeric|generated]` (docs/cli.md): prints M, b, the tip x, J and Jdot*qd, and the
 // torques and statuses of the three laws (20), (21), (12) at those accelerations, as JSON.
 #pragma once
 
@@ -37,7 +37,7 @@ struct EvalAccelerations {
 EvalResult evaluate(ArmModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                     const EvalAccelerations& acc);
 
-/// The JSON object of design §6, on one line.
+/// The JSON object of docs/cli.md, "underact eval", on one line.
 void write_eval_json(std::ostream& out, const EvalResult& r);
 
 struct EvalOptions {

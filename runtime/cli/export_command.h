@@ -1,6 +1,6 @@
 // `underact export SPEC --mjcf FILE`: writes the arm as a MuJoCo model (MJCF,
-// description/mjcf.h), to look at in MuJoCo's viewer or to simulate there. README, "Command
-// line", says what maps to what.
+// description/mjcf.h), to look at in MuJoCo's viewer or to simulate there. docs/cli.md, "MJCF
+// export", says what maps to what.
 #pragma once
 
 #include <ostream>

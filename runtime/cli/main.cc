@@ -1,4 +1,4 @@
-// underact: the runtime's command line (design §6).
+// underact: the runtime's command line (docs/cli.md).
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>

@@ -1,5 +1,6 @@
-// `underact reproduce [--out DIR] [--scenarios DIR]` (design §6): the paper's simulations
-// (report/reproduction.h). Writes DIR/summary.json ({"runs": [summary, ...]}, design §5 keys),
+// `underact reproduce [--out DIR] [--scenarios DIR]` (docs/reproduction.md): the paper's
+// simulations (report/reproduction.h). Writes DIR/summary.json ({"runs": [summary, ...]}, the
+// keys of docs/scenario.md),
 // DIR/report.md and DIR/figures/ (PNG, gnuplot scripts, data). Everything is written into a
 // temporary folder beside DIR and renamed into place at the end, so a failure leaves DIR as it
 // was: a bad --out or --scenarios, or a broken scenario, is bad input (exit 2); a failed run or

@@ -1,4 +1,4 @@
-// `underact simulate SCENARIO [--out DIR]` (design §6): one run; writes DIR/trajectory.csv and
+// `underact simulate SCENARIO [--out DIR]` (docs/cli.md): one run; writes DIR/trajectory.csv and
 // DIR/summary.json, each through a temporary file renamed into place once the run has
 // succeeded, so bad input (exit 2) or a failure leaves nothing half-written. A run that does
 // not converge says why on stderr (summary.json's `diagnosis`) and, with

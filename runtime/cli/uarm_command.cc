@@ -58,8 +58,8 @@ int run_uarm(const UarmOptions& o, const std::atomic<int>& stop_signal, std::ost
              std::ostream& err) {
   if (o.hardware != "virtual")
     throw UsageError(fmt::format(
-        "--hardware: no driver '{}' is built in (only 'virtual'; see the README for what a driver "
-        "implements)", o.hardware));
+        "--hardware: no driver '{}' is built in (only 'virtual'; see docs/uarm.md for what a "
+        "driver implements)", o.hardware));
   if (o.clock != "real" && o.clock != "simulated")
     throw UsageError(fmt::format("--clock: expected 'real' or 'simulated', got '{}'", o.clock));
   if (!(o.duration >= 0.0) || o.duration > rt::kMaxExperimentDuration)

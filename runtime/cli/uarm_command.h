@@ -1,9 +1,9 @@
 // `underact uarm --experiment EJ1|FILE [--hardware virtual] [--duration S] [--out DIR]
-//  [--clock real|simulated]` (design §6): runs one U-ARM experiment on the real-time controller
-// and writes DIR/log.csv and DIR/summary.json (default DIR: runs/NAME). Input is validated
-// before anything is created; the files are written to FILE.tmp and renamed into place at the
-// end, also after SIGINT/SIGTERM (which latch the safe state; the exit code is then 128 +
-// the signal). A safety trip during the run is exit 1, with both files written.
+//  [--clock real|simulated]` (docs/uarm.md): runs one U-ARM experiment on the real-time
+// controller and writes DIR/log.csv and DIR/summary.json (default DIR: runs/NAME). Input is
+// validated before anything is created; the files are written to FILE.tmp and renamed into
+// place at the end, also after SIGINT/SIGTERM (which latch the safe state; the exit code is then
+// 128 + the signal). A safety trip during the run is exit 1, with both files written.
 #pragma once
 
 #include <atomic>

@@ -1,8 +1,8 @@
 // Cartesian-space control of an underactuated arm (§4.3): the r active task coordinates x_a
 // follow time-varying references through eq. (12). With a VscLaw outer law this is the VSC of
-// §4.3 (surface (23), required acceleration (24) as read in the README); with a PidLaw it is
-// the PID scheme of Arai et al. (1993). The passive coordinates x_p and the passive joints move
-// freely; there are no brakes in this mode.
+// §4.3 (surface (23), required acceleration (24) as docs/reproduction.md reads it); with a
+// PidLaw it is the PID scheme of Arai et al. (1993). The passive coordinates x_p and the passive
+// joints move freely; there are no brakes in this mode.
 #pragma once
 
 #include <memory>

@@ -7,7 +7,8 @@
 // A gain scale lambda maps (K_p, K_d, K_i) to (lambda² K_p, lambda K_d, lambda³ K_i): for the
 // error dynamics e''' + K_d e'' + K_p e' + K_i e = 0 this multiplies every closed-loop pole by
 // lambda, so one number sets the loop's speed (and with it the peak torque) while keeping the
-// shape of the response; the peak-torque matching of the comparisons searches it (README).
+// shape of the response; the peak-torque matching of the comparisons searches it
+// (docs/reproduction.md).
 #pragma once
 
 #include <Eigen/Core>

@@ -2,7 +2,8 @@
 // law with a boundary layer, giving the required acceleration of r coordinates.
 //
 //   s     = Gamma e + e_dot                            eq. (13), (18), (23)
-//   xdd_r = Gamma e_dot + xdd_d + P sat(s / eps)       eq. (16), (19), (24) as read (README)
+//   xdd_r = Gamma e_dot + xdd_d + P sat(s / eps)       eq. (16), (19), (24) as read
+//                                                      (docs/reproduction.md)
 //
 // with e = x^d - x. The boundary layer (22) as printed is garbled; sat is the standard
 // saturation, component by component: s_i/eps_i inside |s_i| < eps_i, sgn(s_i) outside.

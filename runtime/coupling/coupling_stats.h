@@ -1,5 +1,5 @@
 // The statistics of a coupling index over sampled configurations, the thresholds that call a
-// partition weak, and the ranking rule of `underact check` (README, "Coupling check").
+// partition weak, and the ranking rule of `underact check` (docs/coupling.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -13,7 +13,7 @@ namespace underact::coupling {
 /// A configuration counts as near singular where the index is below this. For p = 1 the
 /// driving acceleration eq. (17) asks for, per unit of passive acceleration, is
 /// sqrt(M_pp / M_dd) / c (b aside): below c = 0.05 that is more than 20 times what a rigidly
-/// coupled pair (c = 1) would need (README, "Coupling check").
+/// coupled pair (c = 1) would need (docs/coupling.md).
 inline constexpr double kNearSingular = 0.05;
 
 struct CouplingStats {

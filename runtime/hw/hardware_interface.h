@@ -1,6 +1,6 @@
 // The seam between the U-ARM controller and an arm: encoders, motor amplifiers, brakes. The
-// virtual U-ARM (virtual_uarm.h) is one implementation; a real board's driver is another (the
-// README, "U-ARM controller", lists what it must do).
+// virtual U-ARM (virtual_uarm.h) is one implementation; a real board's driver is another
+// (docs/uarm.md, "What a real driver implements", lists what it must do).
 //
 // Every method is called from a real-time thread (the encoder module reads, the actuator module
 // and the safety gate write) and must be noexcept, non-blocking (no lock that a lower-priority

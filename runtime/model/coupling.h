@@ -1,4 +1,4 @@
-// The coupling check of `underact check` (README, "Coupling check"): for every admissible q_c
+// The coupling check of `underact check` (docs/coupling.md): for every admissible q_c
 // (every passive joint plus r - p actuated ones), the dimensionless coupling index of the M_pd
 // that eqs. (17) and (20) invert, and for every choice of x_a (n <= 3) that of the M_p K_p that
 // eq. (12) inverts (runtime/coupling/coupling_index.h), over seeded samples of the joint ranges,

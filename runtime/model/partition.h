@@ -12,7 +12,7 @@ struct Partition {
   int n = 0;                   ///< joints
   std::vector<int> actuated;   ///< q_a, eq. (2): r actuated joints, spec order (tau_a's order)
   std::vector<int> passive;    ///< q_p, eq. (2): p passive joints, spec order
-  std::vector<int> controlled; ///< q_c, eq. (5)/(18): r joints, the order of qc_dd
+  std::vector<int> controlled; ///< q_c, eq. (5): r joints, the order of qc_dd
   std::vector<int> driving;    ///< q_d, eq. (5): p actuated joints not in q_c, spec order
   std::vector<int> cartesian;  ///< x_a, eq. (9): r indices into (x, y, phi); empty if n > 3
   std::vector<int> cartesian_passive;  ///< x_p, eq. (9): the other n - r of the first n coordinates

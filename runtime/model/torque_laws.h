@@ -2,7 +2,7 @@
 // kernels are tested against, and the backend of robots that are not compiled in).
 //
 // Each law writes the r actuated torques tau_a (spec order) and returns 0, or 1 where the matrix
-// it must invert is singular (then tau_a is all zero), like the generated C ABI (design §4).
+// it must invert is singular (then tau_a is all zero), like the generated C ABI (docs/abi.md).
 #pragma once
 
 #include <Eigen/Core>

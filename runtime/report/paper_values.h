@@ -1,4 +1,4 @@
-// The numbers of the paper's §5 that the reproduction is held against (design §7): Table 3
+// The numbers of the paper's §5 that the reproduction is held against: Table 3
 // (joint space), Table 4 (Cartesian space) and the statements about the PID baselines.
 #pragma once
 

@@ -342,7 +342,7 @@ std::string reproduction_report(const Reproduction& rep, const std::string& figu
   s += "\n## The paper's claims, checked\n\n" + claims_table(rep);
   s += "\n## The readings chosen, and why\n\n" + chosen_readings(rep);
   s += "\n## Where we differ, and why we think so\n\n" + differences(rep);
-  s += "\n## The angle convention\n\nDesign §3 measures q1 counter-clockwise from the base x "
+  s += "\n## The angle convention\n\ndocs/spec.md measures q1 counter-clockwise from the base x "
        "axis with gravity along −y. The paper does not say; read clockwise (the same as mirroring "
        "gravity to +y here), J1–J3 give:\n\n" + convention_table(rep) +
        convention_note(rep);

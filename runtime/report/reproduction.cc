@@ -110,22 +110,24 @@ void todays_cartesian(sim::Scenario& sc) {
 
 const std::vector<ReadingChange>& reading_changes() {
   static const std::vector<ReadingChange> all{
-      {{"chosen", "the shipped scenarios (README, \"Readings\")"}, [](sim::Scenario&) {}},
-      {{"before issue 12", "all four below at once: δ on the controller, friction × 10, q̃ not "
-                           "wrapped, the Cartesian sine at rest from (60°, −60°)"},
+      {{"chosen", "the shipped scenarios (docs/reproduction.md, \"The readings chosen\")"},
+       [](sim::Scenario&) {}},
+      {{"earlier readings", "all four below at once: δ on the controller, friction × 10, q̃ not "
+                            "wrapped, the Cartesian sine at rest from (60°, −60°)"},
        [](sim::Scenario& sc) {
          todays_delta(sc), todays_friction(sc), todays_wrap(sc), todays_cartesian(sc);
        }},
       {{"δ on the controller", "the model = δ × the true arm (the paper's sentence read literally)"},
        todays_delta},
-      {{"friction × 10", "viscous 0.01 N·m·s/rad, Coulomb 0.02 N·m (before issue 12)"},
+      {{"friction × 10", "viscous 0.01 N·m·s/rad, Coulomb 0.02 N·m (the earlier readings')"},
        todays_friction},
       {{"no friction", "viscous and Coulomb 0"}, [](sim::Scenario& sc) { set_friction(sc, 0, 0); }},
       {{"q̃ not wrapped", "(21) unwinds every turn of the driving joint (the paper's q̃ literally)"},
        todays_wrap},
       {{"q̃ wrapped every step", "wrap_after_brake: true"},
        [](sim::Scenario& sc) { sc.controller.wrap_after_brake = control::ErrorWrap::every_step; }},
-      {{"Cartesian sine at rest", "x^d = x0 − A + A cos 2πt from (60°, −60°) (before issue 12)"},
+      {{"Cartesian sine at rest",
+        "x^d = x0 − A + A cos 2πt from (60°, −60°) (the earlier readings')"},
        todays_cartesian},
   };
   return all;

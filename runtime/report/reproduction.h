@@ -61,7 +61,7 @@ struct SensitivityAxis {
 };
 
 /// J1-J3 rerun under the other reading of the paper's angles: measured clockwise (the same as
-/// gravity mirrored to +y in design §3's frame), with and without the plant's friction.
+/// gravity mirrored to +y in docs/spec.md's frame), with and without the plant's friction.
 struct ConventionRun {
   std::string scenario;   ///< J1, J2, J3
   bool friction = true;   ///< the scenario's friction, or none
@@ -70,7 +70,7 @@ struct ConventionRun {
 
 /// A reading of the paper: how a change to the shipped scenarios (the chosen readings) reads it.
 struct Reading {
-  std::string name;    ///< "chosen", "today's", "δ on the controller", ...
+  std::string name;    ///< "chosen", "earlier readings", "δ on the controller", ...
   std::string change;  ///< what it changes, for the report
 };
 /// The nine runs (reproduction_runs() order) under one reading, each measured by its own run.

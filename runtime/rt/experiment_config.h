@@ -3,7 +3,7 @@
 // runs in real time: the modules' rates and priorities, the encoder's velocity filter, the
 // safety limits, the virtual arm's hardware (encoder and DAC resolution, brake delay) and an
 // optional fault drill. Loaded through description::Node: every mistake is a SpecError naming the
-// file, line, column, key and value. The schema is in the README ("U-ARM controller").
+// file, line, column, key and value. The schema is in docs/uarm.md ("Experiment files").
 #pragma once
 
 #include <string>

@@ -1,7 +1,7 @@
 // One U-ARM experiment on the real-time controller: assembles the hardware (the virtual U-ARM),
 // the state table, the modules (encoder, arm, actuator, watchdog, logger) and the executive,
-// runs the controlled phase, latches the safe state, and reports summary.json (design §5 keys
-// plus timing, safety and the virtual arm's true final state).
+// runs the controlled phase, latches the safe state, and reports summary.json (the keys of
+// docs/scenario.md plus timing, safety and the virtual arm's true final state).
 //
 //   modules and the state table (one writer per variable):
 //     plant    (virtual arm, 10 kHz)  integrates the true arm; its registers are the hardware

@@ -16,7 +16,8 @@ namespace {
 
 using io::kRadPerDeg;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Work and value limits (README, "Limits"): each an error naming the key and the limit.
+// Work and value limits (docs/cli.md, "Input files and limits"): each an error naming the key
+// and the limit.
 constexpr int kMaxSubsteps = 1000;
 constexpr double kMaxRk4Steps = 1e9;
 constexpr double kMaxLogValues = 1e8;  // 800 MB of doubles

@@ -1,7 +1,7 @@
 // A simulation scenario (scenarios/*.yaml): the robot, the true plant (friction, torque limits,
 // disturbances), the uncertainty delta, the initial state, the controller and its references and
 // gains. Loaded through description::Node, so every mistake is a SpecError naming the file, line,
-// column, key and value. The schema is documented in the README ("Simulation").
+// column, key and value. The schema is documented in docs/scenario.md.
 #pragma once
 
 #include <Eigen/Core>

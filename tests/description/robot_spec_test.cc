@@ -1,4 +1,4 @@
-// The robot spec loader: the schema of design §3, each validation rule with its message.
+// The robot spec loader: the schema of docs/spec.md, each validation rule with its message.
 #include "description/robot_spec.h"
 
 #include <catch2/catch.hpp>
@@ -54,7 +54,7 @@ TEST_CASE("a valid spec loads with its values and defaults", "[spec]") {
   CHECK(s.joints[0].friction.coulomb == 0.2);
   CHECK(!s.joints[1].torque_limit);
   CHECK(s.joints[1].link.com == 0.25);
-  CHECK(s.controlled == std::vector<int>{1});  // eq. (4): the passive joint
+  CHECK(s.controlled == std::vector<int>{1});  // §2's default (eq. (4)): the passive joint
   CHECK(s.driving_joints() == std::vector<int>{0});
   CHECK(s.cartesian == std::vector<int>{0});  // the first r of (x, y, phi)
 }

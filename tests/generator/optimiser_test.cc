@@ -122,7 +122,7 @@ TEST_CASE("M + b of a 7-link chain needs at most 700 operations", "[generator][o
 TEST_CASE("operation counts at n = 2..12 are no worse than before factorised inverses and ABA",
           "[generator][optimiser]") {
   // Arithmetic operations of the kernels emitted by generator 0.1.0 before the elimination and
-  // the articulated bodies (README, "Operation counts"): dynamics, forward_dynamics,
+  // the articulated bodies (docs/generator.md, "Operation counts"): dynamics, forward_dynamics,
   // joint_torque (eq. (20)), braked_torque (eq. (21)).
   const int before[11][4] = {{46, 60, 54, 40},       {102, 138, 120, 98},   {165, 237, 202, 141},
                              {232, 357, 287, 212},   {303, 501, 410, 255},  {378, 672, 511, 334},

@@ -118,7 +118,7 @@ TEST_CASE("generated code is formatted as the checked-in .clang-format says", "[
 TEST_CASE("a 20-link chain with 10 passive joints generates: elimination, articulated bodies",
           "[generator][cli]") {
   // The closed-form adjugate of eq. (20)'s 10 x 10 M_pd would enumerate 2^10 minors (197 s to
-  // generate before the elimination); the generation time is reported in the README, not
+  // generate before the elimination); the generation time is reported in docs/generator.md, not
   // asserted here.
   const std::string dir = temp_dir();
   write_file(dir + "/chain20.yaml", underact::bench::alternating_chain_yaml(20));

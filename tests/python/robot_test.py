@@ -234,7 +234,8 @@ def test_parameters_can_be_read_and_set(source_dir, rng, backend):
     assert robot.params["mass"][0] == 1.06
     q, qd = rng.uniform(-2, 2, (20, 2)), rng.uniform(-2, 2, (20, 2))
     M, b = robot.dynamics(q, qd)
-    # M and b are linear in the masses and inertias together (README, "Uncertainty").
+    # M and b are linear in the masses and inertias together (docs/reproduction.md, "The
+    # equations as printed").
     robot.params = {"mass": [2.12, 0.58], "inertia": numpy.array([0.062, 0.04])}
     M2, b2 = robot.dynamics(q, qd)
     numpy.testing.assert_allclose(M2, 2 * M, rtol=1e-14)

@@ -59,7 +59,7 @@ TEST_CASE("two-link M and b match the closed form at 200 random states and param
   }
 }
 
-TEST_CASE("the issue's uarm2 numbers", "[model]") {
+TEST_CASE("uarm2's M and b at a reference state (6 digits)", "[model]") {
   const Params p =
       Params::from_spec(description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml"));
   NumericData d(2);

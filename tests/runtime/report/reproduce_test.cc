@@ -1,8 +1,8 @@
 // `underact reproduce` end to end (into a temporary folder), the paper's claims on what it
 // measures, and its bad-input behaviour (exit 2 or 1, nothing written).
 //
-// The claims are asserted as they come out, including the two that do not hold here (README,
-// "Reproduction"): J3 never brakes under the chosen readings, and the Cartesian PID tracks
+// The claims are asserted as they come out, including the two that do not hold here
+// (docs/reproduction.md): J3 never brakes under the chosen readings, and the Cartesian PID tracks
 // about as well as the VSC instead of 5 times worse.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -76,7 +76,7 @@ TEST_CASE("reproduce writes summary.json, report.md and the figures", "[cli][rep
     CHECK(max_abs(s["final_error_deg"]) < 0.1);
   }
   // J3 under the chosen readings (delta on the plant): the driving joint spins and it never
-  // brakes (an honest failure, README "Reproduction").
+  // brakes (an honest failure, docs/reproduction.md).
   CHECK(run_named(runs, "J3")["converged"] == false);
   CHECK(run_named(runs, "J3")["brake_times_s"][0].is_null());
   // J1-PID: saturated at the VSC's peak torque, it converges at delta = 1.0 (as in the paper).
@@ -105,7 +105,7 @@ TEST_CASE("reproduce writes summary.json, report.md and the figures", "[cli][rep
   const std::string report = read_file(out + "/report.md");
   for (const char* text : {"## Table 3", "## Table 4", "## PID comparisons", "## Choices the paper",
                            "## Sensitivity", "## Where we differ", "| J3 |", "| C2-PID |",
-                           "## The readings chosen", "| before issue 12 |"})
+                           "## The readings chosen", "| earlier readings |"})
     CHECK(report.find(text) != std::string::npos);
   for (const char* fig : {"fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "sensitivity"}) {
     INFO(fig);
@@ -136,7 +136,7 @@ TEST_CASE("the claims of the paper, checked on the reproduction", "[report][repr
   CHECK(holds("pid_j2_fails"));
   CHECK(holds("pid_same_saturation"));     // the paper's reading "same saturation levels"
   CHECK(holds("vsc_tracks"));
-  CHECK_FALSE(holds("pid_error_ratio"));   // a gap: see the README
+  CHECK_FALSE(holds("pid_error_ratio"));   // a gap: see docs/reproduction.md
   // The sensitivity grid: J1 brakes earlier without friction (1.406 s, the paper's 1.39 s).
   const auto& friction = reproduction().sensitivity.at(1);
   REQUIRE(friction.key == "friction_scale");
@@ -153,7 +153,7 @@ TEST_CASE("the angle-convention check: J1-J3 with the angles read clockwise", "[
     CHECK(m.summary.converged);
   }
   // Read clockwise, without friction, J1 brakes within 10 ms of the paper's 1.39 s and its q2
-  // error is within 0.002 degrees of the paper's -0.005 (README, "Reproduction").
+  // error is within 0.002 degrees of the paper's -0.005 (docs/reproduction.md).
   const auto& j1 = mirrored.at(1);
   REQUIRE(j1.scenario == "J1");
   REQUIRE_FALSE(j1.friction);
@@ -224,10 +224,10 @@ TEST_CASE("every reading against every run: the chosen ones meet the paper's hea
     CHECK(chosen.run(c).max_task_error_m > 0.0025);
     CHECK(chosen.run(c).max_task_error_m < 0.01);
   }
-  // Before issue 12 (delta on the controller, friction x 10, q~ unwrapped, the sine at rest):
+  // The earlier readings (delta on the controller, friction x 10, q~ unwrapped, the sine at rest):
   // J1 brakes late, J2 before it only by luck of the side, the Cartesian errors 100 x smaller.
   const auto& before = rows.at(1);
-  REQUIRE(before.reading.name == "before issue 12");
+  REQUIRE(before.reading.name == "earlier readings");
   CHECK(before.run("J1").brake_times_s.at(0) > 1.5);
   CHECK(before.run("J1").settle_time_s > 6.0);
   CHECK_FALSE(before.run("J1-PID").converged);
