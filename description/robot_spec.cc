@@ -250,6 +250,7 @@ RobotSpec read_robot_spec(const Node& root) {
   root.expect_map({"name", "joints"}, {"gravity", "control"});
   RobotSpec spec;
   spec.file = root.file();
+  spec.sources = {root.file()};
   spec.name = read_spec_name(root["name"]);
 
   if (root.has("gravity")) {

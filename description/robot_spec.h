@@ -64,6 +64,9 @@ const char* task_coordinate_name(int c);
 
 struct RobotSpec {
   std::string file;                           ///< where it was loaded from (for messages)
+  /// Every file it was read from: the spec or URDF; an overlay, then its URDF. What a result
+  /// computed from the description depends on (a sweep's fingerprint hashes their text).
+  std::vector<std::string> sources;
   std::string name;                           ///< [a-z][a-z0-9_]*: the C prefix of generated code
   std::array<double, 2> gravity{0.0, -9.81};  ///< m/s² in the base frame
   std::vector<JointSpec> joints;              ///< base to tip

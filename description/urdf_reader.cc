@@ -298,6 +298,7 @@ class Converter {
     walk_chain();
     RobotSpec spec;
     spec.file = doc_.file();
+    spec.sources = {doc_.file()};
     spec.name = overlay_.name
                     ? *overlay_.name
                     : sanitise_spec_name(
@@ -762,6 +763,7 @@ RobotSpec read_urdf_overlay(const Node& root) {
   const std::string path = root["urdf"].read_named_file("URDF", xml);
   RobotSpec spec = Converter(xml, path, o).convert();
   spec.file = root.file();
+  spec.sources = {root.file(), path};
   return spec;
 }
 

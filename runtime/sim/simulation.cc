@@ -168,13 +168,17 @@ std::unique_ptr<Simulation> run_scenario(const Scenario& sc) {
     Simulation vsc(*sc.match_peak_torque);
     vsc.run();
     const double target = vsc.summary().peak_torque();
-    // §5: the PID saturated at the VSC's peak torque, at the smallest gain that reaches it.
+    // §5 of the paper: the PID saturated at the VSC's peak torque, at the smallest gain scale of
+    // the growing branch that reaches it (runtime/sim/gain_matching.h).
     const Scenario pid = saturated_at(sc, target);
     const GainMatch m = match_peak_torque(pid, target);
     if (!m.matched)
       throw std::runtime_error(fmt::format(
-          "{}: no PID gain scale gives the peak torque {} N·m of {} (closest: {} N·m at scale {})",
-          sc.file, target, sc.match_peak_torque->name, m.peak_torque, m.gain_scale));
+          "{}: no PID gain scale reaches the peak torque {:.6g} N·m of {}: searched scales {:.6g} "
+          "to {:.6g}, peak torques {:.6g} and {:.6g} N·m (the PID's own torque_limit is {:.6g} "
+          "N·m)",
+          sc.file, target, sc.match_peak_torque->name, m.searched_from, m.searched_to,
+          m.peak_from, m.peak_to, sc.torque_limit.maxCoeff()));
     auto sim = std::make_unique<Simulation>(pid, PidTuning{m.gain_scale, target});
     sim->run();
     return sim;

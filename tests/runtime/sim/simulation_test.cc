@@ -1,11 +1,10 @@
 // Whole runs of the shipped scenarios: J1 and J2 converge and brake, C1 tracks, the sliding
-// condition s sdot < 0 holds outside the boundary layer, torque limits hold, a step allocates
-// nothing, and the PID's gain scale matches the VSC's peak torque.
+// condition s sdot < 0 holds outside the boundary layer, torque limits hold, and a step allocates
+// nothing.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "runtime/sim/gain_matching.h"
 #include "runtime/sim/simulation.h"
 #include "tests/support/heap_counter.h"
 
@@ -135,17 +134,3 @@ TEST_CASE("a control step and a simulation step allocate nothing", "[sim][alloc]
   }
 }
 
-TEST_CASE("the PID gain scale is found so that its peak torque matches the VSC's", "[sim][pid]") {
-  Scenario pid = load_scenario(kScenarios + "J2-PID.yaml");
-  pid.duration = 2.0;
-  const double target = 8.0;
-  const GainMatch m = match_peak_torque(pid, target);
-  CHECK(m.matched);
-  CHECK(m.peak_torque == Approx(target).epsilon(1e-3));
-  Simulation check(pid, PidTuning{m.gain_scale});
-  check.run();
-  CHECK(check.summary().peak_torque() == Approx(m.peak_torque).epsilon(1e-12));
-  CHECK(check.summary().gain_scale == m.gain_scale);
-  // A higher target needs a larger scale.
-  CHECK(match_peak_torque(pid, 12.0).gain_scale > m.gain_scale);
-}

@@ -96,26 +96,39 @@ TEST_CASE("the journal holds every finished case and a resumed sweep ends the sa
 }
 
 TEST_CASE("a case that fails at run time is recorded and the sweep goes on", "[sweep]") {
-  // J1-PID with no friction at delta 0.7: the PID's smallest peak torque already exceeds the
-  // VSC's (the matched J1 runs at the case's delta and friction too), so no gain scale matches.
-  const std::string path = write_sweep(temp_dir(), "pid",
-                                       "scenario: " + kSweepScenarios +
-                                           "J1-PID.yaml\n"
+  // J1 and a J1-PID whose own torque limit (1 N·m) is below J1's peak torque: no gain scale
+  // of the PID reaches it, so its cases fail at run time while J1's run.
+  const fs::path dir = temp_dir();
+  std::string pid = read_file(kSweepScenarios + "J1-PID.yaml");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = pid.find(from);
+    REQUIRE(at != std::string::npos);
+    pid.replace(at, from.size(), to);
+  };
+  replace("torque_limit: 50.0", "torque_limit: 1.0");
+  replace("robot: ../robots/", "robot: " + kSweepScenarios + "../robots/");
+  replace("match_peak_torque: J1.yaml", "match_peak_torque: " + kSweepScenarios + "J1.yaml");
+  write_file((dir / "weak-PID.yaml").string(), pid);
+  const std::string path = write_sweep(dir, "pid",
+                                       "scenarios: [" + kSweepScenarios + "J1.yaml, " +
+                                           (dir / "weak-PID.yaml").string() +
+                                           "]\n"
                                            "axes:\n"
-                                           "  - {key: duration_s, values: [1.0]}\n"
-                                           "  - {key: delta, values: [0.7, 1.0]}\n"
-                                           "  - keys: [friction.viscous, friction.coulomb]\n"
-                                           "    label: friction_scale\n"
-                                           "    scale: [0, 1]\n");
+                                           "  - {key: duration_s, values: [0.5]}\n"
+                                           "  - {key: delta, values: [0.7, 1.0]}\n");
   const Sweep sw = load_sweep(path);
   RunOptions o;
   o.threads = 2;
   const SweepRun run = run_sweep(sw, o);
   REQUIRE(run.results.size() == 4);
-  CHECK_FALSE(run.results[0].ok);
-  CHECK(run.results[2].ok);  // delta 1.0: matched
-  CHECK(run.results[0].error.find("no PID gain scale gives the peak torque") != std::string::npos);
+  CHECK(run.results[0].ok);  // J1
+  CHECK(run.results[1].ok);
+  CHECK_FALSE(run.results[2].ok);  // weak-PID
+  CHECK_FALSE(run.results[3].ok);
+  CHECK(run.results[2].error.find("no PID gain scale reaches the peak torque") != std::string::npos);
+  CHECK(run.results[2].error.find("the PID's own torque_limit is 1 N·m") != std::string::npos);
   const CaseTable t = case_table(sw, run.results);
-  CHECK(t.rows[0][t.column("status")] == "failed");
-  CHECK(t.rows[0][t.column("converged")].is_null());
+  CHECK(t.rows[2][t.column("status")] == "failed");
+  CHECK(t.rows[2][t.column("converged")].is_null());
+  CHECK(t.rows[0][t.column("status")] != "failed");
 }
