@@ -12,6 +12,7 @@
 #include <mutex>
 #include <random>
 #include <regex>
+#include <set>
 
 #include "runtime/sim/run_metrics.h"
 
@@ -585,19 +586,36 @@ Sweep load_sweep(const std::string& path, const SweepOptions& options) {
   h = fnv1a(
       fmt::format("{}|{}|{}|{}", combine_name(sw.combine), sw.samples, sw.seed, sw.case_count()),
       h);
-  sw.fingerprint = fmt::format("{:016x}", h);
-  // Every listed value on every base scenario, alone, so that an error names the value's line.
-  for (std::size_t s = 0; s < sw.scenarios.size(); ++s)
+  // Every listed value on every base scenario, alone, so that an error names the value's line;
+  // and the robot files each of them reads go into the fingerprint, so that a journal of the
+  // sweep run on another arm (a robot spec or URDF edited since) is not taken for this sweep's.
+  std::set<std::string> sources;
+  auto read_by = [&](const sim::Scenario& sc) {
+    sources.insert(sc.robot.sources.begin(), sc.robot.sources.end());
+    if (sc.match_peak_torque)
+      sources.insert(sc.match_peak_torque->robot.sources.begin(),
+                     sc.match_peak_torque->robot.sources.end());
+  };
+  for (std::size_t s = 0; s < sw.scenarios.size(); ++s) {
+    CaseInputs in;
+    in.scenario = static_cast<int>(s);
+    in.value_index.assign(sw.axes.size(), -1);
+    in.values.assign(sw.axes.size(), AxisValue{});
+    read_by(build(sw, in, -1));
     for (std::size_t i = 0; i < sw.axes.size(); ++i)
       for (std::size_t k = 0; k < sw.axes[i].values.size(); ++k) {
-        CaseInputs in;
-        in.scenario = static_cast<int>(s);
         in.value_index.assign(sw.axes.size(), -1);
         in.values.assign(sw.axes.size(), AxisValue{});
         in.value_index[i] = static_cast<int>(k);
         in.values[i] = sw.axes[i].values[k];
-        build(sw, in, static_cast<int>(i));
+        read_by(build(sw, in, static_cast<int>(i)));
       }
+  }
+  // Their text, in the order of their canonical paths (the same from any working folder).
+  std::set<std::string> canonical;
+  for (const std::string& f : sources) canonical.insert(fs::weakly_canonical(f).string());
+  for (const std::string& f : canonical) h = fnv1a(description::read_text_file(f), h);
+  sw.fingerprint = fmt::format("{:016x}", h);
   return sw;
 }
 

@@ -83,7 +83,9 @@ struct Sweep {
   long samples = 0;  ///< draws of the random axes per grid point (0: no random axis)
   std::uint64_t seed = 1;
   std::vector<FigureSpec> figures;
-  std::string fingerprint;  ///< 16 hex digits over the sweep file and its scenarios' text
+  /// 16 hex digits over the sweep file, its scenarios' text, its cases and the text of every
+  /// robot file a case reads (a spec, a URDF, an overlay and its URDF).
+  std::string fingerprint;
 
   long case_count() const;
   CaseInputs inputs(long index) const;

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "tests/runtime/sweep/sweep_test_support.h"
@@ -11,8 +12,10 @@
 using underact::description::SpecError;
 using underact::sweep::load_sweep;
 using underact::testing::kSweepScenarios;
+using underact::testing::read_file;
 using underact::testing::small_sweep;
 using underact::testing::temp_dir;
+using underact::testing::write_file;
 using underact::testing::write_sweep;
 
 namespace {
@@ -161,4 +164,37 @@ TEST_CASE("the fingerprint follows the sweep and its cases", "[sweep]") {
   CHECK(a.fingerprint == b.fingerprint);
   CHECK(a.fingerprint != c.fingerprint);
   CHECK(a.fingerprint.size() == 16);
+}
+
+TEST_CASE("the fingerprint follows every robot file a case reads", "[sweep]") {
+  // A journal of the sweep run on another arm must not be resumed: editing the robot spec, the
+  // URDF or the URDF behind an overlay changes the fingerprint; loading again does not.
+  namespace fs = std::filesystem;
+  const std::string dir = temp_dir();
+  const std::string src = UNDERACT_SOURCE_DIR;
+  fs::copy_file(src + "/robots/uarm2.yaml", dir + "/uarm2.yaml");
+  fs::copy_file(src + "/tests/urdf/uarm2.urdf", dir + "/uarm2.urdf");
+  write_file(dir + "/overlay.yaml", "urdf: uarm2.urdf\n");
+  const std::string j1 = read_file(kSweepScenarios + "J1.yaml");
+  const std::string robot_line = "robot: ../robots/uarm2.yaml";
+  REQUIRE(j1.find(robot_line) != std::string::npos);
+  auto edit = [](const std::string& path, const std::string& from, const std::string& to) {
+    std::string text = read_file(path);
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    write_file(path, text.replace(at, from.size(), to));
+  };
+  for (const std::string robot : {"uarm2.yaml", "uarm2.urdf", "overlay.yaml"}) {
+    INFO(robot);
+    std::string sc = j1;
+    sc.replace(sc.find(robot_line), robot_line.size(), "robot: " + robot);
+    write_file(dir + "/J1.yaml", sc);
+    const std::string body = "scenario: J1.yaml\naxes:\n  - {key: delta, values: [1, 2]}\n";
+    const auto a = load_sweep(write_sweep(dir, "s", body));
+    CHECK(load_sweep(write_sweep(dir, "s", body)).fingerprint == a.fingerprint);
+    if (robot == "uarm2.yaml") edit(dir + "/uarm2.yaml", "mass: 1.06", "mass: 1.07");
+    else if (robot == "uarm2.urdf") edit(dir + "/uarm2.urdf", "mass value=\"1.06\"", "mass value=\"1.07\"");
+    else edit(dir + "/uarm2.urdf", "mass value=\"1.07\"", "mass value=\"1.08\"");
+    CHECK(load_sweep(write_sweep(dir, "s", body)).fingerprint != a.fingerprint);
+  }
 }
