@@ -21,20 +21,22 @@ using Vec = Eigen::Map<Eigen::VectorXd>;
 using RowMajor = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
 
 /// How a parameter is checked: the spec loader's rule for its key (docs/cli.md, "Input files
-/// and limits").
+/// and limits"). A length's and a COM's along part has any sign: the loader's `[along, across]`
+/// form (docs/spec.md, "Frames") and the URDF reader give any value within the limit, and the
+/// number form's positive length and non-negative COM are among them.
 struct ParamRule {
   const char* key;
   Eigen::VectorXd Params::*field;  // null: gravity
-  double min, max;
-  bool min_allowed;  // min itself is allowed (com may be 0, gravity -max)
+  double max;
+  bool is_signed;  // within ±max; else positive and at most max
 };
 
 const ParamRule kParamRules[] = {
-    {"mass", &Params::mass, 0.0, description::kMaxMass, false},
-    {"inertia", &Params::inertia, 0.0, description::kMaxInertia, false},
-    {"length", &Params::length, 0.0, description::kMaxLength, false},
-    {"com", &Params::com, 0.0, description::kMaxLength, true},
-    {"gravity", nullptr, -description::kMaxGravity, description::kMaxGravity, true},
+    {"mass", &Params::mass, description::kMaxMass, false},
+    {"inertia", &Params::inertia, description::kMaxInertia, false},
+    {"length", &Params::length, description::kMaxLength, true},
+    {"com", &Params::com, description::kMaxLength, true},
+    {"gravity", nullptr, description::kMaxGravity, true},
 };
 
 py::array_t<double> to_array(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -44,12 +46,10 @@ py::array_t<double> to_array(const Eigen::Ref<const Eigen::VectorXd>& v) {
 }
 
 void check_param(const ParamRule& rule, int i, double v) {
-  const bool ok =
-      std::isfinite(v) && (v > rule.min || (rule.min_allowed && v == rule.min)) && v <= rule.max;
+  const bool ok = std::isfinite(v) && (rule.is_signed ? v >= -rule.max : v > 0.0) && v <= rule.max;
   if (ok) return;
-  const std::string what = rule.field == nullptr ? fmt::format("within ±{}", rule.max)
-                           : rule.min_allowed ? fmt::format("non-negative and at most {}", rule.max)
-                                              : fmt::format("positive and at most {}", rule.max);
+  const std::string what = rule.is_signed ? fmt::format("within ±{}", rule.max)
+                                          : fmt::format("positive and at most {}", rule.max);
   throw py::value_error(fmt::format("params['{}'][{}]: must be {}, got {}", rule.key, i, what, v));
 }
 
@@ -111,6 +111,13 @@ void Robot::set_params(const py::dict& values) {
     else
       p.gravity = CVec(a.data(), 2);
   }
+  // The loader's one rule that joins two numbers: the next joint not on the joint's own axis.
+  for (int i = 0; i < n(); ++i)
+    if (std::hypot(p.length[i], p.length_across[i]) == 0.0)
+      throw py::value_error(fmt::format(
+          "params['length'][{}]: 0 puts the next joint on joint '{}''s axis (the link has no "
+          "across part)",
+          i, spec_.joints[i].name));
   std::lock_guard<std::mutex> lock(mutex_);
   model_->set_params(p);
 }

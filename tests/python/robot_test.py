@@ -251,8 +251,9 @@ def test_bad_parameters_are_refused_and_change_nothing(source_dir):
     cases = [
         ({"mass": [1.0, -0.29]}, "params['mass'][1]: must be positive and at most 1000000, got -0.29"),
         ({"inertia": [0.0, 1.0]}, "params['inertia'][0]: must be positive and at most 1000000, got 0"),
-        ({"com": [0.1, numpy.nan]}, "params['com'][1]: must be non-negative and at most 1000, got nan"),
-        ({"length": [2000.0, 1.0]}, "params['length'][0]: must be positive and at most 1000, got 2000"),
+        ({"com": [0.1, numpy.nan]}, "params['com'][1]: must be within ±1000, got nan"),
+        ({"length": [2000.0, 1.0]}, "params['length'][0]: must be within ±1000, got 2000"),
+        ({"com": [-1e4, 0.1]}, "params['com'][0]: must be within ±1000, got -10000"),
         ({"gravity": [0.0, -1e4]}, "params['gravity'][1]: must be within ±1000, got -10000"),
         ({"mass": [1.0]}, "params['mass']: expected 2 numbers"),
         ({"mass": [2.0, 2.0], "masses": [1.0, 1.0]},
@@ -262,6 +263,58 @@ def test_bad_parameters_are_refused_and_change_nothing(source_dir):
         with pytest.raises(ValueError) as e:
             robot.params = values
         assert str(e.value) == message
+    numpy.testing.assert_array_equal(robot.mass_matrix([0.3, 0.4]), before)
+
+
+SIGNED_ARM = """\
+name: tsigned2
+gravity: [0.8, -9.7]
+joints:
+  - name: q1
+    actuated: true
+    zero_offset_deg: -30
+    link: {mass: 1.06, inertia: 0.031, length: [-0.1, 0.26], com: [-0.05, 0.02]}
+  - name: q2
+    actuated: false
+    axis: -1
+    zero_offset_deg: 15
+    link: {mass: 0.29, inertia: 0.020, length: [0, 0.29], com: [0, -0.03]}
+"""
+
+
+@pytest.mark.parametrize("backend", ["generated", "numeric"])
+def test_parameters_of_an_arm_with_signed_offsets_round_trip(tmp_path, rng, backend):
+    """The general geometry (docs/spec.md, "Frames"): the next joint and the COM anywhere in the
+    link's plane, so their along parts may be negative or zero. What the loader accepts, the
+    setter accepts: `robot.params = robot.params` changes nothing."""
+    spec = tmp_path / "tsigned2.yaml"
+    spec.write_text(SIGNED_ARM)
+    robot = underact.load(spec, backend=backend)
+    assert robot.params["length"].tolist() == [-0.1, 0.0]
+    assert robot.params["com"].tolist() == [-0.05, 0.0]
+    q, qd = rng.uniform(-2, 2, (20, 2)), rng.uniform(-2, 2, (20, 2))
+    M, b = robot.dynamics(q, qd)
+    robot.params = robot.params
+    M2, b2 = robot.dynamics(q, qd)
+    numpy.testing.assert_array_equal(M2, M)
+    numpy.testing.assert_array_equal(b2, b)
+    robot.params = {"length": [-0.2, -0.1], "com": [-0.1, 0.05]}
+    assert robot.params["length"].tolist() == [-0.2, -0.1]
+    assert robot.params["com"].tolist() == [-0.1, 0.05]
+    robot.params = {"length": [-0.1, 0.0], "com": [-0.05, 0.0]}  # back: the same numbers again
+    numpy.testing.assert_array_equal(robot.dynamics(q, qd)[0], M)
+    numpy.testing.assert_array_equal(robot.dynamics(q, qd)[1], b)
+
+
+def test_a_length_that_puts_the_next_joint_on_the_axis_is_refused(source_dir):
+    """An along part of 0 is allowed where the link has an across part (tsigned2 above), not
+    where it has none: the next joint would lie on the joint's own axis, as the loader says."""
+    robot = underact.load(source_dir / "robots/uarm2.yaml")
+    before = robot.mass_matrix([0.3, 0.4])
+    with pytest.raises(ValueError) as e:
+        robot.params = {"length": [0.26, 0.0]}
+    assert str(e.value) == ("params['length'][1]: 0 puts the next joint on joint 'q2''s axis "
+                            "(the link has no across part)")
     numpy.testing.assert_array_equal(robot.mass_matrix([0.3, 0.4]), before)
 
 
