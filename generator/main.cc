@@ -15,6 +15,7 @@
 #include "generator/coupling_warning.h"
 #include "generator/generate.h"
 #include "runtime/io/process.h"
+#include "runtime/io/write_file.h"
 
 namespace fs = std::filesystem;
 
@@ -24,12 +25,15 @@ struct WriteError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The output folder cannot be had (bad input, exit 2): the message follows "-o: ".
+struct OutDirError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 void write_all(const fs::path& dir, const std::vector<underact::gen::GeneratedFile>& files) {
+  if (const std::string why = underact::io::create_out_dir(dir); !why.empty())
+    throw OutDirError(why);
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw WriteError(fmt::format("cannot create the output folder '{}': {}", dir.string(),
-                                 ec ? ec.message() : "not a folder"));
   std::vector<fs::path> temps;
   auto discard = [&temps] {
     std::error_code ignore;
@@ -144,6 +148,9 @@ int main(int argc, char** argv) {
                                 loaded.back().name, loaded[k].file, loaded.back().name,
                                 loaded.back().name));
     }
+    // Checked before any kernel is generated (as underact checks --out before a run).
+    if (const std::string why = underact::io::out_dir_problem(out_dir); !why.empty())
+      throw OutDirError(why);
     for (const auto& spec : loaded) {
       using underact::gen::ForwardDynamics;
       const ForwardDynamics method = fd == "ldlt"  ? ForwardDynamics::ldlt
@@ -159,6 +166,9 @@ int main(int argc, char** argv) {
   } catch (const underact::description::SpecError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const OutDirError& e) {
+    std::cerr << "underact-gen: error: -o: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "underact-gen: failure: " << e.what() << "\n";
     return 1;
@@ -167,6 +177,9 @@ int main(int argc, char** argv) {
     write_all(out_dir, files);
     if (shared)
       for (const std::string& name : names) build_shared_object(out_dir, name);
+  } catch (const OutDirError& e) {
+    std::cerr << "underact-gen: error: -o: " << e.what() << "\n";
+    return 2;
   } catch (const WriteError& e) {
     std::cerr << "underact-gen: error: " << e.what() << "\n";
     return 1;

@@ -54,12 +54,39 @@ TEST_CASE("two specs of one name are exit 2 before anything is written", "[gener
   CHECK(!fs::exists(dir + "/out"));
 }
 
-TEST_CASE("an unwritable output folder is a clear error", "[generator][cli]") {
+TEST_CASE("an output folder that cannot be created is exit 2 naming it, and nothing is written",
+          "[generator][cli]") {
   const std::string dir = temp_dir();
   write_file(dir + "/file", "not a folder");
-  const auto r = run_command(kGen + " " + kSrc + "/robots/uarm2.yaml -o " + dir + "/file/out");
-  CHECK(r.exit_code == 1);
-  CHECK(r.err.find("underact-gen: error: cannot create the output folder '" + dir + "/file/out'") == 0);
+  const std::string spec = " " + kSrc + "/robots/uarm2.yaml -o ";
+  // Under a regular file: checked before any kernel is generated.
+  auto r = run_command(kGen + spec + dir + "/file/out");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "underact-gen: error: -o: '" + dir + "/file/out' cannot be created: '" + dir +
+                     "/file' is not a folder\n");
+  CHECK(read_file(dir + "/file") == "not a folder");
+  // A regular file itself.
+  r = run_command(kGen + spec + dir + "/file");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "underact-gen: error: -o: '" + dir + "/file' exists and is not a folder\n");
+  CHECK(read_file(dir + "/file") == "not a folder");
+  // A folder of /proc: refused by the check, or (as root, who may write there) by mkdir itself.
+  r = run_command(kGen + spec + "/proc/underact-gen-test/out");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.rfind("underact-gen: error: -o: '/proc/underact-gen-test/out' cannot be created: ",
+                    0) == 0);
+  CHECK(!fs::exists("/proc/underact-gen-test"));
+  // A name too long for the file system, below a missing folder: the folder made on the way is
+  // removed again.
+  const std::string long_name(300, 'x');
+  r = run_command(kGen + spec + dir + "/new/" + long_name);
+  CHECK(r.exit_code == 2);
+  const std::string too_long = dir + "/new/" + long_name;
+  CHECK(r.err.rfind("underact-gen: error: -o: '" + too_long + "' cannot be created: ", 0) == 0);
+  CHECK(!fs::exists(dir + "/new"));
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  CHECK(entries == 1);  // the file alone
 }
 
 TEST_CASE("usage errors are exit 2", "[generator][cli]") {
