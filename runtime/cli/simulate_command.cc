@@ -12,7 +12,6 @@
 namespace underact::cli {
 
 namespace fs = std::filesystem;
-using io::write_atomically;
 
 int run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) {
   sim::Scenario sc = sim::load_scenario(o.scenario_path);
@@ -23,10 +22,12 @@ int run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err)
   const std::unique_ptr<sim::Simulation> run = sim::run_scenario(sc);
   const sim::RunSummary summary = run->summary();
   fs::create_directories(dir);
-  write_atomically(dir / "trajectory.csv",
-                   [&](std::ostream& f) { sim::write_trajectory_csv(f, run->trajectory()); });
   const std::string json = io::dump(sim::to_json(summary)) + '\n';
-  write_atomically(dir / "summary.json", [&](std::ostream& f) { f << json; });
+  // Both files or neither: summary.json, renamed last, says the run's trajectory is there.
+  io::write_all_atomically(
+      {{dir / "trajectory.csv",
+        [&](std::ostream& f) { sim::write_trajectory_csv(f, run->trajectory()); }},
+       {dir / "summary.json", [&](std::ostream& f) { f << json; }}});
   out << json;
   if (summary.converged) return kExitOk;
   err << "underact simulate: " << summary.scenario << " did not converge: " << summary.diagnosis

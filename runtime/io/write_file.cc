@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -12,24 +14,49 @@ namespace underact::io {
 namespace fs = std::filesystem;
 
 void write_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
+  write_all_atomically({{path, write}});
+}
+
+void write_all_atomically(const std::vector<OutputFile>& files) {
+  std::vector<fs::path> temps, renamed;
+  const auto undo = [&] {
+    std::error_code ignore;
+    for (const fs::path& p : temps) fs::remove(p, ignore);
+    for (const fs::path& p : renamed) fs::remove(p, ignore);
+  };
+  for (const OutputFile& file : files) {
+    const fs::path tmp = file.path.string() + ".tmp";
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
-    write(f);
-    f.flush();
     if (!f) {
+      const std::string why = std::strerror(errno);
+      undo();
+      throw std::runtime_error(fmt::format("cannot write '{}': {}", tmp.string(), why));
+    }
+    temps.push_back(tmp);
+    try {
+      file.write(f);
+    } catch (...) {
       f.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
+      undo();
+      throw;
+    }
+    f.flush();
+    f.close();
+    if (!f) {
+      const std::string why = std::strerror(errno);
+      undo();
+      throw std::runtime_error(fmt::format("cannot write '{}': {}", tmp.string(), why));
     }
   }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    fs::rename(temps[i], files[i].path, ec);
+    if (ec) {
+      undo();
+      throw std::runtime_error(
+          fmt::format("cannot write '{}': {}", files[i].path.string(), ec.message()));
+    }
+    renamed.push_back(files[i].path);
   }
 }
 

@@ -7,13 +7,27 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace underact::io {
 
-/// Writes `path` through `path.tmp` and a rename; throws std::runtime_error naming the file
-/// when it cannot be written (and leaves neither file behind).
+/// Writes `path` through `path.tmp` and a rename; throws std::runtime_error naming the file and
+/// the reason when it cannot be written (and leaves neither file behind).
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(std::ostream&)>& write);
+
+/// One file of write_all_atomically: its path and what writes its text.
+struct OutputFile {
+  std::filesystem::path path;
+  std::function<void(std::ostream&)> write;
+};
+
+/// Writes every file or none: each to `PATH.tmp`, then, once all are complete, each renamed in
+/// the order given (so the last one's presence says the others are there). Throws
+/// std::runtime_error `cannot write 'FILE': REASON` if one cannot be written, having removed
+/// every temporary and every file it had already renamed into place (an older file of that
+/// name, replaced by the rename, is gone too: the set is absent, not mixed).
+void write_all_atomically(const std::vector<OutputFile>& files);
 
 /// Why `out` cannot be an output folder, as the text after the flag in a message: `'OUT' exists
 /// and is not a folder`, `'OUT' cannot be created: 'P' is not a folder` (or `is not

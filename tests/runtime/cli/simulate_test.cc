@@ -88,6 +88,26 @@ TEST_CASE("simulate on a bad scenario is exit 2 with FILE:LINE:COL and writes no
   CHECK(!std::filesystem::exists(out));
 }
 
+TEST_CASE("simulate writes trajectory.csv and summary.json both or neither", "[cli][simulate]") {
+  // J1 for 1 s, into a folder where summary.json is a folder: its rename fails after
+  // trajectory.csv has been written.
+  const std::string dir = temp_dir();
+  std::string j1 = read_file(kScenarios + "J1.yaml");
+  j1.replace(j1.find("duration_s: 10.0"), 16, "duration_s: 1.0");
+  j1.replace(j1.find("../robots/uarm2.yaml"), 20, UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
+  write_file(dir + "/j1.yaml", j1);
+  const std::string out = dir + "/out";
+  std::filesystem::create_directories(out + "/summary.json");
+  const auto r = run_command(kUnderact + " simulate " + dir + "/j1.yaml --out " + out);
+  CHECK(r.exit_code == 1);  // a failure (docs/cli.md, "Exit codes"), not bad input
+  CHECK(r.err == "underact: failure: cannot write '" + out + "/summary.json': Is a directory\n");
+  CHECK(r.out.empty());
+  CHECK(!std::filesystem::exists(out + "/trajectory.csv"));
+  CHECK(!std::filesystem::exists(out + "/trajectory.csv.tmp"));
+  CHECK(!std::filesystem::exists(out + "/summary.json.tmp"));
+  CHECK(std::filesystem::is_empty(out + "/summary.json"));  // the folder, untouched
+}
+
 TEST_CASE("simulate J1 on the URDF of uarm2: the same run as on its YAML spec",
           "[cli][simulate][urdf]") {
   // J1 for 3 s (its brake engages at 1.39 s), robot: the YAML spec, then the URDF.
