@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cstdint>
-
 namespace underact::description {
 
 std::string structure_hash(const RobotSpec& spec) {
@@ -22,12 +20,7 @@ std::string structure_hash(const RobotSpec& spec) {
     for (const auto& kind : kOffsetKinds)
       text += fmt::format("\n{} {}", kind.field, int((spec.*kind.present)()));
   }
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;  // FNV prime
-  }
-  return fmt::format("{:016x}", h);
+  return fmt::format("{:016x}", fnv1a(text));
 }
 
 }  // namespace underact::description

@@ -7,7 +7,9 @@
 // it, and every generated kernel table carries it (runtime/model/kernel_table.h).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "description/robot_spec.h"
 
@@ -18,5 +20,11 @@ inline constexpr const char* kUnderactVersion = "0.2.0";
 
 /// 16 hex digits (FNV-1a, 64 bits, of a canonical text of the structure).
 std::string structure_hash(const RobotSpec& spec);
+
+/// FNV-1a, 64 bits, of `text`, continuing from `h` (the offset basis by default).
+inline std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 14695981039346656037ull) {
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;  // the FNV prime
+  return h;
+}
 
 }  // namespace underact::description

@@ -69,25 +69,13 @@ void build_shared_object(const fs::path& dir, const std::string& name) {
   if (underact::io::find_program(cc[0]).empty())
     throw WriteError(fmt::format("--shared: no C compiler '{}' on the PATH (set CC)", cc[0]));
   const fs::path so = dir / (name + ".so"), tmp = dir / (name + ".so.tmp");
-  auto compile = [&](bool libmvec) {
-    std::vector<std::string> argv = cc;
-    for (const char* flag : {"-std=c99", "-O3", "-fPIC", "-shared", "-o"}) argv.push_back(flag);
-    argv.push_back(tmp.string());
-    if (libmvec) argv.push_back("-DUNDERACT_LIBMVEC");
-    argv.push_back((dir / (name + ".c")).string());
-    argv.push_back((dir / (name + "_table.c")).string());
-    if (libmvec) argv.push_back("-lmvec");
-    argv.push_back("-lm");
-    return underact::io::run_process(argv);
-  };
-  // As CMake builds the robots compiled in (cmake/UnderactRobot.cmake): with glibc's vector sin
-  // and cos on x86-64 (NAME.c's head), plain C where that does not compile or link.
-#if defined(__x86_64__) && defined(__GLIBC__)
-  underact::io::ProcessResult r = compile(true);
-  if (!r.started || r.exit_code != 0) r = compile(false);
-#else
-  const underact::io::ProcessResult r = compile(false);
-#endif
+  // With libmvec where the platform has it, then plain C (io::shared_object_commands).
+  underact::io::ProcessResult r;
+  for (const auto& argv : underact::io::shared_object_commands(
+           tmp.string(), {(dir / (name + ".c")).string(), (dir / (name + "_table.c")).string()})) {
+    r = underact::io::run_process(argv);
+    if (r.started && r.exit_code == 0) break;
+  }
   std::error_code ec;
   if (!r.started || r.exit_code != 0) {
     fs::remove(tmp, ec);

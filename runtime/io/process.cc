@@ -35,6 +35,25 @@ std::vector<std::string> c_compiler() {
   return words;
 }
 
+std::vector<std::vector<std::string>> shared_object_commands(
+    const std::string& object, const std::vector<std::string>& sources) {
+  auto command = [&](bool libmvec) {
+    std::vector<std::string> argv = c_compiler();
+    for (const char* flag : {"-std=c99", "-O3", "-fPIC", "-shared", "-o"}) argv.push_back(flag);
+    argv.push_back(object);
+    if (libmvec) argv.push_back("-DUNDERACT_LIBMVEC");
+    argv.insert(argv.end(), sources.begin(), sources.end());
+    if (libmvec) argv.push_back("-lmvec");
+    argv.push_back("-lm");
+    return argv;
+  };
+#if defined(__x86_64__) && defined(__GLIBC__)
+  return {command(true), command(false)};
+#else
+  return {command(false)};
+#endif
+}
+
 ProcessResult run_process(const std::vector<std::string>& argv) {
   ProcessResult r;
   if (argv.empty() || find_program(argv[0]).empty()) return r;

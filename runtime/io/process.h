@@ -23,4 +23,13 @@ std::string find_program(const std::string& name);
 /// The C compiler: $CC split at spaces (e.g. "ccache gcc"), else `cc`.
 std::vector<std::string> c_compiler();
 
+/// The commands `underact-gen --shared` compiles the C files `sources` (NAME.c, NAME_table.c)
+/// into the shared object `object` with, in the order tried: the C compiler (c_compiler()) with
+/// -std=c99 -O3 -fPIC -shared and -lm; on x86-64 glibc first with glibc's vector sin and cos
+/// (-DUNDERACT_LIBMVEC, -lmvec), as CMake builds the robots compiled in
+/// (cmake/UnderactRobot.cmake), then plain C if that fails. The kernel cache keys its objects by
+/// them (runtime/model/kernel_cache.h), so a change of compiler or flags rebuilds.
+std::vector<std::vector<std::string>> shared_object_commands(
+    const std::string& object, const std::vector<std::string>& sources);
+
 }  // namespace underact::io

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <elf.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -204,11 +205,24 @@ std::shared_ptr<const LoadedKernels> load_kernels(const std::string& path,
   return load_locked(path, spec);
 }
 
+std::string kernel_build_hash() {
+  std::string text;
+  for (const auto& argv : io::shared_object_commands("NAME.so", {"NAME.c", "NAME_table.c"}))
+    text += fmt::format("{}\n", fmt::join(argv, " "));
+  return fmt::format("{:016x}", description::fnv1a(text));
+}
+
+std::string cached_kernel_path(const description::RobotSpec& spec) {
+  return (fs::path(kernel_cache_dir()) / fmt::format("{}-{}-{}.so", spec.name,
+                                                     description::structure_hash(spec),
+                                                     kernel_build_hash()))
+      .string();
+}
+
 std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec& spec) {
   std::lock_guard<std::mutex> lock(g_mutex);
   const fs::path dir = kernel_cache_dir();
-  const fs::path target =
-      dir / fmt::format("{}-{}.so", spec.name, description::structure_hash(spec));
+  const fs::path target = cached_kernel_path(spec);
   std::error_code ec;
   if (fs::is_regular_file(target, ec)) {
     try {

@@ -1,7 +1,8 @@
 // Generated kernels for any spec at run time, without rebuilding underact: on first use of a spec
 // that is not compiled in, `underact-gen --shared` generates its code and compiles it with the C
 // compiler into a shared object, which is cached (keyed by the spec's structure hash, which
-// includes underact's version) and loaded with dlopen. Before anything is called the object's
+// includes underact's version, and by how the object is built: the compiler command and its
+// flags, io::shared_object_commands) and loaded with dlopen. Before anything is called the object's
 // kernel table is checked: ABI version, table size, name, structure hash, and the partition
 // (generated_model.h's kernel_mismatch).
 //
@@ -72,6 +73,13 @@ std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec
 
 /// The cache folder in use.
 std::string kernel_cache_dir();
+/// 16 hex digits of how this process's underact-gen --shared would build an object: the
+/// compiler command ($CC, else cc), its flags and libmvec (io::shared_object_commands). An object
+/// built another way (an older underact-gen without libmvec, another $CC) is not taken.
+std::string kernel_build_hash();
+/// The cache's file for `spec`: kernel_cache_dir()/NAME-STRUCTURE-BUILD.so, STRUCTURE its
+/// structure hash (description/structure_hash.h) and BUILD kernel_build_hash().
+std::string cached_kernel_path(const description::RobotSpec& spec);
 /// underact-gen: $UNDERACT_GEN, else beside this program, else the build tree's, else on PATH;
 /// empty if none is found.
 std::string find_underact_gen();

@@ -9,6 +9,7 @@
 
 #include "description/robot_spec.h"
 #include "description/structure_hash.h"
+#include "runtime/model/kernel_cache.h"
 #include "tests/support/run_command.h"
 
 using underact::testing::read_file;
@@ -39,6 +40,11 @@ std::vector<std::string> cache_files(const std::string& cache) {
   return names;
 }
 
+/// Where the cache keeps the object of `spec` built with this process's $CC.
+std::string cached_object(const std::string& cache, const underact::description::RobotSpec& spec) {
+  return cache + "/" + fs::path(underact::cached_kernel_path(spec)).filename().string();
+}
+
 void check_same(const nlohmann::json& a, const nlohmann::json& b) {
   for (const char* key : {"M", "b", "x", "J", "Jdot_qd"}) {
     const auto fa = a[key].flatten(), fb = b[key].flatten();
@@ -59,8 +65,7 @@ TEST_CASE("a spec that is not compiled in: generated, cached, loaded, equal to n
           "[model][kernel_cache]") {
   const std::string cache = temp_dir() + "/cache";
   const auto spec = underact::description::load_robot_spec(kArm);
-  const std::string object =
-      cache + "/myarm-" + underact::description::structure_hash(spec) + ".so";
+  const std::string object = cached_object(cache, spec);
   const auto first =
       run_command(with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));
   INFO(first.err);
@@ -172,12 +177,68 @@ TEST_CASE("underact-gen --shared links libmvec where the platform has it, else p
   }
 }
 
+TEST_CASE("the cache is keyed by how an object is built: a change of compiler or flags rebuilds",
+          "[model][kernel_cache]") {
+  const std::string dir = temp_dir(), cache = dir + "/cache";
+  const auto spec = underact::description::load_robot_spec(kArm);
+  // What an older underact-gen --shared left in the cache: built without libmvec, under the
+  // name the cache gave every object then (the spec's structure hash alone).
+  const std::string old_name = "myarm-" + underact::description::structure_hash(spec) + ".so";
+  auto objects = [&] {  // the cache's objects, but for the old one
+    std::vector<std::string> names;
+    for (const std::string& name : cache_files(cache))
+      if (name != old_name) names.push_back(name);
+    return names;
+  };
+  write_file(dir + "/plain-cc",
+             "#!/bin/sh\nfor a in \"$@\"; do [ \"$a\" = -lmvec ] && exit 1; done\n"
+             "exec cc \"$@\"\n");
+  fs::permissions(dir + "/plain-cc", fs::perms::owner_all);
+  REQUIRE(
+      run_command("CC=" + dir + "/plain-cc " + kGen + " " + kArm + " -o " + dir + "/plain --shared")
+          .exit_code == 0);
+  fs::create_directories(cache);
+  fs::copy_file(dir + "/plain/myarm.so", cache + "/" + old_name);
+  auto r =
+      run_command(with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  // Not taken: the object is built again with today's flags.
+  REQUIRE(objects().size() == 1);
+  const std::string built = cache + "/" + objects()[0];
+  CHECK(built == cached_object(cache, spec));
+#if defined(__x86_64__) && defined(__GLIBC__)
+  CHECK(run_command("readelf -d " + built).out.find("libmvec") != std::string::npos);
+#endif
+  const auto written = fs::last_write_time(built);
+  r = run_command(with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));
+  REQUIRE(r.exit_code == 0);
+  CHECK(objects() == std::vector<std::string>{fs::path(built).filename().string()});
+  CHECK(fs::last_write_time(built) == written);  // the same flags: loaded, not rebuilt
+
+  // Another C compiler command ($CC): another object; the first one stays for its compiler.
+  write_file(dir + "/other-cc",
+             "#!/bin/sh\necho run >> " + dir + "/other-cc.log\nexec cc \"$@\"\n");
+  fs::permissions(dir + "/other-cc", fs::perms::owner_all);
+  const std::string other = "CC=" + dir + "/other-cc ";
+  r = run_command(other +
+                  with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));
+  REQUIRE(r.exit_code == 0);
+  CHECK(fs::exists(dir + "/other-cc.log"));  // compiled with it
+  CHECK(objects().size() == 2);
+  const std::string log = read_file(dir + "/other-cc.log");
+  r = run_command(other +
+                  with_cache(cache, kUnderact + " eval " + kArm + kState + " --backend generated"));
+  REQUIRE(r.exit_code == 0);
+  CHECK(read_file(dir + "/other-cc.log") == log);  // cached: not compiled again
+  CHECK(objects().size() == 2);
+}
+
 TEST_CASE("a bad cached object is rebuilt; tools that fail fall back or fail as asked",
           "[model][kernel_cache]") {
   const std::string cache = temp_dir() + "/cache";
   const auto spec = underact::description::load_robot_spec(kArm);
-  const std::string object =
-      cache + "/myarm-" + underact::description::structure_hash(spec) + ".so";
+  const std::string object = cached_object(cache, spec);
   fs::create_directories(cache);
   write_file(object, "not an ELF file");
   auto r =
