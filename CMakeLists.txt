@@ -19,6 +19,20 @@ option(UNDERACT_LAYER_CHECK "Link each runtime layer alone with --no-undefined" 
 option(UNDERACT_BUILD_PYTHON "Build the Python package underact (needs Python 3, NumPy, pybind11)"
        ${PROJECT_IS_TOP_LEVEL})
 option(UNDERACT_BUILD_FUZZERS "Build the libFuzzer harnesses of fuzz/ (needs clang)" OFF)
+# The robots' kernels are generated at build time by the underact-gen of this tree, or by this
+# program when set (the sanitizer presets take the normal build's: generation does not depend on
+# how underact-gen was compiled, and an instrumented generator is slow).
+set(UNDERACT_GEN_EXECUTABLE "" CACHE FILEPATH "underact-gen that generates the robots at build time (empty: this tree's)")
+# ccache, when installed, for every compilation (a rebuild, or the same sources built again by
+# the examples' add_subdirectory project, is then a cache hit). OFF compiles directly.
+option(UNDERACT_CCACHE "Compile through ccache when it is installed" ON)
+if(UNDERACT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER AND NOT CMAKE_C_COMPILER_LAUNCHER)
+  find_program(UNDERACT_CCACHE_PROGRAM ccache)
+  if(UNDERACT_CCACHE_PROGRAM)
+    set(CMAKE_C_COMPILER_LAUNCHER ${UNDERACT_CCACHE_PROGRAM})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${UNDERACT_CCACHE_PROGRAM})
+  endif()
+endif()
 # `mpirun -n N underact sweep …` (runtime/sweep/): on when MPI is found, OFF builds threads only.
 option(UNDERACT_WITH_MPI "Build underact sweep with MPI when it is found" ON)
 # Sanitizers (CMakePresets.json: asan, tsan): "address" = ASan + UBSan, "thread" = TSan. Every
@@ -58,6 +72,11 @@ add_compile_options(-Wall -Wextra)
 # (GCC bug 105329), silenced so that real warnings stand out.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
+endif()
+# Clang reports each batched kernel loop it does not vectorise (-Wpass-failed): a remark, not a
+# defect (GCC builds them with target_clones; clang, in the sanitizer builds, without).
+if(CMAKE_C_COMPILER_ID MATCHES "Clang")
+  add_compile_options($<$<COMPILE_LANGUAGE:C>:-Wno-pass-failed>)
 endif()
 
 # Sources include each other from the top: "description/robot_spec.h", "runtime/model/params.h".

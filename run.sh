@@ -25,7 +25,10 @@ if ((${#missing[@]})); then
   fi
 fi
 
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
+# Ninja, unless the build folder was configured with another generator before.
+generator=(-G Ninja)
+[[ -f "$build/CMakeCache.txt" ]] && generator=()
+cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$(nproc)"
 
 case "$job" in

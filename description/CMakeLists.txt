@@ -12,4 +12,6 @@ target_include_directories(underact_description PUBLIC "$<BUILD_INTERFACE:${PROJ
                                                 "$<INSTALL_INTERFACE:include/underact>")
 set_target_properties(underact_description PROPERTIES EXPORT_NAME description)
 # GCC 12 warns inside yaml-cpp 0.7's own inline headers (false positives at -O2).
-target_compile_options(underact_description PRIVATE -Wno-dangling-pointer -Wno-maybe-uninitialized -Wno-restrict)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(underact_description PRIVATE -Wno-dangling-pointer -Wno-maybe-uninitialized -Wno-restrict)
+endif()

@@ -1,5 +1,6 @@
-# The loaders' fuzz harnesses (README, "Fuzzing"). Two ways to build them:
-#  - With clang and UNDERACT_BUILD_FUZZERS=ON (preset `fuzz`): libFuzzer programs fuzz_spec,
+# The loaders' fuzz harnesses (docs/testing.md). Two ways to build them:
+#  - With clang and UNDERACT_BUILD_FUZZERS=ON (preset `fuzz`, or `asan` with the whole test
+#    suite beside them, as CI builds them): libFuzzer programs fuzz_spec,
 #    fuzz_scenario, fuzz_experiment, fuzz_urdf, and one ctest each that fuzzes for
 #    UNDERACT_FUZZ_SECONDS from the seed corpus (the shipped files) with the dictionary yaml.dict
 #    (urdf.dict for the URDF reader).
@@ -12,8 +13,8 @@ set(_scenario_seeds ${PROJECT_SOURCE_DIR}/scenarios)
 set(_experiment_seeds ${PROJECT_SOURCE_DIR}/experiments)
 set(_urdf_seeds ${PROJECT_SOURCE_DIR}/tests/urdf)
 set(_spec_lib underact_description)
-set(_scenario_lib underact_runtime)
-set(_experiment_lib underact_runtime)
+set(_scenario_lib underact_sim)
+set(_experiment_lib underact_rt)
 set(_urdf_lib underact_description)
 foreach(h IN LISTS _harnesses)
   set(_${h}_dict ${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
@@ -41,7 +42,7 @@ if(UNDERACT_BUILD_FUZZERS)
               ${work} ${_${h}_seeds})
     set_tests_properties(fuzz_${h} PROPERTIES LABELS fuzz TIMEOUT 600)
   endforeach()
-elseif(UNDERACT_BUILD_TESTS)
+elseif(UNDERACT_BUILD_TESTS)  # (with the fuzzers, fuzzing from the seeds replays them first)
   foreach(h IN LISTS _harnesses)
     add_executable(fuzz_${h}_replay ${h}_fuzzer.cc replay_main.cc)
     target_link_libraries(fuzz_${h}_replay PRIVATE ${_${h}_lib})

@@ -4,13 +4,32 @@ include(Catch)
 
 add_library(underact_test_main OBJECT test_main.cc)
 target_link_libraries(underact_test_main PUBLIC Catch2::Catch2)
+# How the test files themselves are compiled (the libraries and kernels under test keep the
+# build's flags). Their compile time is code generation for Catch2's assertions, not parsing
+# (neither a precompiled header nor a unity build of them saved time): an optimised build
+# compiles them at -O1, a quarter less than -O3 for the same results (no -ffast-math, so no
+# floating-point result depends on it); a sanitizer build at -O0, a third to a half less than
+# -O1, instrumented as before. Catch2's own runner (test_main.cc) is not underact's code: under
+# the sanitizers it is neither instrumented nor optimised (instrumented, it took 2.5 minutes).
+set(UNDERACT_TEST_OPT "")
+if(UNDERACT_SANITIZE)
+  set(UNDERACT_TEST_OPT -O0)
+  target_compile_options(underact_test_main PRIVATE -fno-sanitize=all -O0)
+elseif(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+  set(UNDERACT_TEST_OPT -O1)
+  target_compile_options(underact_test_main PRIVATE -O1)
+endif()
 
 # Shared test helpers: random arms, running the programs. The reference peers (MuJoCo and KDL
 # chains) are in bench/peers.
-add_library(underact_test_support STATIC support/run_command.cc)
+# underact_test_process: running programs, temporary folders and files (no underact library);
+# underact_test_support: that and every runtime layer.
+add_library(underact_test_process STATIC support/run_command.cc)
+target_link_libraries(underact_test_process PUBLIC fmt::fmt)
+add_library(underact_test_support INTERFACE)
+target_link_libraries(underact_test_support INTERFACE underact_test_process underact_runtime)
 # Interposes the allocator: link it (as an object) into binaries that count heap calls.
 add_library(underact_heap_counter OBJECT support/heap_counter.cc)
-target_link_libraries(underact_test_support PUBLIC underact_runtime fmt::fmt)
 
 # One executable per folder of units; each registers its Catch2 cases with ctest.
 function(underact_add_test NAME)
@@ -20,6 +39,7 @@ function(underact_add_test NAME)
   target_compile_definitions(${NAME} PRIVATE
     UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     UNDERACT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_compile_options(${NAME} PRIVATE ${UNDERACT_TEST_OPT})
   # Labelled with the executable, so that one can run alone: ctest -L test_rt.
   catch_discover_tests(${NAME} PROPERTIES LABELS ${NAME})
 endfunction()
@@ -53,7 +73,7 @@ underact_add_test(test_rt
           runtime/rt/arm_module_test.cc
           runtime/rt/experiment_config_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
-  LIBS underact_test_support)
+  LIBS underact_test_process underact_rt)  # the rt layer and below only: TSan builds this alone
 underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_test_support)
 underact_add_test(test_sweep
   SOURCES runtime/sweep/sweep_file_test.cc runtime/sweep/runner_test.cc runtime/sweep/outputs_test.cc

@@ -3,17 +3,15 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "tests/support/sanitizers.h"
+
 // Under AddressSanitizer or ThreadSanitizer the sanitizer owns the allocator: operator new does
 // not go through malloc, and a replaced malloc/free would hand glibc memory to the sanitizer's
 // free (MuJoCo's, for one). There the count comes from the sanitizer's own allocation hook,
 // which sees every allocation (malloc, calloc, realloc, aligned, operator new) in the thread
 // that makes it.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if defined(UNDERACT_TEST_ASAN) || defined(UNDERACT_TEST_TSAN)
 #define UNDERACT_SANITIZER_ALLOCATOR 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define UNDERACT_SANITIZER_ALLOCATOR 1
-#endif
 #endif
 
 namespace {

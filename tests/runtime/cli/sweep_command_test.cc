@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "tests/runtime/sweep/sweep_test_support.h"
+#include "tests/support/sanitizers.h"
 
 namespace fs = std::filesystem;
 using underact::testing::kSweepScenarios;
@@ -140,7 +141,7 @@ TEST_CASE("sweep under mpirun -n 2 is byte-identical to the threaded run", "[cli
   // Under ASan the ranks do not check leaks: OpenMPI's components leak at MPI_Finalize and are
   // unloaded before the check, so LeakSanitizer can neither name nor suppress them (our own
   // code's leaks are checked by the threaded runs of this file).
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(UNDERACT_TEST_ASAN)
   const std::string no_leak_check = "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" ";
 #else
   const std::string no_leak_check;
