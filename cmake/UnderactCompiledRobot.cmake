@@ -1,8 +1,8 @@
 # underact_add_compiled_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS m])  (underact's own build only)
 #
 # A robot compiled into the runtime: underact_add_robot() into ${PROJECT_BINARY_DIR}/generated/
-# NAME as the library `underact_robot_NAME`, plus the runtime's kernel table for it (NAME_table.c,
-# which underact-gen writes beside NAME.c). Every robot added is recorded in the global property
+# NAME as the library `underact_robot_NAME` (its kernels and its kernel table, NAME_table.c).
+# Every robot added is recorded in the global property
 # UNDERACT_ROBOTS, which the model layer reads (runtime/model/CMakeLists.txt).
 function(underact_add_compiled_robot NAME SPEC)
   cmake_parse_arguments(R "BAKE" "FORWARD_DYNAMICS" "" ${ARGN})
@@ -15,7 +15,6 @@ function(underact_add_compiled_robot NAME SPEC)
   endif()
   set(out "${PROJECT_BINARY_DIR}/generated/${NAME}")
   underact_add_robot(${NAME} ${SPEC} ${bake} OUTPUT_DIR "${out}" TARGET underact_robot_${NAME})
-  target_sources(underact_robot_${NAME} PRIVATE "${out}/${NAME}_table.c")
   # No include folder for those who link it (the model layer does, privately): adding a robot
   # then compiles only that robot and the registry. A program that includes NAME.h adds
   # ${PROJECT_BINARY_DIR}/generated/NAME itself.

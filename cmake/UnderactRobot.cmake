@@ -3,7 +3,8 @@
 #
 # Runs underact-gen on SPEC at build time (again whenever SPEC or underact-gen changes) into
 # OUTPUT_DIR (default: ${CMAKE_CURRENT_BINARY_DIR}/underact/NAME) and makes the static C library
-# TARGET (default: NAME) of the generated kernels NAME.h and NAME.c, with that folder as its
+# TARGET (default: NAME) of the generated kernels NAME.h and NAME.c and their kernel table
+# NAME_table.c (for make_generated_model in C++), with that folder as its
 # include directory and no dependency beyond libm (and glibc's libmvec, where it is there, for
 # the batched kernels' sin and cos). NAME must be the spec's `name` (the C prefix of the
 # generated code). SPEC is a YAML spec, a URDF or a URDF overlay (docs/spec.md); DEPENDS names
@@ -28,7 +29,9 @@ function(underact_add_robot NAME SPEC)
   if(NOT target)
     set(target "${NAME}")
   endif()
-  if(TARGET underact-gen)
+  if(UNDERACT_GEN_EXECUTABLE)
+    set(gen "${UNDERACT_GEN_EXECUTABLE}")
+  elseif(TARGET underact-gen)
     set(gen underact-gen)
   elseif(TARGET underact::gen)
     set(gen underact::gen)
@@ -48,7 +51,9 @@ function(underact_add_robot NAME SPEC)
     DEPENDS ${gen} "${spec_abs}" ${R_DEPENDS}
     COMMENT "underact-gen ${NAME}"
     VERBATIM)
-  add_library(${target} STATIC "${out}/${NAME}.c" "${out}/${NAME}.h")
+  # NAME_table.c: the kernel table that make_generated_model (runtime/model/generated_model.h)
+  # takes, kernel_table_NAME(); plain C like NAME.c, so a program of C alone links it unused.
+  add_library(${target} STATIC "${out}/${NAME}.c" "${out}/${NAME}.h" "${out}/${NAME}_table.c")
   set_target_properties(${target} PROPERTIES LINKER_LANGUAGE C POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${out}>")
   find_library(UNDERACT_LIBM m)
