@@ -1,4 +1,4 @@
-# Google Benchmark programs (design §2): built by the normal build, never run by ctest (no
+# Google Benchmark programs: built by the normal build, never run by ctest (no
 # timing assertions anywhere). The peers they time are in bench/peers (added from the top).
 find_package(benchmark REQUIRED)
 

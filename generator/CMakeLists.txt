@@ -1,4 +1,4 @@
-# underact-gen: the only part that links GiNaC (design §1).
+# underact-gen: the only part that links GiNaC (the runtime never does: docs/generator.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 

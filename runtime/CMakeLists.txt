@@ -1,5 +1,5 @@
-# The runtime: no GiNaC here (design §1). One library per layer, each linking only the layers
-# below it (cmake/UnderactLayer.cmake; README, "Layers").
+# The runtime: no GiNaC here (only underact-gen links it: docs/generator.md). One library per
+# layer, each linking only the layers below it (cmake/UnderactLayer.cmake; README, "Layers").
 find_package(Threads REQUIRED)
 
 add_subdirectory(io)

@@ -1,4 +1,4 @@
-# Reference peers (design §8): independent engines that tests cross-check against and that the
+# Reference peers: independent engines that tests cross-check against and that the
 # benchmarks time beside our own code. Built for the tests and for bench/.
 
 # MuJoCo. Debian's mujocoConfig.cmake names an include folder (libqhull_r) that the package

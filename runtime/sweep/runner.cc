@@ -120,8 +120,8 @@ std::uintmax_t read_journal(const fs::path& file, const Sweep& sw,
       if (h["fingerprint"] != sw.fingerprint || h.value("cases", -1L) != cases)
         throw SpecError(file.string(), 1, 1,
                         fmt::format("the journal is of another sweep (fingerprint {}, this sweep's "
-                                    "is {}): the sweep file or its scenarios changed; run without "
-                                    "--resume to start afresh",
+                                    "is {}): the sweep file, its scenarios or a robot file they "
+                                    "read changed; run without --resume to start afresh",
                                     h.value("fingerprint", std::string("?")), sw.fingerprint));
     } else {
       CaseResult r;

@@ -14,6 +14,7 @@
 #include <regex>
 #include <set>
 
+#include "description/structure_hash.h"
 #include "runtime/sim/run_metrics.h"
 
 namespace underact::sweep {
@@ -168,11 +169,7 @@ Node root_node(YAML::Node doc, const std::string& file) {
   return Node(std::move(doc), std::make_shared<const std::string>(file), "", start);
 }
 
-/// FNV-1a, 64 bits.
-std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 14695981039346656037ull) {
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
+using description::fnv1a;
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ull;

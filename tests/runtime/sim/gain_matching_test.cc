@@ -52,11 +52,12 @@ TEST_CASE("J1-PID matches J1 where its peak is flat at J1's for small scales", "
   for (double delta : {0.6, 0.7, 0.8})
     for (double friction : {0.0, 50.0}) {
       INFO("delta " << delta << ", friction x" << friction);
-      const Scenario vsc = with_conditions(*base.match_peak_torque, delta, friction, 3.0);
+      // 1 s: the arm falls, and J1 peaks, within the first 0.7 s.
+      const Scenario vsc = with_conditions(*base.match_peak_torque, delta, friction, 1.0);
       Simulation v(vsc);
       v.run();
       const double target = v.summary().peak_torque();
-      const Scenario pid = saturated_at(with_conditions(base, delta, friction, 3.0), target);
+      const Scenario pid = saturated_at(with_conditions(base, delta, friction, 1.0), target);
       const GainMatch m = match_peak_torque(pid, target);
       CHECK(m.matched);
       CHECK_FALSE(m.saturated_everywhere);
@@ -73,8 +74,10 @@ TEST_CASE("J1-PID at delta 0.7 runs through run_scenario, matched", "[sim][pid]"
   // The case `underact simulate` refused: J1-PID with J1 at delta = 0.7.
   Scenario pid = load_scenario(kScenarios + "J1-PID.yaml");
   pid.delta = 0.7;
+  pid.duration = 2.0;
   auto vsc = std::make_shared<Scenario>(*pid.match_peak_torque);
   vsc->delta = 0.7;
+  vsc->duration = 2.0;
   pid.match_peak_torque = vsc;
   const auto sim = run_scenario(pid);
   const RunSummary s = sim->summary();
@@ -89,7 +92,7 @@ TEST_CASE("J1-PID at delta 0.7 runs through run_scenario, matched", "[sim][pid]"
 TEST_CASE("a target every scale saturates at keeps the scenario's gain scale", "[sim][pid]") {
   // 0.3 N·m is below what J1-PID needs at t = 0 to hold the arm: saturated at any gain.
   Scenario base = load_scenario(kScenarios + "J1-PID.yaml");
-  const Scenario pid = saturated_at(with_conditions(base, 1.0, 1.0, 0.5), 0.3);
+  const Scenario pid = saturated_at(with_conditions(base, 1.0, 1.0, 0.2), 0.3);
   const GainMatch m = match_peak_torque(pid, 0.3);
   CHECK(m.matched);
   CHECK(m.saturated_everywhere);
@@ -102,10 +105,10 @@ TEST_CASE("a target every scale saturates at keeps the scenario's gain scale", "
 TEST_CASE("a PID that cannot reach the VSC's peak fails naming the scales and peaks", "[sim][pid]") {
   // Its own torque limit (1 N·m) is below J1's peak: no gain reaches it.
   Scenario pid = load_scenario(kScenarios + "J1-PID.yaml");
-  pid.duration = 0.5;
+  pid.duration = 0.2;
   pid.torque_limit.setConstant(1.0);
   auto vsc = std::make_shared<Scenario>(*pid.match_peak_torque);
-  vsc->duration = 0.5;
+  vsc->duration = 0.2;
   pid.match_peak_torque = vsc;
   const GainMatch m = match_peak_torque(saturated_at(pid, 5.0), 5.0);
   CHECK_FALSE(m.matched);
