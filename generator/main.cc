@@ -33,31 +33,14 @@ struct OutDirError : std::runtime_error {
 void write_all(const fs::path& dir, const std::vector<underact::gen::GeneratedFile>& files) {
   if (const std::string why = underact::io::create_out_dir(dir); !why.empty())
     throw OutDirError(why);
-  std::error_code ec;
-  std::vector<fs::path> temps;
-  auto discard = [&temps] {
-    std::error_code ignore;
-    for (const auto& t : temps) fs::remove(t, ignore);
-  };
-  for (const auto& f : files) {
-    const fs::path tmp = dir / (f.name + ".tmp");
-    std::ofstream out(tmp, std::ios::binary);
-    if (out) out << f.text;
-    out.close();
-    if (!out) {
-      const std::string why = std::strerror(errno);
-      discard();
-      throw WriteError(fmt::format("cannot write '{}': {}", tmp.string(), why));
-    }
-    temps.push_back(tmp);
-  }
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    fs::rename(temps[i], dir / files[i].name, ec);
-    if (ec) {
-      discard();
-      throw WriteError(
-          fmt::format("cannot write '{}': {}", (dir / files[i].name).string(), ec.message()));
-    }
+  // Every file or none (io::write_all_atomically: temporaries first, then the renames).
+  std::vector<underact::io::OutputFile> out;
+  for (const auto& f : files)
+    out.push_back({dir / f.name, [&f](std::ostream& o) { o << f.text; }});
+  try {
+    underact::io::write_all_atomically(out);
+  } catch (const std::runtime_error& e) {
+    throw WriteError(e.what());
   }
 }
 
