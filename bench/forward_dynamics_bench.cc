@@ -11,6 +11,8 @@
 //                                             --forward-dynamics=aba)
 //   BM_ForwardDynamics/ROBOT/generated_batch  NAME_forward_dynamics_batch over the 64 states at
 //                                             once; time_per_state is the time per state
+//   BM_ForwardDynamics/ROBOT/model_batch      the same through ArmModel::evaluate_batch (what
+//                                             PlantBatch and Python call)
 //
 // for ROBOT = uarm2, arm3 (Table 1) and chain7 (7 links). The generated kernels are called
 // through the runtime's kernel table (one indirect call). KDL and MuJoCo are proven equal to
@@ -73,13 +75,16 @@ void register_generated(const BenchRobot& r, const std::string& peer, const Kern
   });
 }
 
-void register_batch(const BenchRobot& r, const KernelTable& t) {
-  const std::string name = "BM_ForwardDynamics/" + r.name() + "/generated_batch";
-  benchmark::RegisterBenchmark(name.c_str(), [r, &t](benchmark::State& st) {
+/// `model`: through a generated ArmModel's evaluate_batch, else the table's pointer itself.
+void register_batch(const BenchRobot& r, const KernelTable& t, bool model) {
+  const std::string name =
+      "BM_ForwardDynamics/" + r.name() + (model ? "/model_batch" : "/generated_batch");
+  benchmark::RegisterBenchmark(name.c_str(), [r, &t, model](benchmark::State& st) {
     const int n = r.dof(), count = static_cast<int>(States::kCount);
     const States s = random_states(n);
     std::vector<double> p(t.params_size / sizeof(double));
     t.default_params(p.data());
+    const auto arm = make_generated_model(t, r.spec, r.params);
     // Structure of arrays: element i of state k at [i * count + k].
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> q(n, count),
         qd(n, count), tau(n, count), qdd(n, count);
@@ -87,8 +92,13 @@ void register_batch(const BenchRobot& r, const KernelTable& t) {
       q.col(k) = s.q[k], qd.col(k) = s.qd[k];
       tau.col(k) = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
     }
+    const double* in[] = {q.data(), qd.data(), tau.data()};
+    double* out[] = {qdd.data()};
     for (auto _ : st) {
-      t.forward_dynamics_batch(p.data(), count, q.data(), qd.data(), tau.data(), qdd.data());
+      if (model)
+        arm->evaluate_batch(KernelId::forward_dynamics, count, in, out, nullptr);
+      else
+        t.forward_dynamics_batch(p.data(), count, q.data(), qd.data(), tau.data(), qdd.data());
       benchmark::DoNotOptimize(qdd.data());
       benchmark::ClobberMemory();
     }
@@ -127,7 +137,8 @@ void register_all() {
     const KernelTable& t = table_of(name);
     register_generated(r, "generated", t);
     if (r.name() == "chain7") register_generated(r, "generated_aba", table_of("chain7aba"));
-    register_batch(r, t);
+    register_batch(r, t, false);
+    register_batch(r, t, true);
   }
 }
 

@@ -13,6 +13,7 @@
 #include "description/structure_hash.h"
 #include "generator/c_printer.h"
 #include "generator/templates.h"
+#include "runtime/model/kernel_registry.h"
 
 namespace underact::gen {
 
@@ -175,9 +176,91 @@ std::string function_head(const std::string& head, const std::vector<std::string
 
 }  // namespace
 
+const KernelInfo* registry_entry(const std::string& name) {
+  for (const KernelInfo& e : kKernels)
+    if (name == e.name) return &e;
+  return nullptr;
+}
+
 bool has_batch_form(const Kernel& k) {
-  return k.name == "dynamics" || k.name == "forward_dynamics" || k.name == "joint_torque" ||
-         k.name == "braked_torque" || k.name == "cartesian_torque";
+  const KernelInfo* e = registry_entry(k.name);
+  return e && e->batch;
+}
+
+namespace {
+
+// NAME_table.c's wrapper of registry kernel `e` (its batched form with `batch`), taking the
+// table's void* p: template text, "{{name}}" standing for the robot as in the rest of the
+// template. The laws' wrappers name their acceleration acc and their torque tau (one shape for
+// the three). On one line where that fits, as clang-format lays it out.
+std::string table_wrapper(const KernelInfo& e, bool batch) {
+  std::vector<std::string> params{"const void* p"}, args{"(const P*)p"};
+  if (batch) {
+    params.push_back("int count");
+    args.push_back("count");
+  }
+  const int inputs = array_count(e.inputs), outputs = array_count(e.outputs);
+  for (int i = 0; i < inputs + outputs; ++i) {
+    const bool input = i < inputs;
+    std::string name(array_name(input ? e.inputs : e.outputs, input ? i : i - inputs));
+    if (e.status) name = input ? (i < 2 ? name : "acc") : "tau";
+    params.push_back(fmt::format("{}double* {}", input ? "const " : "", name));
+    args.push_back(name);
+  }
+  if (batch && e.status) {
+    params.push_back("int* status");
+    args.push_back("status");
+  }
+  const std::string suffix = batch ? "_batch" : "";
+  const std::string head =
+      fmt::format("static {} w_{}{}(", e.status ? "int" : "void", e.name, suffix);
+  std::string call = fmt::format("{}{{{{name}}}}_{}{}(", e.status ? "return " : "", e.name, suffix);
+  for (std::size_t i = 0; i < args.size(); ++i) call += (i == 0 ? "" : ", ") + args[i];
+  call += ");";
+  std::string one_line = head;
+  for (std::size_t i = 0; i < params.size(); ++i) one_line += (i == 0 ? "" : ", ") + params[i];
+  one_line += ") { " + call + " }";
+  if (one_line.size() <= kColumns) return one_line;
+  return function_head(head, params, " {") + "\n  " + call + "\n}";
+}
+
+// `text` with every "{{name}}" replaced by `name`.
+std::string with_name(std::string text, const std::string& name) {
+  for (std::size_t at = text.find("{{name}}"); at != std::string::npos;
+       at = text.find("{{name}}", at + name.size()))
+    text.replace(at, 8, name);
+  return text;
+}
+
+}  // namespace
+
+TableEntries table_entries(const std::string& robot, bool has_cartesian) {
+  TableEntries t;
+  // The wrappers: the kernels of every arm, scalar then batched, then those of the Cartesian
+  // law (in NAME_table.c only where the arm has it).
+  for (Availability a : {Availability::always, Availability::cartesian}) {
+    std::string& text = a == Availability::always ? t.wrappers : t.cartesian_wrappers;
+    for (bool batch : {false, true})
+      for (const KernelInfo& e : kKernels)
+        if (e.available == a && (!batch || e.batch))
+          text += (text.empty() ? "" : "\n") + with_name(table_wrapper(e, batch), robot);
+  }
+  // The table's pointers, in the order of underact_kernel_table: the scalar kernels, then the
+  // batched forms; null for a kernel the arm does not have. An empty line sets off each pointer
+  // of the Cartesian law: after it where the arm has the law, before the NULL where not.
+  std::vector<std::string> lines;
+  for (bool batch : {false, true})
+    for (const KernelInfo& e : kKernels)
+      if (!batch || e.batch) {
+        const bool cartesian = e.available == Availability::cartesian;
+        if (cartesian && !has_cartesian) lines.push_back("");
+        lines.push_back(cartesian && !has_cartesian
+                            ? std::string("    NULL,")
+                            : fmt::format("    w_{}{},", e.name, batch ? "_batch" : ""));
+        if (cartesian && has_cartesian) lines.push_back("");
+      }
+  for (const std::string& l : lines) t.pointers += (t.pointers.empty() ? "" : "\n") + l;
+  return t;
 }
 
 std::string kernel_declaration(const std::string& robot, const Kernel& k, const std::string& suffix,
@@ -499,6 +582,10 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
     add_kernel(k, true, {summary}, kernel_batch_body(k, sym, values[i]));
   }
   d.set("kernels", kernels);
+  const TableEntries table = table_entries(spec.name, spec.has_cartesian());
+  d.set("table_wrappers", table.wrappers);
+  d.set("table_cartesian_wrappers", table.cartesian_wrappers);
+  d.set("table_pointers", table.pointers);
 
   std::vector<GeneratedFile> files;
   for (const auto& [suffix, text] :

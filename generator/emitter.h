@@ -11,6 +11,7 @@
 #include "generator/ir.h"
 #include "generator/optimiser.h"
 #include "generator/symbols.h"
+#include "runtime/model/kernel_registry.h"
 
 namespace underact::gen {
 
@@ -49,8 +50,20 @@ std::vector<std::string> kernel_body(const std::string& robot, const Kernel& k,
 std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& sym,
                                            const std::vector<std::string>& values);
 
-/// The kernels that also get a batched form NAME_KERNEL_batch.
+/// The registry's entry of the kernel called `name` (runtime/model/kernel_registry.h), or null.
+const KernelInfo* registry_entry(const std::string& name);
+
+/// The kernels that also get a batched form NAME_KERNEL_batch (the registry's BATCH).
 bool has_batch_form(const Kernel& k);
+
+/// NAME_table.c's parts made from the registry for robot `robot`: the wrappers of the kernels
+/// every arm has and of those of the Cartesian law (each a definition, one after the other), and
+/// the table's function pointers in the order of underact_kernel_table, one "    w_KERNEL," line
+/// each ("    NULL," for a Cartesian kernel without `has_cartesian`).
+struct TableEntries {
+  std::string wrappers, cartesian_wrappers, pointers;
+};
+TableEntries table_entries(const std::string& robot, bool has_cartesian);
 
 /// `int NAME_kernel(args)` + suffix, wrapped at 100 columns as clang-format would; `batch`: the
 /// batched form's `[UNDERACT_BATCH] int NAME_kernel_batch(p, count, args, [status])`.

@@ -51,6 +51,7 @@ Generated generate(const description::RobotSpec& spec, const GenerateOptions& op
     optimised.push_back(std::move(o));
   }
   g.optimise_s = seconds_since(t0);
+  check_against_registry(spec, optimised);
 
   t0 = std::chrono::steady_clock::now();
   std::vector<OpCount> ops;  // of the emitted kernels, in their order

@@ -1,9 +1,14 @@
 #include "generator/kernels.h"
 
+#include <fmt/format.h>
+
+#include <stdexcept>
+
 #include "generator/articulated_bodies.h"
 #include "generator/lagrangian.h"
 #include "generator/recursive_model.h"
 #include "generator/torque_laws.h"
+#include "runtime/model/kernel_registry.h"
 
 namespace underact::gen {
 
@@ -159,6 +164,31 @@ std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const Mod
                              {q, qd, {"xa_dd", sym.xa_dd}}, B, {{"tau_a", tau}}, true));
   }
   return ks;
+}
+
+void check_against_registry(const description::RobotSpec& spec,
+                            const std::vector<Kernel>& kernels) {
+  std::size_t i = 0;
+  for (const KernelInfo& e : kKernels) {
+    if (e.available == Availability::cartesian && !spec.has_cartesian()) continue;
+    if (i == kernels.size() || kernels[i].name != e.name)
+      throw std::logic_error(fmt::format("kernel {} of the registry: {} derived in its place",
+                                         e.name, i == kernels.size() ? "none" : kernels[i].name));
+    const Kernel& k = kernels[i++];
+    auto names = [](const std::vector<Array>& arrays) {
+      std::string s;
+      for (const Array& a : arrays) s += (s.empty() ? "" : " ") + a.name;
+      return s;
+    };
+    if (names(k.inputs) != e.inputs || names(k.outputs) != e.outputs ||
+        k.returns_status != e.status)
+      throw std::logic_error(fmt::format(
+          "kernel {}: derived with inputs '{}', outputs '{}'{}; the registry has '{}', '{}'{}",
+          e.name, names(k.inputs), names(k.outputs), k.returns_status ? " and a status" : "",
+          e.inputs, e.outputs, e.status ? " and a status" : ""));
+  }
+  if (i != kernels.size())
+    throw std::logic_error(fmt::format("kernel {}: derived, not in the registry", kernels[i].name));
 }
 
 std::vector<Kernel> derive_lagrangian_kernels(const ModelSymbols& sym) {

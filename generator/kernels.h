@@ -22,6 +22,12 @@ enum class ForwardDynamics { automatic, ldlt, aba };
 std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const ModelSymbols& sym,
                                    ForwardDynamics fd = ForwardDynamics::automatic);
 
+/// Throws std::logic_error unless `kernels` are the registry's (runtime/model/kernel_registry.h)
+/// for this spec, one each in its order: every kernel the arm has (cartesian_torque only with
+/// the Cartesian law), each with the entry's inputs, outputs and status. generate() checks the
+/// kernels it emits: a registry entry without a derivation, or one that differs, fails there.
+void check_against_registry(const description::RobotSpec& spec, const std::vector<Kernel>& kernels);
+
 /// The mass_matrix, bias and dynamics kernels from the Lagrangian formula instead (lagrangian.h):
 /// the textbook derivation, for comparing operation counts (`underact-gen --lagrangian`). It
 /// swells with n; the recursive kernels are what underact emits by default.

@@ -16,7 +16,7 @@ std::string shape_text(const py::array& a) {
 }  // namespace
 
 Inputs::Inputs(std::initializer_list<std::pair<py::handle, Arg>> args) {
-  const char* first = nullptr;  // the argument that fixed one state or N
+  std::string_view first;  // the argument that fixed one state or N
   std::size_t i = 0;
   for (const auto& [value, arg] : args) {
     Array a = Array::ensure(value);
@@ -28,7 +28,7 @@ Inputs::Inputs(std::initializer_list<std::pair<py::handle, Arg>> args) {
       throw py::value_error(fmt::format("{}: expected shape ({},) or (N, {}), got {}", arg.name,
                                         arg.width, arg.width, shape_text(a)));
     const py::ssize_t count = a.ndim() == 2 ? a.shape(0) : -1;
-    if (!first) {
+    if (first.empty()) {
       first = arg.name;
       count_ = count;
     } else if ((count < 0) != (count_ < 0)) {
@@ -46,9 +46,10 @@ Inputs::Inputs(std::initializer_list<std::pair<py::handle, Arg>> args) {
   size_ = i;
 }
 
-Outputs::Outputs(const Inputs& in, std::initializer_list<Shape> shapes, bool status)
+Outputs::Outputs(const Inputs& in, const Shape* shapes, std::size_t count, bool status)
     : batched_(in.batched()), has_status_(status) {
-  for (const Shape& s : shapes) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const Shape& s = shapes[i];
     std::vector<py::ssize_t> shape;
     if (batched_) shape.push_back(in.states());
     shape.push_back(s.rows);

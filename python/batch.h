@@ -10,6 +10,7 @@
 #include <array>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace underact::python {
@@ -21,7 +22,7 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 /// An argument of a method: its Python name and the number of values per state.
 struct Arg {
-  const char* name;
+  std::string_view name;
   py::ssize_t width;
 };
 
@@ -60,7 +61,9 @@ class Outputs {
   struct Shape {
     py::ssize_t rows, cols = -1;
   };
-  Outputs(const Inputs& in, std::initializer_list<Shape> shapes, bool status);
+  Outputs(const Inputs& in, const Shape* shapes, std::size_t count, bool status);
+  Outputs(const Inputs& in, std::initializer_list<Shape> shapes, bool status)
+      : Outputs(in, shapes.begin(), shapes.size(), status) {}
   Outputs(const Outputs&) = delete;
   Outputs& operator=(const Outputs&) = delete;
   /// Result i's values of state k (row-major).

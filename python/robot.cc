@@ -9,7 +9,7 @@
 
 #include "description/robot_description.h"
 #include "python/batch.h"
-#include "runtime/model/generated_model.h"
+#include "runtime/model/kernel_registry.h"
 #include "runtime/model/params.h"
 
 namespace underact::python {
@@ -18,7 +18,6 @@ namespace {
 
 using CVec = Eigen::Map<const Eigen::VectorXd>;
 using Vec = Eigen::Map<Eigen::VectorXd>;
-using RowMajor = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
 
 /// How a parameter is checked: the spec loader's rule for its key (docs/cli.md, "Input files
 /// and limits"). A length's and a COM's along part has any sign: the loader's `[along, across]`
@@ -77,8 +76,6 @@ Robot::Robot(const std::string& path, Backend backend)
   } catch (const std::invalid_argument& e) {
     throw py::value_error(fmt::format("backend='generated': {}", e.what()));
   }
-  M_.resize(n(), n());
-  J_.resize(3, n());
 }
 
 py::dict Robot::params() const {
@@ -124,280 +121,108 @@ void Robot::set_params(const py::dict& values) {
 
 namespace {
 
-// The methods run through one of two adapters with the C ABI's signatures (row-major arrays,
-// docs/abi.md), so each is written once: GeneratedCalls calls a generated model's kernels
-// directly on the NumPy buffers (no copy, no virtual call per state); ModelCalls goes through
-// ArmModel (the numeric backend), copying M and J from its column-major scratch.
-
-struct GeneratedCalls {
-  const KernelTable& t;
-  const void* p;
-  void mass_matrix(const double* q, double* M) { t.mass_matrix(p, q, M); }
-  void bias(const double* q, const double* qd, double* b) { t.bias(p, q, qd, b); }
-  void dynamics(const double* q, const double* qd, double* M, double* b) {
-    t.dynamics(p, q, qd, M, b);
+/// Kernel `k` of the registry (runtime/model/kernel_registry.h) at every state of `in`, through
+/// the model's evaluate on the C ABI's arrays (docs/abi.md): for one state on the NumPy buffers
+/// themselves (no copy for generated kernels). A batch goes through ArmModel::evaluate_batch in
+/// chunks (for_each_chunk) where the model has a batched kernel for it (compiled in or loaded at
+/// run time, both built with libmvec's vector sin and cos where the platform has it), M from
+/// the batched dynamics at qd = 0 (the zeroed scratch, b into the rest of it); else state by
+/// state.
+py::object evaluate(Robot& robot, KernelId k, const Inputs& in) {
+  const KernelInfo& info = kernel_info(k);
+  ArmModel& m = robot.model();
+  const int inputs = array_count(info.inputs), outputs = array_count(info.outputs);
+  std::array<Outputs::Shape, Outputs::kMaxResults> shapes{};
+  for (int i = 0; i < outputs; ++i) {
+    const ArrayShape s = m.array_shape(k, inputs + i);
+    shapes[static_cast<std::size_t>(i)] = {s.rows, s.cols > 0 ? s.cols : -1};
   }
-  void forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd) {
-    t.forward_dynamics(p, q, qd, tau, qdd);
-  }
-  void braked_forward_dynamics(const double* q, const double* qd, const double* tau, double* qa_dd,
-                               double* hold) {
-    t.braked_forward_dynamics(p, q, qd, tau, qa_dd, hold);
-  }
-  void tip(const double* q, double* x) { t.tip(p, q, x); }
-  void jacobian(const double* q, double* J) { t.jacobian(p, q, J); }
-  void jacobian_dot_qd(const double* q, const double* qd, double* a) {
-    t.jacobian_dot_qd(p, q, qd, a);
-  }
-  int joint_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
-    return t.joint_torque(p, q, qd, acc, tau_a);  // eq. (20)
-  }
-  int braked_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
-    return t.braked_torque(p, q, qd, acc, tau_a);  // eq. (21)
-  }
-  int cartesian_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
-    return t.cartesian_torque(p, q, qd, acc, tau_a);  // eq. (12)
-  }
-};
-
-struct ModelCalls {
-  ArmModel& m;
-  Eigen::MatrixXd& M_;  // n x n scratch
-  Eigen::MatrixXd& J_;  // 3 x n scratch
-  int n = m.dof(), r = m.partition().r(), p = m.partition().p();
-
-  void mass_matrix(const double* q, double* M) {
-    m.mass_matrix(CVec(q, n), M_);
-    RowMajor(M, n, n) = M_;
-  }
-  void bias(const double* q, const double* qd, double* b) {
-    Vec bv(b, n);
-    m.bias(CVec(q, n), CVec(qd, n), bv);
-  }
-  void dynamics(const double* q, const double* qd, double* M, double* b) {
-    Vec bv(b, n);
-    m.dynamics(CVec(q, n), CVec(qd, n), M_, bv);
-    RowMajor(M, n, n) = M_;
-  }
-  void forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd) {
-    Vec v(qdd, n);
-    m.forward_dynamics(CVec(q, n), CVec(qd, n), CVec(tau, n), v);
-  }
-  void braked_forward_dynamics(const double* q, const double* qd, const double* tau, double* qa_dd,
-                               double* hold) {
-    Vec a(qa_dd, r), h(hold, p);
-    m.braked_forward_dynamics(CVec(q, n), CVec(qd, n), CVec(tau, n), a, h);
-  }
-  void tip(const double* q, double* x) {
-    Vec v(x, 3);
-    m.tip(CVec(q, n), v);
-  }
-  void jacobian(const double* q, double* J) {
-    m.jacobian(CVec(q, n), J_);
-    RowMajor(J, 3, n) = J_;
-  }
-  void jacobian_dot_qd(const double* q, const double* qd, double* a) {
-    Vec v(a, 3);
-    m.jacobian_dot_qd(CVec(q, n), CVec(qd, n), v);
-  }
-  using Law = int (ArmModel::*)(const VecRef&, const VecRef&, const VecRef&,
-                                Eigen::Ref<Eigen::VectorXd>);
-  int law(Law f, const double* q, const double* qd, const double* acc, double* tau_a) {
-    Vec v(tau_a, r);
-    return (m.*f)(CVec(q, n), CVec(qd, n), CVec(acc, r), v);
-  }
-  int joint_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
-    return law(&ArmModel::joint_torque, q, qd, acc, tau_a);  // eq. (20)
-  }
-  int braked_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
-    return law(&ArmModel::braked_torque, q, qd, acc, tau_a);  // eq. (21)
-  }
-  int cartesian_torque(const double* q, const double* qd, const double* acc, double* tau_a) {
-    return law(&ArmModel::cartesian_torque, q, qd, acc, tau_a);  // eq. (12)
-  }
-};
-
-/// Evaluates `f(calls, in, out, k)` (returning a status, or void) at every state of `in`, with
-/// the robot's generated kernels where it has them, else through its model. A method with a
-/// batched kernel gives `batch(t, p, count, in, out, status, extra)`, which calls it on one
-/// chunk of states (for_each_chunk; `extra`: `extra_width` doubles of scratch per state): every
-/// batch of generated kernels, compiled in (underact_add_robot) or loaded at run time
-/// (underact-gen --shared), both built with libmvec's vector sin and cos where the platform has
-/// it, goes through it.
-template <class F, class Batch = std::nullptr_t>
-py::object evaluate(Robot& robot, const Inputs& in, std::initializer_list<Outputs::Shape> shapes,
-                    F f, Batch batch = nullptr, py::ssize_t extra_width = 0) {
-  using Status = decltype(f(std::declval<GeneratedCalls&>(), in, std::declval<Outputs&>(), 0));
-  constexpr bool has_status = std::is_same_v<Status, int>;
-  Outputs out(in, shapes, has_status);
-  auto run = [&](auto& calls) {
-    for_each_state(in, robot.mutex(), [&](py::ssize_t k) {
-      if constexpr (has_status)
-        out.set_status(k, f(calls, in, out, k));
-      else
-        f(calls, in, out, k);
-    });
-  };
-  if (const KernelTable* t = robot.model().kernels()) {
-    const void* p = robot.model().kernel_params();
-    if constexpr (!std::is_same_v<Batch, std::nullptr_t>) {
-      if (in.batched()) {
-        for_each_chunk(in, out, robot.mutex(), extra_width,
-                       [&](int count, const double* const* a, double* const* r, int* status,
-                           double* extra) { batch(*t, p, count, a, r, status, extra); });
-        return out.result();
-      }
-    }
-    GeneratedCalls calls{*t, p};
-    run(calls);
+  Outputs out(in, shapes.data(), static_cast<std::size_t>(outputs), info.status);
+  if (in.batched() && m.batched(k)) {
+    for_each_chunk(in, out, robot.mutex(), 0,
+                   [&](int count, const double* const* a, double* const* r, int* status, double*) {
+                     m.evaluate_batch(k, count, a, r, status);
+                   });
+  } else if (in.batched() && k == KernelId::mass_matrix && m.batched(KernelId::dynamics)) {
+    const int n = m.dof();
+    for_each_chunk(in, out, robot.mutex(), 2 * n,
+                   [&](int count, const double* const* a, double* const* r, int*, double* extra) {
+                     const double* x[] = {a[0], extra};
+                     double* y[] = {r[0], extra + n * kChunk};
+                     m.evaluate_batch(KernelId::dynamics, count, x, y, nullptr);
+                   });
   } else {
-    ModelCalls calls{robot.model(), robot.M(), robot.J()};
-    run(calls);
+    for_each_state(in, robot.mutex(), [&](py::ssize_t j) {
+      std::array<const double*, kMaxKernelInputs> x{};
+      std::array<double*, kMaxKernelOutputs> y{};
+      for (int i = 0; i < inputs; ++i) x[static_cast<std::size_t>(i)] = in.at(i, j);
+      for (int i = 0; i < outputs; ++i) y[static_cast<std::size_t>(i)] = out.at(i, j);
+      const int status = m.evaluate(k, x.data(), y.data());
+      if (info.status) out.set_status(j, status);
+    });
   }
   return out.result();
 }
 
-// The batched kernels (docs/abi.md, "Batched kernels"), as `batch` of evaluate.
-using In = const double* const*;
-using Out = double* const*;
-
-/// M alone from NAME_dynamics_batch: q̇ = 0 from the zeroed scratch, b into the rest of it.
-void mass_matrix_batch(const KernelTable& t, const void* p, int count, In a, Out r, int*,
-                       double* extra) {
-  t.dynamics_batch(p, count, a[0], extra, r[0], extra + t.dof * kChunk);
-}
-void dynamics_batch(const KernelTable& t, const void* p, int count, In a, Out r, int*, double*) {
-  t.dynamics_batch(p, count, a[0], a[1], r[0], r[1]);
-}
-void forward_dynamics_batch(const KernelTable& t, const void* p, int count, In a, Out r, int*,
-                            double*) {
-  t.forward_dynamics_batch(p, count, a[0], a[1], a[2], r[0]);
-}
-
+/// One method per kernel of the registry: its inputs as arguments (one state or N), its
+/// outputs (and status) as the result, its entry's docstring.
 void bind_methods(py::class_<Robot>& c) {
-  using py::arg;
-  auto q = [](Robot& r, const py::handle& h) { return std::pair{h, Arg{"q", r.n()}}; };
-  auto qd = [](Robot& r, const py::handle& h) { return std::pair{h, Arg{"qd", r.n()}}; };
-  auto tau = [](Robot& r, const py::handle& h) { return std::pair{h, Arg{"tau", r.n()}}; };
   using O = py::object;
-
-  c.def(
-      "mass_matrix",
-      [=](Robot& r, const O& q_) {
-        return evaluate(
-            r, Inputs{q(r, q_)}, {{r.n(), r.n()}},
-            [](auto& c, auto& in, auto& out, auto k) { c.mass_matrix(in.at(0, k), out.at(0, k)); },
-            mass_matrix_batch, 2 * r.n());
-      },
-      arg("q"), "M(q), eq. (1): (n, n), or (N, n, n) for q of shape (N, n).");
-  c.def(
-      "bias",
-      [=](Robot& r, const O& q_, const O& qd_) {
-        return evaluate(r, Inputs{q(r, q_), qd(r, qd_)}, {{r.n()}},
-                        [](auto& c, auto& in, auto& out, auto k) {
-                          c.bias(in.at(0, k), in.at(1, k), out.at(0, k));
-                        });
-      },
-      arg("q"), arg("qd"), "b(q, qd) of eq. (1) (Coriolis, centrifugal, gravity): (n,) or (N, n).");
-  c.def(
-      "dynamics",
-      [=](Robot& r, const O& q_, const O& qd_) {
-        return evaluate(
-            r, Inputs{q(r, q_), qd(r, qd_)}, {{r.n(), r.n()}, {r.n()}},
-            [](auto& c, auto& in, auto& out, auto k) {
-              c.dynamics(in.at(0, k), in.at(1, k), out.at(0, k), out.at(1, k));
+  // The arguments' names, kept for as long as the module (pybind11 keeps the pointers).
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const KernelInfo& e : kKernels)
+      for (int i = 0; i < array_count(e.inputs); ++i) v.emplace_back(array_name(e.inputs, i));
+    return v;
+  }();
+  std::size_t next_name = 0;
+  for (const KernelInfo& e : kKernels) {
+    const KernelId k = e.id;
+    // Argument i of robot r with value h: its name and width.
+    auto arg = [k](Robot& r, int i, const py::handle& h) {
+      return std::pair{h,
+                       Arg{array_name(kernel_info(k).inputs, i), r.model().array_shape(k, i).rows}};
+    };
+    auto check = [k](Robot& r) {
+      if (kernel_info(k).available == Availability::cartesian && !r.partition().has_cartesian())
+        throw py::value_error(fmt::format("{}: robot '{}' has no Cartesian law (n = {} > 3)",
+                                          kernel_info(k).name, r.spec().name, r.n()));
+    };
+    const char* first = names[next_name].c_str();
+    switch (array_count(e.inputs)) {
+      case 1:
+        c.def(
+            e.name,
+            [=](Robot& r, const O& a) {
+              check(r);
+              return evaluate(r, k, Inputs{arg(r, 0, a)});
             },
-            dynamics_batch);
-      },
-      arg("q"), arg("qd"), "(M, b) of eq. (1) in one evaluation.");
-  c.def(
-      "forward_dynamics",
-      [=](Robot& r, const O& q_, const O& qd_, const O& tau_) {
-        return evaluate(
-            r, Inputs{q(r, q_), qd(r, qd_), tau(r, tau_)}, {{r.n()}},
-            [](auto& c, auto& in, auto& out, auto k) {
-              c.forward_dynamics(in.at(0, k), in.at(1, k), in.at(2, k), out.at(0, k));
+            py::arg(first), e.doc);
+        break;
+      case 2:
+        c.def(
+            e.name,
+            [=](Robot& r, const O& a, const O& b) {
+              check(r);
+              return evaluate(r, k, Inputs{arg(r, 0, a), arg(r, 1, b)});
             },
-            forward_dynamics_batch);
-      },
-      arg("q"), arg("qd"), arg("tau"),
-      "qdd = M^-1 (tau - b), eq. (1) solved with every joint free; tau: all n joints.");
-  c.def(
-      "braked_forward_dynamics",
-      [=](Robot& r, const O& q_, const O& qd_, const O& tau_) {
-        return evaluate(r, Inputs{q(r, q_), qd(r, qd_), tau(r, tau_)},
-                        {{r.r()}, {r.partition().p()}}, [](auto& c, auto& in, auto& out, auto k) {
-                          c.braked_forward_dynamics(in.at(0, k), in.at(1, k), in.at(2, k),
-                                                    out.at(0, k), out.at(1, k));
-                        });
-      },
-      arg("q"), arg("qd"), arg("tau"),
-      "Every passive joint braked: (qa_dd, hold), eq. (21) solved and the brakes' holding "
-      "torques (eq. (2)).");
-  c.def(
-      "tip",
-      [=](Robot& r, const O& q_) {
-        return evaluate(r, Inputs{q(r, q_)}, {{3}}, [](auto& c, auto& in, auto& out, auto k) {
-          c.tip(in.at(0, k), out.at(0, k));
-        });
-      },
-      arg("q"), "The tip (x, y, phi): (3,) or (N, 3).");
-  c.def(
-      "jacobian",
-      [=](Robot& r, const O& q_) {
-        return evaluate(
-            r, Inputs{q(r, q_)}, {{3, r.n()}},
-            [](auto& c, auto& in, auto& out, auto k) { c.jacobian(in.at(0, k), out.at(0, k)); });
-      },
-      arg("q"), "J(q) of eq. (7): (3, n) or (N, 3, n).");
-  c.def(
-      "jacobian_dot_qd",
-      [=](Robot& r, const O& q_, const O& qd_) {
-        return evaluate(r, Inputs{q(r, q_), qd(r, qd_)}, {{3}},
-                        [](auto& c, auto& in, auto& out, auto k) {
-                          c.jacobian_dot_qd(in.at(0, k), in.at(1, k), out.at(0, k));
-                        });
-      },
-      arg("q"), arg("qd"), "dJ/dt qd: (3,) or (N, 3).");
-
-  // The three torque laws: the accelerations of r coordinates in, (tau_a, status) out; `call`
-  // picks the law of an adapter.
-  auto law = [&c, q, qd](const char* name, const char* acc, auto call, auto batched,
-                         const char* doc) {
-    c.def(
-        name,
-        [=](Robot& r, const O& q_, const O& qd_, const O& acc_) {
-          if (std::string_view(name) == "cartesian_torque" && !r.partition().has_cartesian())
-            throw py::value_error(
-                fmt::format("cartesian_torque: robot '{}' has no Cartesian law (n = {} > 3)",
-                            r.spec().name, r.n()));
-          return evaluate(
-              r, Inputs{q(r, q_), qd(r, qd_), {acc_, Arg{acc, r.r()}}}, {{r.r()}},
-              [call](auto& calls, auto& in, auto& out, auto k) {
-                return call(calls, in.at(0, k), in.at(1, k), in.at(2, k), out.at(0, k));
-              },
-              [batched](const KernelTable& t, const void* p, int count, In a, Out r, int* status,
-                        double*) { batched(t)(p, count, a[0], a[1], a[2], r[0], status); });
-        },
-        arg("q"), arg("qd"), arg(acc), doc);
-  };
-  law(
-      "joint_torque", "qc_dd", [](auto& c, auto... a) { return c.joint_torque(a...); },
-      [](const KernelTable& t) { return t.joint_torque_batch; },
-      "eq. (20): tau_a for the accelerations qc_dd of q_c (order of `controlled`). Returns "
-      "(tau_a, status): tau_a (r,) in the order of `actuated`, status 0, or 1 where M_pd is "
-      "singular (tau_a zero there); for N states (N, r) and an (N,) int32 array.");
-  law(
-      "braked_torque", "qa_dd", [](auto& c, auto... a) { return c.braked_torque(a...); },
-      [](const KernelTable& t) { return t.braked_torque_batch; },
-      "eq. (21), every passive joint braked: tau_a for the accelerations qa_dd of the actuated "
-      "joints (order of `actuated`). Returns (tau_a, status).");
-  law(
-      "cartesian_torque", "xa_dd", [](auto& c, auto... a) { return c.cartesian_torque(a...); },
-      [](const KernelTable& t) { return t.cartesian_torque_batch; },
-      "eq. (12): tau_a for the accelerations xa_dd of the task coordinates x_a (order of "
-      "`cartesian`). Returns (tau_a, status): status 1 where J or M_p K_p is singular. n <= 3 "
-      "only.");
+            py::arg(first), py::arg(names[next_name + 1].c_str()), e.doc);
+        break;
+      case 3:
+        c.def(
+            e.name,
+            [=](Robot& r, const O& a, const O& b, const O& d) {
+              check(r);
+              return evaluate(r, k, Inputs{arg(r, 0, a), arg(r, 1, b), arg(r, 2, d)});
+            },
+            py::arg(first), py::arg(names[next_name + 1].c_str()),
+            py::arg(names[next_name + 2].c_str()), e.doc);
+        break;
+      default:
+        throw std::logic_error(fmt::format("{}: a kernel of {} inputs", e.name, e.inputs));
+    }
+    next_name += static_cast<std::size_t>(array_count(e.inputs));
+  }
 }
 
 py::tuple names(const std::vector<int>& indices, const std::vector<std::string>& all) {

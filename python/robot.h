@@ -41,17 +41,14 @@ class Robot {
   /// limits (docs/spec.md): py::value_error naming the key, index and value.
   void set_params(const py::dict& values);
 
-  /// The model and its scratch space; hold mutex() while using them.
+  /// The model; hold mutex() while using it (its scratch space is shared).
   ArmModel& model() { return *model_; }
   std::mutex& mutex() { return mutex_; }
-  Eigen::MatrixXd& M() { return M_; }  ///< n x n
-  Eigen::MatrixXd& J() { return J_; }  ///< 3 x n
 
  private:
   description::RobotSpec spec_;
   std::unique_ptr<ArmModel> model_;
   mutable std::mutex mutex_;
-  Eigen::MatrixXd M_, J_;
 };
 
 /// Adds Robot and load() to the module.

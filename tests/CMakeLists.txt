@@ -102,7 +102,8 @@ foreach(spec IN LISTS _test_specs)
 endforeach()
 
 underact_add_test(test_generated
-  SOURCES runtime/model/generated_model_test.cc $<TARGET_OBJECTS:underact_heap_counter>
+  SOURCES runtime/model/generated_model_test.cc runtime/model/kernel_registry_test.cc
+          $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers ${_test_robot_libs})
 add_dependencies(test_generated underact-gen)  # random general-geometry arms, generated at run time
 
@@ -110,6 +111,7 @@ underact_add_test(test_generator
   SOURCES generator/derivation_test.cc generator/c_printer_test.cc generator/optimiser_test.cc
           generator/underact_gen_test.cc generator/generate_test.cc generator/torque_laws_test.cc
           generator/emitter_test.cc generator/coupling_warning_test.cc
+          generator/kernel_registry_test.cc
   LIBS underact_generator underact_test_support Eigen3::Eigen)
 add_dependencies(test_generator underact-gen)
 

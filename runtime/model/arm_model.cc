@@ -2,13 +2,121 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 
 #include "runtime/model/numeric_model.h"
 #include "runtime/model/small_solve.h"
 #include "runtime/model/torque_laws.h"
 
 namespace underact {
+
+ArmModel::ArmModel(Partition part, Params params)
+    : partition_(std::move(part)), params_(std::move(params)) {
+  const int n = partition_.n, r = partition_.r(), p = partition_.p();
+  std::size_t state = 0;
+  for (const KernelInfo& k : kKernels) {
+    auto& shapes = shapes_[static_cast<std::size_t>(k.id)];
+    const int inputs = array_count(k.inputs), outputs = array_count(k.outputs);
+    std::size_t size = 0;
+    for (int i = 0; i < inputs + outputs; ++i) {
+      const ArrayShape s = ::underact::array_shape(
+          array_name(i < inputs ? k.inputs : k.outputs, i < inputs ? i : i - inputs), n, r, p);
+      shapes[static_cast<std::size_t>(i)] = s;
+      size += static_cast<std::size_t>(s.size());
+      if (s.cols > 0) matrix_size_ = std::max(matrix_size_, static_cast<std::size_t>(s.size()));
+    }
+    state = std::max(state, size);
+  }
+  state_.resize(state);
+  matrices_.resize(matrix_size_ * kMaxKernelOutputs);
+}
+
+template <class R, class... A>
+int ArmModel::call_method(R (ArmModel::*f)(A...), KernelId k, const double* const* in,
+                          double* const* out) {
+  using Args = std::tuple<A...>;
+  constexpr std::size_t inputs = (std::size_t{0} + ... + std::is_same_v<A, const VecRef&>);
+  const auto& shapes = shapes_[static_cast<std::size_t>(k)];
+  // Argument i: a view of input i, of output i - inputs, or of that output's column-major
+  // region (copied out row-major after the call).
+  auto arg = [&](auto index) {
+    constexpr std::size_t i = decltype(index)::value;
+    using T = std::tuple_element_t<i, Args>;
+    const ArrayShape s = shapes[i];
+    if constexpr (std::is_same_v<T, const VecRef&>) {
+      return Eigen::Map<const Eigen::VectorXd>(in[i], s.rows);
+    } else if constexpr (std::is_same_v<T, Eigen::Ref<Eigen::VectorXd>>) {
+      return Eigen::Map<Eigen::VectorXd>(out[i - inputs], s.rows);
+    } else {
+      static_assert(std::is_same_v<T, Eigen::Ref<Eigen::MatrixXd>>, "an argument of no kind");
+      return Eigen::Map<Eigen::MatrixXd>(matrices_.data() + (i - inputs) * matrix_size_, s.rows,
+                                         s.cols);
+    }
+  };
+  auto call = [&]<std::size_t... I>(std::index_sequence<I...>) {
+    if constexpr (std::is_void_v<R>) {
+      (this->*f)(arg(std::integral_constant<std::size_t, I>{})...);
+      return 0;
+    } else {
+      return (this->*f)(arg(std::integral_constant<std::size_t, I>{})...);
+    }
+  };
+  const int status = call(std::index_sequence_for<A...>{});
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  for (std::size_t i = inputs; i < sizeof...(A); ++i)
+    if (shapes[i].cols > 0)
+      Eigen::Map<RowMajor>(out[i - inputs], shapes[i].rows, shapes[i].cols) =
+          Eigen::Map<const Eigen::MatrixXd>(matrices_.data() + (i - inputs) * matrix_size_,
+                                            shapes[i].rows, shapes[i].cols);
+  return status;
+}
+
+int ArmModel::evaluate(KernelId k, const double* const* in, double* const* out) {
+  switch (k) {
+#define UNDERACT_EVALUATE(NAME, ...) \
+  case KernelId::NAME:               \
+    return call_method(&ArmModel::NAME, k, in, out);
+    UNDERACT_KERNELS(UNDERACT_EVALUATE)
+#undef UNDERACT_EVALUATE
+  }
+  throw std::logic_error("evaluate: not a kernel of the registry");
+}
+
+int ArmModel::evaluate_batch(KernelId k, int count, const double* const* in, double* const* out,
+                             int* status) {
+  const KernelInfo& info = kernel_info(k);
+  const int inputs = array_count(info.inputs), outputs = array_count(info.outputs);
+  const auto& shapes = shapes_[static_cast<std::size_t>(k)];
+  std::array<double*, kMaxKernelInputs> x{};
+  std::array<double*, kMaxKernelOutputs> y{};
+  double* region = state_.data();
+  for (int i = 0; i < inputs + outputs; ++i) {
+    if (i < inputs)
+      x[static_cast<std::size_t>(i)] = region;
+    else
+      y[static_cast<std::size_t>(i - inputs)] = region;
+    region += shapes[static_cast<std::size_t>(i)].size();
+  }
+  int failed = 0;
+  for (int j = 0; j < count; ++j) {  // state j: gathered, evaluated, scattered
+    for (int i = 0; i < inputs; ++i)
+      for (int e = 0, m = shapes[static_cast<std::size_t>(i)].size(); e < m; ++e)
+        x[static_cast<std::size_t>(i)][e] = in[i][static_cast<std::ptrdiff_t>(e) * count + j];
+    const int s = evaluate(k, x.data(), y.data());
+    for (int i = 0; i < outputs; ++i)
+      for (int e = 0, m = shapes[static_cast<std::size_t>(inputs + i)].size(); e < m; ++e)
+        out[i][static_cast<std::ptrdiff_t>(e) * count + j] = y[static_cast<std::size_t>(i)][e];
+    if (info.status) {
+      status[j] = s;
+      failed += s;
+    }
+  }
+  return failed;
+}
 
 namespace {
 

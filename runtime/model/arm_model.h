@@ -5,11 +5,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
-#include "runtime/model/kernel_table.h"
+#include "runtime/model/kernel_registry.h"
 #include "runtime/model/params.h"
 #include "runtime/model/partition.h"
 
@@ -44,11 +46,27 @@ class ArmModel {
   }
   /// "numeric" or "generated".
   virtual const char* backend() const = 0;
-  /// The generated kernels behind this model and the parameter block they take (NAME_params,
-  /// kept current by set_params), for a caller that runs them over many states itself (the
-  /// Python package); null for the numeric backend. Valid while the model lives.
-  virtual const KernelTable* kernels() const { return nullptr; }
-  virtual const void* kernel_params() const { return nullptr; }
+
+  /// Kernel k of the registry (kernel_registry.h) at one state, on the C ABI's arrays
+  /// (docs/abi.md): in[i] its i-th input and out[i] its i-th output in the registry's order,
+  /// matrices row-major. Returns its status (0 for a kernel without one). The generated backend
+  /// calls its kernel on these arrays; the numeric one maps them onto the methods below. Throws
+  /// std::logic_error for a kernel the arm does not have (cartesian_torque with n > 3).
+  virtual int evaluate(KernelId k, const double* const* in, double* const* out);
+  /// Kernel k over `count` states, as the table's *_batch kernels take them: every array in
+  /// structure of arrays (element i of state j at [i * count + j]). `status` (count ints; may be
+  /// null for a kernel without a status) gets each state's; returns how many are 1. Any kernel
+  /// of the registry: the generated backend runs its batched kernel where it has one
+  /// (batched(k)), else, and the numeric backend always, it evaluates state by state. Allocates
+  /// nothing.
+  virtual int evaluate_batch(KernelId k, int count, const double* const* in, double* const* out,
+                             int* status);
+  /// Whether evaluate_batch(k) runs one batched kernel over all the states.
+  virtual bool batched(KernelId) const { return false; }
+  /// The shape per state of kernel k's input i (i < its inputs), then of its outputs.
+  ArrayShape array_shape(KernelId k, int i) const {
+    return shapes_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+  }
 
   virtual void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) = 0;    ///< eq. (1)
   virtual void bias(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> b) = 0;
@@ -85,9 +103,20 @@ class ArmModel {
  protected:
   /// Called after set_params() replaced params_ (a backend that keeps its own copy updates it).
   virtual void params_changed() {}
-  ArmModel(Partition part, Params params) : partition_(std::move(part)), params_(std::move(params)) {}
+  ArmModel(Partition part, Params params);
   Partition partition_;
   Params params_;
+
+ private:
+  // evaluate's map of kernel k's arrays onto the typed method f.
+  template <class R, class... A>
+  int call_method(R (ArmModel::*f)(A...), KernelId k, const double* const* in, double* const* out);
+
+  static constexpr int kMaxArrays = kMaxKernelInputs + kMaxKernelOutputs;
+  std::array<std::array<ArrayShape, kMaxArrays>, kKernelCount> shapes_;
+  std::vector<double> state_;     // evaluate_batch's one state: its inputs, then its outputs
+  std::vector<double> matrices_;  // evaluate's column-major matrices, one region per output
+  std::size_t matrix_size_ = 0;   // the doubles of each region
 };
 
 /// Throws std::invalid_argument unless the parameters' axis signs are the spec's.

@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdio>
 #include <mutex>
 #include <stdexcept>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 
 #include "description/structure_hash.h"
 #include "runtime/model/kernel_cache.h"
@@ -53,6 +56,83 @@ ParamsLayout params_layout(const description::RobotSpec& spec) {
 
 namespace {
 
+// underact_kernel_table's function pointers are the registry's (kernel_registry.h), in its
+// order: after set_params every kernel, then the batched forms, with no other member between
+// or after them, each of the signature its entry gives.
+template <class T>
+struct Signature;
+template <class R, class... A>
+struct Signature<R (*)(const void*, A...)> {
+  static constexpr bool status = std::is_same_v<R, int>;
+  static constexpr int inputs = (0 + ... + std::is_same_v<A, const double*>);
+  static constexpr int outputs = (0 + ... + std::is_same_v<A, double*>);
+  static constexpr int others = static_cast<int>(sizeof...(A)) - inputs - outputs;
+};
+constexpr std::size_t kPointer = sizeof(void (*)());
+constexpr std::size_t kFirstKernel = offsetof(KernelTable, set_params) + kPointer;
+constexpr std::size_t kFirstBatch = kFirstKernel + kKernelCount * kPointer;
+constexpr int batch_index(KernelId k) {
+  int i = 0;
+  for (int j = 0; j < static_cast<int>(k); ++j) i += kKernels[j].batch ? 1 : 0;
+  return i;
+}
+#define UNDERACT_CHECK_KERNEL(NAME, IN, OUT, STATUS, BATCH, ...)                           \
+  static_assert(offsetof(KernelTable, NAME) ==                                             \
+                    kFirstKernel + static_cast<std::size_t>(KernelId::NAME) * kPointer,    \
+                "the table's pointer " #NAME " is not where the registry puts it");        \
+  static_assert(Signature<decltype(KernelTable::NAME)>::inputs == array_count(IN) &&       \
+                    Signature<decltype(KernelTable::NAME)>::outputs == array_count(OUT) && \
+                    Signature<decltype(KernelTable::NAME)>::others == 0 &&                 \
+                    Signature<decltype(KernelTable::NAME)>::status == (STATUS != 0),       \
+                "the table's " #NAME " has another signature than the registry's");        \
+  UNDERACT_CHECK_BATCH_##BATCH(NAME, IN, OUT, STATUS)
+#define UNDERACT_CHECK_BATCH_0(NAME, IN, OUT, STATUS)
+#define UNDERACT_CHECK_BATCH_1(NAME, IN, OUT, STATUS)                                              \
+  static_assert(                                                                                   \
+      offsetof(KernelTable, NAME##_batch) == kFirstBatch + batch_index(KernelId::NAME) * kPointer, \
+      "the table's pointer " #NAME "_batch is not where the registry puts it");                    \
+  static_assert(Signature<decltype(KernelTable::NAME##_batch)>::inputs == array_count(IN) &&       \
+                    Signature<decltype(KernelTable::NAME##_batch)>::outputs == array_count(OUT) && \
+                    Signature<decltype(KernelTable::NAME##_batch)>::others == 1 + (STATUS != 0),   \
+                "the table's " #NAME "_batch has another signature than the registry's");
+UNDERACT_KERNELS(UNDERACT_CHECK_KERNEL)
+static_assert(sizeof(KernelTable) == kFirstBatch + batch_index(KernelId{kKernelCount}) * kPointer,
+              "underact_kernel_table has a member after the registry's batched kernels");
+#undef UNDERACT_CHECK_KERNEL
+#undef UNDERACT_CHECK_BATCH_0
+#undef UNDERACT_CHECK_BATCH_1
+
+// Kernel f of the table on the C ABI's arrays: its const double* arguments from `in`, its
+// double* ones from `out`, its int* one (a batched law's) `status`, in order.
+template <class R, class... A>
+int call_kernel(R (*f)(const void*, A...), const char* name, const void* p, int count,
+                const double* const* in, double* const* out, int* status) {
+  if (!f) throw std::logic_error(fmt::format("{}: this robot has no Cartesian law (n > 3)", name));
+  constexpr std::size_t inputs = (std::size_t{0} + ... + std::is_same_v<A, const double*>);
+  constexpr std::size_t counts = (std::size_t{0} + ... + std::is_same_v<A, int>);
+  auto arg = [&](auto index) {
+    constexpr std::size_t i = decltype(index)::value;
+    using T = std::tuple_element_t<i, std::tuple<A...>>;
+    if constexpr (std::is_same_v<T, int>)
+      return count;
+    else if constexpr (std::is_same_v<T, const double*>)
+      return in[i - counts];
+    else if constexpr (std::is_same_v<T, double*>)
+      return out[i - counts - inputs];
+    else
+      return status;
+  };
+  auto call = [&]<std::size_t... I>(std::index_sequence<I...>) {
+    if constexpr (std::is_void_v<R>) {
+      f(p, arg(std::integral_constant<std::size_t, I>{})...);
+      return 0;
+    } else {
+      return f(p, arg(std::integral_constant<std::size_t, I>{})...);
+    }
+  };
+  return call(std::index_sequence_for<A...>{});
+}
+
 class GeneratedArmModel final : public ArmModel {
  public:
   GeneratedArmModel(const KernelTable& t, Partition part, const Params& params, ParamsLayout layout,
@@ -68,8 +148,44 @@ class GeneratedArmModel final : public ArmModel {
   }
 
   const char* backend() const override { return "generated"; }
-  const KernelTable* kernels() const override { return &t_; }
-  const void* kernel_params() const override { return storage_.data(); }
+
+  int evaluate(KernelId k, const double* const* in, double* const* out) override {
+    switch (k) {
+#define UNDERACT_EVALUATE(NAME, ...) \
+  case KernelId::NAME:               \
+    return call_kernel(t_.NAME, #NAME, storage_.data(), 0, in, out, nullptr);
+      UNDERACT_KERNELS(UNDERACT_EVALUATE)
+#undef UNDERACT_EVALUATE
+    }
+    return ArmModel::evaluate(k, in, out);
+  }
+  int evaluate_batch(KernelId k, int count, const double* const* in, double* const* out,
+                     int* status) override {
+    switch (k) {  // the batched kernel where the registry gives one, else state by state
+#define UNDERACT_EVALUATE_BATCH(NAME, IN, OUT, STATUS, BATCH, ...) UNDERACT_BATCH_CASE_##BATCH(NAME)
+#define UNDERACT_BATCH_CASE_0(NAME)
+#define UNDERACT_BATCH_CASE_1(NAME) \
+  case KernelId::NAME:              \
+    return call_kernel(t_.NAME##_batch, #NAME, storage_.data(), count, in, out, status);
+      UNDERACT_KERNELS(UNDERACT_EVALUATE_BATCH)
+      default:
+        return ArmModel::evaluate_batch(k, count, in, out, status);
+    }
+  }
+  bool batched(KernelId k) const override {
+    switch (k) {
+#undef UNDERACT_BATCH_CASE_1
+#define UNDERACT_BATCH_CASE_1(NAME) \
+  case KernelId::NAME:              \
+    return t_.NAME##_batch != nullptr;
+      UNDERACT_KERNELS(UNDERACT_EVALUATE_BATCH)
+#undef UNDERACT_EVALUATE_BATCH
+#undef UNDERACT_BATCH_CASE_0
+#undef UNDERACT_BATCH_CASE_1
+      default:
+        return false;
+    }
+  }
 
   void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) override {
     t_.mass_matrix(storage_.data(), q.data(), M_.data());

@@ -22,17 +22,9 @@ PlantBatch::PlantBatch(std::unique_ptr<ArmModel> truth, PlantConfig config, int 
       y_(Eigen::VectorXd::Zero(2 * truth_->dof() * count_)),
       tau_a_(Eigen::VectorXd::Zero(truth_->partition().r() * count_)),
       force_(truth_->dof() * count_),
-      dist_(truth_->dof()),
-      q1_(truth_->dof()),
-      qd1_(truth_->dof()),
-      f1_(truth_->dof()),
-      a1_(truth_->dof()) {
+      dist_(truth_->dof()) {
   check_plant_config(config_, dof(), truth_->partition().r());  // as Plant's
   has_disturbance_ = !config_.disturbance.is_zero();
-  if (const KernelTable* k = truth_->kernels(); k && k->forward_dynamics_batch) {
-    batch_ = k->forward_dynamics_batch;
-    params_ = truth_->kernel_params();
-  }
 }
 
 void PlantBatch::reset(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -65,20 +57,10 @@ void PlantBatch::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd&
     for (int a = 0; a < c; ++a) f[a] += tau[a];
   }
   for (Eigen::Index i = 0; i < m; ++i) dy[i] = qd[i];  // dq/dt
-  double* qdd = dy.data() + m;
-  if (batch_) {  // eq. (1) solved for every arm in one call
-    batch_(params_, c, q, qd, force_.data(), qdd);
-    return;
-  }
-  for (int a = 0; a < c; ++a) {  // arm by arm through the model
-    for (int i = 0; i < n; ++i) {
-      q1_[i] = q[i * c + a];
-      qd1_[i] = qd[i * c + a];
-      f1_[i] = force_[i * c + a];
-    }
-    truth_->forward_dynamics(q1_, qd1_, f1_, a1_);
-    for (int i = 0; i < n; ++i) qdd[i * c + a] = a1_[i];
-  }
+  // eq. (1) solved for every arm: in one call of the batched kernel, or arm by arm.
+  const double* in[] = {q, qd, force_.data()};
+  double* out[] = {dy.data() + m};
+  truth_->evaluate_batch(KernelId::forward_dynamics, c, in, out, nullptr);
 }
 
 void PlantBatch::step(const Eigen::Ref<const Eigen::VectorXd>& tau_a, double period) noexcept {

@@ -7,8 +7,8 @@
 // that brakes an arm steps it with Plant).
 //
 // States in structure of arrays, as the batched kernels take them: q_i of arm k at
-// q()[i * count + k] (likewise qd and the torques). A model without kernels (the numeric
-// backend) is stepped arm by arm through the same ArmModel. Everything is sized at
+// q()[i * count + k] (likewise qd and the torques), through ArmModel::evaluate_batch: a model
+// without kernels (the numeric backend) steps them arm by arm. Everything is sized at
 // construction; step() allocates nothing and does no I/O.
 #pragma once
 
@@ -31,7 +31,7 @@ class PlantBatch {
   int count() const { return count_; }
   const ArmModel& model() const { return *truth_; }
   /// Whether step() calls the batched kernel (else the model arm by arm).
-  bool batched() const { return batch_ != nullptr; }
+  bool batched() const { return truth_->batched(KernelId::forward_dynamics); }
 
   /// Sets the time and every arm's state (n x count each, structure of arrays).
   void reset(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -55,15 +55,12 @@ class PlantBatch {
   std::unique_ptr<ArmModel> truth_;
   PlantConfig config_;
   int count_;
-  const void* params_ = nullptr;  // the kernels' parameters, with batch_
-  void (*batch_)(const void*, int, const double*, const double*, const double*, double*) = nullptr;
   bool has_disturbance_ = false;
   Rk4 rk4_;
   double t_ = 0.0;
-  Eigen::VectorXd y_;                   // (q, qd), 2 n count
-  Eigen::VectorXd tau_a_, force_;       // r count, n count
-  Eigen::VectorXd dist_;                // n
-  Eigen::VectorXd q1_, qd1_, f1_, a1_;  // one arm's, for the arm-by-arm path
+  Eigen::VectorXd y_;              // (q, qd), 2 n count
+  Eigen::VectorXd tau_a_, force_;  // r count, n count
+  Eigen::VectorXd dist_;           // n
 };
 
 }  // namespace underact::sim

@@ -2,6 +2,7 @@
 loops, array-likes, parameters, and every error with its message."""
 
 import json
+import re
 import threading
 
 import numpy
@@ -379,3 +380,29 @@ def test_threads_share_a_robot(source_dir, rng, backend):
     for got, want in zip(results, expected):
         numpy.testing.assert_array_equal(got[0], want[0])
         numpy.testing.assert_array_equal(got[1], want[1])
+
+
+def registry_entries(source_dir):
+    """(name, inputs, docstring start) of every entry of runtime/model/kernel_registry.h."""
+    text = (source_dir / "runtime/model/kernel_registry.h").read_text()
+    block = text[text.index("#define UNDERACT_KERNELS(X)"):text.index("/* clang-format on */")]
+    return re.findall(r'X\((\w+), "([^"]*)", "[^"]*", \d, \d, \w+, "[^"]*",\s*\\?\s*"([^"]{1,30})',
+                      block)
+
+
+@pytest.mark.parametrize("backend", ["numeric", "generated"])
+def test_every_registry_kernel_is_a_method(source_dir, rng, backend):
+    entries = registry_entries(source_dir)
+    assert len(entries) == 11
+    robot = underact.load(source_dir / "robots/uarm2.yaml", backend=backend)
+    for name, inputs, doc in entries:
+        method = getattr(robot, name)
+        assert method.__doc__ is not None and doc in method.__doc__, name
+        assert f"{name}(self: " in method.__doc__
+        for a in inputs.split():
+            assert f"{a}: object" in method.__doc__, (name, a)
+        widths = {"q": robot.n, "qd": robot.n, "tau": robot.n}
+        args = [rng.uniform(-1, 1, (4, widths.get(a, robot.r))) for a in inputs.split()]
+        assert method(*args) is not None
+        with pytest.raises(TypeError):
+            method(*args[:-1])

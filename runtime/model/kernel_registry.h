@@ -1,0 +1,134 @@
+/* The kernel registry: every kernel of the C ABI (docs/abi.md) once, in the order of the
+ * function pointers of underact_kernel_table (kernel_table.h). What underact-gen derives and
+ * emits (generator/kernels.cc, generator/emitter.cc, NAME_table.c), the checks of the table's
+ * layout (runtime/model/generated_model.cc), both ArmModel backends' evaluate and
+ * evaluate_batch (runtime/model/arm_model.h) and the methods of underact.Robot
+ * (python/robot.cc) iterate it; docs/generator.md, "Adding a kernel", says what an entry needs.
+ *
+ * UNDERACT_KERNELS(X) calls X(NAME, INPUTS, OUTPUTS, STATUS, BATCH, AVAILABLE, EQUATION, DOC)
+ * once per kernel:
+ *   NAME       the kernel: NAME_NAME in NAME.c, the table's pointer, ArmModel's method;
+ *   INPUTS     its input arrays after p, space-separated, in argument order (shapes below);
+ *   OUTPUTS    its output arrays, likewise;
+ *   STATUS     1: returns a status (0, or 1 where the matrix it inverts is singular);
+ *   BATCH      1: has the batched form NAME_NAME_batch over count states (and the pointer);
+ *   AVAILABLE  always, or cartesian (only with the Cartesian law, n <= 3: else null);
+ *   EQUATION   the paper's equation it implements, "" for none;
+ *   DOC        the Python method's docstring.
+ *
+ * Array shapes per state (docs/notation.md): q, qd, tau, qdd, b: n; M: n x n; x, a: 3; J: 3 x n;
+ * qc_dd, qa_dd, xa_dd, tau_a: r; hold: p. Matrices are row-major.
+ *
+ * Plain C (macros only) outside the C++ part at the end. */
+#ifndef UNDERACT_KERNEL_REGISTRY_H
+#define UNDERACT_KERNEL_REGISTRY_H
+
+/* clang-format off */
+#define UNDERACT_KERNELS(X)                                                                        \
+  X(mass_matrix, "q", "M", 0, 0, always, "(1)",                                                    \
+    "M(q), eq. (1): (n, n), or (N, n, n) for q of shape (N, n).")                                  \
+  X(bias, "q qd", "b", 0, 0, always, "(1)",                                                        \
+    "b(q, qd) of eq. (1) (Coriolis, centrifugal, gravity): (n,) or (N, n).")                       \
+  X(dynamics, "q qd", "M b", 0, 1, always, "(1)", "(M, b) of eq. (1) in one evaluation.")          \
+  X(forward_dynamics, "q qd tau", "qdd", 0, 1, always, "(1)",                                      \
+    "qdd = M^-1 (tau - b), eq. (1) solved with every joint free; tau: all n joints.")              \
+  X(braked_forward_dynamics, "q qd tau", "qa_dd hold", 0, 0, always, "(21)",                       \
+    "Every passive joint braked: (qa_dd, hold), eq. (21) solved and the brakes' holding "          \
+    "torques (eq. (2)).")                                                                          \
+  X(tip, "q", "x", 0, 0, always, "", "The tip (x, y, phi): (3,) or (N, 3).")                       \
+  X(jacobian, "q", "J", 0, 0, always, "(7)", "J(q) of eq. (7): (3, n) or (N, 3, n).")              \
+  X(jacobian_dot_qd, "q qd", "a", 0, 0, always, "(8)", "dJ/dt qd: (3,) or (N, 3).")                \
+  X(joint_torque, "q qd qc_dd", "tau_a", 1, 1, always, "(20)",                                     \
+    "eq. (20): tau_a for the accelerations qc_dd of q_c (order of `controlled`). Returns "         \
+    "(tau_a, status): tau_a (r,) in the order of `actuated`, status 0, or 1 where M_pd is "        \
+    "singular (tau_a zero there); for N states (N, r) and an (N,) int32 array.")                   \
+  X(braked_torque, "q qd qa_dd", "tau_a", 1, 1, always, "(21)",                                    \
+    "eq. (21), every passive joint braked: tau_a for the accelerations qa_dd of the actuated "     \
+    "joints (order of `actuated`). Returns (tau_a, status).")                                      \
+  X(cartesian_torque, "q qd xa_dd", "tau_a", 1, 1, cartesian, "(12)",                              \
+    "eq. (12): tau_a for the accelerations xa_dd of the task coordinates x_a (order of "           \
+    "`cartesian`). Returns (tau_a, status): status 1 where J or M_p K_p is singular. n <= 3 "      \
+    "only.")
+/* clang-format on */
+
+#ifdef __cplusplus
+#include <cstddef>
+#include <string_view>
+
+namespace underact {
+
+/// A kernel of the registry, by its place in UNDERACT_KERNELS.
+enum class KernelId : int {
+#define UNDERACT_KERNEL_ID(NAME, ...) NAME,
+  UNDERACT_KERNELS(UNDERACT_KERNEL_ID)
+#undef UNDERACT_KERNEL_ID
+};
+
+/// Where a kernel exists: on every arm, or only with the Cartesian law (n <= 3).
+enum class Availability { always, cartesian };
+
+/// One entry of UNDERACT_KERNELS (the fields as described there).
+struct KernelInfo {
+  KernelId id;
+  const char* name;
+  const char* inputs;
+  const char* outputs;
+  bool status;
+  bool batch;
+  Availability available;
+  const char* equation;
+  const char* doc;
+};
+
+inline constexpr KernelInfo kKernels[] = {
+#define UNDERACT_KERNEL_INFO(NAME, IN, OUT, STATUS, BATCH, AVAILABLE, EQ, DOC) \
+  {KernelId::NAME, #NAME, IN, OUT, STATUS != 0, BATCH != 0, Availability::AVAILABLE, EQ, DOC},
+    UNDERACT_KERNELS(UNDERACT_KERNEL_INFO)
+#undef UNDERACT_KERNEL_INFO
+};
+inline constexpr int kKernelCount = static_cast<int>(sizeof(kKernels) / sizeof(kKernels[0]));
+/// The most inputs, and outputs, of any kernel.
+inline constexpr int kMaxKernelInputs = 3, kMaxKernelOutputs = 2;
+
+constexpr const KernelInfo& kernel_info(KernelId k) { return kKernels[static_cast<int>(k)]; }
+
+/// The number of space-separated names in an INPUTS or OUTPUTS list.
+constexpr int array_count(std::string_view list) {
+  int count = 0;
+  for (std::size_t i = 0; i < list.size(); ++i)
+    if (list[i] != ' ' && (i == 0 || list[i - 1] == ' ')) ++count;
+  return count;
+}
+/// Name i of an INPUTS or OUTPUTS list ("" past its end).
+constexpr std::string_view array_name(std::string_view list, int i) {
+  std::size_t start = 0;
+  for (int k = 0; start < list.size(); ++k) {
+    std::size_t end = list.find(' ', start);
+    if (end == std::string_view::npos) end = list.size();
+    if (k == i) return list.substr(start, end - start);
+    start = end + 1;
+  }
+  return {};
+}
+
+/// An array's shape per state: rows, and cols (0 for a vector); rows -1 for an unknown name.
+struct ArrayShape {
+  int rows = -1, cols = 0;
+  constexpr int size() const { return cols > 0 ? rows * cols : rows; }
+};
+/// The shape of the array `name` (the list in the comment above) for n joints, r actuated and
+/// p passive.
+constexpr ArrayShape array_shape(std::string_view name, int n, int r, int p) {
+  if (name == "q" || name == "qd" || name == "tau" || name == "qdd" || name == "b") return {n, 0};
+  if (name == "M") return {n, n};
+  if (name == "x" || name == "a") return {3, 0};
+  if (name == "J") return {3, n};
+  if (name == "qc_dd" || name == "qa_dd" || name == "xa_dd" || name == "tau_a") return {r, 0};
+  if (name == "hold") return {p, 0};
+  return {};
+}
+
+}  // namespace underact
+#endif
+
+#endif /* UNDERACT_KERNEL_REGISTRY_H */

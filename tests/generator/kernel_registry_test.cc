@@ -1,0 +1,92 @@
+// The generator against the kernel registry (runtime/model/kernel_registry.h): every entry is
+// derived, in the registry's order and with its arrays and status; every entry has its wrappers
+// and its pointers in NAME_table.c (NULL for the Cartesian law's where the arm has none); a
+// derivation that differs from its entry is refused.
+#include "runtime/model/kernel_registry.h"
+
+#include <catch2/catch.hpp>
+#include <string>
+#include <vector>
+
+#include "description/robot_spec.h"
+#include "generator/emitter.h"
+#include "generator/kernels.h"
+#include "generator/symbols.h"
+
+using namespace underact;
+using namespace underact::gen;
+
+namespace {
+
+bool contains(const std::string& text, const std::string& piece) {
+  return text.find(piece) != std::string::npos;
+}
+
+int occurrences(const std::string& text, const std::string& piece) {
+  int n = 0;
+  for (std::size_t at = text.find(piece); at != std::string::npos; at = text.find(piece, at + 1))
+    ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("derive_kernels gives the registry's kernels in its order, with its arrays",
+          "[generator][registry]") {
+  // uarm2 has the Cartesian law, tchain4 (n = 4) not.
+  for (const char* file : {"/robots/uarm2.yaml", "/tests/specs/tchain4.yaml"}) {
+    const auto spec = description::load_robot_spec(std::string(UNDERACT_SOURCE_DIR) + file);
+    const ModelSymbols sym = make_symbols(spec, false);
+    const std::vector<Kernel> ks = derive_kernels(spec, sym, ForwardDynamics::ldlt);
+    CHECK_NOTHROW(check_against_registry(spec, ks));
+    std::vector<std::string> expected;
+    for (const KernelInfo& e : kKernels)
+      if (e.available == Availability::always || spec.has_cartesian()) expected.push_back(e.name);
+    std::vector<std::string> names;
+    for (const Kernel& k : ks) names.push_back(k.name);
+    CHECK(names == expected);
+    for (const Kernel& k : ks) CHECK(has_batch_form(k) == registry_entry(k.name)->batch);
+
+    std::vector<Kernel> wrong = ks;  // an input renamed
+    wrong[0].inputs[0].name = "theta";
+    CHECK_THROWS_WITH(check_against_registry(spec, wrong),
+                      Catch::Contains("mass_matrix: derived with inputs 'theta'"));
+    wrong = ks;  // a status lost
+    wrong.back().returns_status = false;
+    CHECK_THROWS_AS(check_against_registry(spec, wrong), std::logic_error);
+    wrong = ks;  // a registry kernel without its derivation
+    wrong.erase(wrong.begin() + 1);
+    CHECK_THROWS_WITH(check_against_registry(spec, wrong),
+                      Catch::Contains("kernel bias of the registry"));
+    wrong = ks;  // a derivation the registry does not have
+    wrong.push_back(ks[0]);
+    wrong.back().name = "extra";
+    CHECK_THROWS_WITH(check_against_registry(spec, wrong),
+                      Catch::Contains("extra: derived, not in the registry"));
+  }
+}
+
+TEST_CASE("every registry kernel has its wrappers and pointers in NAME_table.c",
+          "[generator][registry]") {
+  for (bool cartesian : {true, false}) {
+    const TableEntries t = table_entries("arm", cartesian);
+    int pointers = 0;
+    for (const KernelInfo& e : kKernels) {
+      const bool present = e.available == Availability::always || cartesian;
+      const std::string& wrappers =
+          e.available == Availability::always ? t.wrappers : t.cartesian_wrappers;
+      INFO(e.name << (cartesian ? " with" : " without") << " the Cartesian law");
+      CHECK(occurrences(wrappers, std::string(" w_") + e.name + "(") == 1);
+      CHECK(contains(wrappers, std::string("arm_") + e.name + "((const P*)p, "));
+      CHECK(contains(t.pointers, std::string("    w_") + e.name + ",") == present);
+      CHECK(occurrences(wrappers, std::string(" w_") + e.name + "_batch(") == (e.batch ? 1 : 0));
+      CHECK(contains(t.pointers, std::string("    w_") + e.name + "_batch,") ==
+            (present && e.batch));
+      pointers += e.batch ? 2 : 1;
+    }
+    // One pointer line per kernel and batched form, NULL where the arm has no Cartesian law.
+    CHECK(occurrences(t.pointers, "    w_") + occurrences(t.pointers, "    NULL,") == pointers);
+    CHECK(occurrences(t.pointers, "    NULL,") == (cartesian ? 0 : 2));
+    CHECK(!contains(t.wrappers + t.cartesian_wrappers, "{{name}}"));
+  }
+}
