@@ -54,9 +54,13 @@ elseif(UNDERACT_SANITIZE STREQUAL "thread")
 elseif(NOT UNDERACT_SANITIZE STREQUAL "")
   message(FATAL_ERROR "UNDERACT_SANITIZE: expected address or thread, got '${UNDERACT_SANITIZE}'")
 endif()
+# libFuzzer's coverage (fuzz/CMakeLists.txt) in the code the harnesses fuzz: the loaders (the
+# description layer, the scenario and experiment files' parsers). Only there, so that a build of
+# the whole suite beside the harnesses (the asan preset, as CI builds them) runs its simulations
+# without the coverage counters.
+set(UNDERACT_FUZZ_COVERAGE "")
 if(UNDERACT_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  # Coverage for libFuzzer in every library, not only in the harnesses (fuzz/CMakeLists.txt).
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(UNDERACT_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

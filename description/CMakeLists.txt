@@ -8,6 +8,7 @@ target_link_libraries(underact_description PUBLIC yaml-cpp fmt::fmt
   PRIVATE urdfdom::urdfdom_model Eigen3::Eigen)
 set_target_properties(underact_description PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(underact::description ALIAS underact_description)
+target_compile_options(underact_description PRIVATE ${UNDERACT_FUZZ_COVERAGE})  # the loaders
 target_include_directories(underact_description PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>"
                                                 "$<INSTALL_INTERFACE:include/underact>")
 set_target_properties(underact_description PROPERTIES EXPORT_NAME description)

@@ -124,12 +124,23 @@ underact_add_test(test_report
           runtime/report/gnuplot_test.cc runtime/report/sweep_figures_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_report underact)
+# The cases that need a whole reproduction (hidden from the discovery above): the program once,
+# and the in-process cases together, sharing one reproduction. Costed high, so that ctest starts
+# them first rather than last on a fresh build (they are the suite's longest).
+add_test(NAME "reproduce end to end: summary.json, report.md and the figures"
+  COMMAND test_report "[.reproduce-cli]")
+add_test(NAME "the reproduction in process: the paper's claims, the angle convention, every reading"
+  COMMAND test_report "[.reproduction]")
+set_tests_properties(
+  "reproduce end to end: summary.json, report.md and the figures"
+  "the reproduction in process: the paper's claims, the angle convention, every reading"
+  PROPERTIES LABELS "test_report;reproduce" COST 10000)
 
 underact_add_test(test_layers SOURCES layers_test.cc LIBS fmt::fmt)
 underact_add_test(test_kernel_cache SOURCES runtime/model/kernel_cache_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_kernel_cache underact underact-gen)
-underact_add_test(test_io SOURCES runtime/io/json_test.cc LIBS underact_io)
+underact_add_test(test_io SOURCES runtime/io/json_test.cc runtime/io/write_file_test.cc LIBS underact_io)
 underact_add_test(test_coupling
   SOURCES runtime/coupling/coupling_index_test.cc runtime/coupling/coupling_stats_test.cc
   LIBS underact_coupling)

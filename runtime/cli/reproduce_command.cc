@@ -1,7 +1,6 @@
 #include "runtime/cli/reproduce_command.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <filesystem>
 
@@ -55,26 +54,7 @@ void run_reproduce(const ReproduceOptions& o, std::ostream& out) {
 
   const report::Reproduction rep = report::reproduce(o.scenarios_dir);
 
-  // Stage everything beside DIR, then swap it in.
-  fs::create_directories(dir.parent_path());
-  const std::string tag = fmt::format(".{}.tmp-{}", dir.filename().string(), ::getpid());
-  const fs::path stage = dir.parent_path() / tag;
-  fs::remove_all(stage, ec);
-  try {
-    fs::create_directories(stage);
-    write_outputs(rep, stage, o.gnuplot);
-    if (fs::exists(dir)) {
-      const fs::path old = dir.parent_path() / (tag + "-old");
-      fs::rename(dir, old);
-      fs::rename(stage, dir);
-      fs::remove_all(old, ec);
-    } else {
-      fs::rename(stage, dir);
-    }
-  } catch (...) {
-    fs::remove_all(stage, ec);
-    throw;
-  }
+  io::replace_folder(dir, [&](const fs::path& stage) { write_outputs(rep, stage, o.gnuplot); });
   out << fmt::format("underact reproduce: {} runs; report: {}\n", rep.runs.size(),
                      (fs::path(o.out_dir) / "report.md").string());
 }

@@ -16,9 +16,9 @@ class AccelerationLaw {
   /// r, the number of coordinates.
   virtual int size() const noexcept = 0;
   /// The required acceleration xdd_r (dim r) from the error e = x^d - x, its rate e_dot and the
-  /// reference's acceleration xdd_d; `dt` is the control period (for integral terms). Writes the
+  /// reference's acceleration xdd_ref; `dt` is the control period (for integral terms). Writes the
   /// sliding surface to s (dim r), or NaN where the law has none. Allocates nothing.
-  virtual void required_acceleration(const VecRef& e, const VecRef& e_dot, const VecRef& xdd_d,
+  virtual void required_acceleration(const VecRef& e, const VecRef& e_dot, const VecRef& xdd_ref,
                                      double dt, Eigen::Ref<Eigen::VectorXd> xdd_r,
                                      Eigen::Ref<Eigen::VectorXd> s) noexcept = 0;
   /// Forgets any internal state (an integral).

@@ -19,7 +19,7 @@ CartesianController::CartesianController(std::unique_ptr<ArmModel> model,
   const int r = part.r();
   if (static_cast<int>(references_.size()) != r || law_->size() != r)
     throw std::invalid_argument("CartesianController: r references and a law of size r needed");
-  e_dot_ = xdd_d_ = xdd_r_ = Eigen::VectorXd::Zero(r);
+  e_dot_ = xdd_ref_ = xdd_r_ = Eigen::VectorXd::Zero(r);
 }
 
 void CartesianController::step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept {
@@ -33,9 +33,9 @@ void CartesianController::step(double t, const VecRef& q, const VecRef& qd, doub
     reference_[k] = d.value;
     error_[k] = d.value - x_[c];  // x~_a = x_a^d - x_a
     e_dot_[k] = d.rate - xd_[c];
-    xdd_d_[k] = d.acceleration;
+    xdd_ref_[k] = d.acceleration;
   }
-  law_->required_acceleration(error_, e_dot_, xdd_d_, dt, xdd_r_, s_);  // eq. (23), (24)
+  law_->required_acceleration(error_, e_dot_, xdd_ref_, dt, xdd_r_, s_);  // eq. (23), (24)
   record_status(model_->cartesian_torque(q, qd, xdd_r_, tau_));        // eq. (12)
 }
 

@@ -28,7 +28,7 @@ class CartesianController final : public Controller {
   std::unique_ptr<AccelerationLaw> law_;
   Eigen::VectorXd x_, xd_;   // 3: tip and its rate, eq. (7)
   Eigen::MatrixXd J_;        // 3 x n
-  Eigen::VectorXd e_dot_, xdd_d_, xdd_r_;  // r
+  Eigen::VectorXd e_dot_, xdd_ref_, xdd_r_;  // r
 };
 
 }  // namespace underact::control

@@ -21,8 +21,8 @@ JointController::JointController(std::unique_ptr<ArmModel> model,
     throw std::invalid_argument("JointController: one reference per joint is needed");
   if (controlled_law_->size() != r || braked_law_->size() != r)
     throw std::invalid_argument("JointController: the outer laws must have size r");
-  error_ = reference_ = error_rate_ = acc_d_ = unwind_ = Eigen::VectorXd::Zero(n);
-  e_ = e_dot_ = xdd_d_ = xdd_r_ = Eigen::VectorXd::Zero(r);
+  error_ = reference_ = error_rate_ = qdd_ref_ = unwind_ = Eigen::VectorXd::Zero(n);
+  e_ = e_dot_ = xdd_ref_ = xdd_r_ = Eigen::VectorXd::Zero(r);
 }
 
 void JointController::gather(const std::vector<int>& joints) noexcept {
@@ -30,7 +30,7 @@ void JointController::gather(const std::vector<int>& joints) noexcept {
     const int j = joints[k];
     e_[k] = error_[j];
     e_dot_[k] = error_rate_[j];
-    xdd_d_[k] = acc_d_[j];
+    xdd_ref_[k] = qdd_ref_[j];
   }
 }
 
@@ -42,7 +42,7 @@ void JointController::step(double t, const VecRef& q, const VecRef& qd, double d
     reference_[i] = d.value;
     error_[i] = d.value - q[i];  // q~ = q^d - q
     error_rate_[i] = d.rate - qd[i];
-    acc_d_[i] = d.acceleration;
+    qdd_ref_[i] = d.acceleration;
   }
   braking_.update(t, error_, qd);
   for (int k = 0; k < braking_.size(); ++k) brakes_[k] = braking_.braked(k);
@@ -50,7 +50,7 @@ void JointController::step(double t, const VecRef& q, const VecRef& qd, double d
   if (!braking_.all_braked()) {
     // q_c: eq. (18) and (19) through the outer law, then eq. (20).
     gather(part.controlled);
-    controlled_law_->required_acceleration(e_, e_dot_, xdd_d_, dt, xdd_r_, s_);
+    controlled_law_->required_acceleration(e_, e_dot_, xdd_ref_, dt, xdd_r_, s_);
     record_status(model_->joint_torque(q, qd, xdd_r_, tau_));  // eq. (20)
     return;
   }
@@ -65,7 +65,7 @@ void JointController::step(double t, const VecRef& q, const VecRef& qd, double d
   if (wrap_ == ErrorWrap::once)
     for (int j : part.actuated) error_[j] -= unwind_[j];
   gather(part.actuated);  // s_a = Gamma_a q~_a + q~dot_a (§4.2, after (21))
-  braked_law_->required_acceleration(e_, e_dot_, xdd_d_, dt, xdd_r_, s_);
+  braked_law_->required_acceleration(e_, e_dot_, xdd_ref_, dt, xdd_r_, s_);
   record_status(model_->braked_torque(q, qd, xdd_r_, tau_));  // eq. (21)
 }
 

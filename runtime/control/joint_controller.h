@@ -43,7 +43,7 @@ class JointController final : public Controller {
   bool in_braked_stage() const { return braked_stage_; }
 
  private:
-  /// Gathers the errors, rates and reference accelerations of `joints` into e_, e_dot_, xdd_d_.
+  /// Gathers the errors, rates and reference accelerations of `joints` into e_, e_dot_, xdd_ref_.
   void gather(const std::vector<int>& joints) noexcept;
 
   std::vector<Reference> references_;
@@ -52,8 +52,8 @@ class JointController final : public Controller {
   bool braked_stage_ = false;
   ErrorWrap wrap_ = ErrorWrap::none;
   Eigen::VectorXd unwind_;  // n: ErrorWrap::once, the multiple of 2 pi taken off at the switch
-  Eigen::VectorXd error_rate_, acc_d_;          // n
-  Eigen::VectorXd e_, e_dot_, xdd_d_, xdd_r_;  // r, gathered for the active stage
+  Eigen::VectorXd error_rate_, qdd_ref_;          // n
+  Eigen::VectorXd e_, e_dot_, xdd_ref_, xdd_r_;  // r, gathered for the active stage
 };
 
 }  // namespace underact::control

@@ -17,11 +17,11 @@ PidLaw::PidLaw(PidGains gains) : gains_(std::move(gains)), integral_(gains_.size
   integral_.setZero();
 }
 
-void PidLaw::required_acceleration(const VecRef& e, const VecRef& e_dot, const VecRef& xdd_d,
+void PidLaw::required_acceleration(const VecRef& e, const VecRef& e_dot, const VecRef& xdd_ref,
                                    double dt, Eigen::Ref<Eigen::VectorXd> xdd_r,
                                    Eigen::Ref<Eigen::VectorXd> s) noexcept {
   integral_ += dt * e;
-  xdd_r = xdd_d;
+  xdd_r = xdd_ref;
   xdd_r.noalias() += gains_.kd * e_dot;
   xdd_r.noalias() += gains_.kp * e;
   xdd_r.noalias() += gains_.ki * integral_;

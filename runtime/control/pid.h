@@ -2,7 +2,7 @@
 // (1993) (Cartesian space): the same torque laws (20) (21) (12) as the VSC, with the required
 // acceleration
 //
-//   xdd_r = xdd_d + K_d e_dot + K_p e + K_i int e dt,     e = x^d - x.
+//   xdd_r = xdd_ref + K_d e_dot + K_p e + K_i int e dt,     e = x^d - x.
 //
 // A gain scale lambda maps (K_p, K_d, K_i) to (lambda² K_p, lambda K_d, lambda³ K_i): for the
 // error dynamics e''' + K_d e'' + K_p e' + K_i e = 0 this multiplies every closed-loop pole by
@@ -34,7 +34,7 @@ class PidLaw final : public AccelerationLaw {
 
   int size() const noexcept override { return gains_.size(); }
   /// Integrates e over dt (rectangle rule, e at the start of the period) and writes s = NaN.
-  void required_acceleration(const VecRef& e, const VecRef& e_dot, const VecRef& xdd_d, double dt,
+  void required_acceleration(const VecRef& e, const VecRef& e_dot, const VecRef& xdd_ref, double dt,
                              Eigen::Ref<Eigen::VectorXd> xdd_r,
                              Eigen::Ref<Eigen::VectorXd> s) noexcept override;
   void reset() noexcept override { integral_.setZero(); }

@@ -19,14 +19,14 @@ VscLaw::VscLaw(VscGains gains) : gains_(std::move(gains)), sat_(gains_.size()) {
     throw std::invalid_argument("VSC: boundary layer widths must be positive");
 }
 
-void VscLaw::required_acceleration(const VecRef& e, const VecRef& e_dot, const VecRef& xdd_d,
+void VscLaw::required_acceleration(const VecRef& e, const VecRef& e_dot, const VecRef& xdd_ref,
                                    double /*dt*/, Eigen::Ref<Eigen::VectorXd> xdd_r,
                                    Eigen::Ref<Eigen::VectorXd> s) noexcept {
   s = e_dot;
   s.noalias() += gains_.gamma * e;  // eq. (18) / (23)
   for (int i = 0; i < size(); ++i) sat_[i] = saturate(s[i] / gains_.eps[i]);  // eq. (22)
-  xdd_r = xdd_d;
-  xdd_r.noalias() += gains_.gamma * e_dot;  // eq. (19) / (24): Gamma e_dot + xdd_d + P sat
+  xdd_r = xdd_ref;
+  xdd_r.noalias() += gains_.gamma * e_dot;  // eq. (19) / (24): Gamma e_dot + xdd_ref + P sat
   xdd_r.noalias() += gains_.P * sat_;
 }
 

@@ -1,9 +1,9 @@
 // The variable structure law of §4: a linear sliding surface and the constant rate reaching
 // law with a boundary layer, giving the required acceleration of r coordinates.
 //
-//   s     = Gamma e + e_dot                            eq. (13), (18), (23)
-//   xdd_r = Gamma e_dot + xdd_d + P sat(s / eps)       eq. (16), (19), (24) as read
-//                                                      (docs/reproduction.md)
+//   s     = Gamma e + e_dot                              eq. (13), (18), (23)
+//   xdd_r = Gamma e_dot + xdd_ref + P sat(s / eps)       eq. (16), (19), (24) as read
+//                                                        (docs/reproduction.md)
 //
 // with e = x^d - x. The boundary layer (22) as printed is garbled; sat is the standard
 // saturation, component by component: s_i/eps_i inside |s_i| < eps_i, sgn(s_i) outside.
@@ -33,7 +33,7 @@ class VscLaw final : public AccelerationLaw {
   const VscGains& gains() const { return gains_; }
 
   int size() const noexcept override { return gains_.size(); }
-  void required_acceleration(const VecRef& e, const VecRef& e_dot, const VecRef& xdd_d, double dt,
+  void required_acceleration(const VecRef& e, const VecRef& e_dot, const VecRef& xdd_ref, double dt,
                              Eigen::Ref<Eigen::VectorXd> xdd_r,
                              Eigen::Ref<Eigen::VectorXd> s) noexcept override;
   void reset() noexcept override {}

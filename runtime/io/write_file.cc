@@ -60,6 +60,30 @@ void write_all_atomically(const std::vector<OutputFile>& files) {
   }
 }
 
+void replace_folder(const fs::path& dir, const std::function<void(const fs::path&)>& fill) {
+  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  fs::create_directories(parent);
+  const std::string tag = fmt::format(".{}.tmp-{}", dir.filename().string(), ::getpid());
+  const fs::path stage = parent / tag;
+  std::error_code ec;
+  fs::remove_all(stage, ec);
+  try {
+    fs::create_directories(stage);
+    fill(stage);
+    if (fs::exists(dir)) {
+      const fs::path old = parent / (tag + "-old");
+      fs::rename(dir, old);
+      fs::rename(stage, dir);
+      fs::remove_all(old, ec);
+    } else {
+      fs::rename(stage, dir);
+    }
+  } catch (...) {
+    fs::remove_all(stage, ec);
+    throw;
+  }
+}
+
 std::string out_dir_problem(const fs::path& out) {
   if (out.empty()) return "empty path";
   const fs::path dir = fs::absolute(out).lexically_normal();

@@ -29,6 +29,14 @@ struct OutputFile {
 /// name, replaced by the rename, is gone too: the set is absent, not mixed).
 void write_all_atomically(const std::vector<OutputFile>& files);
 
+/// Fills the folder `dir` whole or not at all: `fill` writes into a fresh sibling folder
+/// `.NAME.tmp-PID`, which then takes `dir`'s place (an older `dir` is moved aside and removed
+/// only once the new one is in). If `fill` throws, the sibling is removed and `dir` is as it was;
+/// the exception propagates. Nothing is left beside `dir` either way. `dir`'s parent is created
+/// if missing.
+void replace_folder(const std::filesystem::path& dir,
+                    const std::function<void(const std::filesystem::path&)>& fill);
+
 /// Why `out` cannot be an output folder, as the text after the flag in a message: `'OUT' exists
 /// and is not a folder`, `'OUT' cannot be created: 'P' is not a folder` (or `is not
 /// writable`: P its nearest existing ancestor), `'OUT' cannot be written: 'OUT' is not writable`,

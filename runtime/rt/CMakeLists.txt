@@ -5,3 +5,7 @@ underact_layer(rt
           logger_module.cc experiment_config.cc uarm_experiment.cc
   LAYERS hw sim io
   LIBS Threads::Threads)
+if(UNDERACT_FUZZ_COVERAGE)  # the experiment loader, for the fuzzers (CMakeLists.txt)
+  set_source_files_properties(experiment_config.cc PROPERTIES COMPILE_OPTIONS
+                              "${UNDERACT_FUZZ_COVERAGE}")
+endif()

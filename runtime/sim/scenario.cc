@@ -261,8 +261,8 @@ void read_joint_controller(const Node& c, Scenario& sc) {
   if (c.has("setpoint_deg") == c.has("reference"))
     c.fail("give exactly one of 'setpoint_deg' and 'reference'");
   if (c.has("setpoint_deg")) {
-    const Eigen::VectorXd qd = read_vector(c["setpoint_deg"], n, kRadPerDeg);
-    for (int i = 0; i < n; ++i) cs.references.push_back(control::Reference::constant(qd[i]));
+    const Eigen::VectorXd setpoint = read_vector(c["setpoint_deg"], n, kRadPerDeg);
+    for (int i = 0; i < n; ++i) cs.references.push_back(control::Reference::constant(setpoint[i]));
   } else {
     const Node refs = c["reference"];
     refs.expect_sequence(n);

@@ -4,15 +4,38 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace underact::testing {
+
+namespace {
+
+/// The folders temp_dir() made, removed when the test program exits (kept if
+/// UNDERACT_KEEP_TEST_DIRS is set, to look at a failure's files).
+struct TempDirs {
+  std::vector<std::string> paths;
+  ~TempDirs() {
+    if (std::getenv("UNDERACT_KEEP_TEST_DIRS")) return;
+    std::error_code ignore;
+    for (const std::string& p : paths) std::filesystem::remove_all(p, ignore);
+  }
+};
+
+TempDirs& temp_dirs() {
+  static TempDirs dirs;
+  return dirs;
+}
+
+}  // namespace
 
 std::string temp_dir() {
   char path[] = "/tmp/underact_test_XXXXXX";
   if (!mkdtemp(path)) throw std::runtime_error("mkdtemp failed");
+  temp_dirs().paths.push_back(path);
   return path;
 }
 

@@ -19,7 +19,8 @@ struct CommandResult {
 /// Runs `command` through /bin/sh and captures its output.
 CommandResult run_command(const std::string& command);
 
-/// A new empty temporary folder.
+/// A new empty temporary folder under /tmp, removed with its contents when the test program
+/// exits (unless UNDERACT_KEEP_TEST_DIRS is set).
 std::string temp_dir();
 void write_file(const std::string& path, const std::string& text);
 std::string read_file(const std::string& path);

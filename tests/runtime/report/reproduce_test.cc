@@ -4,6 +4,11 @@
 // The claims are asserted as they come out, including the two that do not hold here
 // (docs/reproduction.md): J3 never brakes under the chosen readings, and the Cartesian PID tracks
 // about as well as the VSC instead of 5 times worse.
+//
+// A reproduction takes seconds here and minutes under the sanitizers, so the cases that need one
+// are hidden from ctest's one-process-per-case discovery ([.] tags) and run as two ctest tests
+// (tests/CMakeLists.txt): `[.reproduce-cli]` runs the program once; `[.reproduction]` runs its
+// three cases in one process, sharing one in-process reproduction. The two run side by side.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -46,9 +51,13 @@ const underact::report::Reproduction& reproduction() {
 
 }  // namespace
 
-TEST_CASE("reproduce writes summary.json, report.md and the figures", "[cli][reproduce]") {
+TEST_CASE("reproduce writes summary.json, report.md and the figures", "[.reproduce-cli]") {
   const std::string parent = temp_dir();
   const std::string out = parent + "/out";
+  // An older output folder, which the run replaces whole.
+  fs::create_directories(out + "/figures");
+  write_file(out + "/stale.txt", "from an earlier run");
+  write_file(out + "/figures/fig3.png", "stale");
   const auto r = run_command(kUnderact + " reproduce --out " + out);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -116,13 +125,12 @@ TEST_CASE("reproduce writes summary.json, report.md and the figures", "[cli][rep
     CHECK(fs::exists(fs::path(out) / "figures" / (std::string(fig) + ".gp")));
     CHECK(report.find("figures/" + std::string(fig) + ".png") != std::string::npos);
   }
-  // Nothing is left beside the output folder; a second run replaces it.
-  CHECK(std::distance(fs::directory_iterator(parent), fs::directory_iterator()) == 1);
-  REQUIRE(run_command(kUnderact + " reproduce --out " + out).exit_code == 0);
+  // The run replaced the older folder whole, and left nothing beside it.
+  CHECK_FALSE(fs::exists(out + "/stale.txt"));
   CHECK(std::distance(fs::directory_iterator(parent), fs::directory_iterator()) == 1);
 }
 
-TEST_CASE("the claims of the paper, checked on the reproduction", "[report][reproduce]") {
+TEST_CASE("the claims of the paper, checked on the reproduction", "[.reproduction]") {
   using underact::report::check_claims;
   const auto claims = check_claims(reproduction());
   auto holds = [&](const std::string& key) {
@@ -145,7 +153,7 @@ TEST_CASE("the claims of the paper, checked on the reproduction", "[report][repr
   CHECK(friction.points.front().j1_brake_s < reproduction().run("J1").summary.brake_times_s.at(0));
 }
 
-TEST_CASE("the angle-convention check: J1-J3 with the angles read clockwise", "[report][reproduce]") {
+TEST_CASE("the angle-convention check: J1-J3 with the angles read clockwise", "[.reproduction]") {
   const auto& mirrored = reproduction().mirrored;
   REQUIRE(mirrored.size() == 6);  // J1, J2, J3, each with and without friction
   for (const auto& m : mirrored) {
@@ -207,7 +215,7 @@ TEST_CASE("reproduce rejects bad input with exit 2 and writes nothing", "[cli][r
 }
 
 TEST_CASE("every reading against every run: the chosen ones meet the paper's headline numbers",
-          "[report][reproduce]") {
+          "[.reproduction]") {
   const auto& rows = reproduction().readings;
   REQUIRE(rows.size() == 8);
   const auto& chosen = rows.at(0);
