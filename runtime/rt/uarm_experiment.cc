@@ -17,6 +17,7 @@
 #include "runtime/rt/rt_privileges.h"
 #include "runtime/rt/state_table.h"
 #include "runtime/rt/watchdog_module.h"
+#include "runtime/sim/diagnosis.h"
 #include "runtime/sim/simulation.h"
 
 namespace underact::rt {

@@ -32,12 +32,12 @@
 #include "runtime/rt/safety_gate.h"
 #include "runtime/rt/state_table.h"
 #include "runtime/rt/watchdog_module.h"
-#include "runtime/sim/run_metrics.h"
+#include "runtime/sim/run_summary.h"
 
 namespace underact::rt {
 
 struct ExperimentResult {
-  /// What the simulator reports too (sim/run_metrics.h): brake times as commanded by the arm
+  /// What the simulator reports too (sim/run_summary.h): brake times as commanded by the arm
   /// module, settling, the final error as measured by the encoders, the peak torques as sent to
   /// the amplifiers, the controlled phase's length.
   sim::RunSummary summary;

@@ -1,5 +1,6 @@
-# sim: the plant, scenarios, the simulation loop, run metrics and summaries, gain matching.
+# sim: the plant, scenarios, the simulation loop, run summaries, their diagnosis and
+# the metrics kept while a run goes, gain matching.
 underact_layer(sim
-  SOURCES plant.cc plant_batch.cc yaml_values.cc scenario.cc run_metrics.cc log_columns.cc simulation.cc
-          gain_matching.cc
+  SOURCES plant.cc plant_batch.cc yaml_values.cc scenario.cc run_summary.cc diagnosis.cc
+          run_metrics.cc log_columns.cc simulation.cc gain_matching.cc
   LAYERS control io)

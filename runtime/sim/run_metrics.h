@@ -1,85 +1,18 @@
-// What a run measured, for the simulator (simulation.h) and the real-time arm module
-// (rt/arm_module.h) alike: the metrics are kept while the run goes (RunMetrics, no allocation
-// per step) and reported as a RunSummary, written as summary.json (to_json: the keys of
-// docs/scenario.md's "summary.json" table). A run that did not converge says why (diagnose()).
+// What a run measured, kept while the run goes, for the simulator (simulation.h) and the
+// real-time arm module (rt/arm_module.h) alike: RunMetrics accumulates the metrics (no allocation
+// per step) and writes them into a RunSummary (run_summary.h). A run that did not converge says
+// why (diagnosis.h).
 #pragma once
 
 #include <Eigen/Core>
-#include <limits>
 #include <optional>
-#include <string>
 #include <vector>
 
-#include "description/robot_spec.h"
 #include "runtime/control/braking_sequence.h"
-#include "runtime/coupling/coupling_stats.h"
-#include "runtime/io/json.h"
-#include "runtime/model/params.h"
 #include "runtime/model/partition.h"
+#include "runtime/sim/run_summary.h"
 
 namespace underact::sim {
-
-/// The numbers of summary.json. NaN stands for null.
-struct RunSummary {
-  std::string scenario, controller, backend;
-  double delta = 1.0;
-  bool converged = false;
-  std::vector<double> brake_times_s;  ///< one per passive joint, NaN if never braked
-  double settle_time_s = std::numeric_limits<double>::quiet_NaN();
-  Eigen::VectorXd final_error_deg;    ///< q^d - q at the end (dim n); joint space only
-  Eigen::VectorXd final_task_error_m; ///< x_a^d - x_a at the end (dim r); Cartesian only
-  Eigen::VectorXd max_abs_torque;     ///< N·m per actuated joint (dim r), as applied
-  double max_task_error_m = std::numeric_limits<double>::quiet_NaN();  ///< Cartesian only
-  double duration_s = 0.0;
-  double gain_scale = std::numeric_limits<double>::quiet_NaN();  ///< PID only
-  double matched_peak_torque = std::numeric_limits<double>::quiet_NaN();  ///< PID matched only
-  long singular_steps = 0;
-  Eigen::VectorXd max_abs_holding_torque;  ///< N·m per passive joint (dim p)
-  Eigen::VectorXd saturated_time_s;        ///< s per actuator (dim r): the command at its limit
-  Eigen::VectorXd driving_joint_turns;     ///< per driving joint (dim p): max |q - q0| / 2 pi
-  /// Joint space, per passive joint (dim p): ever inside the braking sequence's window; empty
-  /// (null) in Cartesian space.
-  std::vector<char> brake_window_reached;
-  /// Joint space (dim p): how close each passive joint came to the window, the smallest
-  /// max(|q~_j| / position, |qd_j| / velocity) of the run (below 1: inside).
-  Eigen::VectorXd brake_window_closest;
-  std::string diagnosis;  ///< why the run did not converge (one line); empty when it did
-
-  double peak_torque() const { return max_abs_torque.size() ? max_abs_torque.maxCoeff() : 0.0; }
-};
-
-/// summary.json of a simulation (one object, keys in the documented order).
-io::Json to_json(const RunSummary& s);
-
-/// The evidence of a diagnosis beyond the summary: the names, and the coupling check of the
-/// run's partition (q_c in joint space, x_a in Cartesian space).
-struct DiagnosisContext {
-  std::vector<std::string> actuated, passive, driving;  ///< joint names, the summary's order
-  bool joint_space = true;
-  std::string choice_name;               ///< "q_c" or "x_a"
-  std::vector<std::string> choice;       ///< the run's q_c (or x_a)
-  coupling::CouplingStats choice_stats;  ///< its coupling index (model/coupling.h)
-  std::vector<std::string> recommended;  ///< `underact check`'s first choice
-  bool recommended_differs = false;      ///< not the run's choice (as a set)
-};
-
-/// Runs the coupling check of the spec's partition (the index does not depend on delta, which
-/// scales M) for the diagnosis of a run in joint or Cartesian space.
-DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Params& params,
-                                   bool joint_space);
-
-/// Thresholds of the diagnosis (docs/scenario.md, "Diagnosis").
-inline constexpr double kSaturatedShare = 0.10;  ///< an actuator at its limit 10 % of the run
-inline constexpr double kSpinningTurns = 1.0;    ///< a driving joint more than a turn from q0
-
-/// One line, the findings separated by "; ", for a run that did not converge (empty if it
-/// did): every actuator at its limit for at least kSaturatedShare of the run; every passive
-/// joint never inside the brake window (with brake_window_closest); every driving joint that
-/// turned kSpinningTurns or more; singular steps; a weakly coupled choice
-/// (CouplingStats::weak()) and the choice `underact check` ranks first where that is another,
-/// or a choice that is not weak but ranked below another; and, when
-/// none of these holds, the final error against the tolerance.
-std::string diagnose(const RunSummary& s, const DiagnosisContext& context);
 
 /// The running metrics of one run: settling, brake instants, peak torques, the largest task
 /// error. A run is settled from the control instant after the last one whose largest error was

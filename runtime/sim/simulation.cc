@@ -8,6 +8,7 @@
 #include "runtime/control/controller_factory.h"
 #include "runtime/io/csv.h"
 #include "runtime/io/units.h"
+#include "runtime/sim/diagnosis.h"
 #include "runtime/sim/gain_matching.h"
 #include "runtime/sim/log_columns.h"
 

@@ -6,7 +6,7 @@
 //   const auto sc = underact::sim::load_scenario("scenarios/J1.yaml");
 //   underact::sim::Simulation sim(sc);
 //   sim.run();                       // or: sim.reset(); while (!sim.done()) sim.step(); sim.finish();
-//   const underact::sim::RunSummary s = sim.summary();   // run_metrics.h
+//   const underact::sim::RunSummary s = sim.summary();   // run_summary.h
 #pragma once
 
 #include <Eigen/Core>

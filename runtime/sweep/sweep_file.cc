@@ -15,7 +15,7 @@
 #include <set>
 
 #include "description/structure_hash.h"
-#include "runtime/sim/run_metrics.h"
+#include "runtime/sim/run_summary.h"
 
 namespace underact::sweep {
 
@@ -304,7 +304,7 @@ FigureSpec read_figure(const Node& n, const Sweep& sw) {
     if (n.has("value")) {
       const Node v = n["value"];
       f.value = v.as_string();
-      // A field of summary.json (run_metrics.h), or one entry of an array field (`name[k]`).
+      // A field of summary.json (run_summary.h), or one entry of an array field (`name[k]`).
       const std::string base = f.value.substr(0, f.value.find('['));
       const io::Json keys = sim::to_json(sim::RunSummary{});
       if (!keys.contains(base))

@@ -1,0 +1,133 @@
+#include "runtime/sim/diagnosis.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "runtime/model/coupling.h"
+
+namespace underact::sim {
+
+namespace {
+
+/// Everything check_coupling reads, as bytes: the partition, the ranges and the parameters.
+std::string coupling_key(const description::RobotSpec& spec, const Params& p) {
+  std::string key;
+  const auto add = [&key](const void* data, std::size_t size) {
+    key.append(static_cast<const char*>(data), size);
+  };
+  const auto add_ints = [&](const std::vector<int>& v) {
+    const std::size_t n = v.size();
+    add(&n, sizeof n);
+    add(v.data(), n * sizeof(int));
+  };
+  add_ints(spec.actuated_joints());
+  add_ints(spec.controlled);
+  add_ints(spec.cartesian);
+  for (const description::JointSpec& j : spec.joints) {
+    const std::array<double, 2> r = j.range();
+    add(r.data(), sizeof r);
+  }
+  for (const Eigen::VectorXd* v : {&p.mass, &p.inertia, &p.length, &p.com, &p.axis,
+                                   &p.zero_offset, &p.length_across, &p.com_across}) {
+    const Eigen::Index n = v->size();
+    add(&n, sizeof n);
+    add(v->data(), static_cast<std::size_t>(n) * sizeof(double));
+  }
+  add(p.gravity.data(), 2 * sizeof(double));
+  return key;
+}
+
+/// check_coupling of one arm, once per process: a sweep's cases of one arm that do not converge
+/// (and a PID gain matching's trial runs) share it. The check is deterministic (seeded), so a
+/// cached report is the one a fresh check would give. Bounded: cleared beyond 64 arms; a copy
+/// is returned, so a clear by another thread never pulls it away.
+CouplingReport cached_coupling(const description::RobotSpec& spec, const Params& params) {
+  static std::mutex mutex;
+  static std::map<std::string, CouplingReport, std::less<>> cache;
+  std::string key = coupling_key(spec, params);
+  {
+    std::lock_guard lock(mutex);
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  CouplingReport report = check_coupling(spec, params);  // outside the lock: milliseconds
+  std::lock_guard lock(mutex);
+  if (cache.size() >= 64) cache.clear();
+  return cache.try_emplace(std::move(key), std::move(report)).first->second;
+}
+}  // namespace
+
+DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Params& params,
+                                   bool joint_space) {
+  DiagnosisContext c;
+  const auto names = [&](const std::vector<int>& idx) { return choice_names(spec, idx); };
+  c.actuated = names(spec.actuated_joints());
+  c.passive = names(spec.passive_joints());
+  c.driving = names(spec.driving_joints());
+  c.joint_space = joint_space;
+  if (spec.passive_count() == 0) return c;
+  const CouplingReport rep = cached_coupling(spec, params);
+  const std::vector<CouplingChoice>& all = joint_space ? rep.joint : rep.cartesian;
+  const std::vector<int>& order = joint_space ? rep.joint_rank : rep.cartesian_rank;
+  const std::vector<int>& own = joint_space ? spec.controlled : spec.cartesian;
+  if (all.empty()) return c;
+  c.choice_name = joint_space ? "q_c" : "x_a";
+  c.choice = choice_names(spec, own, !joint_space);
+  for (const CouplingChoice& x : all)
+    if (same_choice(x.controlled, own)) c.choice_stats = x.stats;
+  const CouplingChoice& best = all[order.front()];
+  c.recommended = choice_names(spec, best.controlled, !joint_space);
+  // Only a strictly better 5th percentile counts: a tie is no evidence against the run's choice.
+  c.recommended_differs = !same_choice(best.controlled, own) && best.stats.p5 > c.choice_stats.p5;
+  return c;
+}
+
+std::string diagnose(const RunSummary& s, const DiagnosisContext& c) {
+  if (s.converged) return "";
+  std::vector<std::string> why;
+  for (Eigen::Index k = 0; k < s.saturated_time_s.size(); ++k) {
+    const double share = s.duration_s > 0.0 ? s.saturated_time_s[k] / s.duration_s : 0.0;
+    if (share >= kSaturatedShare)
+      why.push_back(fmt::format("torque of {} saturated {:.0f} % of the run",
+                                c.actuated[static_cast<std::size_t>(k)], 100.0 * share));
+  }
+  for (std::size_t k = 0; k < s.brake_window_reached.size(); ++k)
+    if (!s.brake_window_reached[k])
+      why.push_back(
+          fmt::format("passive joint {} never inside the brake window (at best {:.3g} "
+                      "times its size)",
+                      c.passive[k], s.brake_window_closest[static_cast<Eigen::Index>(k)]));
+  for (Eigen::Index k = 0; k < s.driving_joint_turns.size(); ++k)
+    if (s.driving_joint_turns[k] >= kSpinningTurns)
+      why.push_back(fmt::format("driving joint {} turned {:.3g} times",
+                                c.driving[static_cast<std::size_t>(k)], s.driving_joint_turns[k]));
+  if (s.singular_steps > 0)
+    why.push_back(fmt::format("the torque law was singular at {} steps", s.singular_steps));
+  if (!c.choice.empty()) {
+    const std::string own = fmt::format("{} = ({})", c.choice_name, fmt::join(c.choice, ", "));
+    const std::string best =
+        fmt::format("{} = ({})", c.choice_name, fmt::join(c.recommended, ", "));
+    if (c.choice_stats.weak())
+      why.push_back(
+          fmt::format("{} weakly coupled (5th percentile {:.3g}); {}", own, c.choice_stats.p5,
+                      c.recommended_differs ? fmt::format("`underact check` ranks {} first", best)
+                                            : std::string("see `underact check`")));
+    else if (c.recommended_differs)
+      why.push_back(fmt::format("`underact check` ranks {} above {}", best, own));
+  }
+  if (why.empty()) {
+    double final_error = 0.0;
+    const Eigen::VectorXd& e = c.joint_space ? s.final_error_deg : s.final_task_error_m;
+    for (Eigen::Index i = 0; i < e.size(); ++i)
+      if (std::isfinite(e[i])) final_error = std::max(final_error, std::abs(e[i]));
+    why.push_back(c.joint_space ? fmt::format("not settled: final |q~| {:.3g} deg", final_error)
+                                : fmt::format("not settled: final |x~_a| {:.3g}", final_error));
+  }
+  return fmt::format("{}", fmt::join(why, "; "));
+}
+
+}  // namespace underact::sim

@@ -1,0 +1,46 @@
+// Why a run did not converge (docs/scenario.md, "Diagnosis"): the findings of a RunSummary
+// (run_summary.h) and the coupling check of the run's partition, as one line. The coupling check
+// of one arm is computed once per process and shared (diagnosis_context).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "description/robot_spec.h"
+#include "runtime/coupling/coupling_stats.h"
+#include "runtime/model/params.h"
+#include "runtime/sim/run_summary.h"
+
+namespace underact::sim {
+
+/// The evidence of a diagnosis beyond the summary: the names, and the coupling check of the
+/// run's partition (q_c in joint space, x_a in Cartesian space).
+struct DiagnosisContext {
+  std::vector<std::string> actuated, passive, driving;  ///< joint names, the summary's order
+  bool joint_space = true;
+  std::string choice_name;               ///< "q_c" or "x_a"
+  std::vector<std::string> choice;       ///< the run's q_c (or x_a)
+  coupling::CouplingStats choice_stats;  ///< its coupling index (model/coupling.h)
+  std::vector<std::string> recommended;  ///< `underact check`'s first choice
+  bool recommended_differs = false;      ///< not the run's choice (as a set)
+};
+
+/// Runs the coupling check of the spec's partition (the index does not depend on delta, which
+/// scales M) for the diagnosis of a run in joint or Cartesian space.
+DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Params& params,
+                                   bool joint_space);
+
+/// Thresholds of the diagnosis (docs/scenario.md, "Diagnosis").
+inline constexpr double kSaturatedShare = 0.10;  ///< an actuator at its limit 10 % of the run
+inline constexpr double kSpinningTurns = 1.0;    ///< a driving joint more than a turn from q0
+
+/// One line, the findings separated by "; ", for a run that did not converge (empty if it
+/// did): every actuator at its limit for at least kSaturatedShare of the run; every passive
+/// joint never inside the brake window (with brake_window_closest); every driving joint that
+/// turned kSpinningTurns or more; singular steps; a weakly coupled choice
+/// (CouplingStats::weak()) and the choice `underact check` ranks first where that is another,
+/// or a choice that is not weak but ranked below another; and, when
+/// none of these holds, the final error against the tolerance.
+std::string diagnose(const RunSummary& s, const DiagnosisContext& context);
+
+}  // namespace underact::sim
