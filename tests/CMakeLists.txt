@@ -77,7 +77,8 @@ underact_add_test(test_rt
   LIBS underact_test_process underact_rt)  # the rt layer and below only: TSan builds this alone
 underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_test_support)
 underact_add_test(test_sweep
-  SOURCES runtime/sweep/sweep_file_test.cc runtime/sweep/runner_test.cc runtime/sweep/outputs_test.cc
+  SOURCES runtime/sweep/key_path_test.cc runtime/sweep/case_space_test.cc
+          runtime/sweep/sweep_file_test.cc runtime/sweep/runner_test.cc runtime/sweep/outputs_test.cc
   LIBS underact_test_support)
 underact_add_test(test_control
   SOURCES runtime/control/references_test.cc runtime/control/vsc_test.cc

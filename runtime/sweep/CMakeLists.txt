@@ -1,7 +1,8 @@
-# sweep: `underact sweep`'s cases (sweep files, the runner with its journal, cases.csv and
-# summary.json), on TBB's thread pool; split across MPI ranks when MPI is found (mpi_transport.h).
+# sweep: `underact sweep`'s cases (sweep files: key paths, the case space, loading; the runner
+# with its journal, cases.csv and summary.json), on TBB's thread pool; split across MPI ranks
+# when MPI is found (mpi_transport.h).
 find_package(TBB REQUIRED)
-set(_sweep_sources sweep_file.cc runner.cc outputs.cc)
+set(_sweep_sources key_path.cc case_space.cc sweep_file.cc runner.cc outputs.cc)
 set(_sweep_libs TBB::tbb yaml-cpp)
 find_package(MPI COMPONENTS C)
 if(MPI_C_FOUND AND UNDERACT_WITH_MPI)

@@ -2,20 +2,15 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
-#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <mutex>
-#include <random>
-#include <regex>
 #include <set>
 
 #include "description/structure_hash.h"
 #include "runtime/sim/run_summary.h"
+#include "runtime/sweep/key_path.h"
 
 namespace underact::sweep {
 
@@ -23,165 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using description::Node;
-using description::SpecError;
 
 // Work limits (docs/sweep.md): each an error at its key.
 constexpr long kMaxCases = 100'000'000;
 constexpr long kMaxSteps = 1'000'000;
 
-/// One step of a key path: a map key and the sequence indices after it (`initial_deg[1]`).
-struct PathStep {
-  std::string key;
-  std::vector<int> indices;
-};
-
-/// `a.b[1].c` as steps; empty if it is not a key path.
-std::vector<PathStep> parse_key_path(const std::string& path) {
-  static const std::regex whole(
-      R"(^[A-Za-z_][A-Za-z0-9_]*(\[[0-9]{1,6}\])*(\.[A-Za-z_][A-Za-z0-9_]*(\[[0-9]{1,6}\])*)*$)");
-  if (!std::regex_match(path, whole)) return {};
-  std::vector<PathStep> steps;
-  std::size_t pos = 0;
-  while (pos <= path.size()) {
-    const std::size_t dot = std::min(path.find('.', pos), path.size());
-    const std::string part = path.substr(pos, dot - pos);
-    const std::size_t bracket = std::min(part.find('['), part.size());
-    PathStep s{part.substr(0, bracket), {}};
-    for (std::size_t b = bracket; b < part.size();) {
-      const std::size_t close = part.find(']', b);
-      s.indices.push_back(std::stoi(part.substr(b + 1, close - b - 1)));
-      b = close + 1;
-    }
-    steps.push_back(std::move(s));
-    pos = dot + 1;
-  }
-  return steps;
-}
-
-/// A number in a plain YAML scalar, or nullopt.
-std::optional<double> scalar_number(const YAML::Node& n) {
-  if (!n.IsScalar() || n.Tag() == "!") return std::nullopt;
-  const std::string& s = n.Scalar();
-  const char* first = s.data() + (!s.empty() && s[0] == '+');
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size() || first == ptr || !std::isfinite(v))
-    return std::nullopt;
-  return v;
-}
-
-/// The shortest text that reads back to `v` (as io::number prints it).
-std::string number_text(double v) { return fmt::format("{}", v); }
-
-/// Thrown by set_key: the reason, without a location (the caller adds the sweep file's).
-struct KeyError {
-  std::string message;
-};
-
-/// The node at `path` in `doc`, or an undefined node; throws KeyError where the path runs through
-/// something that is not a map or a sequence long enough. `create`: missing map keys on the way
-/// are made (maps), so that e.g. `tolerance.angle_deg` can be set in a scenario without
-/// `tolerance`.
-YAML::Node walk(YAML::Node doc, const std::string& path, bool create) {
-  const std::vector<PathStep> steps = parse_key_path(path);
-  YAML::Node cur = doc;
-  std::string where;
-  for (std::size_t s = 0; s < steps.size(); ++s) {
-    const PathStep& step = steps[s];
-    if (!cur.IsMap()) throw KeyError{fmt::format("'{}' is not a map in the scenario", where)};
-    where += (where.empty() ? "" : ".") + step.key;
-    YAML::Node child = cur[step.key];
-    if (!child.IsDefined() || child.IsNull()) {
-      if (!step.indices.empty())
-        throw KeyError{fmt::format("the scenario has no '{}' to index", where)};
-      if (!create) return YAML::Node(YAML::NodeType::Undefined);
-      cur[step.key] = YAML::Node(YAML::NodeType::Map);
-      child.reset(cur[step.key]);
-    }
-    for (int k : step.indices) {
-      if (!child.IsSequence())
-        throw KeyError{fmt::format("'{}' is not a sequence in the scenario", where)};
-      if (k >= static_cast<int>(child.size()))
-        throw KeyError{
-            fmt::format("'{}' has {} values in the scenario, so no [{}]", where, child.size(), k)};
-      where += fmt::format("[{}]", k);
-      YAML::Node element = child[static_cast<std::size_t>(k)];
-      child.reset(element);
-    }
-    cur.reset(child);
-  }
-  return cur;
-}
-
-/// Writes the text `value` at `path` (the value of a list, range or random axis).
-void set_key(YAML::Node doc, const std::string& path, const std::string& value) {
-  const std::vector<PathStep> steps = parse_key_path(path);
-  if (steps.back().indices.empty()) {  // a map key: set through its parent, so it may be new
-    YAML::Node parent = doc;
-    if (steps.size() > 1) {
-      const std::size_t dot = path.rfind('.');
-      parent.reset(walk(doc, path.substr(0, dot), true));
-      if (!parent.IsMap())
-        throw KeyError{fmt::format("'{}' is not a map in the scenario", path.substr(0, dot))};
-    }
-    parent[steps.back().key] = value;
-    return;
-  }
-  YAML::Node target = walk(doc, path, true);
-  target = value;
-}
-
-/// Multiplies the number(s) at `path` by `factor` (a scale axis).
-void scale_key(YAML::Node doc, const std::string& path, double factor) {
-  YAML::Node target = walk(doc, path, false);
-  if (!target.IsDefined())
-    throw KeyError{fmt::format("a scale axis needs '{}' in the scenario", path)};
-  auto scaled = [&](const YAML::Node& n) {
-    const std::optional<double> v = scalar_number(n);
-    if (!v)
-      throw KeyError{
-          fmt::format("'{}' is not a number or a list of numbers in the scenario", path)};
-    return number_text(*v * factor);
-  };
-  if (target.IsSequence()) {
-    for (std::size_t k = 0; k < target.size(); ++k) {
-      YAML::Node element = target[k];
-      element = scaled(element);
-    }
-  } else {
-    target = scaled(target);
-  }
-}
-
-void apply(YAML::Node doc, const Axis& axis, const AxisValue& v) {
-  for (const std::string& key : axis.keys) {
-    if (axis.kind == AxisKind::scale)
-      scale_key(doc, key, v.number);
-    else
-      set_key(doc, key, v.text);
-  }
-}
-
-Node root_node(YAML::Node doc, const std::string& file) {
-  YAML::Mark start;
-  start.line = 0;
-  start.column = 0;
-  return Node(std::move(doc), std::make_shared<const std::string>(file), "", start);
-}
-
 using description::fnv1a;
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-/// A double in [0, 1) from the top 53 bits.
-double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1p-53; }
-
-AxisValue number_value(double v) { return {number_text(v), v}; }
 
 AxisValue scalar_value(const Node& n) {
   if (!n.is_scalar()) n.fail(fmt::format("expected a number or a word, got {}", n.describe()));
@@ -344,156 +186,6 @@ BaseScenario read_base(const Node& n, const SweepOptions& o) {
 
 }  // namespace
 
-const char* axis_kind_name(AxisKind kind) {
-  switch (kind) {
-    case AxisKind::list:
-      return "list";
-    case AxisKind::range:
-      return "range";
-    case AxisKind::scale:
-      return "scale";
-    case AxisKind::uniform:
-      return "uniform";
-    case AxisKind::normal:
-      return "normal";
-  }
-  return "?";
-}
-
-const char* combine_name(Combine c) { return c == Combine::grid ? "grid" : "one_at_a_time"; }
-
-const Node& Axis::where(int k) const {
-  return value_nodes[k >= 0 && k < static_cast<int>(value_nodes.size()) ? k : 0];
-}
-
-int Sweep::axis_index(const std::string& label) const {
-  for (std::size_t k = 0; k < axes.size(); ++k)
-    if (axes[k].label == label) return static_cast<int>(k);
-  return -1;
-}
-
-long Sweep::case_count() const {
-  long n = static_cast<long>(scenarios.size());
-  if (combine == Combine::one_at_a_time) {
-    long sum = 0;
-    for (const Axis& a : axes) sum += static_cast<long>(a.values.size());
-    return n * sum;
-  }
-  for (const Axis& a : axes)
-    if (!a.random()) n *= static_cast<long>(a.values.size());
-  return samples > 0 ? n * samples : n;
-}
-
-std::uint64_t sample_seed(std::uint64_t seed, long sample) {
-  return splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(sample));
-}
-
-CaseInputs Sweep::inputs(long index) const {
-  CaseInputs c;
-  c.index = index;
-  c.value_index.assign(axes.size(), -1);
-  c.values.assign(axes.size(), AxisValue{});
-  if (combine == Combine::one_at_a_time) {
-    long per_scenario = 0;
-    for (const Axis& a : axes) per_scenario += static_cast<long>(a.values.size());
-    c.scenario = static_cast<int>(index / per_scenario);
-    long k = index % per_scenario;
-    for (std::size_t i = 0; i < axes.size(); ++i) {
-      const long size = static_cast<long>(axes[i].values.size());
-      if (k < size) {
-        c.value_index[i] = static_cast<int>(k);
-        c.values[i] = axes[i].values[k];
-        break;
-      }
-      k -= size;
-    }
-    return c;
-  }
-  // Mixed radix: the scenario slowest, then the axes in file order, the random draw fastest.
-  long rest = index;
-  if (samples > 0) {
-    c.sample = rest % samples;
-    rest /= samples;
-  }
-  for (std::size_t i = axes.size(); i-- > 0;) {
-    if (axes[i].random()) continue;
-    const long size = static_cast<long>(axes[i].values.size());
-    c.value_index[i] = static_cast<int>(rest % size);
-    c.values[i] = axes[i].values[rest % size];
-    rest /= size;
-  }
-  c.scenario = static_cast<int>(rest);
-  if (c.sample >= 0) {
-    // One generator per draw, seeded from (seed, sample): the same draws at every grid point
-    // (common random numbers), whatever runs them.
-    std::mt19937_64 g(sample_seed(seed, c.sample));
-    for (std::size_t i = 0; i < axes.size(); ++i) {
-      const Axis& a = axes[i];
-      if (a.kind == AxisKind::uniform) {
-        c.values[i] = number_value(a.a + (a.b - a.a) * unit(g));
-      } else if (a.kind == AxisKind::normal) {  // Box-Muller
-        const double u1 = 1.0 - unit(g), u2 = unit(g);
-        c.values[i] =
-            number_value(a.a + a.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2));
-      }
-    }
-  }
-  return c;
-}
-
-namespace {
-
-/// The scenario of one base under the values of `inputs` (axes with empty text are left alone);
-/// errors point at axis `blame` (-1: the case as a whole, at the `axes` key).
-sim::Scenario build(const Sweep& sw, const CaseInputs& in, int blame) {
-  const BaseScenario& base = sw.scenarios[in.scenario];
-  auto where = [&](int axis) -> const Node& { return sw.axes[axis].where(in.value_index[axis]); };
-  auto values_text = [&] {
-    std::string s;
-    for (std::size_t i = 0; i < sw.axes.size(); ++i)
-      if (!in.values[i].text.empty())
-        s += fmt::format("{}{} = {}", s.empty() ? "" : ", ", sw.axes[i].label, in.values[i].text);
-    return s;
-  };
-  auto fail = [&](int axis, const std::string& file, const std::string& message) {
-    if (axis >= 0)
-      where(axis).fail(fmt::format("{} = {} in {}: {}", sw.axes[axis].label, in.values[axis].text,
-                                   file, message));
-    sw.axes.front().node->fail(
-        fmt::format("case {} ({}) in {}: {}", in.index, values_text(), file, message));
-  };
-  YAML::Node doc = YAML::Clone(base.doc);
-  YAML::Node matched = base.matched_file.empty() ? YAML::Node() : YAML::Clone(base.matched_doc);
-  for (std::size_t i = 0; i < sw.axes.size(); ++i) {
-    if (in.values[i].text.empty()) continue;
-    try {
-      apply(doc, sw.axes[i], in.values[i]);
-      // The matched VSC shares the case's conditions, not the PID's own controller keys.
-      bool conditions = true;
-      for (const std::string& k : sw.axes[i].keys)
-        conditions = conditions && k.rfind("controller", 0) != 0;
-      if (!base.matched_file.empty() && conditions) apply(matched, sw.axes[i], in.values[i]);
-    } catch (const KeyError& e) {
-      fail(static_cast<int>(i), base.file, e.message);
-      throw;  // not reached: fail throws
-    }
-  }
-  try {
-    sim::Scenario sc = sim::read_scenario(root_node(doc, base.file));
-    if (!base.matched_file.empty())
-      sc.match_peak_torque = std::make_shared<const sim::Scenario>(
-          sim::read_scenario(root_node(matched, base.matched_file)));
-    return sc;
-  } catch (const SpecError& e) {
-    fail(blame, e.file(), e.message());
-    throw;  // not reached: fail throws
-  }
-}
-
-}  // namespace
-
-sim::Scenario Sweep::scenario(const CaseInputs& in) const { return build(*this, in, -1); }
-
 Sweep load_sweep(const std::string& path, const SweepOptions& options) {
   const std::string text = description::read_text_file(path);
   const Node root = description::parse_yaml(text, path);
@@ -598,14 +290,14 @@ Sweep load_sweep(const std::string& path, const SweepOptions& options) {
     in.scenario = static_cast<int>(s);
     in.value_index.assign(sw.axes.size(), -1);
     in.values.assign(sw.axes.size(), AxisValue{});
-    read_by(build(sw, in, -1));
+    read_by(build_case(sw, in, -1));
     for (std::size_t i = 0; i < sw.axes.size(); ++i)
       for (std::size_t k = 0; k < sw.axes[i].values.size(); ++k) {
         in.value_index.assign(sw.axes.size(), -1);
         in.values.assign(sw.axes.size(), AxisValue{});
         in.value_index[i] = static_cast<int>(k);
         in.values[i] = sw.axes[i].values[k];
-        read_by(build(sw, in, static_cast<int>(i)));
+        read_by(build_case(sw, in, static_cast<int>(i)));
       }
   }
   // Their text, in the order of their canonical paths (the same from any working folder).
@@ -614,31 +306,6 @@ Sweep load_sweep(const std::string& path, const SweepOptions& options) {
   for (const std::string& f : canonical) h = fnv1a(description::read_text_file(f), h);
   sw.fingerprint = fmt::format("{:016x}", h);
   return sw;
-}
-
-void check_cases(const Sweep& sw, int threads) {
-  const long n = sw.case_count();
-  std::atomic<long> first_bad{n};
-  std::mutex m;
-  std::optional<SpecError> error;
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<long>(0, n, 64), [&](const tbb::blocked_range<long>& r) {
-      for (long i = r.begin(); i != r.end() && i < first_bad.load(); ++i) {
-        try {
-          (void)sw.scenario(sw.inputs(i));
-        } catch (const SpecError& e) {
-          std::lock_guard<std::mutex> lock(m);
-          if (i < first_bad.load()) {
-            first_bad = i;
-            error.emplace(e);
-          }
-          return;
-        }
-      }
-    });
-  });
-  if (error) throw *error;
 }
 
 }  // namespace underact::sweep

@@ -1,5 +1,5 @@
-// Sweep files: the schema, the case enumeration (grid, one at a time, random draws), the values
-// written into each case's scenario, and bad input as FILE:LINE:COL with the scenario's message.
+// Sweep files: the schema, bad input as FILE:LINE:COL with the scenario's message, and the
+// fingerprint over the file, its cases and the robot files they read.
 #include "runtime/sweep/sweep_file.h"
 
 #include <catch2/catch.hpp>
@@ -13,7 +13,6 @@ using underact::description::SpecError;
 using underact::sweep::load_sweep;
 using underact::testing::kSweepScenarios;
 using underact::testing::read_file;
-using underact::testing::small_sweep;
 using underact::testing::temp_dir;
 using underact::testing::write_file;
 using underact::testing::write_sweep;
@@ -35,77 +34,6 @@ std::string load_error(const std::string& body, bool check_all = false) {
 const std::string kJ1 = "scenario: " + kSweepScenarios + "J1.yaml\n";
 
 }  // namespace
-
-TEST_CASE("a grid sweep enumerates the outer product, random draws fastest", "[sweep]") {
-  const auto sw = load_sweep(small_sweep(temp_dir()));
-  REQUIRE(sw.axes.size() == 4);
-  CHECK(sw.case_count() == 1 * 3 * 2 * 3);
-  CHECK(sw.axes[1].values.size() == 3);
-  CHECK(sw.axes[1].values[1].number == 1.0);  // 0.8 + 0.4 / 2, rounded to 15 digits
-  CHECK(sw.axes[1].values[1].text == "1");
-  // Case 7: delta index 1, friction index 0, sample 1.
-  const auto in = sw.inputs(7);
-  CHECK(in.value_index[1] == 1);
-  CHECK(in.value_index[2] == 0);
-  CHECK(in.sample == 1);
-  // Common random numbers: sample 1 draws the same pose at every grid point, and draws differ.
-  std::set<std::string> draws;
-  for (long i = 0; i < sw.case_count(); ++i) {
-    const auto c = sw.inputs(i);
-    CHECK(c.values[3].text == sw.inputs(c.sample).values[3].text);
-    CHECK(c.values[3].number >= 80.0);
-    CHECK(c.values[3].number < 100.0);
-    draws.insert(c.values[3].text);
-  }
-  CHECK(draws.size() == 3);
-}
-
-TEST_CASE("a case's scenario carries its values", "[sweep]") {
-  const auto sw = load_sweep(small_sweep(temp_dir()));
-  const auto in = sw.inputs(sw.case_count() - 1);  // delta 1.2, friction x10, sample 2
-  const auto sc = sw.scenario(in);
-  CHECK(sc.name == "J1");
-  CHECK(sc.duration == 0.3);
-  CHECK(sc.delta == 1.2);
-  CHECK(sc.friction.joints[0].viscous == 0.001 * 10);
-  CHECK(sc.friction.joints[1].coulomb == 0.002 * 10);
-  CHECK(sc.q0[1] == Approx(in.values[3].number * M_PI / 180).epsilon(1e-15));
-  CHECK(sc.q0[0] == Approx(-45 * M_PI / 180));  // untouched
-}
-
-TEST_CASE("one axis at a time varies each axis alone", "[sweep]") {
-  const std::string path =
-      write_sweep(temp_dir(), "oat",
-                  "scenarios: [" + kSweepScenarios + "J1.yaml, " + kSweepScenarios +
-                      "C1.yaml]\n"
-                      "combine: one_at_a_time\n"
-                      "axes:\n"
-                      "  - {key: delta, values: [0.5, 2]}\n"
-                      "  - {key: control_period_s, values: [0.0005, 0.002, 0.005]}\n");
-  const auto sw = load_sweep(path);
-  CHECK(sw.case_count() == 2 * (2 + 3));
-  const auto in = sw.inputs(8);  // C1, second axis, second value
-  CHECK(in.scenario == 1);
-  CHECK(in.values[0].text.empty());
-  CHECK(in.values[1].text == "0.002");
-  const auto sc = sw.scenario(in);
-  CHECK(sc.name == "C1");
-  CHECK(sc.period == 0.002);
-  CHECK(sc.delta == 1.0);
-}
-
-TEST_CASE("a key path reaches into maps and lists, and may add a key", "[sweep]") {
-  const auto sw = load_sweep(write_sweep(temp_dir(), "paths",
-                                         kJ1 + "axes:\n"
-                                               "  - {key: controller.controlled.P, values: [40]}\n"
-                                               "  - {key: tolerance.angle_deg, values: [0.5]}\n"
-                                               "  - {key: delta_on, values: [controller]}\n"));
-  const auto sc = sw.scenario(sw.inputs(0));
-  CHECK(sc.controller.vsc.P(0, 0) == 40.0);
-  CHECK(sc.angle_tolerance == Approx(0.5 * M_PI / 180));
-  CHECK(sc.delta_on == underact::sim::DeltaSide::controller);
-  CHECK(std::isnan(sw.axes[2].values[0].number));
-}
 
 TEST_CASE("bad sweep files name the sweep file's line and column", "[sweep]") {
   // A value the scenario rejects: the sweep's position, then the scenario's own message.
