@@ -1,8 +1,10 @@
-# The robot-description layer (the YAML spec loader; the URDF reader): linked by the generator and the runtime alike.
+# The robot-description layer (the YAML spec loader; the URDF reader and its parts, urdf_*.h):
+# linked by the generator and the runtime alike.
 # urdfdom (found in the top CMakeLists.txt) reads a URDF's values; TinyXML, the XML parser
 # urdfdom itself links (its imported target names libtinyxml), gives the reader each element's
 # line and the <transmission> and <ros2_control> blocks urdfdom does not keep.
 add_library(underact_description STATIC yaml_node.cc robot_spec.cc structure_hash.cc mjcf.cc
+  urdf_document.cc urdf_frames.cc urdf_chain.cc urdf_actuation.cc urdf_inertia.cc urdf_overlay.cc
   urdf_reader.cc robot_description.cc)
 target_link_libraries(underact_description PUBLIC yaml-cpp fmt::fmt
   PRIVATE urdfdom::urdfdom_model Eigen3::Eigen)

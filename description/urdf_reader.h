@@ -2,7 +2,10 @@
 // with parallel axes, read through urdfdom (the values) and TinyXML, the parser urdfdom is
 // built on (each element's line, and the <transmission> and <ros2_control> blocks urdfdom does
 // not keep), into the same validated RobotSpec a YAML spec gives. Every error is a SpecError
-// naming the file, the element and its line and column.
+// naming the file, the element and its line and column. The entry point: it composes the
+// document (urdf_document.h), the chain (urdf_chain.h) in its frames (urdf_frames.h), the
+// actuation (urdf_actuation.h), the lumped inertia (urdf_inertia.h) and the overlay
+// (urdf_overlay.h).
 #pragma once
 
 #include <string>

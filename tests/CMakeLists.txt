@@ -47,8 +47,10 @@ endfunction()
 underact_add_test(test_support SOURCES support/heap_counter_test.cc
   $<TARGET_OBJECTS:underact_heap_counter> LIBS Eigen3::Eigen)
 underact_add_test(test_description SOURCES description/yaml_node_test.cc description/input_file_test.cc description/robot_spec_test.cc
-  description/robot_spec_fuzz_test.cc description/urdf_reader_test.cc description/mjcf_test.cc
-  description/structure_hash_test.cc
+  description/robot_spec_fuzz_test.cc description/urdf_document_test.cc
+  description/urdf_frames_test.cc description/urdf_chain_test.cc description/urdf_actuation_test.cc
+  description/urdf_inertia_test.cc description/urdf_overlay_test.cc description/urdf_reader_test.cc
+  description/mjcf_test.cc description/structure_hash_test.cc
   LIBS underact_description underact_test_support underact_mujoco)
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc

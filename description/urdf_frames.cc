@@ -1,0 +1,39 @@
+#include "description/urdf_frames.h"
+
+namespace underact::description::urdf_import {
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  t.translation() = Vector3d(p.position.x, p.position.y, p.position.z);
+  return t;
+}
+
+bool finite(const urdf::Pose& p) {
+  return std::isfinite(p.position.x) && std::isfinite(p.position.y) &&
+         std::isfinite(p.position.z) && std::isfinite(p.rotation.x) &&
+         std::isfinite(p.rotation.y) && std::isfinite(p.rotation.z) && std::isfinite(p.rotation.w);
+}
+
+Plane make_plane(const Vector3d& axis) {
+  Plane p;
+  p.normal = axis.normalized();
+  const Vector3d up = p.project(Vector3d::UnitZ());
+  if (up.norm() >= 0.5) {
+    p.ey = up.normalized();
+    p.ex = p.ey.cross(p.normal);
+  } else {
+    p.ex = p.project(Vector3d::UnitX()).normalized();
+    p.ey = p.normal.cross(p.ex);
+  }
+  return p;
+}
+
+double wrap_angle(double a) {
+  a = std::remainder(a, 2.0 * kPi);
+  return a <= -kPi ? a + 2.0 * kPi : a;
+}
+
+}  // namespace underact::description::urdf_import

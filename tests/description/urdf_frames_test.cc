@@ -1,0 +1,66 @@
+// The frames of a URDF arm: a pose as an isometry, the plane of motion and its base axes, angles
+// wrapped into (-pi, pi]; and a horizontal arm's values in them.
+#include "description/urdf_frames.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+
+#include "tests/description/urdf_test_support.h"
+
+using namespace underact::description;
+using namespace underact::description::urdf_import;
+using namespace underact::testing;
+
+TEST_CASE("a URDF pose as an isometry, and a pose with a NaN not finite", "[urdf]") {
+  urdf::Pose p;
+  p.position = urdf::Vector3(1.0, 2.0, 3.0);
+  p.rotation.setFromRPY(0.0, 0.0, kPi / 2);
+  CHECK(finite(p));
+  CHECK((to_isometry(p) * Vector3d(1.0, 0.0, 0.0)).isApprox(Vector3d(1.0, 3.0, 3.0)));
+  p.position.y = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(finite(p));
+}
+
+TEST_CASE("the plane of motion: the world's up as y, unless the plane is near horizontal",
+          "[urdf]") {
+  // A vertical plane (joint 1 along +y): y is up, x = y x n, the world's -x.
+  Plane p = make_plane(Vector3d(0.0, 2.0, 0.0));
+  CHECK(p.normal.isApprox(Vector3d::UnitY()));
+  CHECK(p.ey.isApprox(Vector3d::UnitZ()));
+  CHECK(p.ex.isApprox(-Vector3d::UnitX()));
+  CHECK(p.in_base(Vector3d(0.0, 0.0, -9.81))[1] == -9.81);
+  CHECK(p.project(Vector3d(1.0, 5.0, 2.0)).isApprox(Vector3d(1.0, 0.0, 2.0)));
+  CHECK(p.angle(Vector3d(0.0, 0.0, 1.0)) == Approx(kPi / 2));
+  // A horizontal plane: x is the root frame's x, y = n x x.
+  p = make_plane(Vector3d(0.0, 0.0, 1.0));
+  CHECK(p.ex.isApprox(Vector3d::UnitX()));
+  CHECK(p.ey.isApprox(Vector3d::UnitY()));
+  // Tilted by 0.4 rad, within 30 degrees of horizontal: still the root frame's x.
+  p = make_plane(Vector3d(0.0, std::sin(0.4), std::cos(0.4)));
+  CHECK(p.ex.isApprox(Vector3d::UnitX()));
+  CHECK(p.ey.isApprox(Vector3d(0.0, std::cos(0.4), -std::sin(0.4))));
+}
+
+TEST_CASE("angles wrap into the interval from -pi (open) to pi (closed)", "[urdf]") {
+  CHECK(wrap_angle(0.3) == 0.3);
+  CHECK(wrap_angle(1.5 * kPi) == Approx(-0.5 * kPi));
+  CHECK(wrap_angle(-kPi) == Approx(kPi));
+  CHECK(wrap_angle(kPi) == Approx(kPi));
+  CHECK(wrap_angle(-2.5 * kPi) == Approx(-0.5 * kPi));
+}
+
+TEST_CASE("a horizontal arm: no gravity in its plane, the base frame the world's x and y",
+          "[urdf]") {
+  RobotSpec s = parse_urdf(kTwoLink, "a.urdf");
+  CHECK(s.gravity == std::array<double, 2>{0.0, 0.0});
+  CHECK(s.joints[0].zero_offset == 0.0);
+  CHECK(s.joints[1].link.length == 0.2);
+  // Joint 1's origin turned by 0.5 about z: link 1 starts at 0.5 rad from the base x axis.
+  s = parse_urdf(replaced(kTwoLink, "<axis xyz=\"0 0 1\"/>\n  </joint>\n  <link name=\"l1\">",
+                          "<origin rpy=\"0 0 0.5\"/><axis xyz=\"0 0 1\"/>\n  </joint>\n  <link "
+                          "name=\"l1\">"),
+                 "a.urdf");
+  CHECK(s.joints[0].zero_offset == Approx(0.5).margin(1e-15));
+  CHECK(s.joints[1].zero_offset == 0.0);
+}
