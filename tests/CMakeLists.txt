@@ -55,7 +55,7 @@ underact_add_test(test_description SOURCES description/yaml_node_test.cc descrip
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
-          runtime/model/coupling_test.cc
+          runtime/model/coupling_test.cc runtime/model/partition_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
@@ -64,7 +64,7 @@ underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
   SOURCES runtime/sim/plant_test.cc runtime/sim/plant_batch_test.cc runtime/sim/scenario_test.cc runtime/sim/scenario_fuzz_test.cc
-          runtime/sim/simulation_test.cc runtime/sim/gain_matching_test.cc runtime/sim/ideal_sliding_test.cc
+          runtime/sim/simulation_test.cc runtime/sim/gain_matching_test.cc
           runtime/sim/run_summary_test.cc runtime/sim/diagnosis_test.cc
           runtime/sim/run_metrics_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
@@ -84,8 +84,9 @@ underact_add_test(test_sweep
   LIBS underact_test_support)
 underact_add_test(test_control
   SOURCES runtime/control/references_test.cc runtime/control/vsc_test.cc
+          runtime/control/pid_test.cc runtime/control/braking_sequence_test.cc
           runtime/control/joint_controller_test.cc runtime/control/cartesian_controller_test.cc
-          runtime/control/controller_factory_test.cc
+          runtime/control/controller_factory_test.cc runtime/control/ideal_sliding_test.cc
   LIBS underact_runtime)
 underact_add_test(test_bench SOURCES bench/kdl_chain_test.cc bench/mujoco_step_test.cc
   LIBS underact_peers)
@@ -126,6 +127,7 @@ target_include_directories(test_generated_cxx PRIVATE ${PROJECT_SOURCE_DIR}/gene
 underact_add_test(test_report
   SOURCES runtime/report/reproduce_test.cc runtime/report/markdown_table_test.cc
           runtime/report/gnuplot_test.cc runtime/report/sweep_figures_test.cc
+          runtime/report/claims_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_report underact)
 

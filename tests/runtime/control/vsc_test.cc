@@ -1,11 +1,9 @@
-// The outer laws: the VSC's surface and required acceleration (18)/(19)/(22)-(24) as read, the
-// PID's, its gain scale, and the braking sequence.
+// The VSC outer law: its surface and required acceleration (18)/(19)/(22)-(24) as read, and the
+// boundary layer's saturation.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "runtime/control/braking_sequence.h"
-#include "runtime/control/pid.h"
 #include "runtime/control/vsc.h"
 
 using namespace underact::control;
@@ -33,47 +31,4 @@ TEST_CASE("VSC surface and required acceleration, inside and outside the layer",
   const Eigen::Vector2d want = G * ed + acc + P * sat;  // eq. (19) as read
   CHECK((xdd - want).norm() < 1e-13);
   CHECK_THROWS_AS(VscLaw({G, P, Eigen::Vector2d(0.1, 0.0)}), std::invalid_argument);
-}
-
-TEST_CASE("PID required acceleration, integral and gain scale", "[control][pid]") {
-  PidGains g{Eigen::MatrixXd::Constant(1, 1, 3.0), Eigen::MatrixXd::Constant(1, 1, 3.0),
-             Eigen::MatrixXd::Constant(1, 1, 1.0)};
-  const PidGains k = g.scaled(2.0);
-  CHECK(k.kp(0, 0) == 12.0);
-  CHECK(k.kd(0, 0) == 6.0);
-  CHECK(k.ki(0, 0) == 8.0);
-  // (s + 2)^3 = s^3 + 6 s^2 + 12 s + 8: every pole of the base family (at -1) moves to -2.
-  PidLaw law(k);
-  Eigen::VectorXd xdd(1), s(1);
-  const Eigen::VectorXd e = Eigen::VectorXd::Constant(1, 0.5), ed = Eigen::VectorXd::Constant(1, -0.1),
-                        acc = Eigen::VectorXd::Constant(1, 0.25);
-  law.required_acceleration(e, ed, acc, 0.01, xdd, s);
-  law.required_acceleration(e, ed, acc, 0.01, xdd, s);
-  CHECK(law.integral()[0] == Approx(0.01));
-  CHECK(xdd[0] == Approx(0.25 + 6.0 * -0.1 + 12.0 * 0.5 + 8.0 * 0.01));
-  CHECK(std::isnan(s[0]));
-  law.reset();
-  CHECK(law.integral()[0] == 0.0);
-}
-
-TEST_CASE("the braking sequence brakes at the thresholds and remembers the instant",
-          "[control][brake]") {
-  BrakingSequence b({1, 2}, {0.0015, 0.001});
-  Eigen::Vector3d e(0.5, 0.001, 0.01), qd(1.0, 0.002, 0.0);
-  b.update(0.1, e, qd);
-  CHECK(!b.braked(0));  // velocity too large
-  CHECK(!b.braked(1));  // error too large
-  qd[1] = 0.0009;
-  b.update(0.2, e, qd);
-  CHECK(b.braked(0));
-  CHECK(b.brake_time(0) == 0.2);
-  CHECK(!b.all_braked());
-  e[2] = -0.0014;
-  qd[1] = 5.0;  // once braked, stays braked
-  b.update(0.3, e, qd);
-  CHECK(b.braked(0));
-  CHECK(b.brake_time(0) == 0.2);
-  CHECK(b.all_braked());
-  CHECK(b.brake_time(1) == 0.3);
-  CHECK(BrakingSequence({}, {}).all_braked());
 }
