@@ -109,20 +109,23 @@ Node Node::at(int i) const {
   return Node(child, file_, fmt::format("{}[{}]", path_, i), mark);
 }
 
-double Node::as_double() const {
-  // A plain (unquoted) scalar that is a number in full, and finite.
-  if (!node_.IsScalar() || node_.Tag() == "!")
-    fail(fmt::format("expected a number, got {}", describe()));
-  const std::string& s = node_.Scalar();
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
+std::optional<double> parse_number(std::string_view text) {
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
   if (first != last && *first == '+') ++first;
   double v = 0.0;
-  auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ec != std::errc() || ptr != last || first == last)
-    fail(fmt::format("expected a number, got {}", describe()));
-  if (!std::isfinite(v)) fail(fmt::format("expected a finite number, got {}", describe()));
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec != std::errc() || ptr != last || first == last) return std::nullopt;
   return v;
+}
+
+double Node::as_double() const {
+  // A plain (unquoted) scalar that is a number in full, and finite.
+  const std::optional<double> v =
+      node_.IsScalar() && node_.Tag() != "!" ? parse_number(node_.Scalar()) : std::nullopt;
+  if (!v) fail(fmt::format("expected a number, got {}", describe()));
+  if (!std::isfinite(*v)) fail(fmt::format("expected a finite number, got {}", describe()));
+  return *v;
 }
 
 double Node::as_positive(double max) const {

@@ -11,6 +11,7 @@
 #include <initializer_list>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -104,6 +105,12 @@ Node load_yaml_file(const std::string& path);
 /// Parses YAML text; `file` is the name used in messages. Text with no YAML document (empty, or
 /// only blanks and comments) is an error of its own.
 Node parse_yaml(const std::string& text, const std::string& file);
+
+/// The number the whole of `text` spells: an optional leading '+', then what std::from_chars
+/// reads in full (a decimal or exponent form; also inf and nan, so check std::isfinite); nullopt
+/// for an empty text, trailing characters or out of range. The one rule by which every input
+/// (YAML scalars, sweep values, command-line lists) reads a number.
+std::optional<double> parse_number(std::string_view text);
 
 /// The largest input file (spec, scenario, experiment) read: 1 MiB. The shipped ones are < 4 kB.
 inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 20;

@@ -41,7 +41,9 @@ function(underact_add_test NAME)
     UNDERACT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_compile_options(${NAME} PRIVATE ${UNDERACT_TEST_OPT})
   # Labelled with the executable, so that one can run alone: ctest -L test_rt.
-  catch_discover_tests(${NAME} PROPERTIES LABELS ${NAME})
+  # -w NoTests: a ctest entry whose filter matches no case fails (a name that ctest would split
+  # or truncate, at a ";" or a "]", otherwise passes having run nothing).
+  catch_discover_tests(${NAME} EXTRA_ARGS -w NoTests PROPERTIES LABELS ${NAME})
 endfunction()
 
 underact_add_test(test_support SOURCES support/heap_counter_test.cc
@@ -134,9 +136,9 @@ add_dependencies(test_report underact)
 # and the in-process cases together, sharing one reproduction. Costed high, so that ctest starts
 # them first rather than last on a fresh build (they are the suite's longest).
 add_test(NAME "reproduce end to end: summary.json, report.md and the figures"
-  COMMAND test_report "[.reproduce-cli]")
+  COMMAND test_report "[.reproduce-cli]" -w NoTests)
 add_test(NAME "the reproduction in process: the paper's claims, the angle convention, every reading"
-  COMMAND test_report "[.reproduction]")
+  COMMAND test_report "[.reproduction]" -w NoTests)
 set_tests_properties(
   "reproduce end to end: summary.json, report.md and the figures"
   "the reproduction in process: the paper's claims, the angle convention, every reading"

@@ -2,8 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
+
+#include "description/yaml_node.h"
 
 namespace underact::cli {
 
@@ -24,14 +25,10 @@ std::vector<double> parse_number_list(const std::string& flag, const std::string
     const auto first = item.find_first_not_of(" \t");
     const auto last = item.find_last_not_of(" \t");
     item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
-    const char* b = item.data();
-    const char* e = item.data() + item.size();
-    if (b != e && *b == '+') ++b;
-    double v = 0.0;
-    auto [ptr, ec] = std::from_chars(b, e, v);
-    if (item.empty() || ec != std::errc() || ptr != e || !std::isfinite(v))
+    const std::optional<double> v = description::parse_number(item);
+    if (!v || !std::isfinite(*v))
       throw UsageError(fmt::format("{}: '{}' is not a finite number (in '{}')", flag, item, text));
-    values.push_back(v);
+    values.push_back(*v);
     if (end == std::string::npos) break;
     start = end + 1;
   }

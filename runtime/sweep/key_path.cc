@@ -2,10 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
 #include <optional>
 #include <regex>
+
+#include "description/yaml_node.h"
 
 namespace underact::sweep {
 
@@ -14,12 +15,8 @@ namespace {
 /// A number in a plain YAML scalar, or nullopt.
 std::optional<double> scalar_number(const YAML::Node& n) {
   if (!n.IsScalar() || n.Tag() == "!") return std::nullopt;
-  const std::string& s = n.Scalar();
-  const char* first = s.data() + (!s.empty() && s[0] == '+');
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size() || first == ptr || !std::isfinite(v))
-    return std::nullopt;
+  const std::optional<double> v = description::parse_number(n.Scalar());
+  if (!v || !std::isfinite(*v)) return std::nullopt;
   return v;
 }
 

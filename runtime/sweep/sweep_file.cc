@@ -3,12 +3,12 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
 #include "description/structure_hash.h"
+#include "description/yaml_node.h"
 #include "runtime/sim/run_summary.h"
 #include "runtime/sweep/key_path.h"
 
@@ -28,11 +28,8 @@ using description::fnv1a;
 AxisValue scalar_value(const Node& n) {
   if (!n.is_scalar()) n.fail(fmt::format("expected a number or a word, got {}", n.describe()));
   AxisValue v{n.as_string(), std::numeric_limits<double>::quiet_NaN()};
-  const char* first = v.text.data() + (!v.text.empty() && v.text[0] == '+');
-  double d = 0.0;
-  const auto [ptr, ec] = std::from_chars(first, v.text.data() + v.text.size(), d);
-  if (ec == std::errc() && ptr == v.text.data() + v.text.size() && ptr != first && std::isfinite(d))
-    v.number = d;
+  const std::optional<double> d = description::parse_number(v.text);
+  if (d && std::isfinite(*d)) v.number = *d;
   return v;
 }
 

@@ -41,7 +41,7 @@ TEST_CASE("a folder, a FIFO and a device are refused without reading them", "[sp
   CHECK(error_of_file(dir + "/none.yaml") == dir + "/none.yaml: error: cannot open file");
 }
 
-TEST_CASE("an input file is at most 1 MiB; an empty one has its own message", "[spec][input]") {
+TEST_CASE("an input file is at most 1 MiB, an empty one has its own message", "[spec][input]") {
   const std::string dir = underact::testing::temp_dir();
   const std::string big = dir + "/big.yaml";
   {

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using underact::description::Node;
 using underact::description::parse_yaml;
 using underact::description::SpecError;
@@ -32,5 +34,17 @@ TEST_CASE("expect_map: a repeated key is an error at its second place", "[yaml]"
     FAIL("a repeated key was accepted");
   } catch (const SpecError& e) {
     CHECK(std::string(e.what()) == "t.yaml:3:1: error: a: key 'a' appears twice");
+  }
+}
+
+TEST_CASE("parse_number reads a whole text as a number or not at all", "[yaml]") {
+  using underact::description::parse_number;
+  CHECK(parse_number("1.5") == 1.5);
+  CHECK(parse_number("+2e-3") == 2e-3);
+  CHECK(parse_number("-0.25") == -0.25);
+  CHECK(std::isinf(*parse_number("inf")));  // a number; the callers ask for a finite one
+  for (const char* bad : {"", "+", "1.5x", " 1", "1 ", "++1", "0x10", "1e999", "one"}) {
+    INFO(bad);
+    CHECK_FALSE(parse_number(bad).has_value());
   }
 }

@@ -130,7 +130,7 @@ TEST_CASE("a kernel's body: temporaries, outputs, unused arguments marked",
   CHECK(printer.print(k.body[0].value).find("p->mass[0]") != std::string::npos);
 }
 
-TEST_CASE("a guard zeroes every output and returns 1; a status kernel returns 0",
+TEST_CASE("a guard zeroes every output and returns 1, a status kernel returns 0",
           "[generator][emitter]") {
   const ModelSymbols s = make_symbols(tiny(), false);
   CHECK(body_of(inverse(s), s) == std::vector<std::string>{"(void)p;", "(void)qd;",

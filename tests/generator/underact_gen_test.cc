@@ -178,7 +178,7 @@ TEST_CASE("underact-gen takes a URDF: the same kernels as the YAML spec",
   }
 }
 
-TEST_CASE("a bad URDF is exit 2 at its element; a URDF of a taken name too",
+TEST_CASE("a bad URDF is exit 2 at its element, a URDF of a taken name too",
           "[generator][cli][urdf]") {
   const std::string dir = temp_dir();
   const std::string bad = dir + "/bad.urdf";

@@ -67,7 +67,7 @@ TEST_CASE("eval on a bad spec is exit 2 with FILE:LINE:COL", "[cli]") {
   CHECK(r.out.empty());
 }
 
-TEST_CASE("eval prints the three torque laws; the backends agree", "[cli]") {
+TEST_CASE("eval prints the three torque laws, the backends agree", "[cli]") {
   const std::string kArm3 = UNDERACT_SOURCE_DIR "/robots/arm3.yaml";
   for (const std::string& spec : {kUarm2, kArm3}) {
     const bool two = spec == kUarm2;
@@ -106,7 +106,7 @@ TEST_CASE("eval: a wrong count of accelerations is exit 2 naming the flag", "[cl
   CHECK(r.err == "underact: error: --qc-dd: expected 1 comma-separated values, got 2 ('1,2')\n");
 }
 
-TEST_CASE("eval takes a URDF: the same JSON as the YAML spec; a bad URDF is exit 2",
+TEST_CASE("eval takes a URDF: the same JSON as the YAML spec, a bad URDF is exit 2",
           "[cli][urdf]") {
   const std::string args = " --q 0.3,0.7 --qd 1.1,-0.4 --qc-dd 0.5 --qa-dd -0.2 --xa-dd 0.1";
   for (const char* backend : {"numeric", "generated"}) {

@@ -100,7 +100,7 @@ TEST_CASE("the exported MJCF gives MuJoCo underact's M and b (uarm2, arm3, gener
   }
 }
 
-TEST_CASE("the export maps motors, friction, ranges and axes; passive joints have no motor",
+TEST_CASE("the export maps motors, friction, ranges and axes, passive joints have no motor",
           "[cli][export][mujoco]") {
   const std::string dir = underact::testing::temp_dir();
   underact::testing::write_file(dir + "/mapped.yaml", kMapped);
@@ -132,7 +132,7 @@ TEST_CASE("the export maps motors, friction, ranges and axes; passive joints hav
   CHECK(m->body_inertia[3 * 1 + 2] == Approx(0.03).epsilon(1e-12));
 }
 
-TEST_CASE("export: exit 2 and nothing written on a bad spec or output path; --mjcf required",
+TEST_CASE("export: exit 2 and nothing written on a bad spec or output path, --mjcf required",
           "[cli][export]") {
   const std::string dir = underact::testing::temp_dir();
   const std::string out = dir + "/arm.xml";

@@ -25,7 +25,7 @@ const std::string kUnderact = underact::testing::kUnderactProgram;
 const std::string kSource = UNDERACT_SOURCE_DIR;
 }  // namespace
 
-TEST_CASE("uarm says why a run did not converge; --require-convergence exits 3", "[cli][uarm]") {
+TEST_CASE("uarm says why a run did not converge, --require-convergence exits 3", "[cli][uarm]") {
   // 0.5 s is too short for EJ2's passive joint to reach its brake window.
   const std::string out = temp_dir() + "/ej2";
   const auto r = run_command(kUnderact +

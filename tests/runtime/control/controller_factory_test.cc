@@ -178,7 +178,7 @@ TEST_CASE("Cartesian references are anchored at the tip's initial pose x(q0)",
   }
 }
 
-TEST_CASE("make_controller builds the space its type names; the wrong one is an error",
+TEST_CASE("make_controller builds the space its type names, the wrong one is an error",
           "[control][factory]") {
   const description::RobotSpec spec = robot_spec("uarm2");
   const Eigen::Vector2d q0(0.1, 0.2);

@@ -16,7 +16,7 @@ void check_derivatives(const Reference& r, double t) {
 }
 }  // namespace
 
-TEST_CASE("a sine reference and its derivatives; anchoring starts it at the initial value",
+TEST_CASE("a sine reference and its derivatives, anchoring starts it at the initial value",
           "[control][reference]") {
   Reference r = Reference::sine(0.0, 0.136, 1.0, M_PI / 2, true);
   r.anchor(0.42);

@@ -43,7 +43,7 @@ TEST_CASE("non-finite values are null", "[io][json]") {
   CHECK(dump(underact::io::matrix(m), -1) == "[[1.0,2.0],[3.0,null]]");
 }
 
-TEST_CASE("objects keep their keys' order; bad UTF-8 in a name does not throw", "[io][json]") {
+TEST_CASE("objects keep their keys' order, bad UTF-8 in a name does not throw", "[io][json]") {
   Json j;
   j["zeta"] = 1;
   j["alpha"] = 2;

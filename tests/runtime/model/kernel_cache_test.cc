@@ -234,7 +234,7 @@ TEST_CASE("the cache is keyed by how an object is built: a change of compiler or
   CHECK(objects().size() == 2);
 }
 
-TEST_CASE("a bad cached object is rebuilt; tools that fail fall back or fail as asked",
+TEST_CASE("a bad cached object is rebuilt, tools that fail fall back or fail as asked",
           "[model][kernel_cache]") {
   const std::string cache = temp_dir() + "/cache";
   const auto spec = underact::description::load_robot_spec(kArm);

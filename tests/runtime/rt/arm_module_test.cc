@@ -91,7 +91,7 @@ TEST_CASE("before a fault the arm writes and logs the controller's eq. (20) torq
   CHECK(std::vector<double>(rec.value, rec.value + rec.count) == want);
 }
 
-TEST_CASE("the guards trip the gate with the fault and the joint; then zero torque, every brake",
+TEST_CASE("the guards trip the gate with the fault and the joint, then zero torque, every brake",
           "[rt][arm][safety]") {
   struct Case {
     const char* what;

@@ -32,7 +32,7 @@ TEST_CASE("the modules' command passes through an untripped gate", "[rt][safety]
   CHECK(hw.brakes.back() == kRelease);
 }
 
-TEST_CASE("the first trip wins and records why and when; the safe command is the last",
+TEST_CASE("the first trip wins and records why and when, the safe command is the last",
           "[rt][safety]") {
   FakeHardware hw(3, 2, 1);
   SafetyGate gate(hw);
@@ -82,7 +82,7 @@ TEST_CASE("hold_safe commands the safe state without latching it", "[rt][safety]
   CHECK(hw.amplifiers.back() == std::vector<std::int32_t>{kDac[0]});
 }
 
-TEST_CASE("a gate takes at most 8 actuators and 8 brakes; faults have names", "[rt][safety]") {
+TEST_CASE("a gate takes at most 8 actuators and 8 brakes, faults have names", "[rt][safety]") {
   FakeHardware big(9, 9, 0);
   CHECK_THROWS_WITH(SafetyGate(big), "safety gate: at most 8 actuators and 8 brakes");
   CHECK(std::string(fault_name(Fault::stale_encoder)) == "stale_encoder");

@@ -120,7 +120,7 @@ TEST_CASE("a joint state older than `stale` trips stale_encoder", "[rt][watchdog
 }
 
 TEST_CASE(
-    "a stop signal trips Fault::signal with its number; once tripped the watchdog holds "
+    "a stop signal trips Fault::signal with its number, once tripped the watchdog holds "
     "the safe state",
     "[rt][watchdog]") {
   WatchdogRig rig(config(0.05, 0.05, 1e300));

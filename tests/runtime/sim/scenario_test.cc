@@ -208,7 +208,7 @@ TEST_CASE("a robot that is a device or a folder is an error at the key", "[sim][
         "a file");
 }
 
-TEST_CASE("delta_on picks the side delta scales; wrap_after_brake takes true, false or once",
+TEST_CASE("delta_on picks the side delta scales, wrap_after_brake takes true, false or once",
           "[sim][scenario]") {
   using underact::control::ErrorWrap;
   const Scenario plant = parse_scenario(base(), "/tmp/s.yaml");  // the default: the plant
