@@ -2,10 +2,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include <numbers>
 #include <exception>
 #include <iostream>
 #include <random>
+
+#include "description/units.h"
 
 namespace underact::bench {
 
@@ -20,7 +21,7 @@ BenchRobot bench_robot(const std::string& name) {
 
 States random_states(int n) {
   std::mt19937_64 rng(2024);
-  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::uniform_real_distribution<double> rate(-3.0, 3.0);
   States s;
   for (std::size_t k = 0; k < States::kCount; ++k) {

@@ -20,7 +20,6 @@
 
 #include <Eigen/Core>
 #include <memory>
-#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -29,6 +28,7 @@
 #include "bench/bench_robots.h"
 #include "bench/peers/kdl_chain.h"
 #include "chain7.h"
+#include "description/units.h"
 #include "runtime/model/arm_model.h"
 #include "runtime/model/numeric_model.h"
 #include "uarm2.h"
@@ -133,7 +133,7 @@ void register_stream(const BenchRobot& r, void (*default_params)(P*),
     benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
       const int n = r.dof();
       std::mt19937_64 rng(2024);
-      std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+      std::uniform_real_distribution<double> angle(-kPi, kPi);
       std::uniform_real_distribution<double> rate(-3.0, 3.0);
       std::vector<double> q(kStates * n), qd(kStates * n), M(kStates * n * n), b(kStates * n);
       for (double& v : q) v = angle(rng);

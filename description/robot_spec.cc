@@ -4,8 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <regex>
+
+#include "description/units.h"
 
 namespace underact::description {
 
@@ -20,7 +21,7 @@ int RobotSpec::actuated_count() const {
 }
 
 std::array<double, 2> JointSpec::range() const {
-  return limits.value_or(std::array<double, 2>{-std::numbers::pi, std::numbers::pi});
+  return limits.value_or(std::array<double, 2>{-kPi, kPi});
 }
 
 std::vector<int> RobotSpec::actuated_joints() const {
@@ -67,8 +68,6 @@ bool RobotSpec::has_com_across() const {
 }
 
 namespace {
-
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
 LinkSpec read_link(const Node& n) {
   n.expect_map({"mass", "inertia", "length", "com"}, {});

@@ -14,13 +14,14 @@
 #include <set>
 #include <vector>
 
+#include "description/units.h"
+
 namespace underact::description {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// Joint limits as the YAML's limits_deg bound them.
-constexpr double kMaxJointLimit = kMaxJointLimitDeg * kPi / 180.0;
+constexpr double kMaxJointLimit = kMaxJointLimitDeg * kRadPerDeg;
 
 using Eigen::Vector3d;
 
@@ -374,7 +375,7 @@ class Converter {
                         "{:.3g} degrees from joint '{}''s ({:.6g}, {:.6g}, {:.6g}) (tolerance "
                         "{:g} rad): underact models planar arms, whose joint axes are all "
                         "parallel",
-                        bodies_[k].joint, a.x(), a.y(), a.z(), off * 180.0 / kPi, bodies_[0].joint,
+                        bodies_[k].joint, a.x(), a.y(), a.z(), off * kDegPerRad, bodies_[0].joint,
                         axes_[0].x(), axes_[0].y(), axes_[0].z(), kAxisParallelTolerance));
       signs_.push_back(a.dot(plane_.normal) > 0.0 ? 1 : -1);
       angles_.push_back(plane_.angle(link_x(bodies_[k].head)));

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "description/units.h"
+
 namespace underact::control {
 
 JointController::JointController(std::unique_ptr<ArmModel> model,
@@ -58,10 +60,10 @@ void JointController::step(double t, const VecRef& q, const VecRef& qd, double d
     braked_stage_ = true;
     braked_law_->reset();
     if (wrap_ == ErrorWrap::once)  // 2 pi k_j, taken off q~_j from now on
-      for (int j : part.actuated) unwind_[j] = error_[j] - std::remainder(error_[j], 2.0 * M_PI);
+      for (int j : part.actuated) unwind_[j] = error_[j] - std::remainder(error_[j], 2.0 * kPi);
   }
   if (wrap_ == ErrorWrap::every_step)  // the short way round: q~ in (-pi, pi]
-    for (int j : part.actuated) error_[j] = std::remainder(error_[j], 2.0 * M_PI);
+    for (int j : part.actuated) error_[j] = std::remainder(error_[j], 2.0 * kPi);
   if (wrap_ == ErrorWrap::once)
     for (int j : part.actuated) error_[j] -= unwind_[j];
   gather(part.actuated);  // s_a = Gamma_a q~_a + q~dot_a (§4.2, after (21))

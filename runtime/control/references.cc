@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "description/units.h"
+
 namespace underact::control {
 
 // Fields: constant a = value; sine a = offset, b = amplitude, c = 2 pi / period, d = phase;
@@ -24,7 +26,7 @@ Reference Reference::sine(double offset, double amplitude, double period, double
   r.anchored_ = anchored;
   r.a_ = offset;
   r.b_ = amplitude;
-  r.c_ = 2.0 * M_PI / period;
+  r.c_ = 2.0 * kPi / period;
   r.d_ = phase;
   return r;
 }

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "description/units.h"
+
 namespace underact::hw {
 
 namespace {
@@ -35,7 +37,7 @@ VirtualUarm::VirtualUarm(std::unique_ptr<sim::Plant> plant, const Eigen::VectorX
   info_.passive = p_;
   for (double c : config_.counts_per_rev) {
     if (!(c >= 4.0)) throw std::invalid_argument("virtual arm: counts_per_rev must be >= 4");
-    info_.radians_per_count.push_back(2.0 * M_PI / c);
+    info_.radians_per_count.push_back(2.0 * kPi / c);
   }
   info_.dac_max = (1 << (config_.dac_bits - 1)) - 1;
   info_.dac_min = -(1 << (config_.dac_bits - 1));

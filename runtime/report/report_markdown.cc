@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "description/units.h"
 #include "runtime/control/ideal_sliding.h"
-#include "runtime/io/units.h"
 #include "runtime/report/claims.h"
 #include "runtime/report/markdown_table.h"
 #include "runtime/report/paper_values.h"
@@ -13,8 +13,6 @@
 namespace underact::report {
 
 namespace {
-
-using io::kDegPerRad;
 
 /// Γ P / ε of the VSC's first surface of a run: its linear stiffness inside the boundary layer.
 double layer_stiffness(const ReproducedRun& r, int k) {

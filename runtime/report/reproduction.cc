@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "description/units.h"
 #include "runtime/sweep/runner.h"
 
 namespace underact::report {
@@ -101,11 +102,11 @@ void todays_delta(sim::Scenario& sc) { sc.delta_on = sim::DeltaSide::controller;
 void todays_wrap(sim::Scenario& sc) { sc.controller.wrap_after_brake = control::ErrorWrap::none; }
 void todays_cartesian(sim::Scenario& sc) {
   if (!sc.controller.cartesian()) return;
-  sc.q0 = Eigen::Vector2d(M_PI / 3, -M_PI / 3);
+  sc.q0 = Eigen::Vector2d(kPi / 3, -kPi / 3);
   const control::Reference literal = sc.controller.references[0];  // x0 + A sin(2 pi t)
   const double A = literal.evaluate(0.25).value - literal.evaluate(0.0).value;
   // At rest where the tip starts: x^d = x0 - A + A cos(2 pi t) (phase 90 deg, anchored).
-  sc.controller.references[0] = control::Reference::sine(0.0, A, 1.0, M_PI / 2, true);
+  sc.controller.references[0] = control::Reference::sine(0.0, A, 1.0, kPi / 2, true);
 }
 
 const std::vector<ReadingChange>& reading_changes() {

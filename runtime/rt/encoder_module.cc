@@ -5,13 +5,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "description/units.h"
+
 namespace underact::rt {
 
 EncoderModule::EncoderModule(hw::HardwareInterface& hardware, StateTable& table, double cutoff_hz)
     : hw_(hardware), n_(hardware.info().dof) {
   if (n_ > kMax) throw std::invalid_argument(fmt::format("encoder: at most {} joints", kMax));
   if (!(cutoff_hz > 0.0)) throw std::invalid_argument("encoder: the cut-off must be positive");
-  tau_f_ = 1.0 / (2.0 * M_PI * cutoff_hz);
+  tau_f_ = 1.0 / (2.0 * kPi * cutoff_hz);
   out_ = table.declare(kJointState, 2 * n_);
 }
 

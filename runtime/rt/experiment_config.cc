@@ -5,15 +5,14 @@
 #include <cmath>
 #include <filesystem>
 
+#include "description/units.h"
 #include "description/yaml_node.h"
-#include "runtime/io/units.h"
 #include "runtime/sim/yaml_values.h"
 
 namespace underact::rt {
 
 namespace {
 
-using io::kRadPerDeg;
 using sim::Node;
 constexpr double kMaxPlantRk4StepsPerS = 1e6;
 
@@ -61,9 +60,9 @@ void read_schedule(const Node& root, ExperimentConfig& x) {
 void read_safety(const Node& root, ExperimentConfig& x) {
   const sim::Scenario& sc = x.scenario;
   const int n = sc.robot.dof();
-  x.limits.lower = Eigen::VectorXd::Constant(n, -M_PI);
-  x.limits.upper = Eigen::VectorXd::Constant(n, M_PI);
-  x.limits.velocity = Eigen::VectorXd::Constant(n, 4.0 * M_PI);
+  x.limits.lower = Eigen::VectorXd::Constant(n, -kPi);
+  x.limits.upper = Eigen::VectorXd::Constant(n, kPi);
+  x.limits.velocity = Eigen::VectorXd::Constant(n, 4.0 * kPi);
   if (root.has("safety")) {
     const Node s = root["safety"];
     s.expect_map({}, {"watchdog_timeout_s", "stale_encoder_s", "position_limit_deg",
@@ -86,9 +85,8 @@ void read_safety(const Node& root, ExperimentConfig& x) {
           pair.fail(fmt::format("needs lower < upper, got [{}, {}]", pair.at(0).describe(),
                                 pair.at(1).describe()));
         if (!(sc.q0[i] > x.limits.lower[i] && sc.q0[i] < x.limits.upper[i]))
-          pair.fail(fmt::format("the initial angle {}° is outside [{}, {}]",
-                                sc.q0[i] * io::kDegPerRad, pair.at(0).describe(),
-                                pair.at(1).describe()));
+          pair.fail(fmt::format("the initial angle {}° is outside [{}, {}]", sc.q0[i] * kDegPerRad,
+                                pair.at(0).describe(), pair.at(1).describe()));
       }
     }
   }

@@ -6,9 +6,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "description/units.h"
 #include "runtime/control/controller_factory.h"
 #include "runtime/hw/virtual_uarm.h"
-#include "runtime/io/units.h"
 #include "runtime/rt/actuator_module.h"
 #include "runtime/rt/arm_module.h"
 #include "runtime/rt/encoder_module.h"
@@ -109,7 +109,7 @@ ExperimentResult UarmRig::run(ClockMode clock) {
   s.brake_times_s = m.run.brake_times();
   s.duration_s = m.last_t;
   s.settle_time_s = m.run.settle_time(m.last_t, arm_period);
-  s.final_error_deg = m.final_error * io::kDegPerRad;
+  s.final_error_deg = m.final_error * kDegPerRad;
   s.max_abs_torque.resize(part.r());
   for (int k = 0; k < part.r(); ++k) s.max_abs_torque[k] = actuator_->max_abs_torque()[k];
   s.max_abs_holding_torque = Eigen::VectorXd::Constant(part.p(), kNaN);  // not measured
@@ -119,8 +119,7 @@ ExperimentResult UarmRig::run(ClockMode clock) {
   const hw::VirtualArmState truth = hw_->state();
   const Eigen::VectorXd& ref = arm_->controller().reference();
   res.true_final_error_deg.resize(part.n);
-  for (int i = 0; i < part.n; ++i)
-    res.true_final_error_deg[i] = (ref[i] - truth.q[i]) * io::kDegPerRad;
+  for (int i = 0; i < part.n; ++i) res.true_final_error_deg[i] = (ref[i] - truth.q[i]) * kDegPerRad;
   res.final_torque.resize(part.r());
   bool zero = true, braked = true;
   for (int k = 0; k < part.r(); ++k) {

@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "description/units.h"
+
 namespace underact::sim {
 
 struct Disturbance {
@@ -19,7 +21,7 @@ struct Disturbance {
     if (sine_amplitude.isZero(0.0))
       d = constant;
     else
-      d = constant + std::sin(2.0 * M_PI * t / sine_period + sine_phase) * sine_amplitude;
+      d = constant + std::sin(2.0 * kPi * t / sine_period + sine_phase) * sine_amplitude;
   }
 
   /// No disturbance at any time (every constant and amplitude zero).

@@ -8,10 +8,9 @@
 #include <cstring>
 #include <map>
 #include <mutex>
-#include <numbers>
 #include <string_view>
 
-#include "runtime/io/units.h"
+#include "description/units.h"
 #include "runtime/model/coupling.h"
 
 namespace underact::sim {
@@ -223,7 +222,7 @@ void RunMetrics::observe_command(const Eigen::Ref<const Eigen::VectorXd>& tau,
 
 void RunMetrics::fill(RunSummary& s, double period) const {
   s.saturated_time_s = saturated_.cast<double>() * period;
-  s.driving_joint_turns = max_excursion_ / (2.0 * std::numbers::pi);
+  s.driving_joint_turns = max_excursion_ / (2.0 * kPi);
   s.brake_window_reached = window_reached_;
   if (window_)
     s.brake_window_closest = window_closest_;

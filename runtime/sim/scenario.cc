@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "description/robot_description.h"
+#include "description/units.h"
 #include "description/yaml_node.h"
 #include "runtime/sim/yaml_values.h"
 
@@ -14,7 +15,6 @@ namespace underact::sim {
 
 namespace {
 
-using io::kRadPerDeg;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Work and value limits (docs/cli.md, "Input files and limits"): each an error naming the key
 // and the limit.

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "description/robot_spec.h"
+#include "description/units.h"
 #include "description/yaml_node.h"
 #include "runtime/control/controller_factory.h"
-#include "runtime/io/units.h"
 #include "runtime/model/arm_model.h"
 #include "runtime/model/params.h"
 #include "runtime/sim/disturbance.h"
@@ -59,7 +59,7 @@ struct Scenario {
   /// Which dynamics the plant and the controller use (not a scenario key: `simulate --backend`).
   Backend backend = Backend::best;
 
-  double angle_tolerance = 0.1 * io::kRadPerDeg;  ///< rad: joint errors counted as settled
+  double angle_tolerance = 0.1 * kRadPerDeg;    ///< rad: joint errors counted as settled
   double task_tolerance = 0.001;                ///< m: task errors counted as settled
 };
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "description/units.h"
 #include "runtime/control/controller_factory.h"
 #include "runtime/io/csv.h"
-#include "runtime/io/units.h"
 #include "runtime/sim/gain_matching.h"
 #include "runtime/sim/log_columns.h"
 
@@ -150,7 +150,7 @@ RunSummary Simulation::summary() const {
     s.final_task_error_m = e;
     s.max_task_error_m = metrics_.max_task_error();
   } else {
-    s.final_error_deg = e * io::kDegPerRad;
+    s.final_error_deg = e * kDegPerRad;
   }
   s.max_abs_torque = metrics_.max_abs_torque();
   s.max_abs_holding_torque = metrics_.max_abs_holding_torque();

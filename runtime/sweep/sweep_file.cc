@@ -15,6 +15,7 @@
 #include <set>
 
 #include "description/structure_hash.h"
+#include "description/units.h"
 #include "runtime/sim/run_metrics.h"
 
 namespace underact::sweep {
@@ -434,7 +435,7 @@ CaseInputs Sweep::inputs(long index) const {
       } else if (a.kind == AxisKind::normal) {  // Box-Muller
         const double u1 = 1.0 - unit(g), u2 = unit(g);
         c.values[i] =
-            number_value(a.a + a.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2));
+            number_value(a.a + a.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2));
       }
     }
   }

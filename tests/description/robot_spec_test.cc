@@ -4,6 +4,9 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "description/units.h"
+
+using underact::kPi;
 using underact::description::parse_robot_spec;
 using underact::description::RobotSpec;
 using underact::description::SpecError;
@@ -186,10 +189,10 @@ TEST_CASE("the general planar geometry: axis, zero offset, limits, points in the
   const RobotSpec s = parse_robot_spec(g, "robot.yaml");
   CHECK(s.has_general_geometry());
   CHECK(s.joints[1].axis == -1);
-  CHECK(s.joints[1].zero_offset == Approx(M_PI / 2));
+  CHECK(s.joints[1].zero_offset == Approx(kPi / 2));
   REQUIRE(s.joints[1].limits);
-  CHECK((*s.joints[1].limits)[0] == Approx(-M_PI / 4));
-  CHECK((*s.joints[1].limits)[1] == Approx(3 * M_PI / 4));
+  CHECK((*s.joints[1].limits)[0] == Approx(-kPi / 4));
+  CHECK((*s.joints[1].limits)[1] == Approx(3 * kPi / 4));
   CHECK(s.joints[1].link.length == 0.29);
   CHECK(s.joints[1].link.length_across == -0.01);
   CHECK(s.joints[1].link.com == -0.02);

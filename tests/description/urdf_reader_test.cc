@@ -15,11 +15,13 @@
 
 #include "description/robot_description.h"
 #include "description/robot_spec.h"
+#include "description/units.h"
 #include "description/yaml_node.h"
 #include "runtime/model/numeric_model.h"
 #include "tests/support/mutate.h"
 #include "tests/support/run_command.h"
 
+using underact::kPi;
 using underact::description::load_robot_description;
 using underact::description::load_robot_spec;
 using underact::description::parse_robot_description;
@@ -215,7 +217,7 @@ TEST_CASE("a URDF's rotated, offset frames: its values in the spec's frames", "[
   CHECK(s.joints[1].link.mass == 1.0);
   // Seen from +y (joint 1's axis), up is +z and the base x axis the world's -x; link 1's x axis
   // is the mount's, pitched by 0.3 about y: at 0.3 + pi from the base x axis.
-  CHECK(s.joints[0].zero_offset == Approx(0.3 - 3.14159265358979323846).margin(1e-12));
+  CHECK(s.joints[0].zero_offset == Approx(0.3 - kPi).margin(1e-12));
   CHECK(s.gravity[0] == 0.0);
   CHECK(s.gravity[1] == -9.81);
   CHECK(s.has_general_geometry());

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <random>
 
+#include "description/units.h"
 #include "runtime/model/params.h"
 
 namespace underact::testing {
@@ -26,7 +27,7 @@ class RandomArm {
       p.length[i] = uniform(0.1, 1.0);
       p.com[i] = uniform(0.0, p.length[i]);
     }
-    const double a = uniform(-M_PI, M_PI), g = uniform(0.0, 10.0);
+    const double a = uniform(-kPi, kPi), g = uniform(0.0, 10.0);
     p.gravity = {g * std::cos(a), g * std::sin(a)};
     return p;
   }
@@ -40,7 +41,7 @@ class RandomArm {
     Params p = params(n);
     for (int i = 0; i < n; ++i) p.axis[i] = spec.joints[i].axis;
     for (int i = 0; i < n; ++i) {
-      if (spec.has_zero_offsets()) p.zero_offset[i] = uniform(-M_PI, M_PI);
+      if (spec.has_zero_offsets()) p.zero_offset[i] = uniform(-kPi, kPi);
       if (spec.has_length_across()) p.length_across[i] = uniform(-0.5, 0.5);
       if (spec.has_com_across()) p.com_across[i] = uniform(-0.5, 0.5);
     }
@@ -53,7 +54,7 @@ class RandomArm {
     Params p = params(n);
     for (int i = 0; i < n; ++i) {
       p.axis[i] = integer(0, 1) ? 1.0 : -1.0;
-      p.zero_offset[i] = uniform(-M_PI, M_PI);
+      p.zero_offset[i] = uniform(-kPi, kPi);
       p.length_across[i] = uniform(-0.5, 0.5);
       p.com_across[i] = uniform(-0.5, 0.5);
     }
@@ -65,7 +66,7 @@ class RandomArm {
     for (int i = 0; i < n; ++i) v[i] = uniform(-bound, bound);
     return v;
   }
-  Eigen::VectorXd angles(int n) { return vector(n, M_PI); }
+  Eigen::VectorXd angles(int n) { return vector(n, kPi); }
   Eigen::VectorXd velocities(int n) { return vector(n, 3.0); }
 
  private:

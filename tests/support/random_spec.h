@@ -7,6 +7,7 @@
 #include <string>
 
 #include "description/robot_spec.h"
+#include "description/units.h"
 #include "tests/support/random_arm.h"
 
 namespace underact::testing {
@@ -64,9 +65,8 @@ inline std::string spec_yaml(const description::RobotSpec& s) {
   std::string y = fmt::format("name: {}\ngravity: [{}, {}]\njoints:\n", s.name, g(s.gravity[0]),
                               g(s.gravity[1]));
   for (const auto& j : s.joints) {
-    y +=
-        fmt::format("  - name: {}\n    actuated: {}\n    axis: {}\n    zero_offset_deg: {}\n",
-                    j.name, j.actuated ? "true" : "false", j.axis, g(j.zero_offset * 180.0 / M_PI));
+    y += fmt::format("  - name: {}\n    actuated: {}\n    axis: {}\n    zero_offset_deg: {}\n",
+                     j.name, j.actuated ? "true" : "false", j.axis, g(j.zero_offset * kDegPerRad));
     if (j.torque_limit) y += fmt::format("    torque_limit: {}\n", g(*j.torque_limit));
     y += fmt::format("    link: {{mass: {}, inertia: {}, length: [{}, {}], com: [{}, {}]}}\n",
                      g(j.link.mass), g(j.link.inertia), g(j.link.length), g(j.link.length_across),

@@ -9,6 +9,7 @@
 
 #include "bench/peers/mujoco_chain.h"
 #include "description/robot_spec.h"
+#include "description/units.h"
 #include "runtime/model/numeric_model.h"
 #include "tests/support/random_arm.h"
 #include "tests/support/run_command.h"
@@ -119,8 +120,8 @@ TEST_CASE("the export maps motors, friction, ranges and axes; passive joints hav
   CHECK(m->dof_damping[1] == 0.002);
   CHECK(m->dof_frictionloss[1] == 0.0);
   CHECK(m->jnt_limited[0] == 1);
-  CHECK(m->jnt_range[0] == Approx(-M_PI / 2).margin(1e-15));
-  CHECK(m->jnt_range[1] == Approx(120 * M_PI / 180).margin(1e-15));
+  CHECK(m->jnt_range[0] == Approx(-kPi / 2).margin(1e-15));
+  CHECK(m->jnt_range[1] == Approx(120 * kRadPerDeg).margin(1e-15));
   CHECK(m->jnt_limited[1] == 0);
   CHECK(m->jnt_axis[3 * 1 + 2] == -1.0);  // the elbow's axis -1
   CHECK(m->jnt_axis[3 * 0 + 2] == 1.0);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "description/units.h"
 #include "tests/support/control_fixtures.h"
 #include "tests/support/random_arm.h"
 
@@ -20,7 +21,7 @@ using namespace underact::testing;
 namespace {
 
 constexpr double kDt = 1e-3;
-constexpr double kAmplitude = 0.3, kPhase = M_PI / 2, kPassiveSetpoint = 0.3, kStepTo = 0.5;
+constexpr double kAmplitude = 0.3, kPhase = kPi / 2, kPassiveSetpoint = 0.3, kStepTo = 0.5;
 
 /// One measured state and its instant.
 struct Sample {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "description/units.h"
 #include "tests/support/control_fixtures.h"
 #include "tests/support/random_arm.h"
 
@@ -193,8 +194,8 @@ TEST_CASE("a PID outer law integrates the error of q_c step by step", "[control]
 TEST_CASE("with wrap_after_brake the active errors of eq. (21) take the short way round",
           "[control][joint][brake]") {
   const description::RobotSpec spec = robot_spec("uarm2");
-  const Eigen::Vector2d q_d(M_PI - 0.1, 0.0);
-  const Eigen::Vector2d q(-M_PI + 0.1, 0.0), qd(0.0, 0.0);  // q1 0.2 rad away, the short way
+  const Eigen::Vector2d q_d(kPi - 0.1, 0.0);
+  const Eigen::Vector2d q(-kPi + 0.1, 0.0), qd(0.0, 0.0);  // q1 0.2 rad away, the short way
   for (ErrorWrap wrap : {ErrorWrap::none, ErrorWrap::every_step, ErrorWrap::once}) {
     JointController c(spec_model(spec), setpoints(q_d),
                       std::make_unique<VscLaw>(vsc_gains(1, 12.0, 25.0, 0.1)),
@@ -202,28 +203,29 @@ TEST_CASE("with wrap_after_brake the active errors of eq. (21) take the short wa
     c.step(0.0, q, qd, kDt);
     REQUIRE(c.in_braked_stage());
     const bool wrapped = wrap != ErrorWrap::none;
-    CHECK(c.error()[0] == Approx(wrapped ? -0.2 : 2.0 * M_PI - 0.2).epsilon(1e-12));
+    CHECK(c.error()[0] == Approx(wrapped ? -0.2 : 2.0 * kPi - 0.2).epsilon(1e-12));
     CHECK(c.error()[1] == 0.0);
     // q1 then moves 3 rad up, so the wrapped error passes -pi: every_step wraps it again (a jump
     // of 2 pi), once keeps the 2 pi taken off at the switch (continuous: -3.2).
-    const Eigen::Vector2d q_later(-M_PI + 3.1, 0.0);
+    const Eigen::Vector2d q_later(-kPi + 3.1, 0.0);
     c.step(kDt, q_later, qd, kDt);
     const double plain = q_d[0] - q_later[0];  // 2 pi - 3.2
     const double expected = wrap == ErrorWrap::none ? plain
-                            : wrap == ErrorWrap::every_step ? std::remainder(plain, 2.0 * M_PI)
-                                                            : plain - 2.0 * M_PI;
+                            : wrap == ErrorWrap::every_step ? std::remainder(plain, 2.0 * kPi)
+                                                            : plain - 2.0 * kPi;
     CHECK(c.error()[0] == Approx(expected).epsilon(1e-12));
     if (wrap == ErrorWrap::once) CHECK(c.error()[0] == Approx(-3.2).epsilon(1e-12));
-    if (wrap == ErrorWrap::every_step) CHECK(c.error()[0] == Approx(2.0 * M_PI - 3.2).epsilon(1e-12));
+    if (wrap == ErrorWrap::every_step)
+      CHECK(c.error()[0] == Approx(2.0 * kPi - 3.2).epsilon(1e-12));
   }
   // Before the brake, the error is the paper's q~ = q^d - q, not wrapped.
-  JointController free(spec_model(spec), setpoints(Eigen::Vector2d(M_PI - 0.1, 1.0)),
+  JointController free(spec_model(spec), setpoints(Eigen::Vector2d(kPi - 0.1, 1.0)),
                        std::make_unique<VscLaw>(vsc_gains(1, 12.0, 25.0, 0.1)),
                        std::make_unique<VscLaw>(vsc_gains(1, 12.0, 25.0, 0.1)), {},
                        ErrorWrap::every_step);
   free.step(0.0, q, qd, kDt);
   CHECK(!free.in_braked_stage());
-  CHECK(free.error()[0] == Approx(2.0 * M_PI - 0.2).epsilon(1e-12));
+  CHECK(free.error()[0] == Approx(2.0 * kPi - 0.2).epsilon(1e-12));
 }
 
 TEST_CASE("the joint controller rejects references or laws of the wrong size", "[control][joint]") {

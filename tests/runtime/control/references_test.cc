@@ -3,8 +3,10 @@
 
 #include <cmath>
 
+#include "description/units.h"
 #include "runtime/control/references.h"
 
+using underact::kPi;
 using underact::control::Reference;
 
 namespace {
@@ -18,7 +20,7 @@ void check_derivatives(const Reference& r, double t) {
 
 TEST_CASE("a sine reference and its derivatives; anchoring starts it at the initial value",
           "[control][reference]") {
-  Reference r = Reference::sine(0.0, 0.136, 1.0, M_PI / 2, true);
+  Reference r = Reference::sine(0.0, 0.136, 1.0, kPi / 2, true);
   r.anchor(0.42);
   CHECK(r.evaluate(0.0).value == Approx(0.42).margin(1e-15));
   CHECK(r.evaluate(0.0).rate == Approx(0.0).margin(1e-15));  // starts at rest

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "description/units.h"
 #include "runtime/hw/virtual_uarm.h"
 #include "runtime/rt/experiment_config.h"
 #include "runtime/sim/simulation.h"
@@ -21,7 +22,7 @@ std::unique_ptr<hw::VirtualUarm> make_arm(double q1_deg, double q2_deg, bool til
   sim::Scenario sc = cfg.scenario;
   if (!tilt) sc.plant_gravity.setZero();
   Eigen::VectorXd q0(2);
-  q0 << q1_deg * M_PI / 180.0, q2_deg * M_PI / 180.0;
+  q0 << q1_deg * kRadPerDeg, q2_deg * kRadPerDeg;
   return std::make_unique<hw::VirtualUarm>(sim::make_plant(sc, sc.substeps), q0, cfg.virtual_arm);
 }
 
@@ -35,10 +36,10 @@ TEST_CASE("encoders count 1 mrad steps, rounded to nearest", "[hw][virtual]") {
   auto arm = make_arm(10.0, -20.0);
   std::int64_t c[2];
   REQUIRE(arm->read_encoders(c));
-  const double res = 2.0 * M_PI / 6283.0;
+  const double res = 2.0 * kPi / 6283.0;
   CHECK(arm->info().radians_per_count[0] == Approx(res));
-  CHECK(c[0] == std::llround(10.0 * M_PI / 180.0 / res));
-  CHECK(c[1] == std::llround(-20.0 * M_PI / 180.0 / res));
+  CHECK(c[0] == std::llround(10.0 * kRadPerDeg / res));
+  CHECK(c[1] == std::llround(-20.0 * kRadPerDeg / res));
 }
 
 TEST_CASE("the DAC quantises and saturates the torque", "[hw][virtual]") {

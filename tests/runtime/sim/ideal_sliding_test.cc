@@ -6,8 +6,8 @@
 
 #include <cmath>
 
+#include "description/units.h"
 #include "runtime/control/ideal_sliding.h"
-#include "runtime/io/units.h"
 #include "runtime/sim/simulation.h"
 
 using namespace underact;
@@ -27,9 +27,9 @@ IdealSliding j1_ideal(const sim::Scenario& j1) {
 }  // namespace
 
 TEST_CASE("the ideal sliding solution solves its own equations", "[sim][ideal]") {
-  const IdealSliding ideal(12.0, 25.0, 0.1, -M_PI / 2, 0.3);
-  CHECK(ideal.surface(0.0) == Approx(12.0 * -M_PI / 2 + 0.3).epsilon(1e-14));  // eq. (18)
-  CHECK(ideal.error(0.0) == Approx(-M_PI / 2).epsilon(1e-14));
+  const IdealSliding ideal(12.0, 25.0, 0.1, -kPi / 2, 0.3);
+  CHECK(ideal.surface(0.0) == Approx(12.0 * -kPi / 2 + 0.3).epsilon(1e-14));  // eq. (18)
+  CHECK(ideal.error(0.0) == Approx(-kPi / 2).epsilon(1e-14));
   CHECK(ideal.error_rate(0.0) == Approx(0.3).epsilon(1e-12));
   CHECK(std::abs(ideal.surface(ideal.layer_time())) == Approx(0.1).epsilon(1e-12));
   // By central differences, at times in both phases: s' = -P sat(s/eps), q~' = s - Gamma q~,
@@ -53,7 +53,7 @@ TEST_CASE("J1's brake instant: the ideal solution gives the paper's, the simulat
   const sim::Scenario j1 = sim::load_scenario(kScenarios + "J1.yaml");
   const IdealSliding ideal = j1_ideal(j1);
   const double t_brake = ideal.brake_time(j1.controller.brake, j1.period, j1.duration);
-  const double e_brake_deg = ideal.error(t_brake) * io::kDegPerRad;
+  const double e_brake_deg = ideal.error(t_brake) * kDegPerRad;
   INFO("ideal brake " << t_brake << " s, q~2 " << e_brake_deg << " deg");
   // The paper's J1 (Table 3): brake at 1.39 s, q2's steady-state error -0.005 deg.
   CHECK(t_brake == Approx(1.39).margin(0.005));

@@ -3,8 +3,8 @@
 #include "runtime/sim/run_metrics.h"
 
 #include <catch2/catch.hpp>
-#include <numbers>
 
+#include "description/units.h"
 #include "runtime/model/coupling.h"
 #include "tests/support/heap_counter.h"
 
@@ -61,7 +61,7 @@ TEST_CASE("run metrics: saturated time, driving-joint turns and the brake window
   m.fill(s, 0.001);
   CHECK(s.saturated_time_s[0] == 0.0);
   CHECK(s.saturated_time_s[1] == Approx(0.1));  // |-5| is at the limit 5 every period
-  CHECK(s.driving_joint_turns[0] == Approx(9.9 / (2.0 * std::numbers::pi)));
+  CHECK(s.driving_joint_turns[0] == Approx(9.9 / (2.0 * kPi)));
   CHECK(s.brake_window_reached == std::vector<char>{0});
   CHECK(s.brake_window_closest[0] == Approx(30.0));  // |q~| 0.3 = 30 x 0.01, |qd| 25 x 0.02
   // Inside the window: |q~| < 0.01 and |qd| < 0.02.

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <string>
 
+#include "description/units.h"
 #include "runtime/sim/scenario.h"
 
 using namespace underact::sim;
+using underact::kPi;
+using underact::kRadPerDeg;
 using underact::description::SpecError;
 
 namespace {
@@ -50,8 +53,8 @@ TEST_CASE("the shipped scenarios load with the paper's gains", "[sim][scenario]"
   CHECK(j1.name == "J1");
   CHECK(j1.controller.type == ControllerType::joint_vsc);
   CHECK(j1.delta == 1.0);
-  CHECK(j1.q0[0] == Approx(-M_PI / 4));
-  CHECK(j1.controller.references[0].evaluate(0.0).value == Approx(M_PI / 2));
+  CHECK(j1.q0[0] == Approx(-kPi / 4));
+  CHECK(j1.controller.references[0].evaluate(0.0).value == Approx(kPi / 2));
   CHECK(j1.controller.vsc.gamma(0, 0) == 12.0);
   CHECK(j1.controller.vsc.P(0, 0) == 25.0);
   CHECK(j1.controller.vsc.eps[0] == 0.1);
@@ -135,11 +138,11 @@ TEST_CASE("references, friction lists, disturbances and tilt are read", "[sim][s
        "disturbance: {torque: [0.1, 0], tilt: {angle_deg: 1, direction_deg: -90}}\n";
   const Scenario s = parse_scenario(t, "/tmp/s.yaml");
   CHECK(s.controller.references[0].kind() == underact::control::Reference::Kind::step);
-  CHECK(s.controller.references[1].evaluate(1.0).value == Approx(10 * M_PI / 180));
+  CHECK(s.controller.references[1].evaluate(1.0).value == Approx(10 * kRadPerDeg));
   CHECK(s.friction.joints[0].viscous == 0.1);
   CHECK(s.friction.joints[1].coulomb == 0.3);
   CHECK(s.disturbance.constant[0] == 0.1);
-  CHECK(s.plant_gravity[1] == Approx(-9.81 - 9.81 * std::sin(M_PI / 180)));
+  CHECK(s.plant_gravity[1] == Approx(-9.81 - 9.81 * std::sin(kRadPerDeg)));
   CHECK(s.params.gravity[1] == -9.81);  // the controller's gravity does not tilt
 }
 

@@ -5,10 +5,12 @@
 
 #include <cmath>
 
+#include "description/units.h"
 #include "runtime/sim/simulation.h"
 #include "tests/support/heap_counter.h"
 
 using namespace underact::sim;
+using underact::kPi;
 
 namespace {
 const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
@@ -96,9 +98,10 @@ TEST_CASE("C1 tracks the sine in x with the sliding condition outside the layer"
   // (60, -60) deg on a sine that starts at rest (the moving sine with that error asks for more
   // than the 50 N·m limit).
   Scenario off = sc;
-  off.q0 = Eigen::Vector2d(M_PI / 3, -M_PI / 3);
-  const double x0 = 0.26 * std::cos(M_PI / 3) + 0.29;  // the tip's x at (60, -60) deg
-  off.controller.references[0] = underact::control::Reference::sine(x0 - 0.136 + 0.05, 0.136, 1.0, M_PI / 2, false);
+  off.q0 = Eigen::Vector2d(kPi / 3, -kPi / 3);
+  const double x0 = 0.26 * std::cos(kPi / 3) + 0.29;  // the tip's x at (60, -60) deg
+  off.controller.references[0] =
+      underact::control::Reference::sine(x0 - 0.136 + 0.05, 0.136, 1.0, kPi / 2, false);
   const Simulation moved = run(off);
   CHECK(check_sliding_condition(moved, sc.controller.vsc.eps, sc.controller.vsc.eps) > 10);
   CHECK(moved.summary().final_task_error_m.cwiseAbs().maxCoeff() < 0.001);

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <set>
 
+#include "description/units.h"
 #include "tests/runtime/sweep/sweep_test_support.h"
 
+using underact::kRadPerDeg;
 using underact::description::SpecError;
 using underact::sweep::load_sweep;
 using underact::testing::kSweepScenarios;
@@ -69,8 +71,8 @@ TEST_CASE("a case's scenario carries its values", "[sweep]") {
   CHECK(sc.delta == 1.2);
   CHECK(sc.friction.joints[0].viscous == 0.001 * 10);
   CHECK(sc.friction.joints[1].coulomb == 0.002 * 10);
-  CHECK(sc.q0[1] == Approx(in.values[3].number * M_PI / 180).epsilon(1e-15));
-  CHECK(sc.q0[0] == Approx(-45 * M_PI / 180));  // untouched
+  CHECK(sc.q0[1] == Approx(in.values[3].number * kRadPerDeg).epsilon(1e-15));
+  CHECK(sc.q0[0] == Approx(-45 * kRadPerDeg));  // untouched
 }
 
 TEST_CASE("one axis at a time varies each axis alone", "[sweep]") {
@@ -102,7 +104,7 @@ TEST_CASE("a key path reaches into maps and lists, and may add a key", "[sweep]"
                                                "  - {key: delta_on, values: [controller]}\n"));
   const auto sc = sw.scenario(sw.inputs(0));
   CHECK(sc.controller.vsc.P(0, 0) == 40.0);
-  CHECK(sc.angle_tolerance == Approx(0.5 * M_PI / 180));
+  CHECK(sc.angle_tolerance == Approx(0.5 * kRadPerDeg));
   CHECK(sc.delta_on == underact::sim::DeltaSide::controller);
   CHECK(std::isnan(sw.axes[2].values[0].number));
 }
