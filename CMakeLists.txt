@@ -122,6 +122,8 @@ if(UNDERACT_BUILD_TESTS OR UNDERACT_BUILD_FUZZERS)
 endif()
 
 include(cmake/UnderactInstall.cmake)
+# `ninja api_docs`: the API reference (docs/api.md), when Doxygen is found.
+include(cmake/UnderactDocs.cmake)
 
 # Refresh the checked-in generated/ from robots/ (the drift test compares them with the build).
 file(GLOB _robot_specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)

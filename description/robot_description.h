@@ -20,7 +20,7 @@ RobotSpec load_robot_description(const std::string& path);
 RobotSpec parse_robot_description(const std::string& text, const std::string& file);
 
 /// Throws a SpecError at where `path` (a robot description) sets its name: the YAML `name:`,
-/// or the URDF's <robot> element (an overlay without `name:` is its `urdf:` key).
+/// or the URDF's `<robot>` element (an overlay without `name:` is its `urdf:` key).
 [[noreturn]] void fail_at_name(const std::string& path, const std::string& message);
 
 }  // namespace underact::description

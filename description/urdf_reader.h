@@ -28,7 +28,7 @@ bool is_urdf_overlay(const Node& root);
 /// the URDF it names.
 RobotSpec read_urdf_overlay(const Node& root);
 
-/// Throws a SpecError at the <robot> element of a URDF (its text) that parsed before.
+/// Throws a SpecError at the `<robot>` element of a URDF (its text) that parsed before.
 [[noreturn]] void fail_at_urdf_robot(const std::string& xml, const std::string& file,
                                      const std::string& message);
 

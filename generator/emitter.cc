@@ -30,9 +30,10 @@ std::string join(const std::vector<int>& v) {
 
 constexpr std::size_t kColumns = 100;  // .clang-format's ColumnLimit
 
-// A C block comment of `paragraphs` (each starts on a new line), words wrapped at kColumns.
-std::string block_comment(const std::vector<std::string>& paragraphs) {
-  std::string out = "/*";
+// A C block comment of `paragraphs` (each starts on a new line), words wrapped at kColumns;
+// `opener` "/**" makes it a Doxygen comment (the header's, docs/api.md).
+std::string block_comment(const std::vector<std::string>& paragraphs, const char* opener = "/*") {
+  std::string out = opener;
   std::size_t line_start = 0;
   for (std::size_t p = 0; p < paragraphs.size(); ++p) {
     if (p > 0) {
@@ -449,7 +450,7 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
     mustache::data kd;
     kd.set("declaration", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT;", batch));
     kd.set("definition", kernel_declaration(spec.name, k, " UNDERACT_NOEXCEPT {", batch, true));
-    kd.set("header_comment", block_comment({comment.front()}));
+    kd.set("header_comment", block_comment({comment.front()}, "/**"));
     kd.set("source_comment", block_comment(comment));
     std::string text;  // the body's lines, indented (one string: rendering a list is slow)
     for (const auto& l : body) text += "  " + l + "\n";

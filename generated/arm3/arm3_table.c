@@ -6,7 +6,8 @@
  */
 #include "arm3.h"
 
-/* The uniform view of one robot's generated kernels (the C ABI of docs/abi.md): its tables, and
+/** @file
+ * The uniform view of one robot's generated kernels (the C ABI of docs/abi.md): its tables, and
  * each kernel behind a function pointer taking the NAME_params struct as void*. underact-gen
  * emits one, NAME_table.c, beside NAME.c: compiled into the runtime for the robots of robots/,
  * or into a shared object that the runtime loads (runtime/model/kernel_cache.h), which then
@@ -19,23 +20,26 @@
 
 #include <stddef.h>
 
-/* Raised whenever the layout of underact_kernel_table changes. */
+/** Raised whenever the layout of underact_kernel_table changes. */
 #define UNDERACT_KERNEL_ABI 1
 
+/** One robot's kernels and tables: NAME_kernel_table, defined in NAME_table.c. Each kernel
+ * takes the NAME_params struct as `const void*` (`void*` for the two that fill it in) and is
+ * otherwise NAME.h's function of the same name. */
 typedef struct underact_kernel_table {
-  int abi_version;               /* UNDERACT_KERNEL_ABI of the generator */
-  int table_size;                /* sizeof(underact_kernel_table) of the generator */
-  const char* generator_version; /* underact-gen's version */
-  const char* structure_hash; /* description/structure_hash.h of the spec it was generated from */
+  int abi_version;               /**< UNDERACT_KERNEL_ABI of the generator */
+  int table_size;                /**< sizeof(underact_kernel_table) of the generator */
+  const char* generator_version; /**< underact-gen's version */
+  const char* structure_hash; /**< description/structure_hash.h of the spec it was generated from */
   const char* name;
   int dof;
   int actuated;
-  int baked;                  /* parameters folded in: the kernels ignore the params they get */
-  int has_cartesian;          /* n <= 3 */
-  const int* controlled;      /* r joint indices of q_c */
-  const int* actuated_joints; /* r joint indices of q_a */
-  const int* cartesian;       /* r indices into (x, y, phi) of x_a; null without Cartesian law */
-  size_t params_size;         /* sizeof(NAME_params): 4n + 2 doubles, n more per offset kind */
+  int baked;                  /**< parameters folded in: the kernels ignore the params they get */
+  int has_cartesian;          /**< n <= 3 */
+  const int* controlled;      /**< r joint indices of q_c */
+  const int* actuated_joints; /**< r joint indices of q_a */
+  const int* cartesian;       /**< r indices into (x, y, phi) of x_a; null without Cartesian law */
+  size_t params_size;         /**< sizeof(NAME_params): 4n + 2 doubles, n more per offset kind */
   void (*default_params)(void* p);
   void (*set_params)(void* p, const double* mass, const double* inertia, const double* length,
                      const double* com, const double* gravity);
@@ -54,7 +58,7 @@ typedef struct underact_kernel_table {
   int (*braked_torque)(const void* p, const double* q, const double* qd, const double* qa_dd,
                        double* tau_a);
   int (*cartesian_torque)(const void* p, const double* q, const double* qd, const double* xa_dd,
-                          double* tau_a); /* null without Cartesian law */
+                          double* tau_a); /**< null without Cartesian law */
   /* The batched forms over `count` states, structure of arrays (element i of state k at */
   /* [i * count + k]); the laws set status[k] and return how many states have status 1. */
   void (*dynamics_batch)(const void* p, int count, const double* q, const double* qd, double* M,
@@ -67,14 +71,14 @@ typedef struct underact_kernel_table {
                              const double* qa_dd, double* tau_a, int* status);
   int (*cartesian_torque_batch)(const void* p, int count, const double* q, const double* qd,
                                 const double* xa_dd, double* tau_a,
-                                int* status); /* null without Cartesian law */
+                                int* status); /**< null without Cartesian law */
 } underact_kernel_table;
 
 #ifdef __cplusplus
 namespace underact {
 using KernelTable = ::underact_kernel_table;
 }  // namespace underact
-/* Declares robot NAME's table (NAME_table.c) and underact::kernel_table_NAME() for C++. */
+/** Declares robot NAME's table (NAME_table.c) and underact::kernel_table_NAME() for C++. */
 #define UNDERACT_DECLARE_KERNEL_TABLE(NAME)                                         \
   extern "C" const underact_kernel_table NAME##_kernel_table;                       \
   namespace underact {                                                              \

@@ -21,11 +21,11 @@ class LogColumns {
 
   /// t, the joint angles (the joints' names), then qdot_<name> for each joint.
   LogColumns& time_and_state();
-  /// <prefix><name> for each actuated joint (tau_, applied_).
+  /// `<prefix><name>` for each actuated joint (tau_, applied_).
   LogColumns& actuated(const char* prefix);
-  /// <prefix><name> for each passive joint (brake_, hold_).
+  /// `<prefix><name>` for each passive joint (brake_, hold_).
   LogColumns& passive(const char* prefix);
-  /// <prefix><name> for each joint (ref_).
+  /// `<prefix><name>` for each joint (ref_).
   LogColumns& joints(const char* prefix);
   /// s1..sr: the active sliding surfaces.
   LogColumns& surfaces();
