@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "description/units.h"
 #include "description/urdf_reader.h"  // kAxisParallelTolerance
 
 namespace underact::description::urdf_import {
@@ -12,7 +13,7 @@ namespace underact::description::urdf_import {
 namespace {
 
 /// Joint limits as the YAML's limits_deg bound them.
-constexpr double kMaxJointLimit = kMaxJointLimitDeg * kPi / 180.0;
+constexpr double kMaxJointLimit = kMaxJointLimitDeg * kRadPerDeg;
 
 }  // namespace
 
@@ -62,7 +63,7 @@ void Chain::walk_chain() {
                       "{:.3g} degrees from joint '{}''s ({:.6g}, {:.6g}, {:.6g}) (tolerance "
                       "{:g} rad): underact models planar arms, whose joint axes are all "
                       "parallel",
-                      bodies_[k].joint, a.x(), a.y(), a.z(), off * 180.0 / kPi, bodies_[0].joint,
+                      bodies_[k].joint, a.x(), a.y(), a.z(), off * kDegPerRad, bodies_[0].joint,
                       axes_[0].x(), axes_[0].y(), axes_[0].z(), kAxisParallelTolerance));
     signs_.push_back(a.dot(plane_.normal) > 0.0 ? 1 : -1);
     angles_.push_back(plane_.angle(link_x(bodies_[k].head)));

@@ -9,9 +9,9 @@
 #include <array>
 #include <cmath>
 
-namespace underact::description::urdf_import {
+#include "description/units.h"
 
-inline constexpr double kPi = 3.14159265358979323846;
+namespace underact::description::urdf_import {
 
 using Eigen::Vector3d;
 

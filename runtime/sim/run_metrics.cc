@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
+
+#include "description/units.h"
 
 namespace underact::sim {
 
@@ -63,7 +64,7 @@ void RunMetrics::observe_command(const Eigen::Ref<const Eigen::VectorXd>& tau,
 
 void RunMetrics::fill(RunSummary& s, double period) const {
   s.saturated_time_s = saturated_.cast<double>() * period;
-  s.driving_joint_turns = max_excursion_ / (2.0 * std::numbers::pi);
+  s.driving_joint_turns = max_excursion_ / (2.0 * kPi);
   s.brake_window_reached = window_reached_;
   if (window_)
     s.brake_window_closest = window_closest_;

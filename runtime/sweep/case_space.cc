@@ -9,6 +9,7 @@
 #include <mutex>
 #include <random>
 
+#include "description/units.h"
 #include "runtime/sweep/key_path.h"
 
 namespace underact::sweep {
@@ -138,7 +139,7 @@ CaseInputs Sweep::inputs(long index) const {
       } else if (a.kind == AxisKind::normal) {  // Box-Muller
         const double u1 = 1.0 - unit(g), u2 = unit(g);
         c.values[i] =
-            number_value(a.a + a.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2));
+            number_value(a.a + a.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2));
       }
     }
   }

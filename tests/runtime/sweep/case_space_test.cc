@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "description/units.h"
 #include "runtime/sweep/sweep_file.h"
 #include "tests/runtime/sweep/sweep_test_support.h"
 
@@ -83,8 +84,8 @@ TEST_CASE("a case's scenario carries its values", "[sweep]") {
   CHECK(sc.delta == 1.2);
   CHECK(sc.friction.joints[0].viscous == 0.001 * 10);
   CHECK(sc.friction.joints[1].coulomb == 0.002 * 10);
-  CHECK(sc.q0[1] == Approx(in.values[3].number * M_PI / 180).epsilon(1e-15));
-  CHECK(sc.q0[0] == Approx(-45 * M_PI / 180));  // untouched
+  CHECK(sc.q0[1] == Approx(in.values[3].number * underact::kRadPerDeg).epsilon(1e-15));
+  CHECK(sc.q0[0] == Approx(-45 * underact::kRadPerDeg));  // untouched
 }
 
 TEST_CASE("one axis at a time varies each axis alone", "[sweep]") {

@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "description/units.h"
 #include "runtime/sweep/sweep_file.h"
 #include "tests/runtime/sweep/sweep_test_support.h"
 
@@ -84,7 +85,7 @@ TEST_CASE("a key path reaches into maps and lists, and may add a key", "[sweep]"
                                                "  - {key: delta_on, values: [controller]}\n"));
   const auto sc = sw.scenario(sw.inputs(0));
   CHECK(sc.controller.vsc.P(0, 0) == 40.0);
-  CHECK(sc.angle_tolerance == Approx(0.5 * M_PI / 180));
+  CHECK(sc.angle_tolerance == Approx(0.5 * underact::kRadPerDeg));
   CHECK(sc.delta_on == underact::sim::DeltaSide::controller);
   CHECK(std::isnan(sw.axes[2].values[0].number));
 }
