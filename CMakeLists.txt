@@ -54,9 +54,13 @@ elseif(UNDERACT_SANITIZE STREQUAL "thread")
 elseif(NOT UNDERACT_SANITIZE STREQUAL "")
   message(FATAL_ERROR "UNDERACT_SANITIZE: expected address or thread, got '${UNDERACT_SANITIZE}'")
 endif()
+# libFuzzer's coverage (fuzz/CMakeLists.txt) in the code the harnesses fuzz: the loaders (the
+# description layer, the scenario and experiment files' parsers). Only there, so that a build of
+# the whole suite beside the harnesses (the asan preset, as CI builds them) runs its simulations
+# without the coverage counters.
+set(UNDERACT_FUZZ_COVERAGE "")
 if(UNDERACT_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  # Coverage for libFuzzer in every library, not only in the harnesses (fuzz/CMakeLists.txt).
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(UNDERACT_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -122,6 +126,8 @@ if(UNDERACT_BUILD_TESTS OR UNDERACT_BUILD_FUZZERS)
 endif()
 
 include(cmake/UnderactInstall.cmake)
+# `ninja api_docs`: the API reference (docs/api.md), when Doxygen is found.
+include(cmake/UnderactDocs.cmake)
 
 # Refresh the checked-in generated/ from robots/ (the drift test compares them with the build).
 file(GLOB _robot_specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)

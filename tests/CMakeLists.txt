@@ -41,19 +41,23 @@ function(underact_add_test NAME)
     UNDERACT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_compile_options(${NAME} PRIVATE ${UNDERACT_TEST_OPT})
   # Labelled with the executable, so that one can run alone: ctest -L test_rt.
-  catch_discover_tests(${NAME} PROPERTIES LABELS ${NAME})
+  # -w NoTests: a ctest entry whose filter matches no case fails (a name that ctest would split
+  # or truncate, at a ";" or a "]", otherwise passes having run nothing).
+  catch_discover_tests(${NAME} EXTRA_ARGS -w NoTests PROPERTIES LABELS ${NAME})
 endfunction()
 
 underact_add_test(test_support SOURCES support/heap_counter_test.cc
   $<TARGET_OBJECTS:underact_heap_counter> LIBS Eigen3::Eigen)
 underact_add_test(test_description SOURCES description/yaml_node_test.cc description/input_file_test.cc description/robot_spec_test.cc
-  description/robot_spec_fuzz_test.cc description/urdf_reader_test.cc description/mjcf_test.cc
-  description/structure_hash_test.cc
+  description/robot_spec_fuzz_test.cc description/urdf_document_test.cc
+  description/urdf_frames_test.cc description/urdf_chain_test.cc description/urdf_actuation_test.cc
+  description/urdf_inertia_test.cc description/urdf_overlay_test.cc description/urdf_reader_test.cc
+  description/mjcf_test.cc description/structure_hash_test.cc
   LIBS underact_description underact_test_support underact_mujoco)
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
-          runtime/model/coupling_test.cc
+          runtime/model/coupling_test.cc runtime/model/partition_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
@@ -62,7 +66,8 @@ underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
   SOURCES runtime/sim/plant_test.cc runtime/sim/plant_batch_test.cc runtime/sim/scenario_test.cc runtime/sim/scenario_fuzz_test.cc
-          runtime/sim/simulation_test.cc runtime/sim/gain_matching_test.cc runtime/sim/ideal_sliding_test.cc
+          runtime/sim/simulation_test.cc runtime/sim/gain_matching_test.cc
+          runtime/sim/run_summary_test.cc runtime/sim/diagnosis_test.cc
           runtime/sim/run_metrics_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
@@ -76,12 +81,14 @@ underact_add_test(test_rt
   LIBS underact_test_process underact_rt)  # the rt layer and below only: TSan builds this alone
 underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_test_support)
 underact_add_test(test_sweep
-  SOURCES runtime/sweep/sweep_file_test.cc runtime/sweep/runner_test.cc runtime/sweep/outputs_test.cc
+  SOURCES runtime/sweep/key_path_test.cc runtime/sweep/case_space_test.cc
+          runtime/sweep/sweep_file_test.cc runtime/sweep/runner_test.cc runtime/sweep/outputs_test.cc
   LIBS underact_test_support)
 underact_add_test(test_control
   SOURCES runtime/control/references_test.cc runtime/control/vsc_test.cc
+          runtime/control/pid_test.cc runtime/control/braking_sequence_test.cc
           runtime/control/joint_controller_test.cc runtime/control/cartesian_controller_test.cc
-          runtime/control/controller_factory_test.cc
+          runtime/control/controller_factory_test.cc runtime/control/ideal_sliding_test.cc
   LIBS underact_runtime)
 underact_add_test(test_bench SOURCES bench/kdl_chain_test.cc bench/mujoco_step_test.cc
   LIBS underact_peers)
@@ -124,14 +131,26 @@ target_include_directories(test_generated_cxx PRIVATE ${PROJECT_SOURCE_DIR}/gene
 underact_add_test(test_report
   SOURCES runtime/report/reproduce_test.cc runtime/report/markdown_table_test.cc
           runtime/report/gnuplot_test.cc runtime/report/sweep_figures_test.cc
+          runtime/report/claims_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_report underact)
+# The cases that need a whole reproduction (hidden from the discovery above): the program once,
+# and the in-process cases together, sharing one reproduction. Costed high, so that ctest starts
+# them first rather than last on a fresh build (they are the suite's longest).
+add_test(NAME "reproduce end to end: summary.json, report.md and the figures"
+  COMMAND test_report "[.reproduce-cli]" -w NoTests)
+add_test(NAME "the reproduction in process: the paper's claims, the angle convention, every reading"
+  COMMAND test_report "[.reproduction]" -w NoTests)
+set_tests_properties(
+  "reproduce end to end: summary.json, report.md and the figures"
+  "the reproduction in process: the paper's claims, the angle convention, every reading"
+  PROPERTIES LABELS "test_report;reproduce" COST 10000)
 
 underact_add_test(test_layers SOURCES layers_test.cc LIBS fmt::fmt)
 underact_add_test(test_kernel_cache SOURCES runtime/model/kernel_cache_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_kernel_cache underact underact-gen)
-underact_add_test(test_io SOURCES runtime/io/json_test.cc LIBS underact_io)
+underact_add_test(test_io SOURCES runtime/io/json_test.cc runtime/io/write_file_test.cc LIBS underact_io)
 underact_add_test(test_coupling
   SOURCES runtime/coupling/coupling_index_test.cc runtime/coupling/coupling_stats_test.cc
   LIBS underact_coupling)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "description/units.h"
+
 namespace underact::control {
 
 JointController::JointController(std::unique_ptr<ArmModel> model,
@@ -21,8 +23,8 @@ JointController::JointController(std::unique_ptr<ArmModel> model,
     throw std::invalid_argument("JointController: one reference per joint is needed");
   if (controlled_law_->size() != r || braked_law_->size() != r)
     throw std::invalid_argument("JointController: the outer laws must have size r");
-  error_ = reference_ = error_rate_ = acc_d_ = unwind_ = Eigen::VectorXd::Zero(n);
-  e_ = e_dot_ = xdd_d_ = xdd_r_ = Eigen::VectorXd::Zero(r);
+  error_ = reference_ = error_rate_ = qdd_ref_ = unwind_ = Eigen::VectorXd::Zero(n);
+  e_ = e_dot_ = xdd_ref_ = xdd_r_ = Eigen::VectorXd::Zero(r);
 }
 
 void JointController::gather(const std::vector<int>& joints) noexcept {
@@ -30,7 +32,7 @@ void JointController::gather(const std::vector<int>& joints) noexcept {
     const int j = joints[k];
     e_[k] = error_[j];
     e_dot_[k] = error_rate_[j];
-    xdd_d_[k] = acc_d_[j];
+    xdd_ref_[k] = qdd_ref_[j];
   }
 }
 
@@ -42,7 +44,7 @@ void JointController::step(double t, const VecRef& q, const VecRef& qd, double d
     reference_[i] = d.value;
     error_[i] = d.value - q[i];  // q~ = q^d - q
     error_rate_[i] = d.rate - qd[i];
-    acc_d_[i] = d.acceleration;
+    qdd_ref_[i] = d.acceleration;
   }
   braking_.update(t, error_, qd);
   for (int k = 0; k < braking_.size(); ++k) brakes_[k] = braking_.braked(k);
@@ -50,7 +52,7 @@ void JointController::step(double t, const VecRef& q, const VecRef& qd, double d
   if (!braking_.all_braked()) {
     // q_c: eq. (18) and (19) through the outer law, then eq. (20).
     gather(part.controlled);
-    controlled_law_->required_acceleration(e_, e_dot_, xdd_d_, dt, xdd_r_, s_);
+    controlled_law_->required_acceleration(e_, e_dot_, xdd_ref_, dt, xdd_r_, s_);
     record_status(model_->joint_torque(q, qd, xdd_r_, tau_));  // eq. (20)
     return;
   }
@@ -58,14 +60,14 @@ void JointController::step(double t, const VecRef& q, const VecRef& qd, double d
     braked_stage_ = true;
     braked_law_->reset();
     if (wrap_ == ErrorWrap::once)  // 2 pi k_j, taken off q~_j from now on
-      for (int j : part.actuated) unwind_[j] = error_[j] - std::remainder(error_[j], 2.0 * M_PI);
+      for (int j : part.actuated) unwind_[j] = error_[j] - std::remainder(error_[j], 2.0 * kPi);
   }
   if (wrap_ == ErrorWrap::every_step)  // the short way round: q~ in (-pi, pi]
-    for (int j : part.actuated) error_[j] = std::remainder(error_[j], 2.0 * M_PI);
+    for (int j : part.actuated) error_[j] = std::remainder(error_[j], 2.0 * kPi);
   if (wrap_ == ErrorWrap::once)
     for (int j : part.actuated) error_[j] -= unwind_[j];
   gather(part.actuated);  // s_a = Gamma_a q~_a + q~dot_a (§4.2, after (21))
-  braked_law_->required_acceleration(e_, e_dot_, xdd_d_, dt, xdd_r_, s_);
+  braked_law_->required_acceleration(e_, e_dot_, xdd_ref_, dt, xdd_r_, s_);
   record_status(model_->braked_torque(q, qd, xdd_r_, tau_));  // eq. (21)
 }
 

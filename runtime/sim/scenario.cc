@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "description/robot_description.h"
+#include "description/units.h"
 #include "description/yaml_node.h"
 #include "runtime/sim/yaml_values.h"
 
@@ -14,7 +15,6 @@ namespace underact::sim {
 
 namespace {
 
-using io::kRadPerDeg;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Work and value limits (docs/cli.md, "Input files and limits"): each an error naming the key
 // and the limit.
@@ -261,8 +261,8 @@ void read_joint_controller(const Node& c, Scenario& sc) {
   if (c.has("setpoint_deg") == c.has("reference"))
     c.fail("give exactly one of 'setpoint_deg' and 'reference'");
   if (c.has("setpoint_deg")) {
-    const Eigen::VectorXd qd = read_vector(c["setpoint_deg"], n, kRadPerDeg);
-    for (int i = 0; i < n; ++i) cs.references.push_back(control::Reference::constant(qd[i]));
+    const Eigen::VectorXd setpoint = read_vector(c["setpoint_deg"], n, kRadPerDeg);
+    for (int i = 0; i < n; ++i) cs.references.push_back(control::Reference::constant(setpoint[i]));
   } else {
     const Node refs = c["reference"];
     refs.expect_sequence(n);

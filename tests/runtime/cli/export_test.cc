@@ -9,6 +9,7 @@
 
 #include "bench/peers/mujoco_chain.h"
 #include "description/robot_spec.h"
+#include "description/units.h"
 #include "runtime/model/numeric_model.h"
 #include "tests/support/random_arm.h"
 #include "tests/support/run_command.h"
@@ -100,7 +101,7 @@ TEST_CASE("the exported MJCF gives MuJoCo underact's M and b (uarm2, arm3, gener
   }
 }
 
-TEST_CASE("the export maps motors, friction, ranges and axes; passive joints have no motor",
+TEST_CASE("the export maps motors, friction, ranges and axes, passive joints have no motor",
           "[cli][export][mujoco]") {
   const std::string dir = underact::testing::temp_dir();
   underact::testing::write_file(dir + "/mapped.yaml", kMapped);
@@ -119,8 +120,8 @@ TEST_CASE("the export maps motors, friction, ranges and axes; passive joints hav
   CHECK(m->dof_damping[1] == 0.002);
   CHECK(m->dof_frictionloss[1] == 0.0);
   CHECK(m->jnt_limited[0] == 1);
-  CHECK(m->jnt_range[0] == Approx(-M_PI / 2).margin(1e-15));
-  CHECK(m->jnt_range[1] == Approx(120 * M_PI / 180).margin(1e-15));
+  CHECK(m->jnt_range[0] == Approx(-kPi / 2).margin(1e-15));
+  CHECK(m->jnt_range[1] == Approx(120 * kRadPerDeg).margin(1e-15));
   CHECK(m->jnt_limited[1] == 0);
   CHECK(m->jnt_axis[3 * 1 + 2] == -1.0);  // the elbow's axis -1
   CHECK(m->jnt_axis[3 * 0 + 2] == 1.0);
@@ -132,7 +133,7 @@ TEST_CASE("the export maps motors, friction, ranges and axes; passive joints hav
   CHECK(m->body_inertia[3 * 1 + 2] == Approx(0.03).epsilon(1e-12));
 }
 
-TEST_CASE("export: exit 2 and nothing written on a bad spec or output path; --mjcf required",
+TEST_CASE("export: exit 2 and nothing written on a bad spec or output path, --mjcf required",
           "[cli][export]") {
   const std::string dir = underact::testing::temp_dir();
   const std::string out = dir + "/arm.xml";

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "description/units.h"
 #include "tests/support/control_fixtures.h"
 #include "tests/support/random_arm.h"
 
@@ -20,7 +21,7 @@ using namespace underact::testing;
 namespace {
 
 constexpr double kDt = 1e-3;
-constexpr double kAmplitude = 0.3, kPhase = M_PI / 2, kPassiveSetpoint = 0.3, kStepTo = 0.5;
+constexpr double kAmplitude = 0.3, kPhase = kPi / 2, kPassiveSetpoint = 0.3, kStepTo = 0.5;
 
 /// One measured state and its instant.
 struct Sample {
@@ -178,7 +179,7 @@ TEST_CASE("Cartesian references are anchored at the tip's initial pose x(q0)",
   }
 }
 
-TEST_CASE("make_controller builds the space its type names; the wrong one is an error",
+TEST_CASE("make_controller builds the space its type names, the wrong one is an error",
           "[control][factory]") {
   const description::RobotSpec spec = robot_spec("uarm2");
   const Eigen::Vector2d q0(0.1, 0.2);
