@@ -6,11 +6,13 @@
 #include <cmath>
 #include <limits>
 
+#include "description/units.h"
 #include "tests/description/urdf_test_support.h"
 
 using namespace underact::description;
 using namespace underact::description::urdf_import;
 using namespace underact::testing;
+using underact::kPi;
 
 TEST_CASE("a URDF pose as an isometry, and a pose with a NaN not finite", "[urdf]") {
   urdf::Pose p;

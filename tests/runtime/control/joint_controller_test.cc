@@ -103,22 +103,22 @@ TEST_CASE("the braking sequence switches to eq. (21) inside the thresholds and s
   const int jp = part.passive[0];
   const BrakeThresholds th{0.0015, 0.001};
   const VscGains braked = vsc_gains(r, 8.0, 20.0, 0.2);
-  const Eigen::VectorXd q_d = rnd.angles(n);
-  JointController c(spec_model(robot.spec), setpoints(q_d),
+  const Eigen::VectorXd q_ref = rnd.angles(n);
+  JointController c(spec_model(robot.spec), setpoints(q_ref),
                     std::make_unique<VscLaw>(vsc_gains(r, 12.0, 25.0, 0.1)),
                     std::make_unique<VscLaw>(braked), th);
   Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n);
   Eigen::VectorXd tau(r), xdd(r), s(r);
 
   // Just outside the position threshold, at rest: still eq. (20).
-  q[jp] = q_d[jp] - 1.1 * th.position;
+  q[jp] = q_ref[jp] - 1.1 * th.position;
   qd[jp] = 0.0;
   c.step(0.5, q, qd, kDt);
   CHECK(!c.in_braked_stage());
   CHECK(c.brakes()[0] == 0);
   CHECK(std::isnan(c.braking().brake_time(0)));
   // At the set-point but too fast: still eq. (20).
-  q[jp] = q_d[jp] - 0.5 * th.position;
+  q[jp] = q_ref[jp] - 0.5 * th.position;
   qd[jp] = 1.1 * th.velocity;
   c.step(0.6, q, qd, kDt);
   CHECK(!c.in_braked_stage());
@@ -130,7 +130,7 @@ TEST_CASE("the braking sequence switches to eq. (21) inside the thresholds and s
     CHECK(c.in_braked_stage());
     CHECK(c.brakes()[0] == 1);
     CHECK(c.braking().brake_time(0) == 0.7);
-    const JointErrors d = joint_errors(setpoints(q_d), t, q, qd);
+    const JointErrors d = joint_errors(setpoints(q_ref), t, q, qd);
     const Eigen::VectorXd ea = gather(d.e, part.actuated), ea_dot = gather(d.e_dot, part.actuated);
     VscLaw(braked).required_acceleration(ea, ea_dot, gather(d.acc, part.actuated), kDt, xdd, s);
     REQUIRE(robot.model->braked_torque(q, qd, xdd, tau) == 0);
@@ -153,8 +153,8 @@ TEST_CASE("the braked law starts afresh when eq. (21) takes over", "[control][jo
   Eigen::VectorXd xdd(1), s(1), tau(1);
   braked_law->required_acceleration(one, one, one, 1.0, xdd, s);  // an integral to forget
   REQUIRE(braked_law->integral()[0] == 1.0);
-  const Eigen::Vector2d q_d(0.4, -0.3);
-  JointController c(spec_model(robot.spec), setpoints(q_d), std::make_unique<PidLaw>(gains),
+  const Eigen::Vector2d q_ref(0.4, -0.3);
+  JointController c(spec_model(robot.spec), setpoints(q_ref), std::make_unique<PidLaw>(gains),
                     std::move(braked), {});
   const Eigen::Vector2d q(0.1, -0.3), qd(0.2, 0.0);  // q2 at its set-point, at rest
   c.step(0.0, q, qd, kDt);
@@ -194,10 +194,10 @@ TEST_CASE("a PID outer law integrates the error of q_c step by step", "[control]
 TEST_CASE("with wrap_after_brake the active errors of eq. (21) take the short way round",
           "[control][joint][brake]") {
   const description::RobotSpec spec = robot_spec("uarm2");
-  const Eigen::Vector2d q_d(kPi - 0.1, 0.0);
+  const Eigen::Vector2d q_ref(kPi - 0.1, 0.0);
   const Eigen::Vector2d q(-kPi + 0.1, 0.0), qd(0.0, 0.0);  // q1 0.2 rad away, the short way
   for (ErrorWrap wrap : {ErrorWrap::none, ErrorWrap::every_step, ErrorWrap::once}) {
-    JointController c(spec_model(spec), setpoints(q_d),
+    JointController c(spec_model(spec), setpoints(q_ref),
                       std::make_unique<VscLaw>(vsc_gains(1, 12.0, 25.0, 0.1)),
                       std::make_unique<VscLaw>(vsc_gains(1, 12.0, 25.0, 0.1)), {}, wrap);
     c.step(0.0, q, qd, kDt);
@@ -209,7 +209,7 @@ TEST_CASE("with wrap_after_brake the active errors of eq. (21) take the short wa
     // of 2 pi), once keeps the 2 pi taken off at the switch (continuous: -3.2).
     const Eigen::Vector2d q_later(-kPi + 3.1, 0.0);
     c.step(kDt, q_later, qd, kDt);
-    const double plain = q_d[0] - q_later[0];  // 2 pi - 3.2
+    const double plain = q_ref[0] - q_later[0];  // 2 pi - 3.2
     const double expected = wrap == ErrorWrap::none ? plain
                             : wrap == ErrorWrap::every_step ? std::remainder(plain, 2.0 * kPi)
                                                             : plain - 2.0 * kPi;
