@@ -12,9 +12,9 @@
 
 namespace underact::description::urdf_import {
 
-/// Actuated joints: the overlay's `passive:` list, else the <ros2_control> blocks (a joint
-/// with a <command_interface> is actuated, every other one passive), else the <transmission>
-/// elements (a joint of a transmission with an <actuator> is actuated), else every joint.
+/// Actuated joints: the overlay's `passive:` list, else the `<ros2_control>` blocks (a joint
+/// with a `<command_interface>` is actuated, every other one passive), else the `<transmission>`
+/// elements (a joint of a transmission with an `<actuator>` is actuated), else every joint.
 /// `joints`: the chain's moving joints in order; the result, one per joint. `source` is set,
 /// for messages, to where the choice came from when the URDF's blocks made it.
 std::vector<bool> actuation(const Document& doc, const std::vector<std::string>& joints,

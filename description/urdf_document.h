@@ -15,7 +15,7 @@
 
 namespace underact::description::urdf_import {
 
-/// A <joint> element, its type and the links it joins.
+/// A `<joint>` element, its type and the links it joins.
 struct XmlJoint {
   const TiXmlElement* element = nullptr;
   std::string type, parent, child;
@@ -72,7 +72,7 @@ class Document {
 };
 
 /// urdfdom's model of the same text (it reads the values); urdfdom's first logged error, or its
-/// exception, is a SpecError at <robot>.
+/// exception, is a SpecError at `<robot>`.
 urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const Document& doc);
 
 }  // namespace underact::description::urdf_import

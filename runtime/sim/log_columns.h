@@ -19,7 +19,7 @@ class LogColumns {
   /// The joints' names of a robot spec.
   static std::vector<std::string> joint_names(const description::RobotSpec& robot);
 
-  /// t, the joint angles (the joints' names), then qdot_<name> for each joint.
+  /// t, the joint angles (the joints' names), then `qdot_<name>` for each joint.
   LogColumns& time_and_state();
   /// `<prefix><name>` for each actuated joint (tau_, applied_).
   LogColumns& actuated(const char* prefix);
