@@ -222,7 +222,7 @@ TEST_CASE("every reading against every run: the chosen ones meet the paper's hea
   REQUIRE(chosen.reading.name == "chosen");
   // The chosen readings row is the headline runs, measured again.
   CHECK(chosen.run("J1").brake_times_s.at(0) == reproduction().run("J1").summary.brake_times_s.at(0));
-  // Issue 12's targets, under the chosen readings.
+  // The paper's headline numbers, under the chosen readings (docs/reproduction.md).
   CHECK(chosen.run("J1").brake_times_s.at(0) == Approx(1.39).margin(0.05));
   CHECK(chosen.run("J2").brake_times_s.at(0) == Approx(1.06).margin(0.15));
   CHECK(chosen.run("J1-PID").converged);
