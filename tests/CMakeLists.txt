@@ -150,7 +150,8 @@ underact_add_test(test_layers SOURCES layers_test.cc LIBS fmt::fmt)
 underact_add_test(test_kernel_cache SOURCES runtime/model/kernel_cache_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_kernel_cache underact underact-gen)
-underact_add_test(test_io SOURCES runtime/io/json_test.cc runtime/io/write_file_test.cc LIBS underact_io)
+underact_add_test(test_io SOURCES runtime/io/json_test.cc runtime/io/write_file_test.cc
+  LIBS underact_io underact_test_process)
 underact_add_test(test_coupling
   SOURCES runtime/coupling/coupling_index_test.cc runtime/coupling/coupling_stats_test.cc
   LIBS underact_coupling)

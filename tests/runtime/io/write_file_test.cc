@@ -4,12 +4,10 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
-#include <unistd.h>
+#include "tests/support/run_command.h"
 
 namespace fs = std::filesystem;
 using underact::io::OutputFile;
@@ -18,31 +16,21 @@ using underact::io::write_all_atomically;
 
 namespace {
 
-/// A fresh folder under the system's temporary folder, removed at the end of the case.
+using underact::testing::read_file;
+using underact::testing::temp_dir;
+
+/// A fresh folder (removed when the test program exits) and how many entries it holds.
 struct Scratch {
-  fs::path dir;
-  Scratch() {
-    std::string path = (fs::temp_directory_path() / "underact_io_XXXXXX").string();
-    REQUIRE(::mkdtemp(path.data()) != nullptr);
-    dir = path;
-  }
-  ~Scratch() {
-    std::error_code ignore;
-    fs::remove_all(dir, ignore);
-  }
+  fs::path dir = temp_dir();
   std::size_t entries() const {
     return std::distance(fs::directory_iterator(dir), fs::directory_iterator());
   }
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+std::string slurp(const fs::path& p) { return read_file(p.string()); }
+void put(const fs::path& p, const std::string& text) {
+  underact::testing::write_file(p.string(), text);
 }
-
-void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
 }  // namespace
 
