@@ -156,7 +156,7 @@ TEST_CASE("eval on a rotated, offset URDF: both backends agree", "[eval][urdf]")
 
 TEST_CASE("eval on a spatial URDF: x, R, a 6-row J and Jdot_qd, and both backends agree",
           "[cli][eval][spatial]") {
-  const std::string iiwa7 = UNDERACT_SOURCE_DIR "/robots/iiwa7.urdf";
+  const std::string iiwa7 = UNDERACT_SOURCE_DIR "/robots/iiwa7.yaml";
   const std::string state = " --q 0,0,0,0,0,0,0 --qd 0,0,0,0,0,0,0";
   const auto gen = run_command(kUnderact + " eval " + iiwa7 + state + " --backend generated");
   const auto num = run_command(kUnderact + " eval " + iiwa7 + state + " --backend numeric");
