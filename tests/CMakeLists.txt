@@ -156,6 +156,7 @@ underact_add_test(test_io SOURCES runtime/io/json_test.cc runtime/io/write_file_
   LIBS underact_io underact_test_process)
 underact_add_test(test_coupling
   SOURCES runtime/coupling/coupling_index_test.cc runtime/coupling/coupling_stats_test.cc
+          runtime/coupling/torque_authority_test.cc
   LIBS underact_coupling)
 
 # The examples, built against an install of this build (a few minutes: add_subdirectory builds

@@ -15,6 +15,14 @@ double quantile(const std::vector<double>& sorted, double f) {
   const auto k = static_cast<std::size_t>(std::max(1.0, std::ceil(f * n)));
   return sorted[std::min(k, sorted.size()) - 1];
 }
+
+/// rank()'s order of coupling statistics: the 5th percentile, then the median, then the
+/// minimum, higher first.
+bool index_above(const CouplingStats& x, const CouplingStats& y) {
+  if (x.p5 != y.p5) return x.p5 > y.p5;
+  if (x.median != y.median) return x.median > y.median;
+  return x.min > y.min;
+}
 }  // namespace
 
 CouplingStats summarize(std::vector<double> v) {
@@ -27,6 +35,19 @@ CouplingStats summarize(std::vector<double> v) {
   s.median = quantile(v, 0.5);
   const auto near = std::lower_bound(v.begin(), v.end(), kNearSingular) - v.begin();
   s.near_singular = static_cast<double>(near) / static_cast<double>(v.size());
+  return s;
+}
+
+AuthorityStats summarize_authority(std::vector<double> v) {
+  AuthorityStats s;
+  s.samples = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.p5 = quantile(v, 0.05);
+  s.median = quantile(v, 0.5);
+  const auto below = std::lower_bound(v.begin(), v.end(), 1.0) - v.begin();
+  s.short_share = static_cast<double>(below) / static_cast<double>(v.size());
   return s;
 }
 
@@ -47,11 +68,23 @@ CouplingStats sample_coupling(const std::vector<std::array<double, 2>>& ranges, 
 std::vector<int> rank(const std::vector<CouplingStats>& stats) {
   std::vector<int> order(stats.size());
   std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return index_above(stats[a], stats[b]); });
+  return order;
+}
+
+bool ranks_above(const CouplingStats& a_stats, const AuthorityStats& a_authority,
+                 const CouplingStats& b_stats, const AuthorityStats& b_authority) {
+  if (a_authority.enough() != b_authority.enough()) return a_authority.enough();
+  return index_above(a_stats, b_stats);
+}
+
+std::vector<int> rank(const std::vector<CouplingStats>& stats,
+                      const std::vector<AuthorityStats>& authority) {
+  std::vector<int> order(stats.size());
+  std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    const CouplingStats &x = stats[a], &y = stats[b];
-    if (x.p5 != y.p5) return x.p5 > y.p5;
-    if (x.median != y.median) return x.median > y.median;
-    return x.min > y.min;
+    return ranks_above(stats[a], authority[a], stats[b], authority[b]);
   });
   return order;
 }

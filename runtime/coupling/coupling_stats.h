@@ -1,5 +1,6 @@
-// The statistics of a coupling index over sampled configurations, the thresholds that call a
-// partition weak, and the ranking rule of `underact check` (docs/coupling.md).
+// The statistics of a coupling index and of a torque authority (torque_authority.h) over
+// sampled configurations, the thresholds that call a partition weak or short of authority, and
+// the ranking rule of `underact check` (docs/coupling.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -25,9 +26,21 @@ struct CouplingStats {
   bool weak() const { return p5 < kNearSingular; }
 };
 
+/// The torque authority a(q) of a choice (torque_authority.h) over the samples.
+struct AuthorityStats {
+  int samples = 0;
+  double min = 0.0, p5 = 0.0, median = 0.0;  ///< of a over the samples (+inf: unbounded)
+  double short_share = 0.0;                  ///< fraction of the samples with a < 1
+  /// Enough authority: the driving joints' limits overcome gravity at 95 % of the range or more
+  /// (the 5th percentile of a is at least 1).
+  bool enough() const { return p5 >= 1.0; }
+};
+
 /// min, nearest-rank 5th percentile (the ceil(0.05 N)-th smallest) and median (the
 /// ceil(0.5 N)-th smallest), and the near-singular fraction of `values` (N > 0).
 CouplingStats summarize(std::vector<double> values);
+/// The same statistics of torque authorities, with the share below 1.
+AuthorityStats summarize_authority(std::vector<double> values);
 
 /// The index at `samples` configurations drawn by ConfigurationSampler(ranges, seed).
 CouplingStats sample_coupling(const std::vector<std::array<double, 2>>& ranges, int samples,
@@ -38,5 +51,14 @@ CouplingStats sample_coupling(const std::vector<std::array<double, 2>>& ranges, 
 /// over 95 % of its range), higher first; ties by the median, then the minimum, then the order
 /// given. Returns indices into `stats`.
 std::vector<int> rank(const std::vector<CouplingStats>& stats);
+/// The ranking of `underact check` in joint space: the choices with enough torque authority
+/// (AuthorityStats::enough()) first, then each group as rank() orders it. `authority` is
+/// parallel to `stats`.
+std::vector<int> rank(const std::vector<CouplingStats>& stats,
+                      const std::vector<AuthorityStats>& authority);
+/// Whether `rank(stats, authority)` puts choice `a` strictly above choice `b` (false for a tie
+/// on every key).
+bool ranks_above(const CouplingStats& a_stats, const AuthorityStats& a_authority,
+                 const CouplingStats& b_stats, const AuthorityStats& b_authority);
 
 }  // namespace underact::coupling
