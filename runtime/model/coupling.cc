@@ -27,6 +27,38 @@ coupling::CouplingStats joint_coupling(const description::RobotSpec& spec, const
                                    });
 }
 
+Eigen::VectorXd driving_torque_limits(const description::RobotSpec& spec,
+                                      const std::vector<int>& driving) {
+  Eigen::VectorXd limit(static_cast<Eigen::Index>(driving.size()));
+  for (std::size_t k = 0; k < driving.size(); ++k)
+    limit[static_cast<Eigen::Index>(k)] =
+        spec.joints[driving[k]].torque_limit.value_or(description::kMaxTorque);
+  return limit;
+}
+
+coupling::AuthorityStats joint_authority(const description::RobotSpec& spec, const Params& params,
+                                         const std::vector<int>& driving,
+                                         const CouplingOptions& o) {
+  const int n = spec.dof();
+  NumericData d(n);
+  Eigen::MatrixXd M(n, n);
+  Eigen::VectorXd g(n);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n), limit = driving_torque_limits(spec, driving);
+  const std::vector<int> passive = spec.passive_joints();
+  // The same configurations as joint_coupling: the sampler is seeded alike.
+  coupling::ConfigurationSampler sampler(joint_ranges(spec), o.seed);
+  Eigen::VectorXd q(n);
+  std::vector<double> values;
+  values.reserve(static_cast<std::size_t>(o.samples));
+  for (int k = 0; k < o.samples; ++k) {
+    sampler.next(q);
+    mass_matrix(params, d, q, M);
+    bias(params, d, q, zero, g);  // b at q̇ = 0: gravity alone
+    values.push_back(coupling::torque_authority(M, g, passive, driving, limit));
+  }
+  return coupling::summarize_authority(std::move(values));
+}
+
 coupling::CouplingStats cartesian_coupling(const description::RobotSpec& spec, const Params& params,
                                            const std::vector<int>& x_a, const CouplingOptions& o) {
   const int n = spec.dof();
@@ -65,16 +97,24 @@ bool same_choice(std::vector<int> a, std::vector<int> b) {
   return a == b;
 }
 
+bool joint_ranks_above(const CouplingReport& rep, int a, int b) {
+  const CouplingChoice &x = rep.joint[a], &y = rep.joint[b];
+  return coupling::ranks_above(x.stats, x.authority, y.stats, y.authority);
+}
+
 CouplingReport check_coupling(const description::RobotSpec& spec, const Params& params,
                               const CouplingOptions& o) {
   CouplingReport rep;
   std::vector<coupling::CouplingStats> stats;
+  std::vector<coupling::AuthorityStats> authority;
   for (const coupling::Choice& c :
        coupling::admissible_choices(spec.actuated_joints(), spec.passive_joints())) {
-    rep.joint.push_back({c.controlled, c.driving, joint_coupling(spec, params, c.driving, o)});
+    rep.joint.push_back({c.controlled, c.driving, joint_coupling(spec, params, c.driving, o),
+                         joint_authority(spec, params, c.driving, o)});
     stats.push_back(rep.joint.back().stats);
+    authority.push_back(rep.joint.back().authority);
   }
-  rep.joint_rank = coupling::rank(stats);
+  rep.joint_rank = coupling::rank(stats, authority);
   const int n = spec.dof(), r = spec.actuated_count();
   if (n > 3 || r == n) return rep;
   // Every r of the first n task coordinates (eq. 9).
@@ -82,7 +122,7 @@ CouplingReport check_coupling(const description::RobotSpec& spec, const Params& 
   for (int c = 0; c < n; ++c) coords[c] = c;
   stats.clear();
   for (const std::vector<int>& x_a : coupling::subsets(coords, r)) {
-    rep.cartesian.push_back({x_a, {}, cartesian_coupling(spec, params, x_a, o)});
+    rep.cartesian.push_back({x_a, {}, cartesian_coupling(spec, params, x_a, o), {}});
     stats.push_back(rep.cartesian.back().stats);
   }
   rep.cartesian_rank = coupling::rank(stats);

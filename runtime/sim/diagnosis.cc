@@ -14,7 +14,8 @@ namespace underact::sim {
 
 namespace {
 
-/// Everything check_coupling reads, as bytes: the partition, the ranges and the parameters.
+/// Everything check_coupling reads, as bytes: the partition, the ranges, the torque limits and
+/// the parameters.
 std::string coupling_key(const description::RobotSpec& spec, const Params& p) {
   std::string key;
   const auto add = [&key](const void* data, std::size_t size) {
@@ -31,6 +32,8 @@ std::string coupling_key(const description::RobotSpec& spec, const Params& p) {
   for (const description::JointSpec& j : spec.joints) {
     const std::array<double, 2> r = j.range();
     add(r.data(), sizeof r);
+    const double limit = j.torque_limit.value_or(-1.0);
+    add(&limit, sizeof limit);
   }
   for (const Eigen::VectorXd* v : {&p.mass, &p.inertia, &p.length, &p.com, &p.axis,
                                    &p.zero_offset, &p.length_across, &p.com_across}) {
@@ -77,12 +80,22 @@ DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Par
   if (all.empty()) return c;
   c.choice_name = joint_space ? "q_c" : "x_a";
   c.choice = choice_names(spec, own, !joint_space);
-  for (const CouplingChoice& x : all)
-    if (same_choice(x.controlled, own)) c.choice_stats = x.stats;
+  int own_k = -1;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    if (same_choice(all[k].controlled, own)) own_k = static_cast<int>(k);
+  if (own_k >= 0) {
+    c.choice_stats = all[own_k].stats;
+    c.choice_authority = all[own_k].authority;
+  }
   const CouplingChoice& best = all[order.front()];
   c.recommended = choice_names(spec, best.controlled, !joint_space);
-  // Only a strictly better 5th percentile counts: a tie is no evidence against the run's choice.
-  c.recommended_differs = !same_choice(best.controlled, own) && best.stats.p5 > c.choice_stats.p5;
+  // Only a strictly better rank counts: a tie is no evidence against the run's choice. In joint
+  // space the rank is the torque authority's, then the index's (coupling::rank); x_a's is the
+  // index's.
+  const bool above = joint_space && own_k >= 0
+                         ? joint_ranks_above(rep, order.front(), own_k)
+                         : best.stats.p5 > c.choice_stats.p5;
+  c.recommended_differs = !same_choice(best.controlled, own) && above;
   return c;
 }
 
@@ -111,6 +124,11 @@ std::string diagnose(const RunSummary& s, const DiagnosisContext& c) {
     const std::string own = fmt::format("{} = ({})", c.choice_name, fmt::join(c.choice, ", "));
     const std::string best =
         fmt::format("{} = ({})", c.choice_name, fmt::join(c.recommended, ", "));
+    if (c.joint_space && !c.choice_authority.enough())
+      why.push_back(fmt::format(
+          "{}: the torque limits of q_d fall short of gravity (authority 5th percentile {:.3g} "
+          "< 1)",
+          own, c.choice_authority.p5));
     if (c.choice_stats.weak())
       why.push_back(
           fmt::format("{} weakly coupled (5th percentile {:.3g}); {}", own, c.choice_stats.p5,

@@ -3,6 +3,7 @@
 // of one arm is computed once per process and shared (diagnosis_context).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,11 +17,14 @@ namespace underact::sim {
 /// The evidence of a diagnosis beyond the summary: the names, and the coupling check of the
 /// run's partition (q_c in joint space, x_a in Cartesian space).
 struct DiagnosisContext {
+  static constexpr double kUnbounded = std::numeric_limits<double>::infinity();
   std::vector<std::string> actuated, passive, driving;  ///< joint names, the summary's order
   bool joint_space = true;
   std::string choice_name;               ///< "q_c" or "x_a"
   std::vector<std::string> choice;       ///< the run's q_c (or x_a)
   coupling::CouplingStats choice_stats;  ///< its coupling index (model/coupling.h)
+  /// Its torque authority (joint space; coupling/torque_authority.h); unbounded by default.
+  coupling::AuthorityStats choice_authority = {0, kUnbounded, kUnbounded, kUnbounded, 0.0};
   std::vector<std::string> recommended;  ///< `underact check`'s first choice
   bool recommended_differs = false;      ///< not the run's choice (as a set)
 };
@@ -37,9 +41,11 @@ inline constexpr double kSpinningTurns = 1.0;    ///< a driving joint more than 
 /// One line, the findings separated by "; ", for a run that did not converge (empty if it
 /// did): every actuator at its limit for at least kSaturatedShare of the run; every passive
 /// joint never inside the brake window (with brake_window_closest); every driving joint that
-/// turned kSpinningTurns or more; singular steps; a weakly coupled choice
+/// turned kSpinningTurns or more; singular steps; in joint space a q_c short of torque
+/// authority (AuthorityStats::enough()); a weakly coupled choice
 /// (CouplingStats::weak()) and the choice `underact check` ranks first where that is another,
-/// or a choice that is not weak but ranked below another; and, when
+/// or a choice that is not weak but ranked below another (by the ranking of `underact check`:
+/// the torque authority, then the index); and, when
 /// none of these holds, the final error against the tolerance.
 std::string diagnose(const RunSummary& s, const DiagnosisContext& context);
 
