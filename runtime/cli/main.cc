@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--samples", check.samples, "joint configurations sampled (default 2000)");
   check_cmd->add_option("--seed", check.seed, "seed of the sampling (default 20260101)");
   check_cmd->add_flag("--json", check.json, "print JSON instead of the tables");
+  check_cmd->add_option("--scenario", check.scenario_path,
+                        "also simulate this joint-space scenario (its robot: SPEC) under every q_c");
   cli::ExportOptions export_options;
   auto* export_cmd =
       app.add_subcommand("export", "Write the arm as a MuJoCo model (MJCF), for MuJoCo's viewer");
