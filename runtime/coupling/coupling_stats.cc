@@ -23,18 +23,25 @@ bool index_above(const CouplingStats& x, const CouplingStats& y) {
   if (x.median != y.median) return x.median > y.median;
   return x.min > y.min;
 }
+
+/// min, nearest-rank 5th percentile and median of `v` (N > 0), and the share below `threshold`.
+struct Summary {
+  double min, p5, median, below;
+};
+Summary summary_of(std::vector<double> v, double threshold) {
+  std::sort(v.begin(), v.end());
+  const auto below = std::lower_bound(v.begin(), v.end(), threshold) - v.begin();
+  return {v.front(), quantile(v, 0.05), quantile(v, 0.5),
+          static_cast<double>(below) / static_cast<double>(v.size())};
+}
 }  // namespace
 
 CouplingStats summarize(std::vector<double> v) {
   CouplingStats s;
   s.samples = static_cast<int>(v.size());
   if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  s.min = v.front();
-  s.p5 = quantile(v, 0.05);
-  s.median = quantile(v, 0.5);
-  const auto near = std::lower_bound(v.begin(), v.end(), kNearSingular) - v.begin();
-  s.near_singular = static_cast<double>(near) / static_cast<double>(v.size());
+  const Summary x = summary_of(std::move(v), kNearSingular);
+  s.min = x.min, s.p5 = x.p5, s.median = x.median, s.near_singular = x.below;
   return s;
 }
 
@@ -42,12 +49,8 @@ AuthorityStats summarize_authority(std::vector<double> v) {
   AuthorityStats s;
   s.samples = static_cast<int>(v.size());
   if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  s.min = v.front();
-  s.p5 = quantile(v, 0.05);
-  s.median = quantile(v, 0.5);
-  const auto below = std::lower_bound(v.begin(), v.end(), 1.0) - v.begin();
-  s.short_share = static_cast<double>(below) / static_cast<double>(v.size());
+  const Summary x = summary_of(std::move(v), 1.0);
+  s.min = x.min, s.p5 = x.p5, s.median = x.median, s.short_share = x.below;
   return s;
 }
 
