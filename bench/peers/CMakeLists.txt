@@ -15,5 +15,5 @@ add_library(underact_kdl INTERFACE)
 target_link_libraries(underact_kdl INTERFACE ${orocos_kdl_LIBRARIES})
 target_include_directories(underact_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
 
-add_library(underact_peers STATIC mujoco_chain.cc mujoco_step.cc kdl_chain.cc)
+add_library(underact_peers STATIC mujoco_chain.cc mujoco_step.cc mujoco_run.cc kdl_chain.cc)
 target_link_libraries(underact_peers PUBLIC underact_runtime underact_mujoco underact_kdl fmt::fmt)
