@@ -11,18 +11,37 @@
 //                             arms at once through NAME_forward_dynamics_batch; its counter
 //                             time_per_arm (CPU time / 64) compares with the plant row
 //
-// and BM_Run/J1: the whole 10 s J1 scenario at 1 kHz (4 RK4 substeps, controller, log).
+// for ROBOT = uarm2 (Table 1) and chain7 (7 links), and whole runs of a scenario (10 s at 1 kHz,
+// 4 RK4 substeps a period):
 //
-// for ROBOT = uarm2 (Table 1) and chain7 (7 links). The MuJoCo step is proven to be classical
-// RK4 of the numeric model in tests/bench/mujoco_step_test.cc. The arm swings freely under
-// gravity from a pre-drawn state (zero torque); the cost of a step does not depend on the state.
+//   BM_Run/J1                 J1 (uarm2) as sim::Simulation::run does it: the reset (the plant's
+//                             state, a new controller), then per period the controller, the
+//                             brakes, the metrics, the tip, the plant's step with friction and
+//                             the log row
+//   BM_Run/F1/generated       the same for F1 (iiwa7, joint 4 failed), generated kernels
+//   BM_Run/F1/numeric         the same on the numeric model (plant and controller)
+//   BM_Run/F1/mujoco_rk4      MuJoCo stepping F1's plant (bench/peers/mujoco_run.h: delta 1.3 on
+//                             the masses and inertias, the URDF's damping) for the same 10 s:
+//                             mj_resetData, then 40,000 mj_steps of 0.25 ms (RK4), each period's
+//                             torques (those one generated run applied, recorded before the loop)
+//                             set as qfrc_applied every 4 steps; no controller, no brake, no log
+//
+// The MuJoCo step is proven to be classical RK4 of the numeric model in
+// tests/bench/mujoco_step_test.cc, F1's MuJoCo plant to step as the numeric plant does in
+// tests/bench/mujoco_run_test.cc. In the BM_Step rows the arm swings freely under gravity
+// from a pre-drawn state (zero torque); the cost of a step does not depend on the state. After
+// F1's brake (2.109 s) our plant holds joint 4; MuJoCo has no brake and steps it as a free
+// joint with zero torque: the same model and number of steps, not the same trajectory.
 // Run: build/bench/step_bench --benchmark_min_time=0.2
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "bench/bench_robots.h"
+#include "bench/peers/mujoco_run.h"
 #include "bench/peers/mujoco_step.h"
 #include "runtime/model/generated_model.h"
 #include "runtime/sim/plant.h"
@@ -97,6 +116,49 @@ void register_plant(const BenchRobot& r, const std::string& name) {
   });
 }
 
+sim::Scenario scenario(const std::string& name, Backend backend) {
+  sim::Scenario sc =
+      sim::load_scenario(std::string(UNDERACT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  sc.backend = backend;
+  return sc;
+}
+
+// The whole run as sim::Simulation::run does it; brake_s: the first passive joint's brake time.
+void register_run(const std::string& name, const sim::Scenario& sc) {
+  benchmark::RegisterBenchmark(name.c_str(), [sc](benchmark::State& st) {
+    sim::Simulation simulation(sc);
+    for (auto _ : st) {
+      simulation.run();
+      benchmark::DoNotOptimize(simulation.plant().q().data());
+    }
+    const std::vector<double> brakes = simulation.summary().brake_times_s;
+    if (!brakes.empty()) st.counters["brake_s"] = brakes.front();
+  })->Unit(benchmark::kMillisecond);
+}
+
+// The scenario's plant in MuJoCo, stepped through the torques one run of it applied (recorded
+// on first use, before the timing loop).
+void register_mujoco_run(const std::string& name, const sim::Scenario& sc) {
+  auto recorded = std::make_shared<Eigen::MatrixXd>();  // n x periods
+  benchmark::RegisterBenchmark(name.c_str(), [sc, recorded](benchmark::State& st) {
+    if (recorded->size() == 0) {
+      sim::Simulation run(sc);
+      run.run();
+      *recorded = peers::applied_joint_torques(run);
+    }
+    const Eigen::MatrixXd& tau = *recorded;
+    const std::unique_ptr<peers::MujocoStep> mj = peers::mujoco_plant(sc);
+    for (auto _ : st) {
+      mj->reset(sc.q0, sc.qd0);
+      for (Eigen::Index k = 0; k < tau.cols(); ++k) mj->hold(tau.col(k), sc.substeps);
+      benchmark::DoNotOptimize(mj->q().data());
+      benchmark::ClobberMemory();
+    }
+    if (mj->warnings() > 0) st.SkipWithError("MuJoCo raised warnings (it reset a bad state)");
+    st.counters["mj_steps"] = static_cast<double>(tau.cols() * sc.substeps);
+  })->Unit(benchmark::kMillisecond);
+}
+
 void register_all() {
   for (const char* name : {"uarm2", "chain7"}) {
     const BenchRobot r = bench_robot(name);
@@ -120,14 +182,11 @@ void register_all() {
       register_plant(aba, "BM_Step/chain7/plant_aba");
     }
   }
-  benchmark::RegisterBenchmark("BM_Run/J1", [](benchmark::State& st) {
-    sim::Simulation simulation(
-        sim::load_scenario(std::string(UNDERACT_SOURCE_DIR) + "/scenarios/J1.yaml"));
-    for (auto _ : st) {
-      simulation.run();
-      benchmark::DoNotOptimize(simulation.plant().q().data());
-    }
-  })->Unit(benchmark::kMillisecond);
+  register_run("BM_Run/J1", scenario("J1", Backend::best));
+  const sim::Scenario f1 = scenario("F1", Backend::generated);
+  register_run("BM_Run/F1/generated", f1);
+  register_run("BM_Run/F1/numeric", scenario("F1", Backend::numeric));
+  register_mujoco_run("BM_Run/F1/mujoco_rk4", f1);
 }
 
 }  // namespace
