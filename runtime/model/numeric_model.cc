@@ -178,4 +178,19 @@ double total_energy(const Params& p, NumericData& d, const VecRef& q, const VecR
   return 0.5 * qd.dot(M * qd) + potential;
 }
 
+Eigen::Matrix3Xd joint_positions(const Params& p, const Eigen::VectorXd& q) {
+  const int n = p.dof();
+  NumericData d(n);
+  forward_kinematics(p, d, q);
+  Eigen::Matrix3Xd points = Eigen::Matrix3Xd::Zero(3, n + 2);  // column 0: the base's origin
+  if (p.spatial()) {
+    for (int i = 0; i < n; ++i)
+      points.col(i + 1) = d.spatial.pose[static_cast<std::size_t>(i)].translation();
+    points.col(n + 1) = d.spatial.tip_pose.translation();
+  } else {
+    points.topRightCorner(2, n + 1) = d.joint;  // joints 1..n, then the tip
+  }
+  return points;
+}
+
 }  // namespace underact

@@ -79,4 +79,10 @@ Eigen::VectorXd forward_dynamics(const Params& p, NumericData& d, const VecRef& 
 /// Kinetic plus potential energy (the potential is zero at the base's height).
 double total_energy(const Params& p, NumericData& d, const VecRef& q, const VecRef& qd);
 
+/// Where the arm is, for drawing it: the base's origin (column 0), joint i's origin (column i,
+/// i = 1..n: where link i starts; a prismatic joint's after its slide) and the tip (column
+/// n + 1), in the base frame (3 x n+2). A planar arm's points have z = 0 and its joint 1 is at
+/// the base. Builds a workspace and calls forward_kinematics: allocates, not for control loops.
+Eigen::Matrix3Xd joint_positions(const Params& p, const Eigen::VectorXd& q);
+
 }  // namespace underact

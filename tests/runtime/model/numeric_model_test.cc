@@ -1,9 +1,11 @@
 // The numeric reference model: against the closed-form two-link arm, against itself
-// (CRBA vs Newton–Euler), and by the structural properties of Lagrangian dynamics.
+// (CRBA vs Newton–Euler), by the structural properties of Lagrangian dynamics, and the drawn
+// points (joint_positions).
 #include "runtime/model/numeric_model.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
 #include "tests/support/random_arm.h"
@@ -211,4 +213,28 @@ TEST_CASE("Params::scaled multiplies masses and inertias only", "[model]") {
   CHECK(s.length == p.length);
   CHECK(s.com == p.com);
   CHECK(s.gravity == p.gravity);
+}
+
+TEST_CASE("joint_positions: the base, the joints and the tip, the last one tip() (planar)",
+          "[model]") {
+  RandomArm rnd(7);
+  for (int n = 1; n <= 6; ++n) {
+    NumericData d(n);
+    Eigen::VectorXd x(3);
+    for (int k = 0; k < 10; ++k) {
+      const Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
+      const Eigen::VectorXd q = rnd.angles(n);
+      const Eigen::Matrix3Xd points = joint_positions(p, q);
+      REQUIRE(points.cols() == n + 2);
+      tip(p, d, q, x);
+      CHECK(max_abs(points.col(n + 1).head<2>() - x.head<2>()) < 1e-14);
+      CHECK(points.row(2).isZero());                        // the arm's plane
+      CHECK(points.leftCols<2>().isZero());                 // the base, and joint 1 at the base
+      // Joint 2 at R(theta_1) (l_1, length_across_1) from joint 1 (docs/spec.md, "Frames").
+      const double theta1 = p.axis[0] * q[0] + p.zero_offset[0];
+      const Eigen::Vector2d joint2 = Eigen::Rotation2Dd(theta1) *
+                                     Eigen::Vector2d(p.length[0], p.length_across[0]);
+      CHECK(max_abs(points.col(2).head<2>() - joint2) < 1e-14);
+    }
+  }
 }

@@ -1,7 +1,7 @@
 // The spatial reference model on random spatial arms (revolute and prismatic joints, n = 1..7):
 // against MuJoCo (the MJCF export) and Orocos KDL, against itself (CRBA vs Newton–Euler, forward
 // vs inverse dynamics, the energy balance, J̇q̇ by differences), against the planar model on a
-// planar arm written as a spatial one, and without allocating.
+// planar arm written as a spatial one, without allocating, and its drawn points (joint_positions).
 #include "runtime/model/numeric_model.h"
 #include "runtime/model/spatial_model.h"
 
@@ -310,5 +310,31 @@ TEST_CASE("the spatial model allocates nothing once its workspace exists",
     const std::size_t calls = heap.calls();  // before INFO, which allocates
     INFO("n = " << n << ", energy " << e);
     CHECK(calls == 0);
+  }
+}
+
+TEST_CASE("joint_positions of a spatial arm: joint 1 at its origin, the last point tip(), n = 1..7",
+          "[model][spatial]") {
+  RandomArm rnd(47);
+  for (int n = 1; n <= 7; ++n) {
+    for (int set = 0; set < 3; ++set) {
+      const description::RobotSpec s = random_spatial_arm(rnd, n);
+      const Params p = Params::from_spec(s);
+      SpatialData d(n);
+      Eigen::VectorXd x(3);
+      const Eigen::VectorXd q = random_positions(rnd, s);
+      const Eigen::Matrix3Xd points = joint_positions(p, q);
+      REQUIRE(points.cols() == n + 2);
+      tip(p, d, q, x);
+      CHECK((points.col(n + 1) - x).cwiseAbs().maxCoeff() < 1e-14);
+      CHECK(points.col(0).isZero());
+      // Joint 1's frame is its origin in the base frame, whatever q_1 (a slide moves it along
+      // the axis).
+      const auto& j1 = s.joints[0].spatial;
+      Eigen::Vector3d origin(j1.origin.xyz[0], j1.origin.xyz[1], j1.origin.xyz[2]);
+      if (j1.type == description::JointType::prismatic)
+        origin += q[0] * p.geometry->origin[0].linear() * p.geometry->axis.col(0);
+      CHECK((points.col(1) - origin).cwiseAbs().maxCoeff() < 1e-14);
+    }
   }
 }
