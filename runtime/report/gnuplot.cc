@@ -14,10 +14,7 @@ namespace underact::report {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-/// A gnuplot double-quoted string.
-std::string quoted(const std::string& s) {
+std::string gnuplot_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') out += '\\';
@@ -26,10 +23,13 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+namespace {
+
 void write_panel(std::string& s, const PlotPanel& p) {
   s += "unset arrow\nunset label\nunset logscale\nset autoscale\n";
   s += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\nset key {}\nset grid\n",
-                   quoted(p.title), quoted(p.xlabel), quoted(p.ylabel), p.key);
+                   gnuplot_string(p.title), gnuplot_string(p.xlabel), gnuplot_string(p.ylabel),
+                   p.key);
   // Panels with the legend outside share one right margin, so their time axes line up.
   s += p.key.rfind("outside", 0) == 0 ? "set rmargin at screen 0.80\n" : "set rmargin -1\n";
   for (const std::string& line : p.settings) s += line + "\n";
@@ -38,13 +38,13 @@ void write_panel(std::string& s, const PlotPanel& p) {
     s += fmt::format("set arrow from {0:.17g}, graph 0 to {0:.17g}, graph 1 nohead dt 2 lw 1.5 "
                      "lc rgb \"#606060\"\n", m.x);
     s += fmt::format("set label {} at {:.17g}, graph 0.96 offset 0.6, 0 left font \",10\"\n",
-                     quoted(m.label), m.x);
+                     gnuplot_string(m.label), m.x);
   }
   s += "plot ";
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const PlotSeries& c = p.series[k];
-    s += fmt::format("{}{} using {}:{} with {} title {}", k ? ", \\\n     " : "", quoted(c.file),
-                     c.x, c.y, c.style, quoted(c.title));
+    s += fmt::format("{}{} using {}:{} with {} title {}", k ? ", \\\n     " : "", gnuplot_string(c.file),
+                     c.x, c.y, c.style, gnuplot_string(c.title));
   }
   s += "\n";
 }
@@ -57,9 +57,9 @@ std::string gnuplot_script(const Figure& f) {
       "# {}: written by `{}`; run `gnuplot {}.gp` in this folder to redraw.\n"
       "reset\nset terminal pngcairo size {},{} enhanced font \",11\"\nset output {}\n"
       "set datafile separator comma\nset datafile columnheaders\n",
-      f.name, f.source, f.name, f.width, f.height, quoted(f.name + ".png"));
+      f.name, f.source, f.name, f.width, f.height, gnuplot_string(f.name + ".png"));
   s += fmt::format("set multiplot layout {},{} title {} font \",13\"\n", rows, f.columns,
-                   quoted(f.title));
+                   gnuplot_string(f.title));
   for (const PlotPanel& p : f.panels) write_panel(s, p);
   s += "unset multiplot\nunset output\n";
   return s;

@@ -45,6 +45,9 @@ struct Figure {
   std::string source = "underact reproduce";  ///< the command that wrote it (the script says)
 };
 
+/// `s` as a gnuplot double-quoted string literal (quotes and backslashes escaped).
+std::string gnuplot_string(const std::string& s);
+
 /// The gnuplot script of `figure` (it starts with `reset`, so several can run in one process).
 std::string gnuplot_script(const Figure& figure);
 
