@@ -61,6 +61,9 @@ int main(int argc, char** argv) {
                            "numeric or generated (default: generated, numeric if that fails)");
   simulate_cmd->add_flag("--require-convergence", simulate.require_convergence,
                          "exit 3 when the run does not converge (for scripts)");
+  simulate_cmd->add_flag("--animate", simulate.animate,
+                         "also draw the arm's motion as DIR/motion.gif with gnuplot (a stick "
+                         "figure, 20 frames per simulated second up to 200; docs/scenario.md)");
   simulate_cmd->add_option("--kernels", kernels_file,
                            "use the kernels of this object (underact-gen --shared) for the robot");
 
@@ -72,6 +75,8 @@ int main(int argc, char** argv) {
   reproduce_cmd->add_option("--scenarios", reproduce.scenarios_dir,
                             "folder of J1.yaml ... C2-PID.yaml (default: the source tree's)");
   reproduce_cmd->add_option("--gnuplot", reproduce.gnuplot, "the gnuplot program (default: gnuplot)");
+  reproduce_cmd->add_flag("--animate", reproduce.animate,
+                          "also draw each run's motion as figures/NAME-motion.gif");
   cli::SweepCommandOptions sweep;
   auto* sweep_cmd = app.add_subcommand(
       "sweep", "Run a sweep's cases in parallel; write cases.csv, summary.json and figures/");

@@ -6,6 +6,7 @@
 
 #include "runtime/cli/cli_error.h"
 #include "runtime/cli/out_dir.h"
+#include "runtime/report/animation.h"
 #include "runtime/report/figures.h"
 #include "runtime/report/gnuplot.h"
 #include "runtime/report/report_markdown.h"
@@ -20,7 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using io::write_atomically;
 
-void write_outputs(const report::Reproduction& rep, const fs::path& dir, const std::string& gnuplot) {
+void write_outputs(const report::Reproduction& rep, const fs::path& dir,
+                   const ReproduceOptions& o) {
   io::Json runs = io::Json::array();
   for (const report::ReproducedRun& r : rep.runs) runs.push_back(sim::to_json(r.summary));
   io::Json summary;
@@ -37,7 +39,16 @@ void write_outputs(const report::Reproduction& rep, const fs::path& dir, const s
     write_atomically(figures / scripts.back(),
                      [&](std::ostream& f) { f << report::gnuplot_script(fig); });
   }
-  report::run_gnuplot(figures, scripts, gnuplot);  // one process draws them all
+  if (o.animate) {
+    for (const report::ReproducedRun& r : rep.runs) {
+      const report::Animation a =
+          report::animation(r.scenario, r.simulation->trajectory(), r.summary,
+                            r.scenario.name + "-motion", "underact reproduce --animate");
+      report::write_animation(figures, a);
+      scripts.push_back(a.name + ".gp");
+    }
+  }
+  report::run_gnuplot(figures, scripts, o.gnuplot);  // one process draws them all
 }
 
 }  // namespace
@@ -54,7 +65,7 @@ void run_reproduce(const ReproduceOptions& o, std::ostream& out) {
 
   const report::Reproduction rep = report::reproduce(o.scenarios_dir);
 
-  io::replace_folder(dir, [&](const fs::path& stage) { write_outputs(rep, stage, o.gnuplot); });
+  io::replace_folder(dir, [&](const fs::path& stage) { write_outputs(rep, stage, o); });
   out << fmt::format("underact reproduce: {} runs; report: {}\n", rep.runs.size(),
                      (fs::path(o.out_dir) / "report.md").string());
 }

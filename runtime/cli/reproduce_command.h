@@ -1,10 +1,10 @@
-// `underact reproduce [--out DIR] [--scenarios DIR]` (docs/reproduction.md): the paper's
-// simulations (report/reproduction.h). Writes DIR/summary.json ({"runs": [summary, ...]}, the
-// keys of docs/scenario.md),
-// DIR/report.md and DIR/figures/ (PNG, gnuplot scripts, data). Everything is written into a
-// temporary folder beside DIR and renamed into place at the end, so a failure leaves DIR as it
-// was: a bad --out or --scenarios, or a broken scenario, is bad input (exit 2); a failed run or
-// a missing gnuplot is a failure (exit 1).
+// `underact reproduce [--out DIR] [--scenarios DIR] [--animate]` (docs/reproduction.md): the
+// paper's simulations (report/reproduction.h). Writes DIR/summary.json ({"runs": [summary,
+// ...]}, the keys of docs/scenario.md), DIR/report.md and DIR/figures/ (PNG, gnuplot scripts,
+// data; with --animate each run's NAME-motion.gif, report/animation.h). Everything is written
+// into a temporary folder beside DIR and renamed into place at the end, so a failure leaves DIR
+// as it was: a bad --out or --scenarios, or a broken scenario, is bad input (exit 2); a failed
+// run or a missing gnuplot is a failure (exit 1).
 #pragma once
 
 #include <ostream>
@@ -16,6 +16,7 @@ struct ReproduceOptions {
   std::string out_dir = "out";
   std::string scenarios_dir;       ///< the source tree's scenarios/ by default (main.cc)
   std::string gnuplot = "gnuplot";  ///< the program that draws the figures
+  bool animate = false;  ///< also figures/NAME-motion.gif for each of the nine runs
 };
 
 /// Runs the command and prints where the report is to `out`.

@@ -6,6 +6,8 @@
 #include "runtime/cli/out_dir.h"
 #include "runtime/io/json.h"
 #include "runtime/io/write_file.h"
+#include "runtime/report/animation.h"
+#include "runtime/report/gnuplot.h"
 #include "runtime/sim/scenario.h"
 #include "runtime/sim/simulation.h"
 
@@ -29,10 +31,23 @@ int run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err)
         [&](std::ostream& f) { sim::write_trajectory_csv(f, run->trajectory()); }},
        {dir / "summary.json", [&](std::ostream& f) { f << json; }}});
   out << json;
-  if (summary.converged) return kExitOk;
-  err << "underact simulate: " << summary.scenario << " did not converge: " << summary.diagnosis
-      << "\n";
-  return o.require_convergence ? kExitNotConverged : kExitOk;
+  int code = kExitOk;
+  if (!summary.converged) {
+    err << "underact simulate: " << summary.scenario << " did not converge: "
+        << summary.diagnosis << "\n";
+    if (o.require_convergence) code = kExitNotConverged;
+  }
+  if (o.animate) {  // after the run's files: without gnuplot they are there all the same
+    const report::Animation animation =
+        report::animation(sc, run->trajectory(), summary, "motion", "underact simulate --animate");
+    report::write_animation(dir, animation);
+    if (report::find_program("gnuplot").empty())
+      throw report::GnuplotMissing(
+          "'gnuplot' was not found on PATH: --animate needs gnuplot (Debian: apt-get install "
+          "gnuplot-nox); trajectory.csv, summary.json and motion.gp are written");
+    report::run_gnuplot(dir, {animation.name + ".gp"});
+  }
+  return code;
 }
 
 }  // namespace underact::cli

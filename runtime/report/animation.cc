@@ -70,7 +70,8 @@ double reach(const std::vector<Frame>& frames, bool with_reference_arm) {
   double r = 0.0;
   auto chain = [](const Eigen::Matrix3Xd& points) {
     double length = points.col(1).norm();
-    for (int i = 1; i + 1 < points.cols(); ++i) length += (points.col(i + 1) - points.col(i)).norm();
+    for (int i = 1; i + 1 < points.cols(); ++i)
+      length += (points.col(i + 1) - points.col(i)).norm();
     return length;
   };
   for (const Frame& f : frames) {

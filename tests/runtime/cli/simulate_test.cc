@@ -1,11 +1,13 @@
-// `underact simulate`: the files it writes, and exit code 2 with FILE:LINE:COL and nothing
-// written on bad input.
+// `underact simulate`: the files it writes (with --animate, the GIF: its size and frames), and
+// exit code 2 with FILE:LINE:COL and nothing written on bad input.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <string>
 
+#include "runtime/report/gnuplot.h"
+#include "tests/support/gif.h"
 #include "tests/support/run_command.h"
 
 using underact::testing::read_file;
@@ -16,6 +18,17 @@ using underact::testing::write_file;
 namespace {
 const std::string kUnderact = underact::testing::kUnderactProgram;
 const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+
+// A shipped scenario of 10 s (J1, F1) cut to `seconds`, as DIR/FILE, its robot in the source
+// tree's robots/.
+std::string short_scenario(const std::string& dir, const std::string& file,
+                           const std::string& seconds) {
+  std::string text = read_file(kScenarios + file);
+  text.replace(text.find("duration_s: 10.0"), 16, "duration_s: " + seconds);
+  text.replace(text.find("../robots/"), 10, UNDERACT_SOURCE_DIR "/robots/");
+  write_file(dir + "/" + file, text);
+  return dir + "/" + file;
+}
 }  // namespace
 
 TEST_CASE("simulate J1 writes trajectory.csv and summary.json", "[cli][simulate]") {
@@ -92,13 +105,10 @@ TEST_CASE("simulate writes trajectory.csv and summary.json both or neither", "[c
   // J1 for 1 s, into a folder where summary.json is a folder: its rename fails after
   // trajectory.csv has been written.
   const std::string dir = temp_dir();
-  std::string j1 = read_file(kScenarios + "J1.yaml");
-  j1.replace(j1.find("duration_s: 10.0"), 16, "duration_s: 1.0");
-  j1.replace(j1.find("../robots/uarm2.yaml"), 20, UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
-  write_file(dir + "/j1.yaml", j1);
+  const std::string j1 = short_scenario(dir, "J1.yaml", "1.0");
   const std::string out = dir + "/out";
   std::filesystem::create_directories(out + "/summary.json");
-  const auto r = run_command(kUnderact + " simulate " + dir + "/j1.yaml --out " + out);
+  const auto r = run_command(kUnderact + " simulate " + j1 + " --out " + out);
   CHECK(r.exit_code == 1);  // a failure (docs/cli.md, "Exit codes"), not bad input
   CHECK(r.err == "underact: failure: cannot write '" + out + "/summary.json': Is a directory\n");
   CHECK(r.out.empty());
@@ -106,6 +116,47 @@ TEST_CASE("simulate writes trajectory.csv and summary.json both or neither", "[c
   CHECK(!std::filesystem::exists(out + "/trajectory.csv.tmp"));
   CHECK(!std::filesystem::exists(out + "/summary.json.tmp"));
   CHECK(std::filesystem::is_empty(out + "/summary.json"));  // the folder, untouched
+}
+
+TEST_CASE("simulate --animate draws motion.gif beside the run's files (J1 and F1, 1 s)",
+          "[cli][simulate][animate]") {
+  if (underact::report::find_program("gnuplot").empty()) {
+    WARN("gnuplot is not on PATH: not run");  // Catch2 2 has no SKIP
+    return;
+  }
+  const std::string dir = temp_dir();
+  for (const char* file : {"J1.yaml", "F1.yaml"}) {
+    INFO(file);
+    const std::string out = dir + "/" + file + ".out";
+    const auto r = run_command(kUnderact + " simulate " + short_scenario(dir, file, "1.0") +
+                               " --animate --out " + out);
+    REQUIRE(r.exit_code == 0);
+    for (const char* f : {"trajectory.csv", "summary.json", "motion.gp", "motion.dat"})
+      CHECK(std::filesystem::exists(out + "/" + f));
+    CHECK_FALSE(std::filesystem::exists(out + "/gnuplot.log"));
+    const auto gif = underact::testing::parse_gif(read_file(out + "/motion.gif"));
+    CHECK(gif.width == 640);
+    CHECK(gif.height == 480);
+    CHECK(gif.frames == 21);  // 20 per simulated second, t = 0 to 1 s
+  }
+}
+
+TEST_CASE("simulate --animate without gnuplot: exit 1, saying so, after the run's files",
+          "[cli][simulate][animate]") {
+  const std::string dir = temp_dir();
+  const std::string out = dir + "/out";
+  const auto r = run_command("PATH=" + dir + " " + kUnderact + " simulate " +
+                             short_scenario(dir, "J1.yaml", "0.5") + " --animate --out " + out);
+  CHECK(r.exit_code == 1);
+  // (J1 cut to 0.5 s has not converged: its diagnosis comes first.)
+  CHECK_THAT(r.err, Catch::EndsWith("\nunderact: failure: 'gnuplot' was not found on PATH: "
+                                    "--animate needs gnuplot (Debian: apt-get install "
+                                    "gnuplot-nox); trajectory.csv, summary.json and motion.gp "
+                                    "are written\n"));
+  CHECK(nlohmann::json::parse(r.out) == nlohmann::json::parse(read_file(out + "/summary.json")));
+  CHECK(std::filesystem::exists(out + "/trajectory.csv"));
+  CHECK(std::filesystem::exists(out + "/motion.gp"));
+  CHECK_FALSE(std::filesystem::exists(out + "/motion.gif"));
 }
 
 TEST_CASE("simulate J1 on the URDF of uarm2: the same run as on its YAML spec",
