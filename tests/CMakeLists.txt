@@ -134,18 +134,18 @@ target_include_directories(test_generated_cxx PRIVATE ${PROJECT_SOURCE_DIR}/gene
 underact_add_test(test_report
   SOURCES runtime/report/reproduce_test.cc runtime/report/markdown_table_test.cc
           runtime/report/gnuplot_test.cc runtime/report/sweep_figures_test.cc
-          runtime/report/claims_test.cc
+          runtime/report/claims_test.cc runtime/report/animation_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_report underact)
 # The cases that need a whole reproduction (hidden from the discovery above): the program once,
 # and the in-process cases together, sharing one reproduction. Costed high, so that ctest starts
 # them first rather than last on a fresh build (they are the suite's longest).
-add_test(NAME "reproduce end to end: summary.json, report.md and the figures"
+add_test(NAME "reproduce end to end: summary.json, report.md, the figures and the GIFs"
   COMMAND test_report "[.reproduce-cli]" -w NoTests)
 add_test(NAME "the reproduction in process: the paper's claims, the angle convention, every reading"
   COMMAND test_report "[.reproduction]" -w NoTests)
 set_tests_properties(
-  "reproduce end to end: summary.json, report.md and the figures"
+  "reproduce end to end: summary.json, report.md, the figures and the GIFs"
   "the reproduction in process: the paper's claims, the angle convention, every reading"
   PROPERTIES LABELS "test_report;reproduce" COST 10000)
 
