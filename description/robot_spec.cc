@@ -273,20 +273,29 @@ std::vector<int> read_controlled(const RobotSpec& spec, const Node* n) {
   return qc;
 }
 
-// x_a of eq. (9): r of the first n task coordinates (x, y, phi), a spatial arm's (x, y, z); by
-// default the first r.
+// x_a of eq. (9). Planar arms: r of the first n task coordinates (x, y, phi), by default the
+// first r, none when n > 3 (eq. (8) inverts the n x n Jacobian). Spatial arms: r of the tip's
+// position (x, y, z) for any n (eq. (12) is then solved in joint space: docs/spatial.md), by
+// default the first r when r <= 3.
 std::vector<int> read_cartesian(const RobotSpec& spec, const Node* n) {
   const int r = spec.actuated_count();
+  const int coords = spec.spatial ? 3 : std::min(spec.dof(), 3);
   std::vector<int> xa;
   if (!n) {
-    if (spec.dof() <= 3)
+    if (spec.spatial ? r <= 3 : spec.dof() <= 3)
       for (int c = 0; c < r; ++c) xa.push_back(c);
     return xa;
   }
-  if (spec.dof() > 3)
+  if (spec.spatial && r > 3)
+    n->fail_at_key(fmt::format(
+        "the Cartesian law of a spatial arm controls r <= 3 task coordinates (x, y, z), this "
+        "robot has r = {} actuated joints",
+        r));
+  if (!spec.spatial && spec.dof() > 3)
     n->fail_at_key(
-        fmt::format("the Cartesian law needs n <= 3 task coordinates ({}), this robot has n = {}",
-                    spec.spatial ? "x, y, z" : "x, y, phi", spec.dof()));
+        fmt::format("the Cartesian law needs n <= 3 task coordinates (x, y, phi), this robot has "
+                    "n = {}",
+                    spec.dof()));
   n->expect_sequence();
   if (n->size() != r)
     n->fail(
@@ -295,14 +304,17 @@ std::vector<int> read_cartesian(const RobotSpec& spec, const Node* n) {
     const Node e = n->at(k);
     const std::string s = e.as_string();
     int c = -1;
-    for (int t = 0; t < spec.dof(); ++t)
+    for (int t = 0; t < coords; ++t)
       if (s == task_coordinate_name(t, spec.spatial)) c = t;
     if (c < 0) {
       std::string allowed;
-      for (int t = 0; t < spec.dof(); ++t)
+      for (int t = 0; t < coords; ++t)
         allowed += fmt::format("{}{}", t ? ", " : "", task_coordinate_name(t, spec.spatial));
-      e.fail(fmt::format("'{}' is not a task coordinate of an n = {} arm (one of: {})", s,
-                         spec.dof(), allowed));
+      e.fail(spec.spatial ? fmt::format("'{}' is not a task coordinate of a spatial arm (one of: "
+                                        "{})",
+                                        s, allowed)
+                          : fmt::format("'{}' is not a task coordinate of an n = {} arm (one of: {})",
+                                        s, spec.dof(), allowed));
     }
     if (std::find(xa.begin(), xa.end(), c) != xa.end())
       e.fail(fmt::format("'{}' is listed twice", s));

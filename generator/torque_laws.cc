@@ -230,9 +230,24 @@ std::vector<ex> braked_torque_law(const description::RobotSpec& spec, const ExMa
   return tau;
 }
 
+namespace {
+/// The actuated rows of eq. (6), eq. (10): tau_a = M_a qdd + b_a.
+std::vector<ex> actuated_rows(const ExMatrix& M, const std::vector<ex>& b,
+                              const std::vector<int>& act, const std::vector<ex>& qdd) {
+  std::vector<ex> tau(act.size());
+  for (std::size_t i = 0; i < act.size(); ++i) {
+    ex s = b[act[i]];
+    for (std::size_t k = 0; k < qdd.size(); ++k) s += M(act[i], static_cast<int>(k)) * qdd[k];
+    tau[i] = s;
+  }
+  return tau;
+}
+}  // namespace
+
 std::vector<ex> cartesian_torque_law(Builder& B, const description::RobotSpec& spec,
                                      const ExMatrix& M, const std::vector<ex>& b, const ExMatrix& J,
                                      const std::vector<ex>& Jdot_qd, const std::vector<ex>& xa_dd) {
+  if (spec.spatial) return cartesian_torque_law_joint_space(B, spec, M, b, J, Jdot_qd, xa_dd);
   const int n = spec.dof();
   const auto act = spec.actuated_joints(), pas = spec.passive_joints();
   const int r = static_cast<int>(act.size()), p = static_cast<int>(pas.size());
@@ -284,13 +299,56 @@ std::vector<ex> cartesian_torque_law(Builder& B, const description::RobotSpec& s
     for (int j = 0; j < p; ++j) s += K(i, xp[j]) * xp_dd(j, 0);
     qdd[i] = B.let("qdd", s);
   }
-  std::vector<ex> tau(r);
-  for (int i = 0; i < r; ++i) {
-    ex s = b[act[i]];
-    for (int k = 0; k < n; ++k) s += M(act[i], k) * qdd[k];
-    tau[i] = s;
+  return actuated_rows(M, b, act, qdd);
+}
+
+std::vector<ex> cartesian_torque_law_joint_space(Builder& B, const description::RobotSpec& spec,
+                                                 const ExMatrix& M, const std::vector<ex>& b,
+                                                 const ExMatrix& J,
+                                                 const std::vector<ex>& Jdot_qd,
+                                                 const std::vector<ex>& xa_dd) {
+  const int n = spec.dof();
+  const auto act = spec.actuated_joints(), pas = spec.passive_joints();
+  const int r = static_cast<int>(act.size()), p = static_cast<int>(pas.size());
+  const auto& xa = spec.cartesian;
+  // The passive rows of eq. (6) with tau_p = 0 (eq. (11)): qp_dd = -(Y qa_dd + y) with
+  // [Y | y] = M_pp^-1 [M_pa | b_p].
+  ExMatrix Mpp(p, p), Rhs(p, r + 1);
+  for (int i = 0; i < p; ++i) {
+    for (int j = 0; j < p; ++j) Mpp(i, j) = M(pas[i], pas[j]);
+    for (int k = 0; k < r; ++k) Rhs(i, k) = M(pas[i], act[k]);
+    Rhs(i, r) = b[pas[i]];
   }
-  return tau;
+  const ExMatrix Yy = guarded_solve(B, Mpp, Rhs, max_abs(entries_upper(M)), "mpp");
+  // The rows x_a of J qdd + Jdot qd = xa_dd with qp_dd substituted:
+  // (J_aa - J_ap Y) qa_dd = xa_dd - (Jdot qd)_a + J_ap y.
+  ExMatrix Jhat(r, r), right(r, 1);
+  std::vector<ex> j_entries;
+  for (int i = 0; i < r; ++i) {
+    const int c = xa[i];
+    ex s = xa_dd[i] - Jdot_qd[c];
+    for (int j = 0; j < p; ++j) {
+      s += J(c, pas[j]) * Yy(j, r);
+      j_entries.push_back(J(c, pas[j]));
+    }
+    right(i, 0) = B.let("rhs", s);
+    for (int k = 0; k < r; ++k) {
+      ex e = J(c, act[k]);
+      j_entries.push_back(J(c, act[k]));
+      for (int j = 0; j < p; ++j) e -= J(c, pas[j]) * Yy(j, k);
+      Jhat(i, k) = B.let("jhat", e);
+    }
+  }
+  const ExMatrix qa_dd = guarded_solve(B, Jhat, right, B.let("jscale", max_abs(j_entries)), "jhat");
+  std::vector<ex> qdd(n);
+  for (int k = 0; k < r; ++k) qdd[act[k]] = qa_dd(k, 0);
+  for (int j = 0; j < p; ++j) {
+    ex s = -Yy(j, r);
+    for (int k = 0; k < r; ++k) s -= Yy(j, k) * qa_dd(k, 0);
+    qdd[pas[j]] = B.let("qdd", s);
+  }
+  // The actuated rows of eq. (6), eq. (10): this is eq. (12).
+  return actuated_rows(M, b, act, qdd);
 }
 
 }  // namespace underact::gen

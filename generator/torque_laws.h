@@ -59,8 +59,19 @@ std::vector<ex> braked_torque_law(const description::RobotSpec& spec, const ExMa
 
 /// eq. (12) via (8)-(11): K = J^-1 (first n task rows); rhs = K_a xa_dd - K Jdot qd;
 /// xp_dd = (M_p K_p)^-1 (-M_p rhs - b_p); tau_a = M_a (rhs + K_p xp_dd) + b_a.
+/// A spatial arm's J (6 x n) has no inverse: cartesian_torque_law_joint_space, below.
 std::vector<ex> cartesian_torque_law(Builder& B, const description::RobotSpec& spec,
                                      const ExMatrix& M, const std::vector<ex>& b, const ExMatrix& J,
                                      const std::vector<ex>& Jdot_qd, const std::vector<ex>& xa_dd);
+
+/// eq. (12) solved in joint space (spatial arms, any n): [Y | y] = M_pp^-1 [M_pa | b_p] from
+/// the passive rows of eq. (6); (J_aa - J_ap Y) qa_dd = xa_dd - (Jdot qd)_a + J_ap y;
+/// qp_dd = -(Y qa_dd + y); tau_a = M_a qdd + b_a (eq. (10)). The numeric model's
+/// cartesian_torque_law_joint_space is the same algorithm.
+std::vector<ex> cartesian_torque_law_joint_space(Builder& B, const description::RobotSpec& spec,
+                                                 const ExMatrix& M, const std::vector<ex>& b,
+                                                 const ExMatrix& J,
+                                                 const std::vector<ex>& Jdot_qd,
+                                                 const std::vector<ex>& xa_dd);
 
 }  // namespace underact::gen

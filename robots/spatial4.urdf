@@ -2,8 +2,9 @@
 <!-- A small spatial test arm for underact (docs/spec.md, "Spatial arms"): a base yaw joint, a
      pitch joint about a horizontal axis (not parallel to the first), a prismatic joint sliding
      along link 2 and a roll joint about that direction; a camera fixed to link 2 (lumped into
-     its body, turned by its rpy) and a tool frame fixed to link 4 (the tip). The pitch joint is
-     passive: its <ros2_control> entry has state interfaces only. -->
+     its body, turned by its rpy) and a tool frame fixed to link 4 (the tip), 4 cm off the roll
+     axis so that the roll moves it. The pitch joint is passive: its <ros2_control> entry has
+     state interfaces only. -->
 <robot name="spatial4">
   <link name="base"/>
   <joint name="yaw" type="revolute">
@@ -79,7 +80,7 @@
   <joint name="tool_joint" type="fixed">
     <parent link="l4"/>
     <child link="tool"/>
-    <origin xyz="0.06 0 0" rpy="0 1.5707963267948966 0"/>
+    <origin xyz="0.06 0 0.04" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="tool"/>
   <ros2_control name="spatial4" type="system">

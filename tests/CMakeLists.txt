@@ -70,7 +70,7 @@ underact_add_test(test_sim
   SOURCES runtime/sim/plant_test.cc runtime/sim/plant_batch_test.cc runtime/sim/scenario_test.cc runtime/sim/scenario_fuzz_test.cc
           runtime/sim/simulation_test.cc runtime/sim/gain_matching_test.cc
           runtime/sim/run_summary_test.cc runtime/sim/diagnosis_test.cc
-          runtime/sim/run_metrics_test.cc
+          runtime/sim/run_metrics_test.cc runtime/sim/spatial_runs_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_rt

@@ -11,11 +11,11 @@ CartesianController::CartesianController(std::unique_ptr<ArmModel> model,
       references_(std::move(references)),
       law_(std::move(law)),
       x_(3),
-      xd_(3),
-      J_(3, model_->dof()) {
+      xd_(model_->task_rows()),
+      J_(model_->task_rows(), model_->dof()) {
   const Partition& part = model_->partition();
   if (!part.has_cartesian())
-    throw std::invalid_argument("CartesianController: this robot has no Cartesian law (n > 3)");
+    throw std::invalid_argument("CartesianController: this robot has no Cartesian law");
   const int r = part.r();
   if (static_cast<int>(references_.size()) != r || law_->size() != r)
     throw std::invalid_argument("CartesianController: r references and a law of size r needed");

@@ -26,8 +26,8 @@ class CartesianController final : public Controller {
  private:
   std::vector<Reference> references_;
   std::unique_ptr<AccelerationLaw> law_;
-  Eigen::VectorXd x_, xd_;   // 3: tip and its rate, eq. (7)
-  Eigen::MatrixXd J_;        // 3 x n
+  Eigen::VectorXd x_, xd_;   // the tip (3) and the rate J qd of eq. (7) (task_rows)
+  Eigen::MatrixXd J_;        // task_rows x n
   Eigen::VectorXd e_dot_, xdd_ref_, xdd_r_;  // r
 };
 

@@ -13,7 +13,7 @@ Partition Partition::from_spec(const description::RobotSpec& spec) {
   part.driving = spec.driving_joints();
   part.cartesian = spec.cartesian;
   part.spatial = spec.spatial;
-  if (part.has_cartesian())
+  if (part.has_cartesian() && !part.spatial)  // x_p of eq. (9): planar arms only
     for (int c = 0; c < part.n; ++c)
       if (std::find(part.cartesian.begin(), part.cartesian.end(), c) == part.cartesian.end())
         part.cartesian_passive.push_back(c);

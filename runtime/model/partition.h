@@ -16,6 +16,7 @@ struct Partition {
   std::vector<int> driving;    ///< q_d, eq. (5): p actuated joints not in q_c, spec order
   std::vector<int> cartesian;  ///< x_a, eq. (9): r indices into (x, y, phi), spatial (x, y, z); empty if n > 3
   std::vector<int> cartesian_passive;  ///< x_p, eq. (9): the other n - r of the first n coordinates
+                                       ///< (planar arms; spatial arms solve eq. (12) in joint space)
   bool spatial = false;        ///< a spatial arm: J has 6 rows (docs/spec.md, "Spatial arms")
 
   int r() const { return static_cast<int>(actuated.size()); }

@@ -92,6 +92,7 @@ int cartesian_torque(const Params& prm, const Partition& part, TorqueLawData& d,
 
 int cartesian_torque_law(const Partition& part, TorqueLawData& d, const VecRef& xa_dd,
                          Eigen::Ref<Eigen::VectorXd> tau_a) {
+  if (part.spatial) return cartesian_torque_law_joint_space(part, d, xa_dd, tau_a);
   const int n = part.n, r = part.r(), p = part.p();
   // K = J^-1 over the first n task coordinates, eq. (8).
   d.Jn = d.J.topRows(n);
@@ -137,6 +138,61 @@ int cartesian_torque_law(const Partition& part, TorqueLawData& d, const VecRef& 
     const int row = part.actuated[i];
     double s = d.b[row];
     for (int k = 0; k < n; ++k) s += d.M(row, k) * d.xdd[k];
+    tau_a[i] = s;
+  }
+  return kTorqueOk;
+}
+
+int cartesian_torque_law_joint_space(const Partition& part, TorqueLawData& d,
+                                     const VecRef& xa_dd, Eigen::Ref<Eigen::VectorXd> tau_a) {
+  const int r = part.r(), p = part.p();
+  // The passive rows of eq. (6) with tau_p = 0 (eq. (11)): M_pa qa_dd + M_pp qp_dd + b_p = 0,
+  // so qp_dd = -(M_pp^-1 M_pa qa_dd + M_pp^-1 b_p). B = M_pp^-1 [M_pa | b_p].
+  for (int i = 0; i < p; ++i) {
+    const int row = part.passive[i];
+    for (int j = 0; j < p; ++j) d.A(i, j) = d.M(row, part.passive[j]);
+    for (int k = 0; k < r; ++k) d.B(i, k) = d.M(row, part.actuated[k]);
+    d.B(i, r) = d.b[row];
+  }
+  if (p > 0 && !solve_in_place(d.A, d.B, max_abs(d.M))) {
+    tau_a.setZero();
+    return kTorqueSingular;
+  }
+  // The rows x_a of eq. (7) differentiated: J_a qdd + (Jdot qd)_a = xa_dd. With qp_dd above,
+  // (J_aa - J_ap B_a) qa_dd = xa_dd - (Jdot qd)_a + J_ap B_b: J_aa - J_ap B_a is the Jacobian
+  // of x_a in the actuated joints with the passive ones following the dynamics.
+  double j_scale = 0.0;
+  for (int i = 0; i < r; ++i) {
+    const int c = part.cartesian[i];
+    double s = xa_dd[i] - d.a[c];
+    for (int j = 0; j < p; ++j) s += d.J(c, part.passive[j]) * d.B(j, r);
+    d.rhs[i] = s;
+    for (int k = 0; k < r; ++k) {
+      double e = d.J(c, part.actuated[k]);
+      j_scale = std::max(j_scale, std::abs(e));
+      for (int j = 0; j < p; ++j) e -= d.J(c, part.passive[j]) * d.B(j, k);
+      d.A_aa(i, k) = e;
+    }
+  }
+  for (int j = 0; j < p; ++j)
+    for (int i = 0; i < r; ++i) j_scale = std::max(j_scale, std::abs(d.J(part.cartesian[i], part.passive[j])));
+  auto qa_dd = d.rhs.head(r);
+  if (!solve_in_place(d.A_aa, qa_dd, j_scale)) {
+    tau_a.setZero();
+    return kTorqueSingular;
+  }
+  // qdd in spec order: qa_dd, and qp_dd from the passive rows.
+  for (int k = 0; k < r; ++k) d.xdd[part.actuated[k]] = qa_dd[k];
+  for (int j = 0; j < p; ++j) {
+    double s = -d.B(j, r);
+    for (int k = 0; k < r; ++k) s -= d.B(j, k) * qa_dd[k];
+    d.xdd[part.passive[j]] = s;
+  }
+  // The actuated rows of eq. (6), eq. (10): tau_a = M_a qdd + b_a. This is eq. (12).
+  for (int i = 0; i < r; ++i) {
+    const int row = part.actuated[i];
+    double s = d.b[row];
+    for (int k = 0; k < part.n; ++k) s += d.M(row, k) * d.xdd[k];
     tau_a[i] = s;
   }
   return kTorqueOk;

@@ -59,5 +59,12 @@ int braked_torque_law(const Partition& part, TorqueLawData& d, const VecRef& qa_
                       Eigen::Ref<Eigen::VectorXd> tau_a);
 int cartesian_torque_law(const Partition& part, TorqueLawData& d, const VecRef& xa_dd,
                          Eigen::Ref<Eigen::VectorXd> tau_a);
+/// eq. (12) solved in joint space, the form spatial arms use (J is 6 x n, not square, so K =
+/// J^-1 of eq. (8) does not exist): the passive rows of eq. (6) give qp_dd in terms of qa_dd,
+/// the rows x_a of J qdd + Jdot qd = xdd then give qa_dd, and eq. (10) tau_a. The same torque
+/// as the K form wherever both are regular (tests/runtime/model/torque_laws_test.cc), for any
+/// n. Singular: M_pp, or the Jacobian J_aa - J_ap M_pp^-1 M_pa of x_a in the actuated joints.
+int cartesian_torque_law_joint_space(const Partition& part, TorqueLawData& d,
+                                     const VecRef& xa_dd, Eigen::Ref<Eigen::VectorXd> tau_a);
 
 }  // namespace underact

@@ -42,6 +42,19 @@ std::string coupling_key(const description::RobotSpec& spec, const Params& p) {
     add(v->data(), static_cast<std::size_t>(n) * sizeof(double));
   }
   add(p.gravity.data(), 2 * sizeof(double));
+  // A spatial arm's inertial parameters and geometry (the joints' frames, axes, kinds, the tip).
+  add(p.com3.data(), static_cast<std::size_t>(p.com3.size()) * sizeof(double));
+  add(p.inertia3.data(), static_cast<std::size_t>(p.inertia3.size()) * sizeof(double));
+  add(p.gravity3.data(), 3 * sizeof(double));
+  for (const description::JointSpec& j : spec.joints) {
+    const description::SpatialJointSpec& s = j.spatial;
+    add(&s.type, sizeof s.type);
+    add(s.origin.xyz.data(), sizeof s.origin.xyz);
+    add(s.origin.rotation.data(), sizeof s.origin.rotation);
+    add(s.axis.data(), sizeof s.axis);
+  }
+  add(spec.tip.xyz.data(), sizeof spec.tip.xyz);
+  add(spec.tip.rotation.data(), sizeof spec.tip.rotation);
   return key;
 }
 
@@ -102,6 +115,11 @@ DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Par
 std::string diagnose(const RunSummary& s, const DiagnosisContext& c) {
   if (s.converged) return "";
   std::vector<std::string> why;
+  if (const JointLimitHit& h = s.joint_limit; h.reached())
+    why.push_back(fmt::format("joint {} passed its limit {:.4g} {} at t = {:.4g} s ({:.4g} {}): the "
+                              "run stopped there",
+                              h.joint, h.limit, h.prismatic ? "m" : "deg", h.time_s, h.position,
+                              h.prismatic ? "m" : "deg"));
   for (Eigen::Index k = 0; k < s.saturated_time_s.size(); ++k) {
     const double share = s.duration_s > 0.0 ? s.saturated_time_s[k] / s.duration_s : 0.0;
     if (share >= kSaturatedShare)

@@ -34,6 +34,16 @@ io::Json to_json(const RunSummary& s) {
     j["brake_window_reached"] = w;
     j["brake_window_closest"] = io::vector(s.brake_window_closest);
   }
+  if (s.joint_limit.reached()) {
+    const JointLimitHit& h = s.joint_limit;
+    j["joint_limit"] = {{"joint", h.joint},
+                        {"time_s", io::number(h.time_s)},
+                        {"position", io::number(h.position)},
+                        {"limit", io::number(h.limit)},
+                        {"unit", h.prismatic ? "m" : "deg"}};
+  } else {
+    j["joint_limit"] = nullptr;
+  }
   j["diagnosis"] = s.diagnosis.empty() ? io::Json(nullptr) : io::Json(s.diagnosis);
   return j;
 }

@@ -13,6 +13,17 @@
 
 namespace underact::sim {
 
+/// The first joint found beyond its limits (joint_limits: stop ends the run there).
+struct JointLimitHit {
+  int index = -1;     ///< the joint (spec order); -1: no joint reached a limit
+  std::string joint;  ///< its name
+  bool prismatic = false;  ///< position and limit in m, else in degrees
+  double time_s = std::numeric_limits<double>::quiet_NaN();
+  double position = std::numeric_limits<double>::quiet_NaN();  ///< where it was (deg or m)
+  double limit = std::numeric_limits<double>::quiet_NaN();     ///< the bound it passed (deg or m)
+  bool reached() const { return index >= 0; }
+};
+
 /// The numbers of summary.json. NaN stands for null.
 struct RunSummary {
   std::string scenario, controller, backend;
@@ -37,6 +48,7 @@ struct RunSummary {
   /// Joint space (dim p): how close each passive joint came to the window, the smallest
   /// max(|q~_j| / position, |qd_j| / velocity) of the run (below 1: inside).
   Eigen::VectorXd brake_window_closest;
+  JointLimitHit joint_limit;  ///< the joint that stopped the run at its limit, if one did
   std::string diagnosis;  ///< why the run did not converge (one line); empty when it did
 
   double peak_torque() const { return max_abs_torque.size() ? max_abs_torque.maxCoeff() : 0.0; }

@@ -185,6 +185,9 @@ void read_disturbance(const Node& root, Scenario& sc) {
   }
   if (d.has("tilt")) {
     const Node t = d["tilt"];
+    if (sc.robot.spatial)
+      t.fail_at_key("a tilt of the plane is a planar arm's disturbance; give a spatial arm's "
+                    "gravity as its 3-vector (`gravity: [x, y, z]`)");
     t.expect_map({"angle_deg", "direction_deg"}, {});
     const Node a = t["angle_deg"];
     const double angle = a.as_double();
@@ -192,6 +195,29 @@ void read_disturbance(const Node& root, Scenario& sc) {
     sc.plant_gravity = tilted_gravity(sc.params.gravity, kRadPerDeg * angle,
                                       kRadPerDeg * t["direction_deg"].as_double());
   }
+}
+
+/// The SI value of a joint coordinate written in the scenario's units: degrees for a revolute
+/// joint, metres for a spatial arm's prismatic one (the `_deg` keys name the revolute unit).
+double joint_unit(const description::RobotSpec& robot, int i) {
+  return robot.spatial && robot.joints[i].spatial.type == description::JointType::prismatic
+             ? 1.0
+             : kRadPerDeg;
+}
+
+Eigen::VectorXd in_joint_units(const description::RobotSpec& robot, Eigen::VectorXd v) {
+  for (int i = 0; i < v.size(); ++i) v[i] *= joint_unit(robot, i);
+  return v;
+}
+
+/// joint_limits: stop | ignore.
+void read_joint_limits(const Node& root, Scenario& sc) {
+  if (!root.has("joint_limits")) return;
+  const Node k = root["joint_limits"];
+  const std::string v = k.as_string();
+  if (v == "stop") sc.stop_at_joint_limits = true;
+  else if (v == "ignore") sc.stop_at_joint_limits = false;
+  else k.fail(fmt::format("expected 'stop' or 'ignore', got {}", k.describe()));
 }
 
 /// tolerance: {angle_deg, task_m}.
@@ -227,8 +253,12 @@ ControllerType read_controller_type(const Node& c, const Scenario& sc) {
     type.fail(fmt::format(
         "unknown controller '{}' (one of: joint_vsc, joint_pid, cartesian_vsc, cartesian_pid)", ts));
   if (is_cartesian(t) && !sc.robot.has_cartesian())
-    type.fail(fmt::format("robot '{}' has no Cartesian law (n = {} > 3)", sc.robot.name,
-                          sc.robot.dof()));
+    type.fail(sc.robot.spatial
+                  ? fmt::format("robot '{}' has no Cartesian law (a spatial arm's x_a is r <= 3 "
+                                "of x, y, z; it has r = {})",
+                                sc.robot.name, sc.robot.actuated_count())
+                  : fmt::format("robot '{}' has no Cartesian law (n = {} > 3)", sc.robot.name,
+                                sc.robot.dof()));
   return t;
 }
 
@@ -241,9 +271,10 @@ void read_cartesian_controller(const Node& c, Scenario& sc) {
                             : std::initializer_list<std::string_view>{});
   const Node refs = c["reference"];
   refs.expect_sequence(r);
-  for (int k = 0; k < r; ++k)  // x and y in metres, phi in degrees
-    cs.references.push_back(read_reference(
-        refs.at(k), sc.robot.cartesian[k] == description::kTaskPhi ? kRadPerDeg : 1.0));
+  for (int k = 0; k < r; ++k) {  // x, y (and a spatial arm's z) in metres, a planar phi in degrees
+    const bool phi = !sc.robot.spatial && sc.robot.cartesian[k] == description::kTaskPhi;
+    cs.references.push_back(read_reference(refs.at(k), phi ? kRadPerDeg : 1.0));
+  }
   if (cs.pid_law()) cs.pid = read_pid_gains(c["gains"], r);
   else cs.vsc = read_vsc_gains(c["gains"], r);
 }
@@ -261,12 +292,13 @@ void read_joint_controller(const Node& c, Scenario& sc) {
   if (c.has("setpoint_deg") == c.has("reference"))
     c.fail("give exactly one of 'setpoint_deg' and 'reference'");
   if (c.has("setpoint_deg")) {
-    const Eigen::VectorXd setpoint = read_vector(c["setpoint_deg"], n, kRadPerDeg);
+    const Eigen::VectorXd setpoint = in_joint_units(sc.robot, read_vector(c["setpoint_deg"], n));
     for (int i = 0; i < n; ++i) cs.references.push_back(control::Reference::constant(setpoint[i]));
   } else {
     const Node refs = c["reference"];
     refs.expect_sequence(n);
-    for (int i = 0; i < n; ++i) cs.references.push_back(read_reference(refs.at(i), kRadPerDeg));
+    for (int i = 0; i < n; ++i)
+      cs.references.push_back(read_reference(refs.at(i), joint_unit(sc.robot, i)));
   }
   if (cs.pid_law()) {
     cs.pid = read_pid_gains(c["controlled"], r);
@@ -320,7 +352,7 @@ Scenario read_scenario(const Node& root, bool allow_match) {
   root.expect_map({"robot", "duration_s", "initial_deg", "controller"},
                   {"name", "gravity", "delta", "delta_on", "control_period_s", "substeps", "log_every",
                    "initial_velocity_deg_s", "friction", "friction_smoothing_rad_s",
-                   "torque_limit", "disturbance", "tolerance"});
+                   "torque_limit", "disturbance", "tolerance", "joint_limits"});
   Scenario sc;
   sc.file = root.file();
   sc.name = root.has("name") ? root["name"].as_folder_name()  // runs/NAME by default
@@ -328,18 +360,23 @@ Scenario read_scenario(const Node& root, bool allow_match) {
   sc.robot = load_robot(root["robot"]);
   const int n = sc.robot.dof();
   sc.params = Params::from_spec(sc.robot);
-  if (root.has("gravity")) sc.params.gravity = read_vector(root["gravity"], 2, 1.0, gravity_value);
+  if (root.has("gravity")) {  // the plane's 2-vector, a spatial arm's 3-vector (base frame)
+    if (sc.robot.spatial) sc.params.gravity3 = read_vector(root["gravity"], 3, 1.0, gravity_value);
+    else sc.params.gravity = read_vector(root["gravity"], 2, 1.0, gravity_value);
+  }
   sc.plant_gravity = sc.params.gravity;
   read_uncertainty(root, sc);
   read_timing(root, sc);
-  sc.q0 = read_vector(root["initial_deg"], n, kRadPerDeg);
+  sc.q0 = in_joint_units(sc.robot, read_vector(root["initial_deg"], n));
   sc.qd0 = root.has("initial_velocity_deg_s")
-               ? read_vector(root["initial_velocity_deg_s"], n, kRadPerDeg, speed_deg_s)
+               ? in_joint_units(sc.robot, read_vector(root["initial_velocity_deg_s"], n, 1.0,
+                                                      speed_deg_s))
                : Eigen::VectorXd::Zero(n);
   read_friction(root, sc);
   read_torque_limit(root, sc);
   read_disturbance(root, sc);
   read_tolerance(root, sc);
+  read_joint_limits(root, sc);
 
   const Node c = root["controller"];
   sc.controller.type = read_controller_type(c, sc);

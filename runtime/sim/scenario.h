@@ -59,6 +59,10 @@ struct Scenario {
   /// Which dynamics the plant and the controller use (not a scenario key: `simulate --backend`).
   Backend backend = Backend::best;
 
+  /// `joint_limits: stop` (the default): the run stops at the first control instant a joint is
+  /// beyond its spec limits (a hard stop or the arm's safety); `ignore`: limits are not checked.
+  bool stop_at_joint_limits = true;
+
   double angle_tolerance = 0.1 * kRadPerDeg;    ///< rad: joint errors counted as settled
   double task_tolerance = 0.001;                ///< m: task errors counted as settled
 };

@@ -52,6 +52,11 @@ Simulation::Simulation(const Scenario& sc, PidTuning tuning)
   q_.resize(part.n);
   qd_.resize(part.n);
   x_.resize(3);
+  lower_ = Eigen::VectorXd::Constant(part.n, -std::numeric_limits<double>::infinity());
+  upper_ = Eigen::VectorXd::Constant(part.n, std::numeric_limits<double>::infinity());
+  if (scenario_.stop_at_joint_limits)
+    for (int i = 0; i < part.n; ++i)
+      if (const auto& lim = scenario_.robot.joints[i].limits) lower_[i] = (*lim)[0], upper_[i] = (*lim)[1];
   reset();
 }
 
@@ -61,6 +66,7 @@ void Simulation::reset() {
                                          scenario_.q0, gain_scale_);
   step_ = 0;
   log_.count = 0;
+  limit_ = JointLimitHit{};
   finished_ = false;
   metrics_.reset(plant_->model().partition(),
                  scenario_.controller.cartesian()
@@ -116,6 +122,23 @@ void Simulation::step() noexcept {
   metrics_.observe_torques(plant_->applied_torque(), plant_->holding_torque());
   if (step_ % scenario_.log_every == 0) log_row(t, q_, qd_);
   ++step_;
+  check_joint_limits(step_ * scenario_.period);
+}
+
+void Simulation::check_joint_limits(double t) noexcept {
+  const auto q = plant_->q();
+  for (int i = 0; i < q.size(); ++i) {
+    const bool below = q[i] < lower_[i], above = q[i] > upper_[i];
+    if (!below && !above) continue;
+    const description::JointSpec& j = scenario_.robot.joints[i];
+    limit_.prismatic = j.spatial.type == description::JointType::prismatic && scenario_.robot.spatial;
+    const double unit = limit_.prismatic ? 1.0 : kDegPerRad;
+    limit_.time_s = t;
+    limit_.position = q[i] * unit;
+    limit_.limit = (below ? lower_[i] : upper_[i]) * unit;
+    limit_.index = i;
+    return;
+  }
 }
 
 void Simulation::finish() noexcept {
@@ -145,13 +168,20 @@ RunSummary Simulation::summary() const {
   s.settle_time_s = metrics_.settle_time(s.duration_s, scenario_.period);
   // The braking sequence is part of the joint-space task only.
   const bool cart = controller_->cartesian();
-  s.converged = finished_ && metrics_.settled(s.duration_s) && (cart || metrics_.all_braked());
+  s.converged = finished_ && !limit_.reached() && metrics_.settled(s.duration_s) &&
+                (cart || metrics_.all_braked());
+  s.joint_limit = limit_;
+  if (limit_.reached()) s.joint_limit.joint = scenario_.robot.joints[limit_.index].name;
   const Eigen::VectorXd& e = controller_->error();
   if (cart) {
     s.final_task_error_m = e;
     s.max_task_error_m = metrics_.max_task_error();
   } else {
     s.final_error_deg = e * kDegPerRad;
+    for (int i = 0; i < e.size(); ++i)  // a spatial arm's prismatic joint: metres
+      if (scenario_.robot.spatial &&
+          scenario_.robot.joints[i].spatial.type == description::JointType::prismatic)
+        s.final_error_deg[i] = e[i];
   }
   s.max_abs_torque = metrics_.max_abs_torque();
   s.max_abs_holding_torque = metrics_.max_abs_holding_torque();

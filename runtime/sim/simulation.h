@@ -49,9 +49,10 @@ class Simulation {
   /// Back to t = 0 at the scenario's initial state; clears the log and the metrics.
   void reset();
   /// True once all control periods are done.
-  bool done() const { return step_ >= steps_; }
+  bool done() const { return step_ >= steps_ || limit_.reached(); }
   /// One control period: control at t_k, brakes, the plant over [t_k, t_k + T], the log row and
-  /// the metrics. Allocates nothing.
+  /// the metrics, then the joint limits (a joint beyond its own ends the run, `joint_limits:
+  /// stop`). Allocates nothing.
   void step() noexcept;
   /// Evaluates the controller at the final time, logs the last row and closes the metrics.
   void finish() noexcept;
@@ -70,6 +71,7 @@ class Simulation {
   void control_at(double t) noexcept;
   void log_row(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) noexcept;
   void update_metrics(double t) noexcept;
+  void check_joint_limits(double t) noexcept;
 
   Scenario scenario_;
   double gain_scale_, matched_peak_torque_;
@@ -79,6 +81,8 @@ class Simulation {
   TrajectoryLog log_;
   RunMetrics metrics_;
   bool finished_ = false;
+  Eigen::VectorXd lower_, upper_;  // the spec's joint limits (rad or m; -inf, +inf: none)
+  JointLimitHit limit_;            // set once a joint passes its limit
   // Workspace.
   Eigen::VectorXd q_, qd_, x_;
 };

@@ -194,12 +194,13 @@ TEST_CASE("robots/spatial4.urdf: 4 joints, a prismatic one, a camera lumped, pit
   // Body 2: l2 (1 kg at 0.15 m along x) and the camera (0.2 kg at (0.1, 0, 0.05)).
   CHECK(spec.joints[1].link.mass == Approx(1.2));
   check_vector(spec.joints[1].spatial.com, {(0.15 + 0.02) / 1.2, 0.0, 0.01 / 1.2});
-  // The tip: the tool frame, 0.06 m along link 4, turned 90° about y (its z along link 4's x).
+  // The tip: the tool frame, 0.06 m along link 4 and 0.04 m off its axis, turned 90° about y
+  // (its z along link 4's x).
   const Eigen::Isometry3d tip = isometry(spec.tip);
-  CHECK(tip.translation().isApprox(Eigen::Vector3d(0.06, 0.0, 0.0)));
+  CHECK(tip.translation().isApprox(Eigen::Vector3d(0.06, 0.0, 0.04)));
   CHECK((tip.linear() * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitX()));
   CHECK(spec.controlled == std::vector<int>{0, 2, 1});  // r - p = 2 actuated, then the passive
-  CHECK(spec.cartesian.empty());                        // n = 4 > 3
+  CHECK(spec.cartesian == std::vector<int>{0, 1, 2});   // r = 3: the tip's (x, y, z)
 }
 
 TEST_CASE("robots/iiwa7.urdf: the KUKA iiwa reads as a spatial arm, joint 4 passive",

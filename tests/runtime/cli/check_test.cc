@@ -1,7 +1,7 @@
 // `underact check`: the ranking of the 3-link middle-passive arm (examples/common/myarm.yaml),
 // checked against simulation: the recommended q_c converges, the default (shoulder, elbow)
 // diverges and says why, and --require-convergence turns that into exit 3. On the light-wrist
-// arm tests/specs/tlightwrist3.yaml, where the index alone prefers the diverging q_c, the torque
+// arm tests/specs/twrist3.yaml, where the index alone prefers the diverging q_c, the torque
 // authority and `check --scenario` rank the converging one first; and the scenario's errors.
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -19,9 +19,9 @@ using underact::testing::write_file;
 namespace {
 const std::string kUnderact = underact::testing::kUnderactProgram;
 const std::string kCommon = UNDERACT_SOURCE_DIR "/examples/common/";
-const std::string kLightWrist = UNDERACT_SOURCE_DIR "/tests/specs/tlightwrist3.yaml";
+const std::string kLightWrist = UNDERACT_SOURCE_DIR "/tests/specs/twrist3.yaml";
 const std::string kLightWristReach =
-    UNDERACT_SOURCE_DIR "/tests/specs/scenarios/tlightwrist3-reach.yaml";
+    UNDERACT_SOURCE_DIR "/tests/specs/scenarios/twrist3-reach.yaml";
 const nlohmann::json kWristElbow = {"wrist", "elbow"}, kShoulderElbow = {"shoulder", "elbow"};
 
 /// myarm.yaml with its control: block replaced by `control` ("" for the defaults), and the
@@ -187,12 +187,12 @@ TEST_CASE("check --scenario on a bad scenario is exit 2 at its file, line and ke
   CHECK(r.err.rfind(dir + "/none.yaml", 0) == 0);
   // Malformed: a key the schema does not have, at its line.
   std::string text = read_file(kLightWristReach);
-  write_file(dir + "/tlightwrist3.yaml", read_file(kLightWrist));
+  write_file(dir + "/twrist3.yaml", read_file(kLightWrist));
   const auto scenario = [&](const std::string& name, const std::string& body) {
     write_file(dir + "/" + name, body);
     return run_command(check + dir + "/" + name);
   };
-  const std::string reach = std::regex_replace(text, std::regex("\\.\\./tlightwrist3"), "tlightwrist3");
+  const std::string reach = std::regex_replace(text, std::regex("\\.\\./twrist3"), "twrist3");
   r = scenario("typo.yaml", std::regex_replace(reach, std::regex("duration_s"), "duration"));
   CHECK(r.exit_code == 2);
   CHECK(r.err.rfind(dir + "/typo.yaml:", 0) == 0);
@@ -202,14 +202,14 @@ TEST_CASE("check --scenario on a bad scenario is exit 2 at its file, line and ke
   CHECK(r.err.rfind(dir + "/broken.yaml:", 0) == 0);
   // Another arm: myarm.
   write_file(dir + "/myarm.yaml", read_file(kCommon + "myarm.yaml"));
-  r = scenario("other.yaml", std::regex_replace(reach, std::regex("tlightwrist3.yaml"), "myarm.yaml"));
+  r = scenario("other.yaml", std::regex_replace(reach, std::regex("twrist3.yaml"), "myarm.yaml"));
   CHECK(r.exit_code == 2);
   CHECK(r.err.rfind(dir + "/other.yaml:5:8: error: robot: must be the arm of the check's SPEC "
-                    "('tlightwrist3'): ",
+                    "('twrist3'): ",
                     0) == 0);
   // A Cartesian scenario.
   r = scenario("cart.yaml",
-               "robot: tlightwrist3.yaml\nduration_s: 1\ninitial_deg: [-90, 0, 0]\ncontroller:\n"
+               "robot: twrist3.yaml\nduration_s: 1\ninitial_deg: [-90, 0, 0]\ncontroller:\n"
                "  type: cartesian_vsc\n  reference: [0.1, 0.2]\n"
                "  gains: {gamma: 50, P: 100, eps: 0.1}\n");
   CHECK(r.exit_code == 2);

@@ -102,5 +102,5 @@ TEST_CASE("the Cartesian controller rejects mismatched sizes and robots without 
       description::load_robot_spec(UNDERACT_SOURCE_DIR "/tests/specs/tchain4.yaml");
   REQUIRE(!chain4.has_cartesian());
   CHECK_THROWS_WITH(CartesianController(spec_model(chain4), task_references(2), law(2)),
-                    "CartesianController: this robot has no Cartesian law (n > 3)");
+                    "CartesianController: this robot has no Cartesian law");
 }

@@ -6,6 +6,7 @@
 
 #include "runtime/model/arm_model.h"
 #include "tests/support/random_arm.h"
+#include "tests/support/random_spatial_arm.h"
 #include "tests/support/random_spec.h"
 
 using namespace underact;
@@ -99,6 +100,76 @@ TEST_CASE("eq. (12) yields the asked xa_dd", "[model][laws]") {
       ++checked;
     }
   CHECK(checked > 190);
+}
+
+TEST_CASE("eq. (12) on spatial arms yields the asked xa_dd, n = 2..6", "[model][laws][spatial]") {
+  RandomArm rnd(24);
+  int checked = 0;
+  for (int n = 2; n <= 6; ++n)
+    for (int k = 0; k < 20; ++k) {
+      description::RobotSpec s = underact::testing::random_spatial_arm(rnd, n);
+      // r = min(n - 1, 3) actuated joints at random places (r >= p), x_a r of (x, y, z).
+      const int r = std::min(n - 1, 3);
+      for (auto& j : s.joints) j.actuated = false;
+      for (int c = 0; c < r;) {
+        const int i = rnd.integer(0, n - 1);
+        if (!s.joints[i].actuated) s.joints[i].actuated = true, ++c;
+      }
+      s.controlled = s.actuated_joints();
+      std::vector<int> coords = {0, 1, 2};
+      for (int i = 2; i > 0; --i) std::swap(coords[i], coords[rnd.integer(0, i)]);
+      s.cartesian.assign(coords.begin(), coords.begin() + r);
+      auto m = make_numeric_model(s, rnd.params(s));
+      const Partition& part = m->partition();
+      const Eigen::VectorXd q = underact::testing::random_positions(rnd, s), qd = rnd.velocities(n),
+                            xa_dd = rnd.vector(r, 5);
+      Eigen::VectorXd tau_a(r);
+      if (m->cartesian_torque(q, qd, xa_dd, tau_a) != kTorqueOk) continue;
+      const Eigen::VectorXd qdd = qdd_of(*m, q, qd, embed(part, tau_a));
+      Eigen::MatrixXd J(6, n);
+      Eigen::VectorXd a(6);
+      m->jacobian(q, J);
+      m->jacobian_dot_qd(q, qd, a);
+      const Eigen::VectorXd xdd = J * qdd + a;
+      INFO("n = " << n << ", arm " << k);
+      for (int i = 0; i < r; ++i)
+        CHECK(xdd[part.cartesian[i]] ==
+              Approx(xa_dd[i]).margin(1e-6 * (1 + tau_a.cwiseAbs().maxCoeff())));
+      ++checked;
+    }
+  CHECK(checked > 95);
+}
+
+TEST_CASE("eq. (12) in joint space gives the torque of the K = J^-1 form of a planar arm",
+          "[model][laws][spatial]") {
+  // The paper's form (8)-(12) on a planar arm, and the joint-space form on the same arm written
+  // as a spatial one (x_a among x, y: phi is no spatial coordinate).
+  RandomArm rnd(25);
+  int checked = 0;
+  for (int n = 2; n <= 3; ++n)
+    for (int k = 0; k < 40; ++k) {
+      description::RobotSpec planar = underact::testing::random_spec(rnd, n);
+      planar.cartesian = {rnd.integer(0, 1)};
+      if (planar.actuated_count() == 2) planar.cartesian = {1, 0};
+      if (planar.actuated_count() == 3) continue;
+      const Params pp = rnd.general_params(n);
+      for (int i = 0; i < n; ++i) planar.joints[i].axis = pp.axis[i] > 0 ? 1 : -1;
+      description::RobotSpec spatial = underact::testing::planar_as_spatial(pp);
+      for (int i = 0; i < n; ++i) spatial.joints[i].actuated = planar.joints[i].actuated;
+      spatial.controlled = planar.controlled;
+      spatial.cartesian = planar.cartesian;
+      auto mp = make_numeric_model(planar, pp);
+      auto ms = make_numeric_model(spatial, Params::from_spec(spatial));
+      const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n),
+                            xa_dd = rnd.vector(planar.actuated_count(), 5);
+      Eigen::VectorXd tp(xa_dd.size()), ts(xa_dd.size());
+      if (mp->cartesian_torque(q, qd, xa_dd, tp) != kTorqueOk) continue;
+      REQUIRE(ms->cartesian_torque(q, qd, xa_dd, ts) == kTorqueOk);
+      INFO("n = " << n << ", arm " << k);
+      CHECK((tp - ts).cwiseAbs().maxCoeff() <= 1e-9 * (1 + tp.cwiseAbs().maxCoeff()));
+      ++checked;
+    }
+  CHECK(checked > 40);
 }
 
 TEST_CASE("singular matrices give status 1 and zero torque, never Inf or NaN", "[model][laws]") {

@@ -15,10 +15,8 @@
 #include <filesystem>
 #include <string>
 
-#include "runtime/report/animation.h"
 #include "runtime/report/claims.h"
 #include "runtime/report/reproduction.h"
-#include "tests/support/gif.h"
 #include "tests/support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -53,15 +51,16 @@ const underact::report::Reproduction& reproduction() {
 
 }  // namespace
 
-TEST_CASE("reproduce writes summary.json, report.md, the figures and with --animate the GIFs",
-          "[.reproduce-cli]") {
+TEST_CASE("reproduce writes summary.json, report.md and the figures", "[.reproduce-cli]") {
   const std::string parent = temp_dir();
   const std::string out = parent + "/out";
   // An older output folder, which the run replaces whole.
   fs::create_directories(out + "/figures");
   write_file(out + "/stale.txt", "from an earlier run");
   write_file(out + "/figures/fig3.png", "stale");
-  const auto r = run_command(kUnderact + " reproduce --animate --out " + out);
+  // Without --animate: its GIFs take 2-3 s each (animation_test.cc and simulate_test.cc test
+  // them); the reproduction's own output is what this test is for.
+  const auto r = run_command(kUnderact + " reproduce --out " + out);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find(out + "/report.md") != std::string::npos);
@@ -127,13 +126,6 @@ TEST_CASE("reproduce writes summary.json, report.md, the figures and with --anim
     CHECK(read_file(png.string()).rfind("\x89PNG", 0) == 0);
     CHECK(fs::exists(fs::path(out) / "figures" / (std::string(fig) + ".gp")));
     CHECK(report.find("figures/" + std::string(fig) + ".png") != std::string::npos);
-  }
-  for (std::size_t k = 0; k < names.size(); ++k) {  // --animate: each run's GIF beside them
-    INFO(names[k]);
-    const std::string gif = out + "/figures/" + names[k] + "-motion";
-    CHECK(fs::exists(gif + ".gp"));
-    CHECK(underact::testing::parse_gif(read_file(gif + ".gif")).frames ==
-          underact::report::animation_timing(runs[k]["duration_s"].get<double>()).frames);
   }
   // The run replaced the older folder whole, and left nothing beside it.
   CHECK_FALSE(fs::exists(out + "/stale.txt"));

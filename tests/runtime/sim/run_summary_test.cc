@@ -26,7 +26,7 @@ TEST_CASE("summary.json: the documented keys in order, NaN as null", "[sim][summ
                     "max_task_error_m", "max_abs_holding_torque", "gain_scale",
                     "matched_peak_torque", "singular_steps", "duration_s", "saturated_time_s",
                     "driving_joint_turns", "brake_window_reached", "brake_window_closest",
-                    "diagnosis"});
+                    "joint_limit", "diagnosis"});
   CHECK(j["scenario"] == "J1");
   CHECK(j["brake_times_s"][0] == 0.25);
   CHECK(j["brake_times_s"][1].is_null());

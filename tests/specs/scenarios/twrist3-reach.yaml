@@ -1,8 +1,8 @@
-# tlightwrist3 (../tlightwrist3.yaml) under the joint-space VSC: the passive elbow to its
+# twrist3 (../twrist3.yaml) under the joint-space VSC: the passive elbow to its
 # set-point, braked, then the shoulder and the wrist (eqs. (18)-(21)). Short and cheap for
 # `underact check --scenario` (numeric backend): q_c = (wrist, elbow) converges, the spec's
 # default (shoulder, elbow) diverges (tests/runtime/cli/check_test.cc).
-robot: ../tlightwrist3.yaml
+robot: ../twrist3.yaml
 duration_s: 6.0
 initial_deg: [-90, 0, 0]
 controller:

@@ -3,8 +3,8 @@
 # ranks q_c = (shoulder, elbow) first (q_d = wrist: 5th percentile 0.289 against 0.229), but the
 # wrist's 0.8 N·m cannot drive the elbow against gravity (torque authority 5th percentile 0.75
 # < 1) and the joint VSC under that choice diverges; q_c = (wrist, elbow) (q_d = shoulder,
-# authority 4.5) converges (tests/runtime/cli/check_test.cc, with tlightwrist3-reach.yaml).
-name: tlightwrist3
+# authority 4.5) converges (tests/runtime/cli/check_test.cc, with twrist3-reach.yaml).
+name: twrist3
 gravity: [0.0, -9.81]
 joints:
   - name: shoulder

@@ -1,0 +1,156 @@
+// Whole runs on spatial arms: the shipped failed-joint scenarios (F1: the 7-DoF iiwa's failed
+// elbow brought to its set-point through the coupling and braked; F1-PID beside it; F2: tip
+// tracking on the small spatial arm with its passive joint free) on both backends, the joint
+// limits that stop a run, and a spatial control step that allocates nothing.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "description/units.h"
+#include "runtime/sim/simulation.h"
+#include "tests/support/heap_counter.h"
+
+using namespace underact::sim;
+using underact::Backend;
+
+namespace {
+const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+
+Scenario scenario(const char* name, Backend backend) {
+  Scenario sc = load_scenario(kScenarios + name + ".yaml");
+  sc.backend = backend;
+  return sc;
+}
+}  // namespace
+
+TEST_CASE("F1: the failed elbow of the iiwa is brought to its set-point, braked, then the rest",
+          "[sim][run][spatial]") {
+  RunSummary by[2];
+  int k = 0;
+  for (Backend backend : {Backend::generated, Backend::numeric}) {
+    const Scenario sc = scenario("F1", backend);
+    Simulation sim(sc);
+    sim.run();
+    const RunSummary s = sim.summary();
+    INFO(s.backend << ": brake " << s.brake_times_s[0] << ", errors "
+                   << s.final_error_deg.transpose() << ", " << s.diagnosis);
+    CHECK(s.backend == (backend == Backend::generated ? "generated" : "numeric"));
+    REQUIRE(s.brake_times_s.size() == 1);
+    CHECK(s.brake_times_s[0] > 0.5);
+    CHECK(s.brake_times_s[0] < 5.0);
+    CHECK(s.converged);
+    CHECK(s.final_error_deg.cwiseAbs().maxCoeff() < 0.1);
+    CHECK(s.singular_steps == 0);
+    CHECK_FALSE(s.joint_limit.reached());
+    for (int i = 0; i < s.max_abs_torque.size(); ++i)
+      CHECK(s.max_abs_torque[i] <= sc.torque_limit[i]);
+    // The braked elbow did not move after the brake.
+    const TrajectoryLog& log = sim.trajectory();
+    const int q4 = log.column("lbr_iiwa_joint_4"), b = log.column("brake_lbr_iiwa_joint_4");
+    REQUIRE(q4 >= 0);
+    REQUIRE(b >= 0);
+    double at_brake = std::nan("");
+    for (int r = 0; r < log.count; ++r)
+      if (log.rows(r, b) != 0.0) {
+        if (std::isnan(at_brake)) at_brake = log.rows(r, q4);
+        REQUIRE(log.rows(r, q4) == at_brake);
+      }
+    by[k++] = s;
+  }
+  // The generated kernels and the numeric model give the same run.
+  CHECK(by[0].brake_times_s[0] == by[1].brake_times_s[0]);
+  CHECK((by[0].final_error_deg - by[1].final_error_deg).cwiseAbs().maxCoeff() < 1e-6);
+}
+
+TEST_CASE("F1-PID: the PID at F1's peak torque leaves the elbow outside the brake window",
+          "[sim][run][spatial]") {
+  // The paper's comparison (§5) on the iiwa: the PID saturated at the VSC's peak torque, at the
+  // smallest gain scale that reaches it. Under delta = 1.3 its error on the failed elbow never
+  // gets inside the brake window, so the arm is never braked (docs/scenario.md).
+  const Scenario f1 = scenario("F1", Backend::generated);
+  Simulation vsc(f1);
+  vsc.run();
+  const auto pid = run_scenario(scenario("F1-PID", Backend::generated));
+  const RunSummary s = pid->summary();
+  INFO(s.diagnosis);
+  CHECK(s.matched_peak_torque == Approx(vsc.summary().peak_torque()).epsilon(1e-12));
+  CHECK(s.peak_torque() <= s.matched_peak_torque * (1 + 1e-12));
+  CHECK(s.gain_scale > 1.0);
+  CHECK_FALSE(s.converged);
+  CHECK(std::isnan(s.brake_times_s[0]));
+  REQUIRE(s.brake_window_reached.size() == 1);
+  CHECK_FALSE(s.brake_window_reached[0]);
+  CHECK(s.diagnosis.find("passive joint lbr_iiwa_joint_4 never inside the brake window") !=
+        std::string::npos);
+}
+
+TEST_CASE("F2: the small spatial arm's tip tracks its reference with the passive pitch free",
+          "[sim][run][spatial]") {
+  RunSummary by[2];
+  int k = 0;
+  for (Backend backend : {Backend::generated, Backend::numeric}) {
+    const Scenario sc = scenario("F2", backend);
+    REQUIRE(sc.controller.cartesian());
+    Simulation sim(sc);
+    sim.run();
+    const RunSummary s = sim.summary();
+    INFO(s.backend << ": final " << s.final_task_error_m.transpose() << ", max "
+                   << s.max_task_error_m << ", " << s.diagnosis);
+    CHECK(s.converged);
+    CHECK(s.final_task_error_m.cwiseAbs().maxCoeff() < sc.task_tolerance);
+    CHECK(s.singular_steps == 0);
+    // The tip's columns are x, y, z; the references those of x_a.
+    const TrajectoryLog& log = sim.trajectory();
+    CHECK(log.column("z") >= 0);
+    CHECK(log.column("ref_z") >= 0);
+    CHECK(log.column("phi") < 0);
+    by[k++] = s;
+  }
+  CHECK((by[0].final_task_error_m - by[1].final_task_error_m).cwiseAbs().maxCoeff() < 1e-9);
+}
+
+TEST_CASE("a joint past its limit stops the run and says which, when and where",
+          "[sim][run][spatial]") {
+  Scenario sc = scenario("F1", Backend::numeric);
+  // The driving joint 2 swings from 90 to 110 deg and back: a limit of 100 deg stops it.
+  sc.robot.joints[1].limits = std::array<double, 2>{-1.0, 100.0 * underact::kRadPerDeg};
+  Simulation sim(sc);
+  sim.run();
+  const RunSummary s = sim.summary();
+  INFO(s.diagnosis);
+  REQUIRE(s.joint_limit.reached());
+  CHECK(s.joint_limit.joint == "lbr_iiwa_joint_2");
+  CHECK_FALSE(s.joint_limit.prismatic);
+  CHECK(s.joint_limit.limit == Approx(100.0));
+  CHECK(s.joint_limit.position > 100.0);
+  CHECK(s.joint_limit.position < 100.5);  // found at the first control instant past it
+  CHECK(s.joint_limit.time_s == Approx(s.duration_s));
+  CHECK(s.duration_s < sc.duration);
+  CHECK_FALSE(s.converged);
+  CHECK(s.diagnosis.rfind("joint lbr_iiwa_joint_2 passed its limit 100 deg at t = ", 0) == 0);
+  const underact::io::Json j = to_json(s);
+  CHECK(j["joint_limit"]["joint"] == "lbr_iiwa_joint_2");
+  CHECK(j["joint_limit"]["unit"] == "deg");
+  // joint_limits: ignore runs through.
+  sc.stop_at_joint_limits = false;
+  Simulation through(sc);
+  through.run();
+  CHECK_FALSE(through.summary().joint_limit.reached());
+  CHECK(through.summary().converged);
+}
+
+TEST_CASE("a spatial control step and simulation step allocate nothing", "[sim][alloc][spatial]") {
+  for (const char* name : {"F1", "F2"})
+    for (Backend backend : {Backend::generated, Backend::numeric}) {
+      Scenario sc = scenario(name, backend);
+      sc.duration = 0.3;
+      Simulation sim(sc);
+      sim.reset();
+      underact::testing::HeapCounter heap;
+      while (!sim.done()) sim.step();
+      sim.finish();
+      const std::size_t calls = heap.calls();
+      INFO(name << " " << sim.summary().backend);
+      CHECK(calls == 0);
+    }
+}
