@@ -140,12 +140,12 @@ add_dependencies(test_report underact)
 # The cases that need a whole reproduction (hidden from the discovery above): the program once,
 # and the in-process cases together, sharing one reproduction. Costed high, so that ctest starts
 # them first rather than last on a fresh build (they are the suite's longest).
-add_test(NAME "reproduce end to end: summary.json, report.md, the figures and the GIFs"
+add_test(NAME "reproduce end to end: summary.json, report.md, the figures, the runs beyond the paper"
   COMMAND test_report "[.reproduce-cli]" -w NoTests)
 add_test(NAME "the reproduction in process: the paper's claims, the angle convention, every reading"
   COMMAND test_report "[.reproduction]" -w NoTests)
 set_tests_properties(
-  "reproduce end to end: summary.json, report.md, the figures and the GIFs"
+  "reproduce end to end: summary.json, report.md, the figures, the runs beyond the paper"
   "the reproduction in process: the paper's claims, the angle convention, every reading"
   PROPERTIES LABELS "test_report;reproduce" COST 10000)
 

@@ -25,8 +25,11 @@ void write_outputs(const report::Reproduction& rep, const fs::path& dir,
                    const ReproduceOptions& o) {
   io::Json runs = io::Json::array();
   for (const report::ReproducedRun& r : rep.runs) runs.push_back(sim::to_json(r.summary));
+  io::Json beyond = io::Json::array();
+  for (const report::ReproducedRun& r : rep.beyond) beyond.push_back(sim::to_json(r.summary));
   io::Json summary;
   summary["runs"] = std::move(runs);
+  summary["beyond_paper"] = std::move(beyond);
   write_atomically(dir / "summary.json", [&](std::ostream& f) { f << io::dump(summary) << '\n'; });
   write_atomically(dir / "report.md",
                    [&](std::ostream& f) { f << report::reproduction_report(rep, "figures"); });
@@ -40,13 +43,14 @@ void write_outputs(const report::Reproduction& rep, const fs::path& dir,
                      [&](std::ostream& f) { f << report::gnuplot_script(fig); });
   }
   if (o.animate) {
-    for (const report::ReproducedRun& r : rep.runs) {
-      const report::Animation a =
-          report::animation(r.scenario, r.simulation->trajectory(), r.summary,
-                            r.scenario.name + "-motion", "underact reproduce --animate");
-      report::write_animation(figures, a);
-      scripts.push_back(a.name + ".gp");
-    }
+    for (const std::vector<report::ReproducedRun>* set : {&rep.runs, &rep.beyond})
+      for (const report::ReproducedRun& r : *set) {
+        const report::Animation a =
+            report::animation(r.scenario, r.simulation->trajectory(), r.summary,
+                              r.scenario.name + "-motion", "underact reproduce --animate");
+        report::write_animation(figures, a);
+        scripts.push_back(a.name + ".gp");
+      }
   }
   report::run_gnuplot(figures, scripts, o.gnuplot);  // one process draws them all
 }
@@ -66,7 +70,8 @@ void run_reproduce(const ReproduceOptions& o, std::ostream& out) {
   const report::Reproduction rep = report::reproduce(o.scenarios_dir);
 
   io::replace_folder(dir, [&](const fs::path& stage) { write_outputs(rep, stage, o); });
-  out << fmt::format("underact reproduce: {} runs; report: {}\n", rep.runs.size(),
+  out << fmt::format("underact reproduce: {} runs of the paper, {} beyond it; report: {}\n",
+                     rep.runs.size(), rep.beyond.size(),
                      (fs::path(o.out_dir) / "report.md").string());
 }
 

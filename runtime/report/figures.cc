@@ -43,13 +43,14 @@ std::vector<PlotMark> brake_marks(const ReproducedRun& r) {
   const auto& passive = r.simulation->plant().model().partition().passive;
   for (std::size_t k = 0; k < r.summary.brake_times_s.size(); ++k)
     marks.push_back({r.summary.brake_times_s[k],
-                     fmt::format("{} braked, {:.3f} s", r.scenario.robot.joints[passive[k]].name,
+                     fmt::format("{} braked, {:.3f} s",
+                                 gnuplot_literal(r.scenario.robot.joints[passive[k]].name),
                                  r.summary.brake_times_s[k])});
   return marks;
 }
 
-/// Figures 3-5: the joint angles with their set-points, and the torques, against time.
-Figure joint_response(const ReproducedRun& r, int number) {
+/// Figures 3-5 (and F1's): the joint angles with their set-points, and the torques, against time.
+Figure joint_response(const ReproducedRun& r, std::string name, std::string title) {
   PlotPanel angles{"Joint angles (solid) and set-points (dashed)", "t (s)", "angle (deg)",
                    {}, brake_marks(r), {}, "outside right top"};
   PlotPanel torques{"Torque at the active joints", "t (s)", "torque (N·m)", {}, brake_marks(r),
@@ -57,17 +58,41 @@ Figure joint_response(const ReproducedRun& r, int number) {
   const auto& robot = r.scenario.robot;
   for (int k = 0; k < robot.dof(); ++k) {  // a joint and its set-point in one colour
     const std::string& j = robot.joints[k].name;
-    angles.series.push_back({data(r.scenario.name), "\"t\"", deg(j), j, fmt::format("lines lw 2 lc {}", k + 1)});
-    angles.series.push_back({data(r.scenario.name), "\"t\"", deg("ref_" + j), j + " set-point",
+    const std::string shown = gnuplot_literal(j);
+    angles.series.push_back({data(r.scenario.name), "\"t\"", deg(j), shown, fmt::format("lines lw 2 lc {}", k + 1)});
+    angles.series.push_back({data(r.scenario.name), "\"t\"", deg("ref_" + j), shown + " set-point",
                              fmt::format("{} lc {}", kDashed, k + 1)});
   }
   for (int k : r.simulation->plant().model().partition().actuated)
     torques.series.push_back({data(r.scenario.name), "\"t\"", "\"tau_" + robot.joints[k].name + "\"",
-                              "{/Symbol t} at " + robot.joints[k].name});
-  return {fmt::format("fig{}", number),
-          fmt::format("Figure {}: simulation {} (δ = {}), joint space VSC", number,
-                      r.scenario.name, r.scenario.delta),
-          {angles, torques}, 1, 1000, 750};
+                              "{/Symbol t} at " + gnuplot_literal(robot.joints[k].name)});
+  return {std::move(name), std::move(title), {angles, torques}, 1, 1000, 750};
+}
+
+Figure joint_response(const ReproducedRun& r, int number) {
+  return joint_response(r, fmt::format("fig{}", number),
+                        fmt::format("Figure {}: simulation {} (δ = {}), joint space VSC", number,
+                                    r.scenario.name, r.scenario.delta));
+}
+
+/// A run beyond the paper in Cartesian space: each coordinate of x_a and its reference, and
+/// the tracking errors.
+Figure task_response(const ReproducedRun& r, std::string name, std::string title) {
+  const std::string d = data(r.scenario.name);
+  PlotPanel x{"Active task coordinates (solid) and references (dashed)", "t (s)", "(m)", {}, {},
+              {}, "outside right top"};
+  PlotPanel e{"Tracking errors", "t (s)", "x_a^d - x_a (µm)", {}, {}, {}, "outside right top"};
+  const Partition& part = r.simulation->plant().model().partition();
+  for (std::size_t k = 0; k < part.cartesian.size(); ++k) {
+    const std::string c = description::task_coordinate_name(part.cartesian[k], part.spatial);
+    const std::string style = fmt::format("lines lw 2 lc {}", k + 1);
+    x.series.push_back({d, "\"t\"", fmt::format("\"{}\"", c), c, style});
+    x.series.push_back({d, "\"t\"", fmt::format("\"ref_{}\"", c), c + "^d",
+                        fmt::format("{} lc {}", kDashed, k + 1)});
+    e.series.push_back({d, "\"t\"", fmt::format("((column(\"ref_{0}\")-column(\"{0}\"))*1e6)", c),
+                        c, style});
+  }
+  return {std::move(name), std::move(title), {x, e}, 1, 1000, 750};
 }
 
 /// Figure 6: the passive joint's phase portrait, VSC against PID, whole and near the set-point.
@@ -150,8 +175,9 @@ Figure sensitivity_figure(const Reproduction& rep) {
 
 void write_figure_data(const Reproduction& rep, const fs::path& dir, int stride) {
   fs::create_directories(dir / "data");
-  for (const ReproducedRun& r : rep.runs)
-    write_log(dir / data(r.scenario.name), thinned(r.simulation->trajectory(), stride));
+  for (const std::vector<ReproducedRun>* set : {&rep.runs, &rep.beyond})
+    for (const ReproducedRun& r : *set)
+      write_log(dir / data(r.scenario.name), thinned(r.simulation->trajectory(), stride));
   for (const SensitivityAxis& a : rep.sensitivity) {
     sim::TrajectoryLog log;  // the CSV writer of the trajectories serves any table of numbers
     log.columns = {"value", "j1_brake_s", "j1_final_error_deg", "j1_converged", "c1_max_error_um"};
@@ -173,7 +199,15 @@ std::vector<Figure> reproduction_figures(const Reproduction& rep) {
   return {joint_response(rep.run("J1"), 3),   joint_response(rep.run("J2"), 4),
           joint_response(rep.run("J3"), 5),   phase_portrait(rep),
           cartesian_response(rep.run("C1"), 7), cartesian_response(rep.run("C2"), 8),
-          tracking_error(rep),                sensitivity_figure(rep)};
+          tracking_error(rep),                sensitivity_figure(rep),
+          joint_response(rep.run("F1"), "f1",
+                         fmt::format("F1: the iiwa's failed elbow (joint 4) under the joint VSC "
+                                     "(δ = {})",
+                                     rep.run("F1").scenario.delta)),
+          joint_response(rep.run("F1-PID"), "f1-pid",
+                         "F1-PID: the same under the PID at F1's peak torque"),
+          task_response(rep.run("F2"), "f2",
+                        "F2: tip tracking on spatial4 with its passive pitch free (Cartesian VSC)")};
 }
 
 }  // namespace underact::report

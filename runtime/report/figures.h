@@ -15,7 +15,8 @@ namespace underact::report {
 void write_figure_data(const Reproduction& rep, const std::filesystem::path& figures_dir,
                        int stride = 5);
 
-/// fig3 ... fig9 and sensitivity, reading the files of write_figure_data.
+/// fig3 ... fig9 and sensitivity, then f1, f1-pid and f2 (the runs beyond the paper), reading
+/// the files of write_figure_data.
 std::vector<Figure> reproduction_figures(const Reproduction& rep);
 
 }  // namespace underact::report

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 namespace underact::report {
 
@@ -21,6 +22,15 @@ std::string gnuplot_string(const std::string& s) {
     out += c;
   }
   return out + "\"";
+}
+
+std::string gnuplot_literal(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (std::string_view("_^@&~{}").find(c) != std::string_view::npos) out += '\\';
+    out += c;
+  }
+  return out;
 }
 
 namespace {

@@ -47,6 +47,9 @@ struct Figure {
 
 /// `s` as a gnuplot double-quoted string literal (quotes and backslashes escaped).
 std::string gnuplot_string(const std::string& s);
+/// `s` as literal text in the enhanced text mode the figures use (which reads `a_1` as a
+/// subscript): each of _ ^ @ & ~ { } escaped. For names (joints) in titles and labels.
+std::string gnuplot_literal(const std::string& s);
 
 /// The gnuplot script of `figure` (it starts with `reset`, so several can run in one process).
 std::string gnuplot_script(const Figure& figure);

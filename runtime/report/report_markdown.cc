@@ -317,6 +317,39 @@ std::string differences(const Reproduction& rep) {
 
 }  // namespace
 
+/// The runs beyond the paper: a failed joint on a 7-DoF arm, and tip tracking on a spatial arm.
+std::string beyond_paper(const Reproduction& rep, const std::string& figures) {
+  MarkdownTable t({"Run", "Robot", "Controller", "δ", "Converged", "Brake applied at (s)",
+                   "Settled (s)", "Largest final error", "Peak torque (N·m)", "Diagnosis"},
+                  "llllllrrrl");
+  for (const std::string& name : beyond_paper_runs()) {
+    const ReproducedRun& r = rep.run(name);
+    const sim::RunSummary& s = r.summary;
+    const bool cart = s.final_task_error_m.size() > 0;
+    const Eigen::VectorXd& e = cart ? s.final_task_error_m : s.final_error_deg;
+    const double worst = e.size() ? e.cwiseAbs().maxCoeff() : NAN;
+    std::string robot = r.scenario.robot.name;
+    t.add_row({name, robot, s.controller, fmt::format("{}", s.delta), yes_no(s.converged),
+               first_brake(s), seconds(s.settle_time_s),
+               cart ? fmt::format("{:.2e} m", worst) : fmt::format("{:.3f}°", worst),
+               fmt::format("{:.1f}", s.peak_torque()), s.diagnosis.empty() ? "—" : s.diagnosis});
+  }
+  std::string out =
+      "The paper's theory (the partition of M, the laws (12), (20), (21) and the braking "
+      "sequence) holds for any serial arm; its examples are planar. These runs take it to a "
+      "spatial arm: `scenarios/F1.yaml` is a KUKA LBR iiwa 7 (bullet3's published values, "
+      "`robots/iiwa7.urdf`) whose elbow (joint 4) has lost its motor, with gravity, the URDF's "
+      "damping and efforts, and a true arm 30 % heavier than the model; q_c is the one "
+      "`underact check` recommends (joint 2 driving), and every joint stays within the URDF's "
+      "limits. F1-PID is the same under the PID at F1's peak torque (the paper's comparison of "
+      "§5); F2 tracks the tip of the small spatial arm `robots/spatial4.urdf` in free space with "
+      "its passive pitch free. None of these numbers is the paper's.\n\n";
+  out += t.render();
+  out += fmt::format("\n![f1]({0}/f1.png)\n\n![f1-pid]({0}/f1-pid.png)\n\n![f2]({0}/f2.png)\n",
+                     figures);
+  return out;
+}
+
 std::string reproduction_report(const Reproduction& rep, const std::string& figures) {
   const std::string backend = rep.runs.empty() ? "?" : rep.runs.front().summary.backend;
   std::string s;
@@ -350,6 +383,7 @@ std::string reproduction_report(const Reproduction& rep, const std::string& figu
   s += "\n## Sensitivity\n\nJ1 and C1 rerun with one choice changed at a time (everything else "
        "as in the scenarios).\n" + sensitivity_tables(rep);
   s += fmt::format("\n![sensitivity]({}/sensitivity.png)\n", figures);
+  s += "\n## Beyond the paper: a failed joint on a 7-DoF arm\n\n" + beyond_paper(rep, figures);
   s += "\n## Figures\n\n";
   const char* captions[] = {
       "Figure 3: response of the 2-link manipulator, simulation J1.",

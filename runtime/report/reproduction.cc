@@ -164,6 +164,11 @@ const std::vector<PidPair>& pid_pairs() {
   return pairs;
 }
 
+const std::vector<std::string>& beyond_paper_runs() {
+  static const std::vector<std::string> names{"F1", "F1-PID", "F2"};
+  return names;
+}
+
 const std::vector<std::string>& joint_runs() {
   static const std::vector<std::string> names{"J1", "J2", "J3"};
   return names;
@@ -191,8 +196,9 @@ const SensitivityAxis& Reproduction::axis(const std::string& key) const {
 }
 
 const ReproducedRun& Reproduction::run(const std::string& name) const {
-  for (const ReproducedRun& r : runs)
-    if (r.scenario.name == name) return r;
+  for (const std::vector<ReproducedRun>* set : {&runs, &beyond})
+    for (const ReproducedRun& r : *set)
+      if (r.scenario.name == name) return r;
   throw std::out_of_range(fmt::format("reproduction: no run named '{}'", name));
 }
 
@@ -205,16 +211,19 @@ Reproduction reproduce(const std::filesystem::path& scenarios_dir,
   // The sensitivity sweep reads J1 and C1 from the same folder as the runs.
   const sweep::Sweep grid = sweep::load_sweep(sensitivity_sweep.string(), {scenarios_dir.string()});
   // Every file is read and checked before anything runs.
-  for (const std::string& name : reproduction_runs()) {
-    ReproducedRun r;
-    r.scenario = sim::load_scenario((scenarios_dir / (name + ".yaml")).string());
-    r.scenario.name = name;  // the name summary.json and the report use
-    rep.runs.push_back(std::move(r));
-  }
-  for (ReproducedRun& r : rep.runs) {
-    r.simulation = sim::run_scenario(r.scenario);
-    r.summary = r.simulation->summary();
-  }
+  for (const auto& [names, set] : {std::pair{&reproduction_runs(), &rep.runs},
+                                    std::pair{&beyond_paper_runs(), &rep.beyond}})
+    for (const std::string& name : *names) {
+      ReproducedRun r;
+      r.scenario = sim::load_scenario((scenarios_dir / (name + ".yaml")).string());
+      r.scenario.name = name;  // the name summary.json and the report use
+      set->push_back(std::move(r));
+    }
+  for (std::vector<ReproducedRun>* set : {&rep.runs, &rep.beyond})
+    for (ReproducedRun& r : *set) {
+      r.simulation = sim::run_scenario(r.scenario);
+      r.summary = r.simulation->summary();
+    }
   // The PID under "the same saturation levels for the torque" (§5.1): the torque limit is the
   // VSC's peak, the gains a sweep of lambda.
   for (const PidPair& pair : pid_pairs()) {

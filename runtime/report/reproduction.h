@@ -27,6 +27,10 @@ struct PidPair {
 };
 /// J1/J1-PID, J2/J2-PID (joint space), C1/C1-PID, C2/C2-PID (Cartesian).
 const std::vector<PidPair>& pid_pairs();
+/// The runs beyond the paper (its theory on a spatial arm, not its numbers): F1, the 7-DoF
+/// iiwa's failed elbow under the joint VSC; F1-PID, its PID at F1's peak torque; F2, tip tracking
+/// on the small spatial arm. Reported in their own section; the paper's tables never see them.
+const std::vector<std::string>& beyond_paper_runs();
 /// The joint-space runs of Table 3 and the Cartesian runs of Table 4.
 const std::vector<std::string>& joint_runs();
 const std::vector<std::string>& cartesian_runs();
@@ -83,12 +87,13 @@ struct ReadingRow {
 struct Reproduction {
   std::filesystem::path scenarios_dir;
   std::vector<ReproducedRun> runs;  ///< in reproduction_runs() order
+  std::vector<ReproducedRun> beyond;  ///< in beyond_paper_runs() order
   std::vector<PidSweepPoint> pid_sweep;
   std::vector<SensitivityAxis> sensitivity;  ///< delta, friction, control period
   std::vector<ConventionRun> mirrored;       ///< J1-J3 with angles read clockwise
   std::vector<ReadingRow> readings;          ///< every reading x the nine runs; [0]: chosen
 
-  /// The run named `name`; throws std::out_of_range if there is none.
+  /// The run named `name` (the paper's or beyond it); throws std::out_of_range if there is none.
   const ReproducedRun& run(const std::string& name) const;
   /// The sensitivity axis with this key ("delta", "friction_scale", "period_ms"); throws
   /// std::out_of_range if there is none.

@@ -39,3 +39,9 @@ TEST_CASE("run_gnuplot draws the PNG, or says what is wrong", "[report][gnuplot]
   underact::testing::write_file((dir / "bad.gp").string(), "plot \"missing.csv\" using 1:2\n");
   CHECK_THROWS_WITH(run_gnuplot(dir, {"bad.gp"}), Catch::Contains("gnuplot failed"));
 }
+
+TEST_CASE("names shown literally: enhanced text's specials escaped", "[report][gnuplot]") {
+  CHECK(underact::report::gnuplot_literal("lbr_iiwa_joint_4") == "lbr\\_iiwa\\_joint\\_4");
+  CHECK(underact::report::gnuplot_literal("a^b{c}@&~") == "a\\^b\\{c\\}\\@\\&\\~");
+  CHECK(underact::report::gnuplot_literal("q2") == "q2");
+}

@@ -113,12 +113,28 @@ TEST_CASE("reproduce writes summary.json, report.md and the figures", "[.reprodu
           Approx(run_named(runs, name)["max_abs_torque"][0].get<double>()).epsilon(2e-3));
   }
 
+  // Beyond the paper: the iiwa's failed elbow braked under the VSC, not under the matched PID,
+  // and the spatial tip tracking, in their own list (the paper's runs above are unchanged).
+  const auto& beyond = j.at("beyond_paper");
+  REQUIRE(beyond.size() == 3);
+  CHECK(beyond[0]["scenario"] == "F1");
+  CHECK(beyond[0]["converged"] == true);
+  CHECK(!beyond[0]["brake_times_s"][0].is_null());
+  CHECK(beyond[1]["scenario"] == "F1-PID");
+  CHECK(beyond[1]["converged"] == false);
+  CHECK(beyond[1]["matched_peak_torque"].get<double>() ==
+        Approx(max_abs(beyond[0]["max_abs_torque"])).epsilon(1e-12));
+  CHECK(beyond[2]["scenario"] == "F2");
+  CHECK(beyond[2]["converged"] == true);
+
   const std::string report = read_file(out + "/report.md");
-  for (const char* text : {"## Table 3", "## Table 4", "## PID comparisons", "## Choices the paper",
+  for (const char* text : {"## Beyond the paper", "| F1-PID |", "| F2 |",
+                           "## Table 3", "## Table 4", "## PID comparisons", "## Choices the paper",
                            "## Sensitivity", "## Where we differ", "| J3 |", "| C2-PID |",
                            "## The readings chosen", "| earlier readings |"})
     CHECK(report.find(text) != std::string::npos);
-  for (const char* fig : {"fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "sensitivity"}) {
+  for (const char* fig : {"fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "sensitivity",
+                          "f1", "f1-pid", "f2"}) {
     INFO(fig);
     const fs::path png = fs::path(out) / "figures" / (std::string(fig) + ".png");
     REQUIRE(fs::exists(png));
@@ -198,7 +214,7 @@ TEST_CASE("reproduce rejects bad input with exit 2 and writes nothing", "[cli][r
     for (const auto& e : fs::directory_iterator(kScenarios))
       write_file(sc + "/" + e.path().filename().string(), read_file(e.path().string()));
     fs::create_directories(dir + "/robots");
-    for (const char* robot : {"uarm2.yaml", "arm3.yaml"})
+    for (const char* robot : {"uarm2.yaml", "arm3.yaml", "iiwa7.yaml", "iiwa7.urdf", "spatial4.urdf"})
       write_file(dir + "/robots/" + robot, read_file(UNDERACT_SOURCE_DIR "/robots/" + std::string(robot)));
     write_file(sc + "/J2.yaml", read_file(sc + "/J2.yaml") + "bogus: 1\n");
     const auto r = run_command(kUnderact + " reproduce --out " + dir + "/out --scenarios " + sc);
