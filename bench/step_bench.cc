@@ -30,7 +30,7 @@
 // tests/bench/mujoco_step_test.cc, F1's MuJoCo plant to step as the numeric plant does in
 // tests/bench/mujoco_run_test.cc. In the BM_Step rows the arm swings freely under gravity
 // from a pre-drawn state (zero torque); the cost of a step does not depend on the state. After
-// F1's brake (2.109 s) our plant holds joint 4; MuJoCo has no brake and steps it as a free
+// F1's brake (1.418 s) our plant holds joint 4; MuJoCo has no brake and steps it as a free
 // joint with zero torque: the same model and number of steps, not the same trajectory.
 // Run: build/bench/step_bench --benchmark_min_time=0.2
 #include <benchmark/benchmark.h>

@@ -38,7 +38,7 @@ TEST_CASE("F1's MuJoCo plant steps as the numeric plant does over F1's first 200
           "[bench][mujoco]") {
   sim::Scenario sc = sim::load_scenario(std::string(UNDERACT_SOURCE_DIR) + "/scenarios/F1.yaml");
   sc.backend = Backend::numeric;
-  sc.duration = 0.2;  // before the brake (2.109 s): every joint free in both
+  sc.duration = 0.2;  // before the brake (1.418 s): every joint free in both
   sim::Simulation run(sc);
   run.run();
   REQUIRE(run.steps() == 200);

@@ -217,3 +217,22 @@ TEST_CASE("sweep rejects bad input with exit 2 and writes nothing", "[cli][sweep
     CHECK(read_file(dir + "/out/cases.csv") == before);
   }
 }
+
+TEST_CASE("the shipped spatial sweep: F1 over delta and the failed elbow's set-point",
+          "[cli][sweep][spatial]") {
+  // sweeps/F1-robustness.yaml as shipped: 25 cases of the 7-DoF iiwa. Its shipped point (delta
+  // 1.3, elbow to -90 deg) is F1 itself; the elbow sent to -70 deg swings the driving joint 2
+  // past its limit, and the case says so.
+  const std::string dir = temp_dir();
+  const auto r = run_command(kUnderact + " sweep " UNDERACT_SOURCE_DIR
+                             "/sweeps/F1-robustness.yaml --out " + dir + "/out");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("25 cases (25 run now, 0 from the journal)") != std::string::npos);
+  const auto s = nlohmann::json::parse(read_file(dir + "/out/summary.json"));
+  CHECK(s["cases"] == 25);
+  const std::string csv = read_file(dir + "/out/cases.csv");
+  CHECK(csv.find(",F1,1.3,-90.0,ok,,joint_vsc,generated,true,1.418,") != std::string::npos);
+  CHECK(csv.find(",F1,1.3,-70.0,ok,,joint_vsc,generated,false,,") != std::string::npos);
+  CHECK(csv.find("joint lbr_iiwa_joint_2 passed its limit 120 deg") != std::string::npos);
+}
