@@ -13,8 +13,9 @@ namespace underact::description {
 
 const char* task_coordinate_name(int c, bool spatial) {
   static const char* planar[] = {"x", "y", "phi"};
-  static const char* spatial_names[] = {"x", "y", "z"};
-  return (c >= 0 && c < 3) ? (spatial ? spatial_names : planar)[c] : "?";
+  static const char* spatial_names[] = {"x", "y", "z", "roll", "pitch", "yaw"};
+  if (spatial) return (c >= 0 && c < 6) ? spatial_names[c] : "?";
+  return (c >= 0 && c < 3) ? planar[c] : "?";
 }
 
 int RobotSpec::actuated_count() const {
@@ -275,21 +276,21 @@ std::vector<int> read_controlled(const RobotSpec& spec, const Node* n) {
 
 // x_a of eq. (9). Planar arms: r of the first n task coordinates (x, y, phi), by default the
 // first r, none when n > 3 (eq. (8) inverts the n x n Jacobian). Spatial arms: r of the tip's
-// position (x, y, z) for any n (eq. (12) is then solved in joint space: docs/spatial.md), by
-// default the first r when r <= 3.
+// position (x, y, z) and orientation (roll, pitch, yaw: all three or none) for any n (eq. (12)
+// is then solved in joint space: docs/spatial.md), by default the first r when r <= 3.
 std::vector<int> read_cartesian(const RobotSpec& spec, const Node* n) {
   const int r = spec.actuated_count();
-  const int coords = spec.spatial ? 3 : std::min(spec.dof(), 3);
+  const int coords = spec.spatial ? 6 : std::min(spec.dof(), 3);
   std::vector<int> xa;
   if (!n) {
     if (spec.spatial ? r <= 3 : spec.dof() <= 3)
       for (int c = 0; c < r; ++c) xa.push_back(c);
     return xa;
   }
-  if (spec.spatial && r > 3)
+  if (spec.spatial && r > 6)
     n->fail_at_key(fmt::format(
-        "the Cartesian law of a spatial arm controls r <= 3 task coordinates (x, y, z), this "
-        "robot has r = {} actuated joints",
+        "the Cartesian law of a spatial arm controls r <= 6 task coordinates (x, y, z, roll, "
+        "pitch, yaw), this robot has r = {} actuated joints",
         r));
   if (!spec.spatial && spec.dof() > 3)
     n->fail_at_key(
@@ -320,6 +321,10 @@ std::vector<int> read_cartesian(const RobotSpec& spec, const Node* n) {
       e.fail(fmt::format("'{}' is listed twice", s));
     xa.push_back(c);
   }
+  const auto orientation = std::count_if(xa.begin(), xa.end(), [](int c) { return c >= 3; });
+  if (orientation != 0 && orientation != 3)
+    n->fail("lists some of roll, pitch, yaw: the tip's orientation is controlled as one rotation "
+            "(its error a quaternion's), so list all three or none");
   return xa;
 }
 

@@ -84,7 +84,8 @@ struct JointSpec {
 };
 
 /// Task coordinates of the tip, in the order of the task vector: planar (x, y, phi), spatial
-/// (x, y, z), the tip's position in the base frame.
+/// (x, y, z), the tip's position in the base frame, then (roll, pitch, yaw), its orientation
+/// (the rows of J's angular velocity: docs/spatial.md, "Control").
 enum TaskCoordinate : int { kTaskX = 0, kTaskY = 1, kTaskPhi = 2, kTaskZ = 2 };
 const char* task_coordinate_name(int c, bool spatial = false);
 

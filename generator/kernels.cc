@@ -200,7 +200,7 @@ std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const Mod
     const Dynamics d = dynamics(B, sym, sym.qd, true, true);
     ExMatrix J;
     std::vector<ex> a;
-    if (sym.spatial) {  // x_a among the tip's position: J's linear rows come first
+    if (sym.spatial) {  // x_a among J's 6 rows: the tip's linear velocity, then its angular
       const SpatialTip t = spatial_tip(B, p, spatial_joints(B, p, sym.q));
       J = spatial_jacobian(p, t);
       a = spatial_jacobian_dot_qd(B, p, t, sym.qd);

@@ -91,6 +91,7 @@ underact_add_test(test_control
           runtime/control/pid_test.cc runtime/control/braking_sequence_test.cc
           runtime/control/joint_controller_test.cc runtime/control/cartesian_controller_test.cc
           runtime/control/controller_factory_test.cc runtime/control/ideal_sliding_test.cc
+          runtime/control/orientation_test.cc
   LIBS underact_runtime)
 underact_add_test(test_bench
   SOURCES bench/kdl_chain_test.cc bench/mujoco_step_test.cc bench/mujoco_run_test.cc

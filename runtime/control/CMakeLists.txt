@@ -2,5 +2,5 @@
 # Cartesian controllers, and the factory that builds them from a controller's description.
 underact_layer(control
   SOURCES references.cc vsc.cc pid.cc braking_sequence.cc joint_controller.cc
-          cartesian_controller.cc controller_factory.cc ideal_sliding.cc
+          cartesian_controller.cc controller_factory.cc ideal_sliding.cc orientation.cc
   LAYERS model)

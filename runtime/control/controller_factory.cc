@@ -1,5 +1,7 @@
 #include "runtime/control/controller_factory.h"
 
+#include "runtime/control/orientation.h"
+
 #include <stdexcept>
 
 namespace underact::control {
@@ -49,9 +51,14 @@ std::unique_ptr<CartesianController> make_cartesian_controller(const ControllerS
         std::string("a Cartesian controller was asked of a ") + controller_name(c.type));
   // The tip depends on the link lengths only, which the uncertainty delta leaves as they are, so
   // the controller's own model gives the true initial pose.
-  Eigen::VectorXd x0(3);
-  model->tip(q0, x0);
+  Eigen::VectorXd x0(6);  // the tip's position, and a spatial arm's rpy (orientation.h)
+  model->tip(q0, x0.head(3));
   const std::vector<int>& coords = model->partition().cartesian;
+  if (model->partition().spatial) {
+    Eigen::MatrixXd R0(3, 3);
+    model->tip_rotation(q0, R0);
+    x0.tail(3) = rpy_of(R0);
+  }
   std::vector<Reference> refs = c.references;
   for (int k = 0; k < static_cast<int>(refs.size()) && k < static_cast<int>(coords.size()); ++k)
     refs[k].anchor(x0[coords[k]]);

@@ -271,9 +271,10 @@ void read_cartesian_controller(const Node& c, Scenario& sc) {
                             : std::initializer_list<std::string_view>{});
   const Node refs = c["reference"];
   refs.expect_sequence(r);
-  for (int k = 0; k < r; ++k) {  // x, y (and a spatial arm's z) in metres, a planar phi in degrees
-    const bool phi = !sc.robot.spatial && sc.robot.cartesian[k] == description::kTaskPhi;
-    cs.references.push_back(read_reference(refs.at(k), phi ? kRadPerDeg : 1.0));
+  for (int k = 0; k < r; ++k) {  // positions in metres; angles (phi, roll, pitch, yaw) in degrees
+    const int c = sc.robot.cartesian[k];
+    const bool angle = sc.robot.spatial ? c >= 3 : c == description::kTaskPhi;
+    cs.references.push_back(read_reference(refs.at(k), angle ? kRadPerDeg : 1.0));
   }
   if (cs.pid_law()) cs.pid = read_pid_gains(c["gains"], r);
   else cs.vsc = read_vsc_gains(c["gains"], r);

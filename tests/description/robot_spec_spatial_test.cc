@@ -80,7 +80,11 @@ TEST_CASE("a spatial YAML spec: origins, axes, types, stops, links, gravity and 
   const RobotSpec z = parse_robot_spec(kSpatial + "control: {cartesian: [z, x]}\n", "robot.yaml");
   CHECK(z.cartesian == std::vector<int>{2, 0});
   CHECK_THAT(spec_error_of(kSpatial + "control: {cartesian: [phi, x]}\n"),
-             Catch::Contains("'phi' is not a task coordinate of a spatial arm (one of: x, y, z)"));
+             Catch::Contains("'phi' is not a task coordinate of a spatial arm (one of: x, y, z, "
+                             "roll, pitch, yaw)"));
+  // The orientation is one rotation: all three of roll, pitch, yaw, or none.
+  CHECK_THAT(spec_error_of(kSpatial + "control: {cartesian: [yaw, x]}\n"),
+             Catch::Contains("control.cartesian: lists some of roll, pitch, yaw"));
 }
 
 TEST_CASE("the spatial form's defaults: revolute, origin and tip the identity, gravity -z",

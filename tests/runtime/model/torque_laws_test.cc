@@ -31,6 +31,28 @@ Eigen::VectorXd qdd_of(ArmModel& m, const Eigen::VectorXd& q, const Eigen::Vecto
   return M.llt().solve(tau - b);
 }
 
+/// eq. (12) on a spatial arm at a random state: J qdd + Jdot qd has the asked xa_dd in the rows
+/// x_a (positions, or the angular rows 3..5 for roll, pitch, yaw). 0 where the law is singular.
+int spatial_law_holds(const description::RobotSpec& s, RandomArm& rnd) {
+  const int n = s.dof(), r = s.actuated_count();
+  auto m = make_numeric_model(s, rnd.params(s));
+  const Partition& part = m->partition();
+  const Eigen::VectorXd q = underact::testing::random_positions(rnd, s), qd = rnd.velocities(n),
+                        xa_dd = rnd.vector(r, 5);
+  Eigen::VectorXd tau_a(r);
+  if (m->cartesian_torque(q, qd, xa_dd, tau_a) != kTorqueOk) return 0;
+  const Eigen::VectorXd qdd = qdd_of(*m, q, qd, embed(part, tau_a));
+  Eigen::MatrixXd J(6, n);
+  Eigen::VectorXd a(6);
+  m->jacobian(q, J);
+  m->jacobian_dot_qd(q, qd, a);
+  const Eigen::VectorXd xdd = J * qdd + a;
+  for (int i = 0; i < r; ++i)
+    CHECK(xdd[part.cartesian[i]] ==
+          Approx(xa_dd[i]).margin(1e-6 * (1 + tau_a.cwiseAbs().maxCoeff())));
+  return 1;
+}
+
 }  // namespace
 
 TEST_CASE("eq. (20) yields the asked qc_dd in the forward dynamics", "[model][laws]") {
@@ -119,25 +141,29 @@ TEST_CASE("eq. (12) on spatial arms yields the asked xa_dd, n = 2..6", "[model][
       std::vector<int> coords = {0, 1, 2};
       for (int i = 2; i > 0; --i) std::swap(coords[i], coords[rnd.integer(0, i)]);
       s.cartesian.assign(coords.begin(), coords.begin() + r);
-      auto m = make_numeric_model(s, rnd.params(s));
-      const Partition& part = m->partition();
-      const Eigen::VectorXd q = underact::testing::random_positions(rnd, s), qd = rnd.velocities(n),
-                            xa_dd = rnd.vector(r, 5);
-      Eigen::VectorXd tau_a(r);
-      if (m->cartesian_torque(q, qd, xa_dd, tau_a) != kTorqueOk) continue;
-      const Eigen::VectorXd qdd = qdd_of(*m, q, qd, embed(part, tau_a));
-      Eigen::MatrixXd J(6, n);
-      Eigen::VectorXd a(6);
-      m->jacobian(q, J);
-      m->jacobian_dot_qd(q, qd, a);
-      const Eigen::VectorXd xdd = J * qdd + a;
       INFO("n = " << n << ", arm " << k);
-      for (int i = 0; i < r; ++i)
-        CHECK(xdd[part.cartesian[i]] ==
-              Approx(xa_dd[i]).margin(1e-6 * (1 + tau_a.cwiseAbs().maxCoeff())));
-      ++checked;
+      checked += spatial_law_holds(s, rnd);
     }
   CHECK(checked > 95);
+}
+
+TEST_CASE("eq. (12) on spatial arms with the tip's orientation in x_a, n = 4..7",
+          "[model][laws][spatial]") {
+  // x_a = roll, pitch, yaw (the angular rows of J) and n - 4 of x, y, z: r = n - 1.
+  RandomArm rnd(26);
+  int checked = 0;
+  for (int n = 4; n <= 7; ++n)
+    for (int k = 0; k < 20; ++k) {
+      description::RobotSpec s = underact::testing::random_spatial_arm(rnd, n);
+      s.controlled = s.actuated_joints();
+      s.cartesian = {3, 4, 5};
+      for (int c = 0; c < n - 4; ++c) s.cartesian.push_back(c);
+      const int r = n - 1;
+      INFO("n = " << n << ", arm " << k);
+      REQUIRE(s.actuated_count() == r);
+      checked += spatial_law_holds(s, rnd);
+    }
+  CHECK(checked > 60);  // 66 of 80: the rest singular (random axes rarely span the rotations)
 }
 
 TEST_CASE("eq. (12) in joint space gives the torque of the K = J^-1 form of a planar arm",

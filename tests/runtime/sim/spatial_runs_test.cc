@@ -154,3 +154,28 @@ TEST_CASE("a spatial control step and simulation step allocate nothing", "[sim][
       CHECK(calls == 0);
     }
 }
+
+TEST_CASE("the tip's whole pose as x_a: position and roll, pitch, yaw tracked together",
+          "[sim][run][spatial]") {
+  // A fully actuated 6R arm: x tracks a 2 cm sine and yaw a 10 deg one while y, z, roll and
+  // pitch hold; the orientation's error is the error quaternion's vector part, its rate the
+  // tip's angular velocity (runtime/control/orientation.h).
+  Scenario sc =
+      load_scenario(UNDERACT_SOURCE_DIR "/tests/specs/scenarios/arm6-pose.yaml");
+  sc.backend = Backend::numeric;
+  REQUIRE(sc.robot.cartesian == std::vector<int>{0, 1, 2, 3, 4, 5});
+  Simulation sim(sc);
+  sim.run();
+  const RunSummary s = sim.summary();
+  INFO(s.diagnosis);
+  CHECK(s.converged);
+  CHECK(s.singular_steps == 0);
+  CHECK(s.max_task_error_m < 1e-4);  // m and rad
+  // The yaw reference moved by its whole 10 deg amplitude about where the tip started.
+  const TrajectoryLog& log = sim.trajectory();
+  const int yaw = log.column("ref_yaw");
+  REQUIRE(yaw >= 0);
+  double lo = 1e9, hi = -1e9;
+  for (int r = 0; r < log.count; ++r) lo = std::min(lo, log.rows(r, yaw)), hi = std::max(hi, log.rows(r, yaw));
+  CHECK((hi - lo) * underact::kDegPerRad == Approx(20.0).epsilon(1e-3));
+}
