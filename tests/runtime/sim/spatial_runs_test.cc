@@ -9,6 +9,7 @@
 #include "description/units.h"
 #include "runtime/sim/simulation.h"
 #include "tests/support/heap_counter.h"
+#include "tests/support/run_command.h"
 
 using namespace underact::sim;
 using underact::Backend;
@@ -67,21 +68,44 @@ TEST_CASE("F1-PID: the PID at F1's peak torque leaves the elbow outside the brak
   // The paper's comparison (§5) on the iiwa: the PID saturated at the VSC's peak torque, at the
   // smallest gain scale that reaches it. Under delta = 1.3 its error on the failed elbow never
   // gets inside the brake window, so the arm is never braked (docs/scenario.md).
-  const Scenario f1 = scenario("F1", Backend::generated);
-  Simulation vsc(f1);
-  vsc.run();
-  const auto pid = run_scenario(scenario("F1-PID", Backend::generated));
-  const RunSummary s = pid->summary();
-  INFO(s.diagnosis);
-  CHECK(s.matched_peak_torque == Approx(vsc.summary().peak_torque()).epsilon(1e-12));
-  CHECK(s.peak_torque() <= s.matched_peak_torque * (1 + 1e-12));
-  CHECK(s.gain_scale > 1.0);
-  CHECK_FALSE(s.converged);
-  CHECK(std::isnan(s.brake_times_s[0]));
-  REQUIRE(s.brake_window_reached.size() == 1);
-  CHECK_FALSE(s.brake_window_reached[0]);
-  CHECK(s.diagnosis.find("passive joint lbr_iiwa_joint_4 never inside the brake window") !=
-        std::string::npos);
+  for (Backend backend : {Backend::generated, Backend::numeric}) {
+    Simulation vsc(scenario("F1", backend));
+    vsc.run();
+    const auto pid = run_scenario(scenario("F1-PID", backend));
+    const RunSummary s = pid->summary();
+    INFO(s.backend << ": " << s.diagnosis);
+    CHECK(s.matched_peak_torque == Approx(vsc.summary().peak_torque()).epsilon(1e-12));
+    CHECK(s.peak_torque() <= s.matched_peak_torque * (1 + 1e-12));
+    CHECK(s.gain_scale > 1.0);
+    CHECK_FALSE(s.converged);
+    CHECK(std::isnan(s.brake_times_s[0]));
+    REQUIRE(s.brake_window_reached.size() == 1);
+    CHECK_FALSE(s.brake_window_reached[0]);
+    CHECK(s.diagnosis.find("passive joint lbr_iiwa_joint_4 never inside the brake window") !=
+          std::string::npos);
+  }
+}
+
+TEST_CASE("the Cartesian PID on a spatial arm: F2's tip under the PID of Arai et al.",
+          "[sim][run][spatial]") {
+  // F2 with the Cartesian PID (eq. (12) with xdd^r = xdd^d + K_d e_dot + K_p e + K_i int e) at
+  // a fixed gain scale: every controller type runs on a spatial arm.
+  std::string text = underact::testing::read_file(kScenarios + "F2.yaml");
+  const std::string vsc_gains = "  type: cartesian_vsc";
+  text.replace(text.find(vsc_gains), vsc_gains.size(), "  type: cartesian_pid");
+  const std::string gains = "  gains: {gamma: 20, P: 50, eps: 0.1}";
+  REQUIRE(text.find(gains) != std::string::npos);
+  text.replace(text.find(gains), gains.size(), "  gains: {kp: 3, kd: 3, ki: 1}\n  gain_scale: 20");
+  Scenario sc = parse_scenario(text, kScenarios + "F2-PID.yaml");
+  sc.backend = Backend::numeric;
+  Simulation sim(sc);
+  sim.run();
+  const RunSummary s = sim.summary();
+  INFO(s.diagnosis << " max " << s.max_task_error_m);
+  CHECK(s.controller == "cartesian_pid");
+  CHECK(s.gain_scale == 20.0);
+  CHECK(s.singular_steps == 0);
+  CHECK(s.max_task_error_m < 0.01);  // it tracks, if less closely than the VSC
 }
 
 TEST_CASE("F2: the small spatial arm's tip tracks its reference with the passive pitch free",
