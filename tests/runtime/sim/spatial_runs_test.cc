@@ -10,6 +10,7 @@
 #include "runtime/sim/simulation.h"
 #include "tests/support/heap_counter.h"
 #include "tests/support/run_command.h"
+#include "tests/support/sanitizers.h"
 
 using namespace underact::sim;
 using underact::Backend;
@@ -68,7 +69,14 @@ TEST_CASE("F1-PID: the PID at F1's peak torque leaves the elbow outside the brak
   // The paper's comparison (§5) on the iiwa: the PID saturated at the VSC's peak torque, at the
   // smallest gain scale that reaches it. Under delta = 1.3 its error on the failed elbow never
   // gets inside the brake window, so the arm is never braked (docs/scenario.md).
-  for (Backend backend : {Backend::generated, Backend::numeric}) {
+  // The gain search runs F1-PID some 20 times: under ASan the numeric model's runs take minutes,
+  // so the sanitizer builds check the generated backend only (the normal build checks both).
+#if defined(UNDERACT_TEST_ASAN) || defined(UNDERACT_TEST_TSAN)
+  const std::vector<Backend> backends{Backend::generated};
+#else
+  const std::vector<Backend> backends{Backend::generated, Backend::numeric};
+#endif
+  for (Backend backend : backends) {
     Simulation vsc(scenario("F1", backend));
     vsc.run();
     const auto pid = run_scenario(scenario("F1-PID", backend));
