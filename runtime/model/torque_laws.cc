@@ -24,6 +24,17 @@ namespace {
 double max_abs(const Eigen::Ref<const Eigen::MatrixXd>& m) {
   return m.size() ? m.cwiseAbs().maxCoeff() : 0.0;
 }
+
+/// The actuated rows of eq. (6), eq. (10): tau_a = M_a qdd + b_a, qdd in d.xdd.
+void actuated_rows(const Partition& part, const TorqueLawData& d,
+                   Eigen::Ref<Eigen::VectorXd> tau_a) {
+  for (int i = 0; i < part.r(); ++i) {
+    const int row = part.actuated[i];
+    double s = d.b[row];
+    for (int k = 0; k < part.n; ++k) s += d.M(row, k) * d.xdd[k];
+    tau_a[i] = s;
+  }
+}
 }  // namespace
 
 int joint_torque(const Params& prm, const Partition& part, TorqueLawData& d, const VecRef& q,
@@ -134,12 +145,7 @@ int cartesian_torque_law(const Partition& part, TorqueLawData& d, const VecRef& 
   d.xdd = d.rhs;
   for (int j = 0; j < p; ++j)
     for (int i = 0; i < n; ++i) d.xdd[i] += d.K(i, part.cartesian_passive[j]) * d.B(j, 0);
-  for (int i = 0; i < r; ++i) {
-    const int row = part.actuated[i];
-    double s = d.b[row];
-    for (int k = 0; k < n; ++k) s += d.M(row, k) * d.xdd[k];
-    tau_a[i] = s;
-  }
+  actuated_rows(part, d, tau_a);
   return kTorqueOk;
 }
 
@@ -188,13 +194,7 @@ int cartesian_torque_law_joint_space(const Partition& part, TorqueLawData& d,
     for (int k = 0; k < r; ++k) s -= d.B(j, k) * qa_dd[k];
     d.xdd[part.passive[j]] = s;
   }
-  // The actuated rows of eq. (6), eq. (10): tau_a = M_a qdd + b_a. This is eq. (12).
-  for (int i = 0; i < r; ++i) {
-    const int row = part.actuated[i];
-    double s = d.b[row];
-    for (int k = 0; k < part.n; ++k) s += d.M(row, k) * d.xdd[k];
-    tau_a[i] = s;
-  }
+  actuated_rows(part, d, tau_a);  // this is eq. (12)
   return kTorqueOk;
 }
 
