@@ -33,6 +33,18 @@ if(UNDERACT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER AND NOT CMAKE_C_COMPILER_
     set(CMAKE_CXX_COMPILER_LAUNCHER ${UNDERACT_CCACHE_PROGRAM})
   endif()
 endif()
+# Unity builds: each target's C++ sources compiled in batches of UNDERACT_UNITY_BATCH, one
+# translation unit per batch, so that the headers every file includes (Eigen, fmt, Catch2, the
+# standard library) are parsed and their templates instantiated once per batch, not per file.
+# Measured on the 2-core machine, 7 of runtime/sim's test files: 38.0 s one by one, 12.8 s as one
+# unit. The generated robots' C files are compiled alone (cmake/UnderactRobot.cmake). OFF compiles
+# each file alone (a developer's edit-compile loop of one file).
+option(UNDERACT_UNITY_BUILD "Compile each target's C++ sources in batches (unity build)" ON)
+set(UNDERACT_UNITY_BATCH 8 CACHE STRING "Source files per unity batch")
+if(UNDERACT_UNITY_BUILD AND NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${UNDERACT_UNITY_BATCH})
+endif()
 # `mpirun -n N underact sweep …` (runtime/sweep/): on when MPI is found, OFF builds threads only.
 option(UNDERACT_WITH_MPI "Build underact sweep with MPI when it is found" ON)
 # Sanitizers (CMakePresets.json: asan, tsan): "address" = ASan + UBSan, "thread" = TSan. Every

@@ -54,7 +54,10 @@ function(underact_add_robot NAME SPEC)
   # NAME_table.c: the kernel table that make_generated_model (runtime/model/generated_model.h)
   # takes, kernel_table_NAME(); plain C like NAME.c, so a program of C alone links it unused.
   add_library(${target} STATIC "${out}/${NAME}.c" "${out}/${NAME}.h" "${out}/${NAME}_table.c")
-  set_target_properties(${target} PROPERTIES LINKER_LANGUAGE C POSITION_INDEPENDENT_CODE ON)
+  # UNITY_BUILD OFF: the kernels and the table are compiled alone, whatever the project's
+  # CMAKE_UNITY_BUILD (each is one large function body; batching them saves nothing).
+  set_target_properties(${target} PROPERTIES LINKER_LANGUAGE C POSITION_INDEPENDENT_CODE ON
+                                             UNITY_BUILD OFF)
   target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${out}>")
   find_library(UNDERACT_LIBM m)
   if(UNDERACT_LIBM)

@@ -5,11 +5,11 @@ include(Catch)
 add_library(underact_test_main OBJECT test_main.cc)
 target_link_libraries(underact_test_main PUBLIC Catch2::Catch2)
 # How the test files themselves are compiled (the libraries and kernels under test keep the
-# build's flags). Their compile time is code generation for Catch2's assertions, not parsing
-# (neither a precompiled header nor a unity build of them saved time): an optimised build
-# compiles them at -O1, a quarter less than -O3 for the same results (no -ffast-math, so no
-# floating-point result depends on it); a sanitizer build at -O0, a third to a half less than
-# -O1, instrumented as before. Catch2's own runner (test_main.cc) is not underact's code: under
+# build's flags). Like every target they are compiled in unity batches (UNDERACT_UNITY_BUILD in
+# the top-level CMakeLists.txt): each test file is then parsed with Catch2, Eigen and fmt once per
+# batch, not once per file. An optimised build compiles them at -O1, a quarter less than -O3 for
+# the same results (no -ffast-math, so no floating-point result depends on it); a sanitizer
+# build at -O0, a third to a half less than -O1, instrumented as before. Catch2's own runner (test_main.cc) is not underact's code: under
 # the sanitizers it is neither instrumented nor optimised (instrumented, it took 2.5 minutes).
 set(UNDERACT_TEST_OPT "")
 if(UNDERACT_SANITIZE)

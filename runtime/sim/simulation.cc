@@ -14,10 +14,6 @@
 
 namespace underact::sim {
 
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}  // namespace
-
 std::unique_ptr<Plant> make_plant(const Scenario& sc, int substeps) {
   Params truth = plant_params(sc);  // delta_on: plant scales the true arm (§5)
   truth.gravity = sc.plant_gravity;  // the tilt is the plant's; the controller does not know it

@@ -27,7 +27,7 @@ const std::string kRobots = UNDERACT_SOURCE_DIR "/robots/";
 /// A prismatic joint along z (written as (0, 0, 2): made unit), then through a fixed spacer
 /// (0.3 m up, turned 90° about z) a revolute joint 0.2 m further up about its frame's x; on
 /// link 2 a block fixed 0.2 m along y, turned 90° about z. Lumping by hand below.
-const std::string kSpatial = R"(<?xml version="1.0"?>
+const std::string kSpatialUrdf = R"(<?xml version="1.0"?>
 <robot name="tiny">
   <link name="base"/>
   <joint name="lift" type="prismatic">
@@ -86,7 +86,7 @@ void check_vector(const std::array<double, 3>& v, const Eigen::Vector3d& expecte
 
 TEST_CASE("a spatial URDF: origins through fixed joints, unit axes, a prismatic joint",
           "[urdf][spatial]") {
-  const RobotSpec spec = parse_urdf(kSpatial, "tiny.urdf");
+  const RobotSpec spec = parse_urdf(kSpatialUrdf, "tiny.urdf");
   CHECK(spec.spatial);
   REQUIRE(spec.dof() == 2);
   const JointSpec& lift = spec.joints[0];
@@ -95,8 +95,8 @@ TEST_CASE("a spatial URDF: origins through fixed joints, unit axes, a prismatic 
   check_vector(lift.spatial.axis, Eigen::Vector3d::UnitZ());  // (0, 0, 2) made unit
   {
     // urdfdom keeps the axis as written: the unit one is the reader's doing.
-    const urdf_import::Document doc(kSpatial, "tiny.urdf");
-    CHECK(urdf_import::parse_with_urdfdom(kSpatial, doc)->getJoint("lift")->axis.z == 2.0);
+    const urdf_import::Document doc(kSpatialUrdf, "tiny.urdf");
+    CHECK(urdf_import::parse_with_urdfdom(kSpatialUrdf, doc)->getJoint("lift")->axis.z == 2.0);
   }
   CHECK(isometry(lift.spatial.origin).isApprox(Eigen::Isometry3d::Identity()));
   REQUIRE(lift.limits);
@@ -130,7 +130,7 @@ TEST_CASE("a spatial URDF: origins through fixed joints, unit axes, a prismatic 
 
 TEST_CASE("a spatial body lumps its fixed links: rotated tensors, the parallel-axis theorem",
           "[urdf][spatial]") {
-  const RobotSpec spec = parse_urdf(kSpatial, "tiny.urdf");
+  const RobotSpec spec = parse_urdf(kSpatialUrdf, "tiny.urdf");
   const JointSpec& tilt = spec.joints[1];
   // l2: 2 kg at (0.1, 0, 0), diag(0.01, 0.02, 0.03). The block: 1 kg; its COM (0.1, 0, 0) in
   // its frame is (0, 0.1, 0) turned, (0, 0.3, 0) in l2's; its diag(0.0025, 0.001, 0.002)
@@ -161,7 +161,7 @@ TEST_CASE("a spatial body lumps its fixed links: rotated tensors, the parallel-a
 TEST_CASE("a spatial URDF's tip: the overlay's link and xyz, else the last moving link",
           "[urdf][spatial]") {
   const std::string dir = temp_dir();
-  write_file(dir + "/tiny.urdf", kSpatial);
+  write_file(dir + "/tiny.urdf", kSpatialUrdf);
   write_file(dir + "/o.yaml",
              "urdf: tiny.urdf\ntip: {link: block, xyz: [0.1, 0, 0]}\ngravity: [0, -9.81, 0]\n");
   const RobotSpec spec = load_robot_description(dir + "/o.yaml");
@@ -170,7 +170,7 @@ TEST_CASE("a spatial URDF's tip: the overlay's link and xyz, else the last movin
   CHECK(isometry(spec.tip).translation().isApprox(Eigen::Vector3d(0.0, 0.3, 0.0)));
   CHECK(spec.gravity3 == std::array<double, 3>{0.0, -9.81, 0.0});
   // No link fixed to the last moving one: the tip is its frame.
-  const std::string bare = replaced(kSpatial, "<parent link=\"l2\"/>\n    <child link=\"block\"/>",
+  const std::string bare = replaced(kSpatialUrdf, "<parent link=\"l2\"/>\n    <child link=\"block\"/>",
                                     "<parent link=\"l1\"/>\n    <child link=\"block\"/>");
   const RobotSpec no_tip = parse_urdf(bare, "bare.urdf");
   CHECK(isometry(no_tip.tip).isApprox(Eigen::Isometry3d::Identity()));
@@ -244,13 +244,13 @@ TEST_CASE("robots/iiwa7.urdf: the KUKA iiwa reads as a spatial arm, joint 4 pass
 
 TEST_CASE("bad spatial URDFs: an error at the element, with its line", "[urdf][spatial]") {
   // A zero axis.
-  const std::string zero = replaced(kSpatial, R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="0 0 0"/>)");
+  const std::string zero = replaced(kSpatialUrdf, R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="0 0 0"/>)");
   CHECK_THAT(error_of(zero),
              Catch::StartsWith(fmt::format("arm.urdf:{}:5: error: joint 'tilt' <axis>: must be a "
                                            "non-zero finite direction",
                                            line_of(zero, "<axis xyz=\"0 0 0\""))));
   // A tensor breaking the triangle inequality, on a fixed link.
-  const std::string triangle = replaced(kSpatial, R"(ixx="0.0025" ixy="0" ixz="0" iyy="0.001")",
+  const std::string triangle = replaced(kSpatialUrdf, R"(ixx="0.0025" ixy="0" ixz="0" iyy="0.001")",
                                         R"(ixx="0.0025" ixy="0" ixz="0" iyy="0.0002")");
   CHECK_THAT(error_of(triangle),
              Catch::StartsWith(fmt::format(
@@ -259,20 +259,20 @@ TEST_CASE("bad spatial URDFs: an error at the element, with its line", "[urdf][s
                  "other two",
                  line_of(triangle, "iyy=\"0.0002\""))));
   // Not positive semi-definite: a product larger than the moments.
-  const std::string indefinite = replaced(kSpatial, R"(ixx="0.01" ixy="0" ixz="0" iyy="0.02")",
+  const std::string indefinite = replaced(kSpatialUrdf, R"(ixx="0.01" ixy="0" ixz="0" iyy="0.02")",
                                           R"(ixx="0.01" ixy="0.05" ixz="0" iyy="0.02")");
   CHECK_THAT(error_of(indefinite), Catch::Contains("link 'l2' <inertia>: its principal moments") &&
                                        Catch::Contains("must be non-negative") &&
                                        Catch::StartsWith(fmt::format(
                                            "arm.urdf:{}:", line_of(indefinite, "ixy=\"0.05\""))));
   // Negative mass.
-  const std::string negative = replaced(kSpatial, R"(<mass value="2"/>)", R"(<mass value="-2"/>)");
+  const std::string negative = replaced(kSpatialUrdf, R"(<mass value="2"/>)", R"(<mass value="-2"/>)");
   CHECK_THAT(error_of(negative),
              Catch::StartsWith(fmt::format("arm.urdf:{}:", line_of(negative, "value=\"-2\""))) &&
                  Catch::Contains("link 'l2' <mass>: must be positive"));
   // A revolute joint turning a point mass on its axis.
   const std::string on_axis =
-      replaced(replaced(kSpatial, R"(<inertial><mass value="1"/><origin xyz="0.1 0 0"/>
+      replaced(replaced(kSpatialUrdf, R"(<inertial><mass value="1"/><origin xyz="0.1 0 0"/>
       <inertia ixx="0.0025" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.002"/></inertial>)",
                         ""),
                R"(<mass value="2"/><origin xyz="0.1 0 0"/>
@@ -284,27 +284,27 @@ TEST_CASE("bad spatial URDFs: an error at the element, with its line", "[urdf][s
                              "positive, got 0"));
   // A prismatic joint without <limit>.
   const std::string no_limit =
-      replaced(kSpatial, R"(<limit lower="0" upper="0.5" effort="100" velocity="1"/>)", "");
+      replaced(kSpatialUrdf, R"(<limit lower="0" upper="0.5" effort="100" velocity="1"/>)", "");
   CHECK_THAT(error_of(no_limit),
              Catch::StartsWith(fmt::format("arm.urdf:{}:3: error: joint 'lift' is prismatic but "
                                            "has no <limit lower upper effort velocity>",
                                            line_of(no_limit, "<joint name=\"lift\""))));
   // A prismatic stop beyond the length limit.
-  CHECK_THAT(error_of(replaced(kSpatial, R"(upper="0.5")", R"(upper="5000")")),
+  CHECK_THAT(error_of(replaced(kSpatialUrdf, R"(upper="0.5")", R"(upper="5000")")),
              Catch::Contains("joint 'lift' <limit>: lower and upper must be finite and within "
                              "±1000 m"));
   // A floating or planar joint, a mimic, a branch: the errors of every URDF.
-  CHECK_THAT(error_of(replaced(kSpatial, R"(type="prismatic")", R"(type="floating")")),
+  CHECK_THAT(error_of(replaced(kSpatialUrdf, R"(type="prismatic")", R"(type="floating")")),
              Catch::Contains("joint 'lift' is floating: underact models revolute, continuous "
                              "and prismatic joints only"));
-  CHECK_THAT(error_of(replaced(kSpatial, R"(type="prismatic")", R"(type="planar")")),
+  CHECK_THAT(error_of(replaced(kSpatialUrdf, R"(type="prismatic")", R"(type="planar")")),
              Catch::Contains("joint 'lift' is planar:"));
   const std::string mimic =
-      replaced(kSpatial, R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="1 0 0"/><mimic joint="lift"/>)");
+      replaced(kSpatialUrdf, R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="1 0 0"/><mimic joint="lift"/>)");
   CHECK_THAT(error_of(mimic),
              Catch::StartsWith(fmt::format("arm.urdf:{}:", line_of(mimic, "<mimic"))) &&
                  Catch::Contains("joint 'tilt' mimics joint 'lift'"));
-  const std::string branch = replaced(kSpatial, "</robot>", R"(
+  const std::string branch = replaced(kSpatialUrdf, "</robot>", R"(
   <joint name="side" type="prismatic"><parent link="l1"/><child link="l3"/><axis xyz="1 0 0"/>
     <limit lower="0" upper="1" effort="1" velocity="1"/></joint>
   <link name="l3"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
@@ -313,7 +313,7 @@ TEST_CASE("bad spatial URDFs: an error at the element, with its line", "[urdf][s
              Catch::StartsWith(fmt::format("arm.urdf:{}:", line_of(branch, "name=\"tilt\""))) &&
                  Catch::Contains("a branch: joints 'side'"));
   // A closed loop: a link that is the child of two joints.
-  const std::string loop = replaced(kSpatial, "</robot>", R"(
+  const std::string loop = replaced(kSpatialUrdf, "</robot>", R"(
   <joint name="back" type="fixed"><parent link="base"/><child link="block"/></joint>
 </robot>)");
   CHECK_THAT(error_of(loop),
@@ -323,17 +323,17 @@ TEST_CASE("bad spatial URDFs: an error at the element, with its line", "[urdf][s
 
 TEST_CASE("a spatial URDF's structure hash covers its kinematics, not its masses",
           "[urdf][spatial]") {
-  const std::string hash = structure_hash(parse_urdf(kSpatial, "tiny.urdf"));
+  const std::string hash = structure_hash(parse_urdf(kSpatialUrdf, "tiny.urdf"));
   CHECK(structure_hash(parse_urdf(
-            replaced(kSpatial, R"(<mass value="2"/>)", R"(<mass value="2.5"/>)"), "tiny.urdf")) ==
+            replaced(kSpatialUrdf, R"(<mass value="2"/>)", R"(<mass value="2.5"/>)"), "tiny.urdf")) ==
         hash);
   CHECK(structure_hash(parse_urdf(
-            replaced(kSpatial, R"(<origin xyz="0 0 0.2"/>)", R"(<origin xyz="0 0 0.25"/>)"),
+            replaced(kSpatialUrdf, R"(<origin xyz="0 0 0.2"/>)", R"(<origin xyz="0 0 0.25"/>)"),
             "tiny.urdf")) != hash);
   CHECK(structure_hash(parse_urdf(
-            replaced(kSpatial, R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="0 1 0"/>)"), "tiny.urdf")) !=
+            replaced(kSpatialUrdf, R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="0 1 0"/>)"), "tiny.urdf")) !=
         hash);
   CHECK(structure_hash(parse_urdf(
-            replaced(kSpatial, R"(<origin xyz="0 0.2 0" rpy)", R"(<origin xyz="0 0.25 0" rpy)"),
+            replaced(kSpatialUrdf, R"(<origin xyz="0 0.2 0" rpy)", R"(<origin xyz="0 0.25 0" rpy)"),
             "tiny.urdf")) != hash);
 }

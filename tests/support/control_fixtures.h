@@ -17,6 +17,9 @@
 
 namespace underact::testing {
 
+/// The control period of the controller tests (the paper's 1 ms).
+inline constexpr double kDt = 1e-3;
+
 #ifdef UNDERACT_SOURCE_DIR
 /// robots/<name>.yaml.
 inline description::RobotSpec robot_spec(const std::string& name) {

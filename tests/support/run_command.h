@@ -9,6 +9,12 @@ namespace underact::testing {
 /// The programs under test, in the build tree (every test target defines UNDERACT_BINARY_DIR).
 inline const std::string kUnderactProgram = UNDERACT_BINARY_DIR "/runtime/underact";
 inline const std::string kGeneratorProgram = UNDERACT_BINARY_DIR "/generator/underact-gen";
+/// The short names the test files use (a using-declaration in each).
+inline const std::string& kUnderact = kUnderactProgram;
+#endif
+#ifdef UNDERACT_SOURCE_DIR
+/// The shipped scenarios, with the trailing slash: kScenarios + "J1.yaml".
+inline const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
 #endif
 
 struct CommandResult {

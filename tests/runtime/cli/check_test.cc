@@ -17,7 +17,7 @@ using underact::testing::temp_dir;
 using underact::testing::write_file;
 
 namespace {
-const std::string kUnderact = underact::testing::kUnderactProgram;
+using underact::testing::kUnderact;
 const std::string kCommon = UNDERACT_SOURCE_DIR "/examples/common/";
 const std::string kLightWrist = UNDERACT_SOURCE_DIR "/tests/specs/twrist3.yaml";
 const std::string kLightWristReach =

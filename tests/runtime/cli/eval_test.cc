@@ -12,7 +12,7 @@
 using underact::testing::run_command;
 
 namespace {
-const std::string kUnderact = underact::testing::kUnderactProgram;
+using underact::testing::kUnderact;
 const std::string kUarm2 = UNDERACT_SOURCE_DIR "/robots/uarm2.yaml";
 }  // namespace
 

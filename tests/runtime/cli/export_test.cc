@@ -20,7 +20,7 @@ using underact::testing::run_command;
 
 namespace {
 
-const std::string kUnderact = underact::testing::kUnderactProgram;
+using underact::testing::kUnderact;
 
 // Exports `spec_file` and loads the MJCF in MuJoCo; REQUIREs exit 0.
 std::unique_ptr<peers::MujocoChain> exported(const std::string& spec_file, const std::string& dir) {

@@ -16,8 +16,8 @@ using underact::testing::temp_dir;
 using underact::testing::write_file;
 
 namespace {
-const std::string kUnderact = underact::testing::kUnderactProgram;
-const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+using underact::testing::kUnderact;
+using underact::testing::kScenarios;
 
 // A shipped scenario of 10 s (J1, F1) cut to `seconds`, as DIR/FILE, its robot in the source
 // tree's robots/.

@@ -14,10 +14,11 @@
 #include <thread>
 
 #include "tests/runtime/sweep/sweep_test_support.h"
+#include "tests/support/run_command.h"
 #include "tests/support/sanitizers.h"
 
 namespace fs = std::filesystem;
-using underact::testing::kSweepScenarios;
+using underact::testing::kScenarios;
 using underact::testing::read_file;
 using underact::testing::run_command;
 using underact::testing::small_sweep;
@@ -28,7 +29,7 @@ extern char** environ;
 
 namespace {
 
-const std::string kUnderact = underact::testing::kUnderactProgram;
+using underact::testing::kUnderact;
 
 /// The files every sweep run writes and that must match byte for byte.
 void check_same_outputs(const std::string& a, const std::string& b) {
@@ -51,7 +52,7 @@ TEST_CASE("sweep writes cases.csv, summary.json and the figures", "[cli][sweep]"
   const std::string dir = temp_dir();
   const std::string path =
       write_sweep(dir, "fig",
-                  "scenarios: [" + kSweepScenarios + "J1.yaml, " + kSweepScenarios +
+                  "scenarios: [" + kScenarios + "J1.yaml, " + kScenarios +
                       "J2.yaml]\n"
                       "axes:\n"
                       "  - {key: duration_s, values: [0.5]}\n"
@@ -94,7 +95,7 @@ TEST_CASE("a sweep killed with SIGKILL and resumed ends byte-identical", "[cli][
   // 300 cases of 2 s runs: long enough to be killed part way, one thread, blocks of 2 cases.
   const std::string path =
       write_sweep(dir, "long",
-                  "scenario: " + kSweepScenarios +
+                  "scenario: " + kScenarios +
                       "J1.yaml\n"
                       "axes:\n"
                       "  - {key: duration_s, values: [2]}\n"
@@ -170,7 +171,7 @@ TEST_CASE("sweep rejects bad input with exit 2 and writes nothing", "[cli][sweep
   SECTION("a value the scenario rejects") {
     const std::string path =
         write_sweep(dir, "bad",
-                    "scenario: " + kSweepScenarios +
+                    "scenario: " + kScenarios +
                         "J1.yaml\n"
                         "axes:\n  - {key: friction.viscous, values: [0.1, -1]}\n");
     const auto r = run_command(kUnderact + " sweep " + path + " --out " + dir + "/out");
@@ -183,7 +184,7 @@ TEST_CASE("sweep rejects bad input with exit 2 and writes nothing", "[cli][sweep
   SECTION("an unknown scenario key") {
     const std::string path =
         write_sweep(dir, "bad",
-                    "scenario: " + kSweepScenarios +
+                    "scenario: " + kScenarios +
                         "J1.yaml\n"
                         "axes:\n  - {key: controller.controlled.Q, values: [1]}\n");
     const auto r = run_command(kUnderact + " sweep " + path + " --out " + dir + "/out");
@@ -201,11 +202,11 @@ TEST_CASE("sweep rejects bad input with exit 2 and writes nothing", "[cli][sweep
   }
   SECTION("--resume with the journal of another sweep") {
     const std::string a = write_sweep(dir, "a",
-                                      "scenario: " + kSweepScenarios +
+                                      "scenario: " + kScenarios +
                                           "J1.yaml\n"
                                           "axes:\n  - {key: duration_s, values: [0.2]}\n");
     const std::string b = write_sweep(dir, "b",
-                                      "scenario: " + kSweepScenarios +
+                                      "scenario: " + kScenarios +
                                           "J1.yaml\n"
                                           "axes:\n  - {key: duration_s, values: [0.3]}\n");
     REQUIRE(run_command(kUnderact + " sweep " + a + " --out " + dir + "/out").exit_code == 0);

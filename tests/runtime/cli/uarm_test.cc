@@ -21,7 +21,7 @@ using underact::testing::write_file;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kUnderact = underact::testing::kUnderactProgram;
+using underact::testing::kUnderact;
 const std::string kSource = UNDERACT_SOURCE_DIR;
 }  // namespace
 

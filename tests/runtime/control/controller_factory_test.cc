@@ -20,8 +20,7 @@ using namespace underact::testing;
 
 namespace {
 
-constexpr double kDt = 1e-3;
-constexpr double kAmplitude = 0.3, kPhase = kPi / 2, kPassiveSetpoint = 0.3, kStepTo = 0.5;
+constexpr double kSineAmplitude = 0.3, kPhase = kPi / 2, kPassiveSetpoint = 0.3, kStepTo = 0.5;
 
 /// One measured state and its instant.
 struct Sample {
@@ -34,7 +33,7 @@ struct Sample {
 ControllerSpec joint_spec(ControllerType type, int n, int r) {
   ControllerSpec c;
   c.type = type;
-  c.references.push_back(Reference::sine(0.0, kAmplitude, 2.0, kPhase, true));
+  c.references.push_back(Reference::sine(0.0, kSineAmplitude, 2.0, kPhase, true));
   for (int i = 1; i + 1 < n; ++i) c.references.push_back(Reference::step(0.0, kStepTo, 1.0, true));
   c.references.push_back(Reference::constant(kPassiveSetpoint));
   c.vsc = vsc_gains(r, 12.0, 25.0, 0.1);
@@ -48,7 +47,7 @@ ControllerSpec joint_spec(ControllerType type, int n, int r) {
 std::vector<Reference> anchored_by_hand(int n, const Eigen::VectorXd& q0) {
   std::vector<Reference> refs;
   refs.push_back(
-      Reference::sine(q0[0] - kAmplitude * std::sin(kPhase), kAmplitude, 2.0, kPhase, false));
+      Reference::sine(q0[0] - kSineAmplitude * std::sin(kPhase), kSineAmplitude, 2.0, kPhase, false));
   for (int i = 1; i + 1 < n; ++i) refs.push_back(Reference::step(q0[i], kStepTo, 1.0, false));
   refs.push_back(Reference::constant(kPassiveSetpoint));
   return refs;

@@ -9,13 +9,14 @@
 #include "description/units.h"
 #include "runtime/control/ideal_sliding.h"
 #include "runtime/sim/simulation.h"
+#include "tests/support/run_command.h"
 
 using namespace underact;
 using control::IdealSliding;
 
 namespace {
 
-const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+using underact::testing::kScenarios;
 
 /// J1's surface on q_c = (q2): Table 2's gains, q~2(0) = 0 - 90 deg, at rest.
 IdealSliding j1_ideal(const sim::Scenario& j1) {

@@ -20,7 +20,8 @@ using namespace underact::testing;
 
 namespace {
 
-constexpr double kDt = 1e-3, kAmplitude = 0.4;  // rad
+using underact::testing::kDt;
+constexpr double kAmplitude = 0.4;  // rad
 
 /// q~, q~dot and the references' accelerations of all n joints at t.
 struct JointErrors {

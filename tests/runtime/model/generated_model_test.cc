@@ -18,20 +18,7 @@
 #include "tests/support/random_spatial_arm.h"
 #include "tests/support/random_spec.h"
 #include "tests/support/run_command.h"
-
-// tchain2..8 and 10 with NAME_forward_dynamics by the faster method (LDL^T up to n = 10),
-// taba2, taba3, taba8 forced to articulated bodies; tgeom2, tgeom3, tgeom4 and tabag3 (ABA)
-// with the general geometry (axis signs, zero offsets, across offsets; docs/spec.md "Frames"),
-// tbakedg3 (tabag3 baked); tspatial3, a spatial arm with the Cartesian law, and tbakeds3 (it
-// baked).
-// clang-format off
-#define UNDERACT_TEST_ROBOTS(X)                                                           \
-  X(tchain2) X(tchain3) X(tchain4) X(tchain5) X(tchain6) X(tchain7) X(tchain8) X(tchain10) \
-  X(taba2) X(taba3) X(taba8) X(tbaked2) X(tgeom2) X(tgeom3) X(tgeom4) X(tabag3) X(tbakedg3) \
-  X(tspatial3) X(tbakeds3)
-// clang-format on
-#define UNDERACT_DECLARE(NAME) UNDERACT_DECLARE_KERNEL_TABLE(NAME)
-UNDERACT_TEST_ROBOTS(UNDERACT_DECLARE)
+#include "tests/support/test_robots.h"
 
 using namespace underact;
 using underact::testing::RandomArm;

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kUnderact = underact::testing::kUnderactProgram;
+using underact::testing::kUnderact;
 const std::string kGen = underact::testing::kGeneratorProgram;
 const std::string kArm = UNDERACT_SOURCE_DIR "/examples/common/myarm.yaml";
 const std::string kScenario = UNDERACT_SOURCE_DIR "/examples/common/myarm-joint.yaml";

@@ -15,9 +15,8 @@
 #include "runtime/model/generated_model.h"
 #include "tests/support/heap_counter.h"
 #include "tests/support/random_arm.h"
+#include "tests/support/test_robots.h"
 
-UNDERACT_DECLARE_KERNEL_TABLE(tchain5)
-UNDERACT_DECLARE_KERNEL_TABLE(tgeom4)
 
 using namespace underact;
 using underact::testing::HeapCounter;

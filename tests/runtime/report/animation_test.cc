@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+using underact::testing::kScenarios;
 
 struct Run {
   sim::Scenario scenario;

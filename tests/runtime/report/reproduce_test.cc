@@ -27,8 +27,8 @@ using underact::testing::write_file;
 
 namespace {
 
-const std::string kUnderact = underact::testing::kUnderactProgram;
-const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios";
+using underact::testing::kUnderact;
+const std::string kReproduceScenarios = UNDERACT_SOURCE_DIR "/scenarios";
 
 const nlohmann::json& run_named(const nlohmann::json& runs, const std::string& name) {
   for (const auto& r : runs)
@@ -45,7 +45,7 @@ double max_abs(const nlohmann::json& v) {
 
 /// One reproduction in process, shared by the claim tests.
 const underact::report::Reproduction& reproduction() {
-  static const underact::report::Reproduction rep = underact::report::reproduce(kScenarios);
+  static const underact::report::Reproduction rep = underact::report::reproduce(kReproduceScenarios);
   return rep;
 }
 
@@ -211,7 +211,7 @@ TEST_CASE("reproduce rejects bad input with exit 2 and writes nothing", "[cli][r
   SECTION("a broken scenario names its file and line") {
     const std::string sc = dir + "/scenarios";
     fs::create_directories(sc);
-    for (const auto& e : fs::directory_iterator(kScenarios))
+    for (const auto& e : fs::directory_iterator(kReproduceScenarios))
       write_file(sc + "/" + e.path().filename().string(), read_file(e.path().string()));
     fs::create_directories(dir + "/robots");
     for (const char* robot : {"uarm2.yaml", "arm3.yaml", "iiwa7.yaml", "iiwa7.urdf", "spatial4.urdf"})

@@ -8,7 +8,7 @@
 
 using namespace underact;
 using underact::io::Json;
-using underact::testing::kSweepScenarios;
+using underact::testing::kScenarios;
 using underact::testing::read_file;
 using underact::testing::temp_dir;
 using underact::testing::write_sweep;
@@ -17,7 +17,7 @@ TEST_CASE("a sweep's heat map and success curve from its cases", "[report][sweep
   const std::string dir = temp_dir();
   const sweep::Sweep sw = sweep::load_sweep(
       write_sweep(dir, "fig",
-                  "scenario: " + kSweepScenarios +
+                  "scenario: " + kScenarios +
                       "J1.yaml\n"
                       "axes:\n"
                       "  - {key: delta, values: [1, 2]}\n"

@@ -7,11 +7,12 @@
 
 #include "runtime/sim/gain_matching.h"
 #include "runtime/sim/simulation.h"
+#include "tests/support/run_command.h"
 
 using namespace underact::sim;
 
 namespace {
-const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+using underact::testing::kScenarios;
 
 /// `sc` at uncertainty `delta` with its friction times `scale` (what the sweep's axes set).
 Scenario with_conditions(Scenario sc, double delta, double friction_scale, double duration) {

@@ -7,6 +7,7 @@
 
 #include "description/units.h"
 #include "runtime/sim/scenario.h"
+#include "tests/support/run_command.h"
 
 using namespace underact::sim;
 using underact::kPi;
@@ -15,7 +16,7 @@ using underact::description::SpecError;
 
 namespace {
 
-const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+using underact::testing::kScenarios;
 const std::string kUarm2 = UNDERACT_SOURCE_DIR "/robots/uarm2.yaml";
 
 // A valid joint-space scenario; line numbers matter to the messages below.

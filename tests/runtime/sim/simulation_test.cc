@@ -8,12 +8,13 @@
 #include "description/units.h"
 #include "runtime/sim/simulation.h"
 #include "tests/support/heap_counter.h"
+#include "tests/support/run_command.h"
 
 using namespace underact::sim;
 using underact::kPi;
 
 namespace {
-const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+using underact::testing::kScenarios;
 
 Simulation run(const Scenario& sc) {
   Simulation sim(sc);

@@ -16,7 +16,7 @@ using namespace underact::sim;
 using underact::Backend;
 
 namespace {
-const std::string kScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+using underact::testing::kScenarios;
 
 Scenario scenario(const char* name, Backend backend) {
   Scenario sc = load_scenario(kScenarios + name + ".yaml");

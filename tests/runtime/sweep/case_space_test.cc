@@ -12,7 +12,7 @@
 #include "tests/runtime/sweep/sweep_test_support.h"
 
 using namespace underact::sweep;
-using underact::testing::kSweepScenarios;
+using underact::testing::kScenarios;
 using underact::testing::small_sweep;
 using underact::testing::temp_dir;
 using underact::testing::write_sweep;
@@ -91,7 +91,7 @@ TEST_CASE("a case's scenario carries its values", "[sweep]") {
 TEST_CASE("one axis at a time varies each axis alone", "[sweep]") {
   const std::string path =
       write_sweep(temp_dir(), "oat",
-                  "scenarios: [" + kSweepScenarios + "J1.yaml, " + kSweepScenarios +
+                  "scenarios: [" + kScenarios + "J1.yaml, " + kScenarios +
                       "C1.yaml]\n"
                       "combine: one_at_a_time\n"
                       "axes:\n"

@@ -12,13 +12,12 @@
 #include "tests/runtime/sweep/sweep_test_support.h"
 
 using namespace underact::sweep;
-using underact::testing::kSweepScenarios;
+using underact::testing::kJ1;
 using underact::testing::temp_dir;
 using underact::testing::write_sweep;
 
 namespace {
 
-const std::string kJ1 = "scenario: " + kSweepScenarios + "J1.yaml\n";
 
 /// The reason of the KeyError `edit` throws, or "(none)".
 std::string key_error(const std::function<void()>& edit) {

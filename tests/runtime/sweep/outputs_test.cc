@@ -8,7 +8,7 @@
 
 using namespace underact::sweep;
 using underact::io::Json;
-using underact::testing::kSweepScenarios;
+using underact::testing::kScenarios;
 using underact::testing::temp_dir;
 using underact::testing::write_sweep;
 
@@ -17,7 +17,7 @@ namespace {
 /// A sweep of two J1 cases and hand-made results.
 struct Fixture {
   Sweep sw = load_sweep(write_sweep(temp_dir(), "two",
-                                    "scenario: " + kSweepScenarios +
+                                    "scenario: " + kScenarios +
                                         "J1.yaml\n"
                                         "axes:\n  - {key: delta, values: [1, 1.3, 2]}\n"));
   std::vector<CaseResult> results{3};

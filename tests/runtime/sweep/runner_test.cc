@@ -10,7 +10,7 @@
 
 namespace fs = std::filesystem;
 using namespace underact::sweep;
-using underact::testing::kSweepScenarios;
+using underact::testing::kScenarios;
 using underact::testing::read_file;
 using underact::testing::small_sweep;
 using underact::testing::temp_dir;
@@ -99,18 +99,18 @@ TEST_CASE("a case that fails at run time is recorded and the sweep goes on", "[s
   // J1 and a J1-PID whose own torque limit (1 N·m) is below J1's peak torque: no gain scale
   // of the PID reaches it, so its cases fail at run time while J1's run.
   const fs::path dir = temp_dir();
-  std::string pid = read_file(kSweepScenarios + "J1-PID.yaml");
+  std::string pid = read_file(kScenarios + "J1-PID.yaml");
   auto replace = [&](const std::string& from, const std::string& to) {
     const std::size_t at = pid.find(from);
     REQUIRE(at != std::string::npos);
     pid.replace(at, from.size(), to);
   };
   replace("torque_limit: 50.0", "torque_limit: 1.0");
-  replace("robot: ../robots/", "robot: " + kSweepScenarios + "../robots/");
-  replace("match_peak_torque: J1.yaml", "match_peak_torque: " + kSweepScenarios + "J1.yaml");
+  replace("robot: ../robots/", "robot: " + kScenarios + "../robots/");
+  replace("match_peak_torque: J1.yaml", "match_peak_torque: " + kScenarios + "J1.yaml");
   write_file((dir / "weak-PID.yaml").string(), pid);
   const std::string path = write_sweep(dir, "pid",
-                                       "scenarios: [" + kSweepScenarios + "J1.yaml, " +
+                                       "scenarios: [" + kScenarios + "J1.yaml, " +
                                            (dir / "weak-PID.yaml").string() +
                                            "]\n"
                                            "axes:\n"

@@ -11,7 +11,8 @@
 
 using underact::description::SpecError;
 using underact::sweep::load_sweep;
-using underact::testing::kSweepScenarios;
+using underact::testing::kJ1;
+using underact::testing::kScenarios;
 using underact::testing::read_file;
 using underact::testing::temp_dir;
 using underact::testing::write_file;
@@ -31,7 +32,6 @@ std::string load_error(const std::string& body, bool check_all = false) {
   return "";
 }
 
-const std::string kJ1 = "scenario: " + kSweepScenarios + "J1.yaml\n";
 
 }  // namespace
 
@@ -103,7 +103,7 @@ TEST_CASE("the fingerprint follows every robot file a case reads", "[sweep]") {
   fs::copy_file(src + "/robots/uarm2.yaml", dir + "/uarm2.yaml");
   fs::copy_file(src + "/tests/urdf/uarm2.urdf", dir + "/uarm2.urdf");
   write_file(dir + "/overlay.yaml", "urdf: uarm2.urdf\n");
-  const std::string j1 = read_file(kSweepScenarios + "J1.yaml");
+  const std::string j1 = read_file(kScenarios + "J1.yaml");
   const std::string robot_line = "robot: ../robots/uarm2.yaml";
   REQUIRE(j1.find(robot_line) != std::string::npos);
   auto edit = [](const std::string& path, const std::string& from, const std::string& to) {

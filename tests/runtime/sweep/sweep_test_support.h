@@ -8,7 +8,8 @@
 
 namespace underact::testing {
 
-inline const std::string kSweepScenarios = UNDERACT_SOURCE_DIR "/scenarios/";
+/// A sweep file's first line: J1 is the scenario.
+inline const std::string kJ1 = "scenario: " + kScenarios + "J1.yaml\n";
 
 /// Writes `body` (axes, figures, ...) under a `scenario:`/`scenarios:` line into DIR/NAME.yaml and
 /// returns its path.
@@ -22,7 +23,7 @@ inline std::string write_sweep(const std::string& dir, const std::string& name,
 /// A grid of 3 x 2 short J1 runs and 3 random initial poses: 18 cases.
 inline std::string small_sweep(const std::string& dir) {
   return write_sweep(dir, "small",
-                     "scenario: " + kSweepScenarios +
+                     "scenario: " + kScenarios +
                          "J1.yaml\n"
                          "axes:\n"
                          "  - key: duration_s\n"
