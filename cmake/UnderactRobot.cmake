@@ -1,5 +1,5 @@
-# underact_add_robot(NAME SPEC [BAKE] [FORWARD_DYNAMICS auto|ldlt|aba] [OUTPUT_DIR dir]
-#                    [TARGET target] [DEPENDS file...])
+# underact_add_robot(NAME SPEC [BAKE] [DERIVATIVES] [FORWARD_DYNAMICS auto|ldlt|aba]
+#                    [OUTPUT_DIR dir] [TARGET target] [DEPENDS file...])
 #
 # Runs underact-gen on SPEC at build time (again whenever SPEC or underact-gen changes) into
 # OUTPUT_DIR (default: ${CMAKE_CURRENT_BINARY_DIR}/underact/NAME) and makes the static C library
@@ -9,14 +9,16 @@
 # the batched kernels' sin and cos). NAME must be the spec's `name` (the C prefix of the
 # generated code). SPEC is a YAML spec, a URDF or a URDF overlay (docs/spec.md); DEPENDS names
 # further files it reads (an overlay's URDF), so that a change to them regenerates too. BAKE
-# folds the spec's parameter values in as constants; FORWARD_DYNAMICS forces the method of
-# NAME_forward_dynamics (default: auto, the one with the shorter critical path).
+# folds the spec's parameter values in as constants; DERIVATIVES also emits the derivative
+# kernels (underact-gen --derivatives; without, their table pointers are NULL: they triple a
+# 7-joint arm's compile time, docs/generator.md "Derivative kernels"); FORWARD_DYNAMICS forces
+# the method of NAME_forward_dynamics (default: auto, the one with the shorter critical path).
 #
 # It works the same from an install (find_package(underact)) and from add_subdirectory() or
 # FetchContent: the generator is the target `underact-gen` in the tree, `underact::gen` when
 # installed.
 function(underact_add_robot NAME SPEC)
-  cmake_parse_arguments(R "BAKE" "FORWARD_DYNAMICS;OUTPUT_DIR;TARGET" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(R "BAKE;DERIVATIVES" "FORWARD_DYNAMICS;OUTPUT_DIR;TARGET" "DEPENDS" ${ARGN})
   if(R_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "underact_add_robot: unknown arguments ${R_UNPARSED_ARGUMENTS}")
   endif()
@@ -41,6 +43,9 @@ function(underact_add_robot NAME SPEC)
   set(gen_flags "")
   if(R_BAKE)
     list(APPEND gen_flags "--bake")
+  endif()
+  if(R_DERIVATIVES)
+    list(APPEND gen_flags "--derivatives")
   endif()
   if(R_FORWARD_DYNAMICS)
     list(APPEND gen_flags "--forward-dynamics=${R_FORWARD_DYNAMICS}")

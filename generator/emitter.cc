@@ -190,11 +190,11 @@ bool has_batch_form(const Kernel& k) {
 
 namespace {
 
-// NAME_table.c's wrapper of registry kernel `e` (its batched form with `batch`), taking the
-// table's void* p: template text, "{{name}}" standing for the robot as in the rest of the
-// template. The laws' wrappers name their acceleration acc and their torque tau (one shape for
-// the three). On one line where that fits, as clang-format lays it out.
-std::string table_wrapper(const KernelInfo& e, bool batch) {
+// NAME_table.c's wrapper of registry kernel `e` (its batched form with `batch`) for robot
+// `robot`, taking the table's void* p. The laws' wrappers name their acceleration acc and their
+// torque tau (one shape for the three). On one line where that fits, else the call wrapped
+// after its '(' as the head is, as clang-format lays them out.
+std::string table_wrapper(const std::string& robot, const KernelInfo& e, bool batch) {
   std::vector<std::string> params{"const void* p"}, args{"(const P*)p"};
   if (batch) {
     params.push_back("int count");
@@ -215,33 +215,29 @@ std::string table_wrapper(const KernelInfo& e, bool batch) {
   const std::string suffix = batch ? "_batch" : "";
   const std::string head =
       fmt::format("static {} w_{}{}(", e.status ? "int" : "void", e.name, suffix);
-  std::string call = fmt::format("{}{{{{name}}}}_{}{}(", e.status ? "return " : "", e.name, suffix);
+  const std::string callee = fmt::format("{}{}_{}{}(", e.status ? "return " : "", robot, e.name,
+                                         suffix);
+  std::string call = callee;
   for (std::size_t i = 0; i < args.size(); ++i) call += (i == 0 ? "" : ", ") + args[i];
   call += ");";
   std::string one_line = head;
   for (std::size_t i = 0; i < params.size(); ++i) one_line += (i == 0 ? "" : ", ") + params[i];
   one_line += ") { " + call + " }";
   if (one_line.size() <= kColumns) return one_line;
-  return function_head(head, params, " {") + "\n  " + call + "\n}";
-}
-
-// `text` with every "{{name}}" replaced by `name`.
-std::string with_name(std::string text, const std::string& name) {
-  for (std::size_t at = text.find("{{name}}"); at != std::string::npos;
-       at = text.find("{{name}}", at + name.size()))
-    text.replace(at, 8, name);
-  return text;
+  return function_head(head, params, " {") + "\n" + function_head("  " + callee, args, ";") +
+         "\n}";
 }
 
 }  // namespace
 
-TableEntries table_entries(const std::string& robot, bool spatial, bool has_cartesian) {
+TableEntries table_entries(const std::string& robot, bool spatial, bool has_cartesian,
+                           bool derivatives) {
   TableEntries t;
   // The wrappers of the kernels the arm has, scalar then batched.
   for (bool batch : {false, true})
     for (const KernelInfo& e : kKernels)
-      if (kernel_available(e, spatial, has_cartesian) && (!batch || e.batch))
-        t.wrappers += (t.wrappers.empty() ? "" : "\n") + with_name(table_wrapper(e, batch), robot);
+      if (kernel_available(e, spatial, has_cartesian, derivatives) && (!batch || e.batch))
+        t.wrappers += (t.wrappers.empty() ? "" : "\n") + table_wrapper(robot, e, batch);
   // The table's pointers, in the order of underact_kernel_table: the scalar kernels, then the
   // batched forms; NULL, set off by an empty line before it, for a kernel the arm does not
   // have.
@@ -249,7 +245,7 @@ TableEntries table_entries(const std::string& robot, bool spatial, bool has_cart
   for (bool batch : {false, true})
     for (const KernelInfo& e : kKernels)
       if (!batch || e.batch) {
-        const bool present = kernel_available(e, spatial, has_cartesian);
+        const bool present = kernel_available(e, spatial, has_cartesian, derivatives);
         if (!present) lines.push_back("");
         lines.push_back(present ? fmt::format("    w_{}{},", e.name, batch ? "_batch" : "")
                                 : std::string("    NULL,"));
@@ -447,7 +443,7 @@ std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& 
 
 std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelSymbols& sym,
                                 const std::vector<Kernel>& optimised,
-                                const std::vector<OpCount>& ops) {
+                                const std::vector<OpCount>& ops, bool derivatives) {
   mustache::data d;
   std::string upper = spec.name;
   std::transform(upper.begin(), upper.end(), upper.begin(),
@@ -605,7 +601,8 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
     add_kernel(k, true, {summary}, kernel_batch_body(k, sym, values[i]));
   }
   d.set("kernels", kernels);
-  const TableEntries table = table_entries(spec.name, spec.spatial, spec.has_cartesian());
+  const TableEntries table =
+      table_entries(spec.name, spec.spatial, spec.has_cartesian(), derivatives);
   d.set("table_wrappers", table.wrappers);
   d.set("table_pointers", table.pointers);
 

@@ -59,11 +59,12 @@ bool has_batch_form(const Kernel& k);
 /// NAME_table.c's parts made from the registry for robot `robot`: the wrappers of the kernels
 /// the arm has (kernel_available: each a definition, one after the other), and the table's
 /// function pointers in the order of underact_kernel_table, one "    w_KERNEL," line each
-/// ("    NULL," for a kernel the arm does not have).
+/// ("    NULL," for a kernel the arm does not have, the derivatives' without `derivatives`).
 struct TableEntries {
   std::string wrappers, pointers;
 };
-TableEntries table_entries(const std::string& robot, bool spatial, bool has_cartesian);
+TableEntries table_entries(const std::string& robot, bool spatial, bool has_cartesian,
+                           bool derivatives = false);
 
 /// `int NAME_kernel(args)` + suffix, wrapped at 100 columns as clang-format would; `batch`: the
 /// batched form's `[UNDERACT_BATCH] int NAME_kernel_batch(p, count, args, [status])`.
@@ -71,9 +72,10 @@ std::string kernel_declaration(const std::string& robot, const Kernel& k, const 
                                bool batch = false, bool definition = false);
 
 /// `ops`: count_ops of each kernel of `optimised` (for the comments), as generate() has them.
+/// `derivatives`: the derivative kernels are among `optimised` (the table points to them).
 std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelSymbols& sym,
                                 const std::vector<Kernel>& optimised,
-                                const std::vector<OpCount>& ops);
+                                const std::vector<OpCount>& ops, bool derivatives = false);
 
 /// The generator's version, written into every banner.
 extern const char* const kGeneratorVersion;

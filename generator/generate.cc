@@ -19,7 +19,8 @@ Generated generate(const description::RobotSpec& spec, const GenerateOptions& op
   Generated g;
   auto t0 = std::chrono::steady_clock::now();
   const ModelSymbols sym = make_symbols(spec, options.bake);
-  std::vector<Kernel> kernels = derive_kernels(spec, sym, options.forward_dynamics);
+  std::vector<Kernel> kernels =
+      derive_kernels(spec, sym, options.forward_dynamics, options.derivatives);
   if (options.lagrangian) {
     std::vector<Kernel> textbook = derive_lagrangian_kernels(sym);
     for (auto& k : kernels)
@@ -51,13 +52,13 @@ Generated generate(const description::RobotSpec& spec, const GenerateOptions& op
     optimised.push_back(std::move(o));
   }
   g.optimise_s = seconds_since(t0);
-  check_against_registry(spec, optimised);
+  check_against_registry(spec, optimised, options.derivatives);
 
   t0 = std::chrono::steady_clock::now();
   std::vector<OpCount> ops;  // of the emitted kernels, in their order
   for (const auto& k : g.kernels)
     if (k.emitted) ops.push_back(k.ops);
-  g.files = emit(spec, sym, optimised, ops);
+  g.files = emit(spec, sym, optimised, ops, options.derivatives);
   g.emit_s = seconds_since(t0);
   return g;
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "generator/articulated_bodies.h"
+#include "generator/differentiate.h"
 #include "generator/lagrangian.h"
 #include "generator/recursive_model.h"
 #include "generator/spatial_recursive_model.h"
@@ -52,6 +53,38 @@ Dynamics dynamics(Builder& B, const ModelSymbols& sym, const std::vector<ex>& qd
   return d;
 }
 
+// tau = M(q) qdd + b(q, qd) of eq. (1) by Newton–Euler at the accelerations qdd, with its own
+// kinematics (so that differentiate() from here on sees every statement that reads q), in the
+// frames of dynamics(); and d tau / dq, d tau / dqd at fixed qdd (symbols, or temporaries bound
+// before: constants to the derivative), forward-mode through the recursion.
+struct TorqueJacobians {
+  ExMatrix dq, dqd;
+};
+TorqueJacobians inverse_dynamics_jacobians(Builder& B, const ModelSymbols& sym,
+                                           const std::vector<ex>& qdd) {
+  const std::size_t first = B.statements().size();
+  std::vector<ex> tau;
+  if (sym.spatial) {
+    tau =
+        spatial_inverse_dynamics(B, sym.params, spatial_joints(B, sym.params, sym.q), sym.qd, qdd);
+  } else {
+    const Kinematics k = forward_kinematics(B, sym.params, sym.q, Frame::link1);
+    const auto [gx, gy] = gravity_in_link1(B, sym.params, sym.q[0]);
+    tau = inverse_dynamics(B, sym.params, k, sym.qd, qdd, gx, gy);
+  }
+  std::vector<ex> wrt = sym.q;
+  wrt.insert(wrt.end(), sym.qd.begin(), sym.qd.end());
+  const ExMatrix J = jacobian_of(B, differentiate(B, first, wrt), tau, "dtau");
+  const int n = sym.n;
+  TorqueJacobians t{ExMatrix(n, n), ExMatrix(n, n)};
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      t.dq(i, j) = J(i, j);
+      t.dqd(i, j) = J(i, n + j);
+    }
+  return t;
+}
+
 }  // namespace
 
 ExMatrix derive_mass_matrix(Builder& B, const ModelSymbols& sym) {
@@ -59,7 +92,7 @@ ExMatrix derive_mass_matrix(Builder& B, const ModelSymbols& sym) {
 }
 
 std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const ModelSymbols& sym,
-                                   ForwardDynamics fd) {
+                                   ForwardDynamics fd, bool derivatives) {
   const ParamExprs& p = sym.params;
   const Array q{"q", sym.q}, qd{"qd", sym.qd};
   std::vector<Kernel> ks;
@@ -213,14 +246,55 @@ std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const Mod
     ks.push_back(make_kernel("cartesian_torque", "tau_a of eq. (12), K = J^-1 of eq. (8)",
                              {q, qd, {"xa_dd", sym.xa_dd}}, B, {{"tau_a", tau}}, true));
   }
+  if (!derivatives) return ks;
+  {
+    Builder B;
+    const TorqueJacobians t = inverse_dynamics_jacobians(B, sym, sym.qdd);
+    ks.push_back(make_kernel("inverse_dynamics_derivatives",
+                             "d tau / dq and d tau / dqd of tau = M(q) qdd + b(q, qd), eq. (1): "
+                             "Newton-Euler differentiated forward through its recursion",
+                             {q, qd, {"qdd", sym.qdd}}, B,
+                             {{"dtau_dq", flatten(t.dq)}, {"dtau_dqd", flatten(t.dqd)}}, false));
+  }
+  {
+    // d qdd / dx = -M^-1 d tau / dx at qdd = M^-1 (tau - b), eq. (1) solved: tau held fixed,
+    // M(q) qdd(q, qd) + b(q, qd) = tau differentiated (the identity Pinocchio's derivatives use).
+    Builder B;
+    const Dynamics d = dynamics(B, sym, sym.qd, true, true);
+    const Ldlt f = ldlt(B, d.M);
+    std::vector<ex> rhs(sym.n);
+    for (int i = 0; i < sym.n; ++i) rhs[i] = sym.tau[i] - d.b[i];
+    const std::vector<ex> qdd = ldlt_solve(B, f, rhs);
+    const ExMatrix Minv = ldlt_inverse(B, f);
+    const TorqueJacobians t = inverse_dynamics_jacobians(B, sym, qdd);
+    const int n = sym.n;
+    ExMatrix dq(n, n), dqd(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        ex sq = 0, sqd = 0;
+        for (int k = 0; k < n; ++k) {
+          sq -= Minv(i, k) * t.dq(k, j);
+          sqd -= Minv(i, k) * t.dqd(k, j);
+        }
+        dq(i, j) = B.let("dqdd_dq", sq);
+        dqd(i, j) = B.let("dqdd_dqd", sqd);
+      }
+    ks.push_back(make_kernel(
+        "forward_dynamics_derivatives",
+        "d qdd / dq, d qdd / dqd and M^-1 = d qdd / d tau of qdd = M^-1 (tau - "
+        "b), eq. (1) solved by LDL^T: -M^-1 times the inverse dynamics' "
+        "derivatives at that qdd",
+        {q, qd, {"tau", sym.tau}}, B,
+        {{"dqdd_dq", flatten(dq)}, {"dqdd_dqd", flatten(dqd)}, {"Minv", flatten(Minv)}}, false));
+  }
   return ks;
 }
 
-void check_against_registry(const description::RobotSpec& spec,
-                            const std::vector<Kernel>& kernels) {
+void check_against_registry(const description::RobotSpec& spec, const std::vector<Kernel>& kernels,
+                            bool derivatives) {
   std::size_t i = 0;
   for (const KernelInfo& e : kKernels) {
-    if (!kernel_available(e, spec.spatial, spec.has_cartesian())) continue;
+    if (!kernel_available(e, spec.spatial, spec.has_cartesian(), derivatives)) continue;
     if (i == kernels.size() || kernels[i].name != e.name)
       throw std::logic_error(fmt::format("kernel {} of the registry: {} derived in its place",
                                          e.name, i == kernels.size() ? "none" : kernels[i].name));

@@ -1,4 +1,5 @@
-// underact-gen SPEC... -o DIR [--bake] [--stats] [--lagrangian] [--forward-dynamics M] [--shared]:
+// underact-gen SPEC... -o DIR [--bake] [--stats] [--lagrangian] [--forward-dynamics M] [--shared]
+// [--derivatives]:
 // emit the kernels of each robot spec. Every spec is loaded and generated before anything is
 // written; files are written to temporaries and renamed, so a failure leaves nothing half-written.
 #include <fmt/format.h>
@@ -91,6 +92,12 @@ int main(int argc, char** argv) {
   app.add_flag("--shared", shared,
                "also compile each robot into DIR/NAME.so with the C compiler ($CC, else cc): the "
                "kernels the underact runtime loads for a spec that is not compiled into it");
+  bool derivatives = false;
+  app.add_flag("--derivatives", derivatives,
+               "also emit the derivative kernels (inverse_dynamics_derivatives, "
+               "forward_dynamics_derivatives: d tau / d(q, qd), d qdd / d(q, qd), M^-1); they "
+               "triple a 7-joint arm's compile time, so they are opt-in (NULL in the table "
+               "without)");
   std::string fd = "auto";
   app.add_option("--forward-dynamics", fd,
                  "NAME_forward_dynamics by ldlt (of M), aba (articulated bodies) or auto: the one "
@@ -127,7 +134,7 @@ int main(int argc, char** argv) {
       const ForwardDynamics method = fd == "ldlt"  ? ForwardDynamics::ldlt
                                      : fd == "aba" ? ForwardDynamics::aba
                                                    : ForwardDynamics::automatic;
-      const auto g = underact::gen::generate(spec, {bake, lagrangian, method});
+      const auto g = underact::gen::generate(spec, {bake, lagrangian, method, derivatives});
       if (stats) std::cout << underact::gen::format_stats(spec, g);
       // A warning, not an error: the kernels are right, the partition may not work.
       if (const auto w = underact::gen::weak_coupling_warning(spec)) std::cerr << *w << "\n";

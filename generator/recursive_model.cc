@@ -72,24 +72,41 @@ ExMatrix mass_matrix(Builder& B, const ParamExprs& p, const Kinematics& k) {
 
 std::vector<ex> bias(Builder& B, const ParamExprs& p, const Kinematics& k,
                      const std::vector<ex>& qd, const ex& gx, const ex& gy) {
+  return inverse_dynamics(B, p, k, qd, std::vector<ex>(qd.size(), ex(0)), gx, gy);
+}
+
+std::vector<ex> inverse_dynamics(Builder& B, const ParamExprs& p, const Kinematics& k,
+                                 const std::vector<ex>& qd, const std::vector<ex>& qdd,
+                                 const ex& gx, const ex& gy) {
   const int n = k.n;
-  // Forward: angular velocities and, with the base accelerating at -g, the accelerations of the
-  // joints (a) and the COMs (ac). With qdd = 0, d²u/dt² = -omega² u for u = R(theta_i) (x, y):
-  // the (along, across) terms below; an across offset that is an exact zero drops out.
-  std::vector<ex> acx(n), acy(n);
-  ex omega = 0, ax = -gx, ay = -gy;
+  // Forward: angular velocities and accelerations and, with the base accelerating at -g, the
+  // accelerations of the joints (a) and the COMs (ac). For u = R(theta_i) (x, y),
+  // d²u/dt² = alpha z × u - omega² u: the (along, across) terms below; an across offset that is
+  // an exact zero drops out, and so do the alpha terms where qdd is zero (the bias).
+  std::vector<ex> acx(n), acy(n), alphas(n);
+  ex omega = 0, alpha = 0, ax = -gx, ay = -gy;
   for (int i = 0; i < n; ++i) {
     omega = B.let(fmt::format("om{}", i), omega + k.axis[i] * qd[i]);
+    alpha = B.let(fmt::format("al{}", i), alpha + k.axis[i] * qdd[i]);
+    alphas[i] = alpha;
     const ex w2 = B.let(fmt::format("omsq{}", i), omega * omega);
     const ex lcw = B.let(fmt::format("lcw{}", i), p.com[i] * w2);
     const ex lcwy = B.let(fmt::format("lcwy{}", i), p.com_across[i] * w2);
-    acx[i] = B.let(fmt::format("acx{}", i), ax - lcw * k.c[i] + lcwy * k.s[i]);
-    acy[i] = B.let(fmt::format("acy{}", i), ay - lcw * k.s[i] - lcwy * k.c[i]);
+    const ex lca = B.let(fmt::format("lca{}", i), p.com[i] * alpha);
+    const ex lcay = B.let(fmt::format("lcay{}", i), p.com_across[i] * alpha);
+    acx[i] = B.let(fmt::format("acx{}", i),
+                   ax - lcw * k.c[i] + lcwy * k.s[i] - lca * k.s[i] - lcay * k.c[i]);
+    acy[i] = B.let(fmt::format("acy{}", i),
+                   ay - lcw * k.s[i] - lcwy * k.c[i] + lca * k.c[i] - lcay * k.s[i]);
     if (i + 1 < n) {
       const ex lw = B.let(fmt::format("lw{}", i), p.length[i] * w2);
       const ex lwy = B.let(fmt::format("lwy{}", i), p.length_across[i] * w2);
-      ax = B.let(fmt::format("ax{}", i + 1), ax - lw * k.c[i] + lwy * k.s[i]);
-      ay = B.let(fmt::format("ay{}", i + 1), ay - lw * k.s[i] - lwy * k.c[i]);
+      const ex la = B.let(fmt::format("la{}", i), p.length[i] * alpha);
+      const ex lay = B.let(fmt::format("lay{}", i), p.length_across[i] * alpha);
+      ax = B.let(fmt::format("ax{}", i + 1),
+                 ax - lw * k.c[i] + lwy * k.s[i] - la * k.s[i] - lay * k.c[i]);
+      ay = B.let(fmt::format("ay{}", i + 1),
+                 ay - lw * k.s[i] - lwy * k.c[i] + la * k.c[i] - lay * k.s[i]);
     }
   }
   // Backward: force (fx, fy) and moment nz of link i-1 on link i at joint i; b_i is the moment
@@ -105,7 +122,8 @@ std::vector<ex> bias(Builder& B, const ParamExprs& p, const Kinematics& k,
         p.com[i] * (k.c[i] * my - k.s[i] * mx) - p.com_across[i] * (k.s[i] * my + k.c[i] * mx);
     const ex arm_l = p.length[i] * (k.c[i] * fy - k.s[i] * fx) -
                      p.length_across[i] * (k.s[i] * fy + k.c[i] * fx);
-    nz = B.let(fmt::format("nz{}", i), nz + arm_c + arm_l);
+    // The link's rotational inertia about its COM, I_i alpha_i (zero in the bias).
+    nz = B.let(fmt::format("nz{}", i), nz + arm_c + arm_l + p.inertia[i] * alphas[i]);
     fx = B.let(fmt::format("fx{}", i), fx + mx);
     fy = B.let(fmt::format("fy{}", i), fy + my);
     b[i] = k.axis[i] * nz;

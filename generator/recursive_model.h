@@ -49,6 +49,12 @@ ExMatrix mass_matrix(Builder& B, const ParamExprs& p, const Kinematics& k);
 std::vector<ex> bias(Builder& B, const ParamExprs& p, const Kinematics& k,
                      const std::vector<ex>& qd, const ex& gx, const ex& gy);
 
+/// tau = M(q) qdd + b(q, qd), eq. (1), by Newton–Euler with the accelerations qdd (bias() is it
+/// at qdd = 0, with the very same statements), gravity and frame as bias().
+std::vector<ex> inverse_dynamics(Builder& B, const ParamExprs& p, const Kinematics& k,
+                                 const std::vector<ex>& qd, const std::vector<ex>& qdd,
+                                 const ex& gx, const ex& gy);
+
 /// The tip (x, y, phi), phi = theta_n.
 std::vector<ex> tip(const Kinematics& k);
 

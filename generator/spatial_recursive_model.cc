@@ -160,6 +160,11 @@ ExMatrix spatial_mass_matrix(Builder& B, const ParamExprs& prm, const SpatialJoi
 
 std::vector<ex> spatial_bias(Builder& B, const ParamExprs& prm, const SpatialJoints& k,
                              const std::vector<ex>& qd) {
+  return spatial_inverse_dynamics(B, prm, k, qd, std::vector<ex>(qd.size(), ex(0)));
+}
+
+std::vector<ex> spatial_inverse_dynamics(Builder& B, const ParamExprs& prm, const SpatialJoints& k,
+                                         const std::vector<ex>& qd, const std::vector<ex>& qdd) {
   const int n = k.n;
   // Forward, in each link's frame: angular velocity w, angular acceleration wd and the origin's
   // acceleration vd, the base accelerating at -g (gravity's force on every link, for free).
@@ -177,14 +182,16 @@ std::vector<ex> spatial_bias(Builder& B, const ParamExprs& prm, const SpatialJoi
     const Vec3 wp = let3(B, fmt::format("wp{}", i), cross(w_prev, p));
     const Vec3 acc = let3(B, fmt::format("acc{}", i), vd_prev + cross(wd_prev, p) + cross(w_prev, wp));
     Vec3 v = mul_t(k.R[i], acc);
-    const Vec3 aqd = qd[i] * g.axis;
+    // The joint's own acceleration a qdd_i: of the origin (prismatic) or angular (revolute);
+    // zero in the bias.
+    const Vec3 aqd = qd[i] * g.axis, aqdd = qdd[i] * g.axis;
     if (g.prismatic) {
       w[i] = u;
       wd[i] = let3(B, fmt::format("wd{}", i), mul_t(k.R[i], wd_prev));
-      v = v + 2 * cross(u, aqd);
+      v = v + 2 * cross(u, aqd) + aqdd;
     } else {
       w[i] = let3(B, fmt::format("w{}", i), u + aqd);
-      wd[i] = let3(B, fmt::format("wd{}", i), mul_t(k.R[i], wd_prev) + cross(u, aqd));
+      wd[i] = let3(B, fmt::format("wd{}", i), mul_t(k.R[i], wd_prev) + cross(u, aqd) + aqdd);
     }
     vd[i] = let3(B, fmt::format("vd{}", i), v);
     // The link's inertial force and moment about its origin:

@@ -39,6 +39,11 @@ ExMatrix spatial_mass_matrix(Builder& B, const ParamExprs& prm, const SpatialJoi
 std::vector<ex> spatial_bias(Builder& B, const ParamExprs& prm, const SpatialJoints& k,
                              const std::vector<ex>& qd);
 
+/// tau = M(q) qdd + b(q, qd), eq. (1), by Newton–Euler with the accelerations qdd
+/// (spatial_bias() is it at qdd = 0, with the very same statements).
+std::vector<ex> spatial_inverse_dynamics(Builder& B, const ParamExprs& prm, const SpatialJoints& k,
+                                         const std::vector<ex>& qd, const std::vector<ex>& qdd);
+
 /// The tip frame in the base frame, and what J and Jdot qd need: each joint's axis and origin
 /// in the base frame.
 struct SpatialTip {

@@ -72,6 +72,8 @@ ModelSymbols make_symbols(const description::RobotSpec& spec, bool bake) {
     s.qd.push_back(leaf(fmt::format("qd{}", i), fmt::format("qd[{}]", i)));
   for (int i = 0; i < s.n; ++i)
     s.tau.push_back(leaf(fmt::format("tau{}", i), fmt::format("tau[{}]", i)));
+  for (int i = 0; i < s.n; ++i)
+    s.qdd.push_back(leaf(fmt::format("qdd{}", i), fmt::format("qdd[{}]", i)));
   for (int i = 0; i < s.r; ++i) {
     s.qc_dd.push_back(leaf(fmt::format("qcdd{}", i), fmt::format("qc_dd[{}]", i)));
     s.qa_dd.push_back(leaf(fmt::format("qadd{}", i), fmt::format("qa_dd[{}]", i)));

@@ -161,34 +161,70 @@ ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const
   return guarded_solve(B, A, Rhs, scale, hint, cheaper_solve(A, Rhs, scale));
 }
 
-std::vector<ex> forward_dynamics_law(Builder& B, const ExMatrix& M, const std::vector<ex>& b,
-                                     const std::vector<ex>& tau) {
+Ldlt ldlt(Builder& B, const ExMatrix& M) {
   const int n = M.rows;
-  ExMatrix L(n, n);
-  std::vector<ex> D(n), Dinv(n);
+  Ldlt f{ExMatrix(n, n), std::vector<ex>(n)};
+  std::vector<ex> D(n);
   for (int j = 0; j < n; ++j) {
     ex d = M(j, j);
-    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D[k];
+    for (int k = 0; k < j; ++k) d -= f.L(j, k) * f.L(j, k) * D[k];
     D[j] = B.let("ldl_d", d);
-    Dinv[j] = B.let("ldl_dinv", 1 / D[j]);
+    f.Dinv[j] = B.let("ldl_dinv", 1 / D[j]);
     for (int i = j + 1; i < n; ++i) {
       ex s = M(i, j);
-      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k) * D[k];
-      L(i, j) = B.let("ldl_l", s * Dinv[j]);
+      for (int k = 0; k < j; ++k) s -= f.L(i, k) * f.L(j, k) * D[k];
+      f.L(i, j) = B.let("ldl_l", s * f.Dinv[j]);
     }
   }
+  return f;
+}
+
+std::vector<ex> ldlt_solve(Builder& B, const Ldlt& f, const std::vector<ex>& rhs) {
+  const int n = f.L.rows;
   std::vector<ex> y(n), x(n);
-  for (int i = 0; i < n; ++i) {  // L y = tau - b
-    ex s = tau[i] - b[i];
-    for (int k = 0; k < i; ++k) s -= L(i, k) * y[k];
+  for (int i = 0; i < n; ++i) {  // L y = rhs
+    ex s = rhs[i];
+    for (int k = 0; k < i; ++k) s -= f.L(i, k) * y[k];
     y[i] = B.let("ldl_y", s);
   }
   for (int i = n - 1; i >= 0; --i) {  // D L^T x = y
-    ex s = y[i] * Dinv[i];
-    for (int k = i + 1; k < n; ++k) s -= L(k, i) * x[k];
+    ex s = y[i] * f.Dinv[i];
+    for (int k = i + 1; k < n; ++k) s -= f.L(k, i) * x[k];
     x[i] = B.let("ldl_x", s);
   }
   return x;
+}
+
+ExMatrix ldlt_inverse(Builder& B, const Ldlt& f) {
+  const int n = f.L.rows;
+  // X = L^-1, unit lower triangular: column j by forward substitution.
+  ExMatrix X(n, n);
+  for (int j = 0; j < n; ++j) {
+    X(j, j) = 1;
+    for (int i = j + 1; i < n; ++i) {
+      ex s = 0;
+      for (int k = j; k < i; ++k) s -= f.L(i, k) * X(k, j);
+      X(i, j) = B.let("ldl_linv", s);
+    }
+  }
+  // M^-1 = X^T D^-1 X: (i, j) = sum over k >= max(i, j) of X_ki X_kj / D_k; symmetric.
+  ExMatrix Minv(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = i; j < n; ++j) {
+      ex s = 0;
+      for (int k = j; k < n; ++k) s += X(k, i) * f.Dinv[k] * X(k, j);
+      Minv(i, j) = Minv(j, i) = B.let("minv", s);
+    }
+  return Minv;
+}
+
+std::vector<ex> forward_dynamics_law(Builder& B, const ExMatrix& M, const std::vector<ex>& b,
+                                     const std::vector<ex>& tau) {
+  const int n = M.rows;
+  const Ldlt f = ldlt(B, M);
+  std::vector<ex> rhs(n);
+  for (int i = 0; i < n; ++i) rhs[i] = tau[i] - b[i];
+  return ldlt_solve(B, f, rhs);
 }
 
 std::vector<ex> joint_torque_law(Builder& B, const description::RobotSpec& spec, const ExMatrix& M,

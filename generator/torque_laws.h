@@ -44,8 +44,19 @@ ExMatrix guarded_solve(Builder& B, const ExMatrix& A, const ExMatrix& Rhs, const
 /// Rhs as inputs): arithmetic operations plus fabs, selects and guards.
 int solve_cost(const std::vector<Statement>& body, const ExMatrix& X);
 
-/// qdd = M^-1 (tau - b), eq. (1) solved, by M = L D L^T (M is positive definite: no pivoting
-/// and no guard are needed; each D_j is one division).
+/// M = L D L^T of a positive definite M (no pivoting and no guard are needed; each D_j is one
+/// division): L unit lower triangular (its strict lower part; the rest exact zeros), D^-1.
+struct Ldlt {
+  ExMatrix L;
+  std::vector<ex> Dinv;
+};
+Ldlt ldlt(Builder& B, const ExMatrix& M);
+/// x = M^-1 rhs from M's factors: L y = rhs, then D L^T x = y.
+std::vector<ex> ldlt_solve(Builder& B, const Ldlt& f, const std::vector<ex>& rhs);
+/// M^-1 = L^-T D^-1 L^-1 from M's factors (symmetric: each entry bound once).
+ExMatrix ldlt_inverse(Builder& B, const Ldlt& f);
+
+/// qdd = M^-1 (tau - b), eq. (1) solved, by M = L D L^T (ldlt, ldlt_solve).
 std::vector<ex> forward_dynamics_law(Builder& B, const ExMatrix& M, const std::vector<ex>& b,
                                      const std::vector<ex>& tau);
 

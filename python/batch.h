@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "runtime/model/kernel_registry.h"
+
 namespace underact::python {
 
 namespace py = pybind11;
@@ -56,7 +58,7 @@ class Inputs {
 /// for a batch, and optionally a status per state.
 class Outputs {
  public:
-  static constexpr std::size_t kMaxResults = 2;
+  static constexpr std::size_t kMaxResults = kMaxKernelOutputs;
   /// A result's shape per state: (rows,) or (rows, cols).
   struct Shape {
     py::ssize_t rows, cols = -1;

@@ -185,11 +185,15 @@ void bind_methods(py::class_<Robot>& c) {
     };
     auto check = [k](Robot& r) {
       const KernelInfo& e = kernel_info(k);
-      if (!kernel_available(e, r.spec().spatial, r.partition().has_cartesian()))
+      if (!r.model().has_kernel(k))
         throw py::value_error(
             e.available == Availability::spatial
                 ? fmt::format("{}: robot '{}' is planar (a spatial arm's kernel)", e.name,
                               r.spec().name)
+            : e.available == Availability::derivatives
+                ? fmt::format("{}: the kernels of robot '{}' were generated without their "
+                              "derivatives (underact-gen --derivatives; or backend='numeric')",
+                              e.name, r.spec().name)
                 : fmt::format("{}: robot '{}' has no Cartesian law (n = {} > 3)", e.name,
                               r.spec().name, r.n()));
     };

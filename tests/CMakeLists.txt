@@ -97,7 +97,10 @@ underact_add_test(test_bench
   SOURCES bench/kdl_chain_test.cc bench/mujoco_step_test.cc bench/mujoco_run_test.cc
   LIBS underact_peers)
 
-# Test robots: generated at build time like robots/, linked into the kernel tests only.
+# Test robots: generated at build time like robots/, linked into the kernel tests only. A few
+# with their derivative kernels (planar, the general geometry, spatial with a prismatic joint;
+# docs/generator.md, "Derivative kernels"), the rest without (the derivatives triple a large
+# arm's compile time).
 file(GLOB _test_specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/*.yaml)
 set(_test_robot_libs "")
 foreach(spec IN LISTS _test_specs)
@@ -106,6 +109,8 @@ foreach(spec IN LISTS _test_specs)
     underact_add_compiled_robot(${name} ${spec} BAKE)
   elseif(name MATCHES "^taba")
     underact_add_compiled_robot(${name} ${spec} FORWARD_DYNAMICS aba)
+  elseif(name MATCHES "^(tchain3|tgeom3|tspatial3)$")
+    underact_add_compiled_robot(${name} ${spec} DERIVATIVES)
   else()
     underact_add_compiled_robot(${name} ${spec})
   endif()
@@ -114,6 +119,7 @@ endforeach()
 
 underact_add_test(test_generated
   SOURCES runtime/model/generated_model_test.cc runtime/model/kernel_registry_test.cc
+          runtime/model/derivatives_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers ${_test_robot_libs})
 add_dependencies(test_generated underact-gen)  # random general-geometry arms, generated at run time
@@ -123,6 +129,7 @@ underact_add_test(test_generator
           generator/underact_gen_test.cc generator/generate_test.cc generator/torque_laws_test.cc
           generator/emitter_test.cc generator/coupling_warning_test.cc
           generator/kernel_registry_test.cc generator/spatial_derivation_test.cc
+          generator/differentiate_test.cc
   LIBS underact_generator underact_test_support Eigen3::Eigen)
 add_dependencies(test_generator underact-gen)
 

@@ -95,6 +95,16 @@ int uarm2_braked_torque(const uarm2_params* p, const double* q, const double* qd
 /** tau_a of eq. (12), K = J^-1 of eq. (8). */
 int uarm2_cartesian_torque(const uarm2_params* p, const double* q, const double* qd,
                            const double* xa_dd, double* tau_a) UNDERACT_NOEXCEPT;
+/** d tau / dq and d tau / dqd of tau = M(q) qdd + b(q, qd), eq. (1): Newton-Euler differentiated
+ * forward through its recursion. */
+void uarm2_inverse_dynamics_derivatives(const uarm2_params* p, const double* q, const double* qd,
+                                        const double* qdd, double* dtau_dq,
+                                        double* dtau_dqd) UNDERACT_NOEXCEPT;
+/** d qdd / dq, d qdd / dqd and M^-1 = d qdd / d tau of qdd = M^-1 (tau - b), eq. (1) solved by
+ * LDL^T: -M^-1 times the inverse dynamics' derivatives at that qdd. */
+void uarm2_forward_dynamics_derivatives(const uarm2_params* p, const double* q, const double* qd,
+                                        const double* tau, double* dqdd_dq, double* dqdd_dqd,
+                                        double* Minv) UNDERACT_NOEXCEPT;
 /** uarm2_dynamics over count states, structure of arrays (element i of state k at [i * count +
  * k]). */
 void uarm2_dynamics_batch(const uarm2_params* UNDERACT_RESTRICT p, int count,
@@ -129,6 +139,23 @@ int uarm2_cartesian_torque_batch(const uarm2_params* UNDERACT_RESTRICT p, int co
                                  const double* UNDERACT_RESTRICT xa_dd,
                                  double* UNDERACT_RESTRICT tau_a,
                                  int* UNDERACT_RESTRICT status) UNDERACT_NOEXCEPT;
+/** uarm2_inverse_dynamics_derivatives over count states, structure of arrays (element i of state k
+ * at [i * count + k]). */
+void uarm2_inverse_dynamics_derivatives_batch(const uarm2_params* UNDERACT_RESTRICT p, int count,
+                                              const double* UNDERACT_RESTRICT q,
+                                              const double* UNDERACT_RESTRICT qd,
+                                              const double* UNDERACT_RESTRICT qdd,
+                                              double* UNDERACT_RESTRICT dtau_dq,
+                                              double* UNDERACT_RESTRICT dtau_dqd) UNDERACT_NOEXCEPT;
+/** uarm2_forward_dynamics_derivatives over count states, structure of arrays (element i of state k
+ * at [i * count + k]). */
+void uarm2_forward_dynamics_derivatives_batch(const uarm2_params* UNDERACT_RESTRICT p, int count,
+                                              const double* UNDERACT_RESTRICT q,
+                                              const double* UNDERACT_RESTRICT qd,
+                                              const double* UNDERACT_RESTRICT tau,
+                                              double* UNDERACT_RESTRICT dqdd_dq,
+                                              double* UNDERACT_RESTRICT dqdd_dqd,
+                                              double* UNDERACT_RESTRICT Minv) UNDERACT_NOEXCEPT;
 
 /** r joint indices of q_c, in the order qc_dd uses (eq. 5). */
 extern const int uarm2_controlled[1];

@@ -21,7 +21,7 @@
 #include <stddef.h>
 
 /** Raised whenever the layout of underact_kernel_table changes. */
-#define UNDERACT_KERNEL_ABI 2
+#define UNDERACT_KERNEL_ABI 3
 
 /** One robot's kernels and tables: NAME_kernel_table, defined in NAME_table.c. Each kernel
  * takes the NAME_params struct as `const void*` (`void*` for the two that fill it in) and is
@@ -64,6 +64,13 @@ typedef struct underact_kernel_table {
                        double* tau_a);
   int (*cartesian_torque)(const void* p, const double* q, const double* qd, const double* xa_dd,
                           double* tau_a); /**< null without Cartesian law */
+  /* The derivatives of eq. (1) (docs/abi.md, "Derivative kernels"), n x n row-major each; null
+   * (and their batched forms) in kernels generated without underact-gen --derivatives. */
+  void (*inverse_dynamics_derivatives)(const void* p, const double* q, const double* qd,
+                                       const double* qdd, double* dtau_dq, double* dtau_dqd);
+  void (*forward_dynamics_derivatives)(const void* p, const double* q, const double* qd,
+                                       const double* tau, double* dqdd_dq, double* dqdd_dqd,
+                                       double* Minv);
   /* The batched forms over `count` states, structure of arrays (element i of state k at */
   /* [i * count + k]); the laws set status[k] and return how many states have status 1. */
   void (*dynamics_batch)(const void* p, int count, const double* q, const double* qd, double* M,
@@ -77,6 +84,12 @@ typedef struct underact_kernel_table {
   int (*cartesian_torque_batch)(const void* p, int count, const double* q, const double* qd,
                                 const double* xa_dd, double* tau_a,
                                 int* status); /**< null without Cartesian law */
+  void (*inverse_dynamics_derivatives_batch)(const void* p, int count, const double* q,
+                                             const double* qd, const double* qdd, double* dtau_dq,
+                                             double* dtau_dqd);
+  void (*forward_dynamics_derivatives_batch)(const void* p, int count, const double* q,
+                                             const double* qd, const double* tau, double* dqdd_dq,
+                                             double* dqdd_dqd, double* Minv);
 } underact_kernel_table;
 
 #ifdef __cplusplus
@@ -145,6 +158,15 @@ static int w_cartesian_torque(const void* p, const double* q, const double* qd, 
                               double* tau) {
   return uarm2_cartesian_torque((const P*)p, q, qd, acc, tau);
 }
+static void w_inverse_dynamics_derivatives(const void* p, const double* q, const double* qd,
+                                           const double* qdd, double* dtau_dq, double* dtau_dqd) {
+  uarm2_inverse_dynamics_derivatives((const P*)p, q, qd, qdd, dtau_dq, dtau_dqd);
+}
+static void w_forward_dynamics_derivatives(const void* p, const double* q, const double* qd,
+                                           const double* tau, double* dqdd_dq, double* dqdd_dqd,
+                                           double* Minv) {
+  uarm2_forward_dynamics_derivatives((const P*)p, q, qd, tau, dqdd_dq, dqdd_dqd, Minv);
+}
 static void w_dynamics_batch(const void* p, int count, const double* q, const double* qd, double* M,
                              double* b) {
   uarm2_dynamics_batch((const P*)p, count, q, qd, M, b);
@@ -164,6 +186,16 @@ static int w_braked_torque_batch(const void* p, int count, const double* q, cons
 static int w_cartesian_torque_batch(const void* p, int count, const double* q, const double* qd,
                                     const double* acc, double* tau, int* status) {
   return uarm2_cartesian_torque_batch((const P*)p, count, q, qd, acc, tau, status);
+}
+static void w_inverse_dynamics_derivatives_batch(const void* p, int count, const double* q,
+                                                 const double* qd, const double* qdd,
+                                                 double* dtau_dq, double* dtau_dqd) {
+  uarm2_inverse_dynamics_derivatives_batch((const P*)p, count, q, qd, qdd, dtau_dq, dtau_dqd);
+}
+static void w_forward_dynamics_derivatives_batch(const void* p, int count, const double* q,
+                                                 const double* qd, const double* tau,
+                                                 double* dqdd_dq, double* dqdd_dqd, double* Minv) {
+  uarm2_forward_dynamics_derivatives_batch((const P*)p, count, q, qd, tau, dqdd_dq, dqdd_dqd, Minv);
 }
 
 #ifdef __cplusplus
@@ -205,9 +237,13 @@ const underact_kernel_table uarm2_kernel_table = {
     w_joint_torque,
     w_braked_torque,
     w_cartesian_torque,
+    w_inverse_dynamics_derivatives,
+    w_forward_dynamics_derivatives,
     w_dynamics_batch,
     w_forward_dynamics_batch,
     w_joint_torque_batch,
     w_braked_torque_batch,
     w_cartesian_torque_batch,
+    w_inverse_dynamics_derivatives_batch,
+    w_forward_dynamics_derivatives_batch,
 };

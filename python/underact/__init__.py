@@ -30,6 +30,14 @@ import numpy
 
 from ._underact import Robot, SpecError, load, to_yaml, _simulate, _sweep
 
+def _derivatives(self, q, qd, tau):
+    """(dqdd_dq, dqdd_dqd, Minv) of the forward dynamics qdd = M^-1 (tau - b), eq. (1) solved:
+    forward_dynamics_derivatives under a shorter name (docs/python.md)."""
+    return self.forward_dynamics_derivatives(q, qd, tau)
+
+
+Robot.derivatives = _derivatives
+
 __all__ = [
     "Robot", "SpecError", "SimulationResult", "SweepResult", "load", "simulate", "sweep", "to_yaml"
 ]

@@ -189,6 +189,18 @@ class NumericArmModel final : public ArmModel {
       throw std::logic_error("cartesian_torque: this robot has no Cartesian law (n > 3)");
     return underact::cartesian_torque(params_, partition_, laws_, q, qd, xa_dd, tau_a);
   }
+  void inverse_dynamics_derivatives(const VecRef& q, const VecRef& qd, const VecRef& qdd,
+                                    Eigen::Ref<Eigen::MatrixXd> dtau_dq,
+                                    Eigen::Ref<Eigen::MatrixXd> dtau_dqd) override {
+    underact::inverse_dynamics_derivatives(params_, laws_.model, q, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  void forward_dynamics_derivatives(const VecRef& q, const VecRef& qd, const VecRef& tau,
+                                    Eigen::Ref<Eigen::MatrixXd> dqdd_dq,
+                                    Eigen::Ref<Eigen::MatrixXd> dqdd_dqd,
+                                    Eigen::Ref<Eigen::MatrixXd> Minv) override {
+    underact::forward_dynamics_derivatives(params_, laws_.model, q, qd, tau, dqdd_dq, dqdd_dqd,
+                                           Minv);
+  }
 
  private:
   TorqueLawData laws_;

@@ -71,6 +71,16 @@ class ArmModel {
                              int* status);
   /// Whether evaluate_batch(k) runs one batched kernel over all the states.
   virtual bool batched(KernelId) const { return false; }
+  /// Whether this arm has the derivative kernels (inverse_dynamics_derivatives,
+  /// forward_dynamics_derivatives): the numeric backend always; the generated one where its
+  /// kernels were generated with them (underact-gen --derivatives), else they throw
+  /// std::logic_error saying so.
+  virtual bool has_derivatives() const { return true; }
+  /// Whether this arm has kernel k (kernel_available for its shape and has_derivatives()).
+  bool has_kernel(KernelId k) const {
+    return kernel_available(kernel_info(k), partition_.spatial, partition_.has_cartesian(),
+                            has_derivatives());
+  }
   /// The shape per state of kernel k's input i (i < its inputs), then of its outputs.
   ArrayShape array_shape(KernelId k, int i) const {
     return shapes_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
@@ -116,6 +126,18 @@ class ArmModel {
   /// eq. (12); xa_dd in the order of partition().cartesian. Returns 1 if J or M_p K_p is singular.
   virtual int cartesian_torque(const VecRef& q, const VecRef& qd, const VecRef& xa_dd,
                                Eigen::Ref<Eigen::VectorXd> tau_a) = 0;
+  /// d tau / dq and d tau / dqd of tau = M(q) qdd + b(q, qd), eq. (1), at fixed qdd: n x n
+  /// each, entry (i, j) = d tau_i / d x_j (d tau / d qdd is M). The numeric backend by central
+  /// differences of its inverse dynamics (numeric_model.h, central_differences).
+  virtual void inverse_dynamics_derivatives(const VecRef& q, const VecRef& qd, const VecRef& qdd,
+                                            Eigen::Ref<Eigen::MatrixXd> dtau_dq,
+                                            Eigen::Ref<Eigen::MatrixXd> dtau_dqd) = 0;
+  /// The derivatives of qdd = M^-1 (tau - b), eq. (1) solved, at fixed tau: d qdd / dq,
+  /// d qdd / dqd (n x n, entry (i, j) = d qdd_i / d x_j) and M^-1 = d qdd / d tau.
+  virtual void forward_dynamics_derivatives(const VecRef& q, const VecRef& qd, const VecRef& tau,
+                                            Eigen::Ref<Eigen::MatrixXd> dqdd_dq,
+                                            Eigen::Ref<Eigen::MatrixXd> dqdd_dqd,
+                                            Eigen::Ref<Eigen::MatrixXd> Minv) = 0;
 
  protected:
   /// Called after set_params() replaced params_ (a backend that keeps its own copy updates it).

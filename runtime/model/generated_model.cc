@@ -112,15 +112,31 @@ static_assert(sizeof(KernelTable) == kFirstBatch + batch_index(KernelId{kKernelC
 
 // Kernel f of the table on the C ABI's arrays: its const double* arguments from `in`, its
 // double* ones from `out`, its int* one (a batched law's) `status`, in order.
+// Why a table has no pointer for kernel k (its entry's availability).
+std::string missing_kernel(KernelId k, const char* robot) {
+  const KernelInfo& e = kernel_info(k);
+  switch (e.available) {
+    case Availability::spatial:
+      return fmt::format("{}: robot '{}' does not have it (a planar arm: {} is a spatial arm's)",
+                         e.name, robot, e.name);
+    case Availability::derivatives:
+      return fmt::format(
+          "{}: the kernels of robot '{}' were generated without their derivatives (generate "
+          "them with underact-gen --derivatives, or DERIVATIVES in underact_add_robot; the "
+          "numeric backend has them)",
+          e.name, robot);
+    default:
+      return fmt::format(
+          "{}: robot '{}' does not have it (it has no Cartesian law: that needs "
+          "n <= 3)",
+          e.name, robot);
+  }
+}
+
 template <class R, class... A>
-int call_kernel(R (*f)(const void*, A...), const char* name, const void* p, int count,
+int call_kernel(R (*f)(const void*, A...), KernelId k, const char* robot, const void* p, int count,
                 const double* const* in, double* const* out, int* status) {
-  if (!f)
-    throw std::logic_error(fmt::format(
-        "{}: this robot does not have it ({})", name,
-        std::string_view(name).starts_with("tip_rotation")
-            ? "a planar arm: tip_rotation is a spatial arm's"
-            : "it has no Cartesian law: that needs n <= 3"));
+  if (!f) throw std::logic_error(missing_kernel(k, robot));
   constexpr std::size_t inputs = (std::size_t{0} + ... + std::is_same_v<A, const double*>);
   constexpr std::size_t counts = (std::size_t{0} + ... + std::is_same_v<A, int>);
   auto arg = [&](auto index) {
@@ -156,17 +172,21 @@ class GeneratedArmModel final : public ArmModel {
         layout_(layout),
         storage_((t.params_size + sizeof(double) - 1) / sizeof(double)),
         M_(static_cast<std::size_t>(t.dof * t.dof)),
-        J_(static_cast<std::size_t>(std::max(6 * t.dof, 9))) {
+        J_(static_cast<std::size_t>(std::max(6 * t.dof, 9))),
+        D_(static_cast<std::size_t>(3 * t.dof * t.dof)) {
     params_changed();
   }
 
   const char* backend() const override { return "generated"; }
+  bool has_derivatives() const override {
+    return t_.inverse_dynamics_derivatives && t_.forward_dynamics_derivatives;
+  }
 
   int evaluate(KernelId k, const double* const* in, double* const* out) override {
     switch (k) {
 #define UNDERACT_EVALUATE(NAME, ...) \
   case KernelId::NAME:               \
-    return call_kernel(t_.NAME, #NAME, storage_.data(), 0, in, out, nullptr);
+    return call_kernel(t_.NAME, k, t_.name, storage_.data(), 0, in, out, nullptr);
       UNDERACT_KERNELS(UNDERACT_EVALUATE)
 #undef UNDERACT_EVALUATE
     }
@@ -179,7 +199,7 @@ class GeneratedArmModel final : public ArmModel {
 #define UNDERACT_BATCH_CASE_0(NAME)
 #define UNDERACT_BATCH_CASE_1(NAME) \
   case KernelId::NAME:              \
-    return call_kernel(t_.NAME##_batch, #NAME, storage_.data(), count, in, out, status);
+    return call_kernel(t_.NAME##_batch, k, t_.name, storage_.data(), count, in, out, status);
       UNDERACT_KERNELS(UNDERACT_EVALUATE_BATCH)
       default:
         return ArmModel::evaluate_batch(k, count, in, out, status);
@@ -251,6 +271,26 @@ class GeneratedArmModel final : public ArmModel {
       throw std::logic_error("cartesian_torque: this robot has no Cartesian law (n > 3)");
     return t_.cartesian_torque(storage_.data(), q.data(), qd.data(), xa_dd.data(), tau_a.data());
   }
+  void inverse_dynamics_derivatives(const VecRef& q, const VecRef& qd, const VecRef& qdd,
+                                    Eigen::Ref<Eigen::MatrixXd> dtau_dq,
+                                    Eigen::Ref<Eigen::MatrixXd> dtau_dqd) override {
+    double* out[] = {D_.data(), D_.data() + dof() * dof()};
+    const double* in[] = {q.data(), qd.data(), qdd.data()};
+    evaluate(KernelId::inverse_dynamics_derivatives, in, out);
+    dtau_dq = Eigen::Map<const RowMajor>(out[0], dof(), dof());
+    dtau_dqd = Eigen::Map<const RowMajor>(out[1], dof(), dof());
+  }
+  void forward_dynamics_derivatives(const VecRef& q, const VecRef& qd, const VecRef& tau,
+                                    Eigen::Ref<Eigen::MatrixXd> dqdd_dq,
+                                    Eigen::Ref<Eigen::MatrixXd> dqdd_dqd,
+                                    Eigen::Ref<Eigen::MatrixXd> Minv) override {
+    double* out[] = {D_.data(), D_.data() + dof() * dof(), D_.data() + 2 * dof() * dof()};
+    const double* in[] = {q.data(), qd.data(), tau.data()};
+    evaluate(KernelId::forward_dynamics_derivatives, in, out);
+    dqdd_dq = Eigen::Map<const RowMajor>(out[0], dof(), dof());
+    dqdd_dqd = Eigen::Map<const RowMajor>(out[1], dof(), dof());
+    Minv = Eigen::Map<const RowMajor>(out[2], dof(), dof());
+  }
 
  private:
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -286,6 +326,7 @@ class GeneratedArmModel final : public ArmModel {
   ParamsLayout layout_;
   std::vector<double> storage_;  // the NAME_params struct: doubles only
   std::vector<double> M_, J_;    // row-major results
+  std::vector<double> D_;        // the derivative kernels' n x n results, row-major, one by one
 };
 
 }  // namespace

@@ -150,8 +150,9 @@ void build_into_cache(const description::RobotSpec& spec, const fs::path& dir,
   if (!::mkdtemp(tmpl.data()))
     throw KernelError(fmt::format("cannot write the kernel cache folder '{}'", dir.string()), false);
   const fs::path work(tmpl);
-  const io::ProcessResult r =
-      io::run_process({gen, spec.file, "-o", work.string(), "--shared"});
+  std::vector<std::string> argv{gen, spec.file, "-o", work.string(), "--shared"};
+  if (kernel_options().derivatives) argv.push_back("--derivatives");
+  const io::ProcessResult r = io::run_process(argv);
   const fs::path built = work / (spec.name + ".so");
   if (!r.started || r.exit_code != 0 || !fs::is_regular_file(built)) {
     fs::remove_all(work, ec);
@@ -209,6 +210,7 @@ std::string kernel_build_hash() {
   std::string text;
   for (const auto& argv : io::shared_object_commands("NAME.so", {"NAME.c", "NAME_table.c"}))
     text += fmt::format("{}\n", fmt::join(argv, " "));
+  if (g_options.derivatives) text += "--derivatives\n";
   return fmt::format("{:016x}", description::fnv1a(text));
 }
 

@@ -27,6 +27,9 @@ struct KernelOptions {
   bool generate = false;     ///< build and cache kernels for specs that are not compiled in
   std::string kernels_file;  ///< a shared object to use (underact-gen --shared), or empty
   std::string cache_dir;     ///< empty: $UNDERACT_CACHE_DIR, $XDG_CACHE_HOME/underact, ~/.cache/underact
+  /// generate the derivative kernels too (underact-gen --derivatives; off: their pointers are
+  /// null, and a 7-joint arm compiles in a third of the time)
+  bool derivatives = false;
 };
 
 /// Process-wide; set once before models are made.
@@ -74,8 +77,9 @@ std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec
 /// The cache folder in use.
 std::string kernel_cache_dir();
 /// 16 hex digits of how this process's underact-gen --shared would build an object: the
-/// compiler command ($CC, else cc), its flags and libmvec (io::shared_object_commands). An object
-/// built another way (an older underact-gen without libmvec, another $CC) is not taken.
+/// compiler command ($CC, else cc), its flags and libmvec (io::shared_object_commands), and
+/// whether with the derivative kernels (KernelOptions::derivatives). An object built another
+/// way (an older underact-gen without libmvec, another $CC) is not taken.
 std::string kernel_build_hash();
 /// The cache's file for `spec`: kernel_cache_dir()/NAME-STRUCTURE-BUILD.so, STRUCTURE its
 /// structure hash (description/structure_hash.h) and BUILD kernel_build_hash().

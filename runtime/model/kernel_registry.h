@@ -12,14 +12,18 @@
  *   OUTPUTS    its output arrays, likewise;
  *   STATUS     1: returns a status (0, or 1 where the matrix it inverts is singular);
  *   BATCH      1: has the batched form NAME_NAME_batch over count states (and the pointer);
- *   AVAILABLE  always, cartesian (only with the Cartesian law, n <= 3: else null), or spatial
- *              (only on spatial arms: null on planar ones);
+ *   AVAILABLE  always, cartesian (only with the Cartesian law, n <= 3: else null), spatial
+ *              (only on spatial arms: null on planar ones), or derivatives (on every arm, in
+ *              kernels generated with underact-gen --derivatives: else null; the numeric
+ *              backend always has them);
  *   EQUATION   the paper's equation it implements, "" for none;
  *   DOC        the Python method's docstring.
  *
  * Array shapes per state (docs/notation.md): q, qd, tau, qdd, b: n; M: n x n; x: 3; R: 3 x 3;
  * J: m x n and a: m, with m = 3 task rows on a planar arm (x, y, phi) and 6 on a spatial one
- * (linear, angular); qc_dd, qa_dd, xa_dd, tau_a: r; hold: p. Matrices are row-major.
+ * (linear, angular); qc_dd, qa_dd, xa_dd, tau_a: r; hold: p; the derivatives dtau_dq, dtau_dqd,
+ * dqdd_dq, dqdd_dqd and Minv: n x n, entry (i, j) the derivative of output i in input j.
+ * Matrices are row-major.
  *
  * Plain C (macros only) outside the C++ part at the end. */
 #ifndef UNDERACT_KERNEL_REGISTRY_H
@@ -56,7 +60,14 @@
   X(cartesian_torque, "q qd xa_dd", "tau_a", 1, 1, cartesian, "(12)",                              \
     "eq. (12): tau_a for the accelerations xa_dd of the task coordinates x_a (order of "           \
     "`cartesian`). Returns (tau_a, status): status 1 where J or M_p K_p is singular. n <= 3 "      \
-    "only.")
+    "only.")                                                                                       \
+  X(inverse_dynamics_derivatives, "q qd qdd", "dtau_dq dtau_dqd", 0, 1, derivatives, "(1)",        \
+    "(dtau_dq, dtau_dqd): the derivatives of tau = M(q) qdd + b(q, qd), eq. (1), in q and qd at "  \
+    "fixed qdd, entry (i, j) = d tau_i / d x_j: (n, n) each, or (N, n, n). dtau/dqdd is M.")       \
+  X(forward_dynamics_derivatives, "q qd tau", "dqdd_dq dqdd_dqd Minv", 0, 1, derivatives, "(1)",   \
+    "(dqdd_dq, dqdd_dqd, Minv): the derivatives of qdd = M^-1 (tau - b), eq. (1) solved, in q "    \
+    "and qd at fixed tau, entry (i, j) = d qdd_i / d x_j, and M^-1 = d qdd / d tau: (n, n) "       \
+    "each, or (N, n, n).")
 /* clang-format on */
 
 #ifdef __cplusplus
@@ -72,9 +83,9 @@ enum class KernelId : int {
 #undef UNDERACT_KERNEL_ID
 };
 
-/// Where a kernel exists: on every arm, only with the Cartesian law (n <= 3), or only on
-/// spatial arms.
-enum class Availability { always, cartesian, spatial };
+/// Where a kernel exists: on every arm, only with the Cartesian law (n <= 3), only on spatial
+/// arms, or on every arm whose kernels were generated with their derivatives.
+enum class Availability { always, cartesian, spatial, derivatives };
 
 /// One entry of UNDERACT_KERNELS (the fields as described there).
 struct KernelInfo {
@@ -97,16 +108,19 @@ inline constexpr KernelInfo kKernels[] = {
 };
 inline constexpr int kKernelCount = static_cast<int>(sizeof(kKernels) / sizeof(kKernels[0]));
 /// The most inputs, and outputs, of any kernel.
-inline constexpr int kMaxKernelInputs = 3, kMaxKernelOutputs = 2;
+inline constexpr int kMaxKernelInputs = 3, kMaxKernelOutputs = 3;
 
 constexpr const KernelInfo& kernel_info(KernelId k) { return kKernels[static_cast<int>(k)]; }
 
-/// Whether an arm has kernel `e`: a spatial arm or a planar one, with the Cartesian law or not.
-constexpr bool kernel_available(const KernelInfo& e, bool spatial, bool cartesian) {
+/// Whether an arm has kernel `e`: a spatial arm or a planar one, with the Cartesian law or not,
+/// with the derivative kernels or not (underact-gen --derivatives; the numeric backend: always).
+constexpr bool kernel_available(const KernelInfo& e, bool spatial, bool cartesian,
+                                bool derivatives) {
   switch (e.available) {
     case Availability::always: return true;
     case Availability::cartesian: return cartesian;
     case Availability::spatial: return spatial;
+    case Availability::derivatives: return derivatives;
   }
   return false;
 }
@@ -143,7 +157,9 @@ struct ArrayShape {
 constexpr ArrayShape array_shape(std::string_view name, int n, int r, int p, bool spatial) {
   const int m = task_rows(spatial);
   if (name == "q" || name == "qd" || name == "tau" || name == "qdd" || name == "b") return {n, 0};
-  if (name == "M") return {n, n};
+  if (name == "M" || name == "dtau_dq" || name == "dtau_dqd" || name == "dqdd_dq" ||
+      name == "dqdd_dqd" || name == "Minv")
+    return {n, n};
   if (name == "x") return {3, 0};
   if (name == "R") return {3, 3};
   if (name == "a") return {m, 0};

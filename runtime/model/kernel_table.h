@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 /** Raised whenever the layout of underact_kernel_table changes. */
-#define UNDERACT_KERNEL_ABI 2
+#define UNDERACT_KERNEL_ABI 3
 
 /** One robot's kernels and tables: NAME_kernel_table, defined in NAME_table.c. Each kernel
  * takes the NAME_params struct as `const void*` (`void*` for the two that fill it in) and is
@@ -56,6 +56,13 @@ typedef struct underact_kernel_table {
                        double* tau_a);
   int (*cartesian_torque)(const void* p, const double* q, const double* qd, const double* xa_dd,
                           double* tau_a); /**< null without Cartesian law */
+  /* The derivatives of eq. (1) (docs/abi.md, "Derivative kernels"), n x n row-major each; null
+   * (and their batched forms) in kernels generated without underact-gen --derivatives. */
+  void (*inverse_dynamics_derivatives)(const void* p, const double* q, const double* qd,
+                                       const double* qdd, double* dtau_dq, double* dtau_dqd);
+  void (*forward_dynamics_derivatives)(const void* p, const double* q, const double* qd,
+                                       const double* tau, double* dqdd_dq, double* dqdd_dqd,
+                                       double* Minv);
   /* The batched forms over `count` states, structure of arrays (element i of state k at */
   /* [i * count + k]); the laws set status[k] and return how many states have status 1. */
   void (*dynamics_batch)(const void* p, int count, const double* q, const double* qd, double* M,
@@ -69,6 +76,12 @@ typedef struct underact_kernel_table {
   int (*cartesian_torque_batch)(const void* p, int count, const double* q, const double* qd,
                                 const double* xa_dd, double* tau_a,
                                 int* status); /**< null without Cartesian law */
+  void (*inverse_dynamics_derivatives_batch)(const void* p, int count, const double* q,
+                                             const double* qd, const double* qdd, double* dtau_dq,
+                                             double* dtau_dqd);
+  void (*forward_dynamics_derivatives_batch)(const void* p, int count, const double* q,
+                                             const double* qd, const double* tau, double* dqdd_dq,
+                                             double* dqdd_dqd, double* Minv);
 } underact_kernel_table;
 
 #ifdef __cplusplus

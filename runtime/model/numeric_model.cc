@@ -1,6 +1,7 @@
 #include "runtime/model/numeric_model.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,6 +20,15 @@ NumericData::NumericData(int n_)
       moment(n_ + 1),
       composite(static_cast<std::size_t>(n_)),
       zero(Eigen::VectorXd::Zero(n_)),
+      x_q(n_),
+      x_qd(n_),
+      tau_up(n_),
+      tau_down(n_),
+      qdd(n_),
+      b(n_),
+      M(n_, n_),
+      product(n_, n_),
+      llt(n_),
       spatial(n_) {}
 
 namespace {
@@ -167,6 +177,48 @@ Eigen::VectorXd forward_dynamics(const Params& p, NumericData& d, const VecRef& 
   mass_matrix(p, d, q, M);
   bias(p, d, q, qd, b);
   return M.llt().solve(tau - b);
+}
+
+void inverse_dynamics_derivatives(const Params& p, NumericData& d, const VecRef& q,
+                                  const VecRef& qd, const VecRef& qdd,
+                                  Eigen::Ref<Eigen::MatrixXd> dtau_dq,
+                                  Eigen::Ref<Eigen::MatrixXd> dtau_dqd) {
+  d.x_q = q;
+  d.x_qd = qd;
+  central_differences(
+      d.x_q,
+      [&](const Eigen::VectorXd& x, Eigen::VectorXd& tau) {
+        inverse_dynamics(p, d, x, qd, qdd, tau);
+      },
+      dtau_dq, d.tau_up, d.tau_down);
+  central_differences(
+      d.x_qd,
+      [&](const Eigen::VectorXd& x, Eigen::VectorXd& tau) {
+        inverse_dynamics(p, d, q, x, qdd, tau);
+      },
+      dtau_dqd, d.tau_up, d.tau_down, 1.0);
+}
+
+void forward_dynamics_derivatives(const Params& p, NumericData& d, const VecRef& q,
+                                  const VecRef& qd, const VecRef& tau,
+                                  Eigen::Ref<Eigen::MatrixXd> dqdd_dq,
+                                  Eigen::Ref<Eigen::MatrixXd> dqdd_dqd,
+                                  Eigen::Ref<Eigen::MatrixXd> Minv) {
+  mass_matrix(p, d, q, d.M);
+  bias(p, d, q, qd, d.b);
+  d.llt.compute(d.M);  // M is positive definite
+  d.qdd = tau - d.b;
+  d.llt.solveInPlace(d.qdd);
+  Minv.setIdentity();
+  d.llt.solveInPlace(Minv);
+  inverse_dynamics_derivatives(p, d, q, qd, d.qdd, dqdd_dq, dqdd_dqd);
+  // M qdd(x) + b(x) = tau in x: d qdd / dx = -M^-1 d tau / dx at that qdd.
+  auto times_minus_minv = [&](Eigen::Ref<Eigen::MatrixXd> D) {
+    d.product.noalias() = -Minv.lazyProduct(D);
+    D = d.product;
+  };
+  times_minus_minv(dqdd_dq);
+  times_minus_minv(dqdd_dqd);
 }
 
 double total_energy(const Params& p, NumericData& d, const VecRef& q, const VecRef& qd) {

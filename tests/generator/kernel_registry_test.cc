@@ -33,15 +33,20 @@ int occurrences(const std::string& text, const std::string& piece) {
 
 TEST_CASE("derive_kernels gives the registry's kernels in its order, with its arrays",
           "[generator][registry]") {
-  // uarm2 has the Cartesian law, tchain4 (n = 4) not.
+  // uarm2 has the Cartesian law, tchain4 (n = 4) not; uarm2 with the derivatives, tchain4
+  // without.
   for (const char* file : {"/robots/uarm2.yaml", "/tests/specs/tchain4.yaml"}) {
     const auto spec = description::load_robot_spec(std::string(UNDERACT_SOURCE_DIR) + file);
     const ModelSymbols sym = make_symbols(spec, false);
-    const std::vector<Kernel> ks = derive_kernels(spec, sym, ForwardDynamics::ldlt);
-    CHECK_NOTHROW(check_against_registry(spec, ks));
+    const bool derivatives = spec.has_cartesian();
+    const std::vector<Kernel> ks = derive_kernels(spec, sym, ForwardDynamics::ldlt, derivatives);
+    CHECK_NOTHROW(check_against_registry(spec, ks, derivatives));
+    // The derivatives are the registry's last two: without them expected, with them extra.
+    CHECK_THROWS_AS(check_against_registry(spec, ks, !derivatives), std::logic_error);
     std::vector<std::string> expected;
     for (const KernelInfo& e : kKernels)
-      if (kernel_available(e, spec.spatial, spec.has_cartesian())) expected.push_back(e.name);
+      if (kernel_available(e, spec.spatial, spec.has_cartesian(), derivatives))
+        expected.push_back(e.name);
     std::vector<std::string> names;
     for (const Kernel& k : ks) names.push_back(k.name);
     CHECK(names == expected);
@@ -49,19 +54,19 @@ TEST_CASE("derive_kernels gives the registry's kernels in its order, with its ar
 
     std::vector<Kernel> wrong = ks;  // an input renamed
     wrong[0].inputs[0].name = "theta";
-    CHECK_THROWS_WITH(check_against_registry(spec, wrong),
+    CHECK_THROWS_WITH(check_against_registry(spec, wrong, derivatives),
                       Catch::Contains("mass_matrix: derived with inputs 'theta'"));
-    wrong = ks;  // a status lost
-    wrong.back().returns_status = false;
-    CHECK_THROWS_AS(check_against_registry(spec, wrong), std::logic_error);
+    wrong = ks;  // a status gained
+    wrong.front().returns_status = true;
+    CHECK_THROWS_AS(check_against_registry(spec, wrong, derivatives), std::logic_error);
     wrong = ks;  // a registry kernel without its derivation
     wrong.erase(wrong.begin() + 1);
-    CHECK_THROWS_WITH(check_against_registry(spec, wrong),
+    CHECK_THROWS_WITH(check_against_registry(spec, wrong, derivatives),
                       Catch::Contains("kernel bias of the registry"));
     wrong = ks;  // a derivation the registry does not have
     wrong.push_back(ks[0]);
     wrong.back().name = "extra";
-    CHECK_THROWS_WITH(check_against_registry(spec, wrong),
+    CHECK_THROWS_WITH(check_against_registry(spec, wrong, derivatives),
                       Catch::Contains("extra: derived, not in the registry"));
   }
 }
@@ -69,28 +74,31 @@ TEST_CASE("derive_kernels gives the registry's kernels in its order, with its ar
 TEST_CASE("every registry kernel has its wrappers and pointers in NAME_table.c",
           "[generator][registry]") {
   for (bool spatial : {false, true})
-    for (bool cartesian : {true, false}) {
-      const TableEntries t = table_entries("arm", spatial, cartesian);
-      int pointers = 0, missing = 0;
-      for (const KernelInfo& e : kKernels) {
-        const bool present = kernel_available(e, spatial, cartesian);
-        INFO(e.name << (spatial ? " spatial" : " planar") << (cartesian ? " with" : " without")
-                    << " the Cartesian law");
-        CHECK(occurrences(t.wrappers, std::string(" w_") + e.name + "(") == (present ? 1 : 0));
-        CHECK(contains(t.wrappers, std::string("arm_") + e.name + "((const P*)p, ") == present);
-        CHECK(contains(t.pointers, std::string("    w_") + e.name + ",") == present);
-        CHECK(occurrences(t.wrappers, std::string(" w_") + e.name + "_batch(") ==
-              (present && e.batch ? 1 : 0));
-        CHECK(contains(t.pointers, std::string("    w_") + e.name + "_batch,") ==
-              (present && e.batch));
-        pointers += e.batch ? 2 : 1;
-        missing += present ? 0 : e.batch ? 2 : 1;
+    for (bool cartesian : {true, false})
+      for (bool derivatives : {true, false}) {
+        const TableEntries t = table_entries("arm", spatial, cartesian, derivatives);
+        int pointers = 0, missing = 0;
+        for (const KernelInfo& e : kKernels) {
+          const bool present = kernel_available(e, spatial, cartesian, derivatives);
+          INFO(e.name << (spatial ? " spatial" : " planar") << (cartesian ? " with" : " without")
+                      << " the Cartesian law" << (derivatives ? ", with" : ", without")
+                      << " the derivatives");
+          CHECK(occurrences(t.wrappers, std::string(" w_") + e.name + "(") == (present ? 1 : 0));
+          CHECK(contains(t.wrappers, std::string("arm_") + e.name + "((const P*)p, ") == present);
+          CHECK(contains(t.pointers, std::string("    w_") + e.name + ",") == present);
+          CHECK(occurrences(t.wrappers, std::string(" w_") + e.name + "_batch(") ==
+                (present && e.batch ? 1 : 0));
+          CHECK(contains(t.pointers, std::string("    w_") + e.name + "_batch,") ==
+                (present && e.batch));
+          pointers += e.batch ? 2 : 1;
+          missing += present ? 0 : e.batch ? 2 : 1;
+        }
+        // One pointer line per kernel and batched form, NULL where the arm does not have it:
+        // the Cartesian law's two without it, tip_rotation on a planar arm, the derivatives' four
+        // without them.
+        CHECK(occurrences(t.pointers, "    w_") + occurrences(t.pointers, "    NULL,") == pointers);
+        CHECK(occurrences(t.pointers, "    NULL,") == missing);
+        CHECK(missing == (cartesian ? 0 : 2) + (spatial ? 0 : 1) + (derivatives ? 0 : 4));
+        CHECK(!contains(t.wrappers, "{{name}}"));
       }
-      // One pointer line per kernel and batched form, NULL where the arm does not have it:
-      // the Cartesian law's two without it, tip_rotation on a planar arm.
-      CHECK(occurrences(t.pointers, "    w_") + occurrences(t.pointers, "    NULL,") == pointers);
-      CHECK(occurrences(t.pointers, "    NULL,") == missing);
-      CHECK(missing == (cartesian ? 0 : 2) + (spatial ? 0 : 1));
-      CHECK(!contains(t.wrappers, "{{name}}"));
-    }
 }

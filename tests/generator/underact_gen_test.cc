@@ -102,6 +102,33 @@ TEST_CASE("the --stats flag prints operation counts per kernel and stage times",
   for (const char* k : {"mass_matrix", "bias", "dynamics", "tip", "jacobian", "jacobian_dot_qd",
                         "joint_torque", "braked_torque", "cartesian_torque", "time: derive"})
     CHECK(r.out.find(k) != std::string::npos);
+  CHECK(r.out.find("derivatives") == std::string::npos);  // opt-in
+}
+
+TEST_CASE("--derivatives emits the derivative kernels, and --stats counts them",
+          "[generator][cli][derivatives]") {
+  const std::string with = temp_dir(), without = temp_dir();
+  const auto r =
+      run_command(kGen + " " + kSrc + "/robots/arm3.yaml -o " + with + " --stats --derivatives");
+  REQUIRE(r.exit_code == 0);
+  for (const char* k : {"inverse_dynamics_derivatives", "forward_dynamics_derivatives"}) {
+    INFO(k);
+    CHECK(r.out.find(k) != std::string::npos);
+    CHECK(read_file(with + "/arm3.h").find(std::string("arm3_") + k + "_batch(") !=
+          std::string::npos);
+    CHECK(read_file(with + "/arm3_table.c").find(std::string("    w_") + k + ",") !=
+          std::string::npos);
+  }
+  // Without the flag: not in NAME.h, and NULL in the table; the rest of NAME.c is the same.
+  REQUIRE(run_command(kGen + " " + kSrc + "/robots/arm3.yaml -o " + without).exit_code == 0);
+  const std::string h = read_file(without + "/arm3.h"),
+                    table = read_file(without + "/arm3_table.c");
+  CHECK(h.find("derivatives") == std::string::npos);
+  CHECK(table.find("w_inverse_dynamics_derivatives") == std::string::npos);
+  const std::string c = read_file(without + "/arm3.c"), c_with = read_file(with + "/arm3.c");
+  const std::size_t cut = c_with.find("/* d tau / dq and d tau / dqd");
+  REQUIRE(cut != std::string::npos);
+  CHECK(c_with.compare(0, cut, c, 0, cut) == 0);
 }
 
 TEST_CASE("a 7-joint spatial URDF generates, with its operation counts", "[generator][cli][spatial]") {

@@ -424,7 +424,7 @@ def registry_entries(source_dir):
 @pytest.mark.parametrize("backend", ["numeric", "generated"])
 def test_every_registry_kernel_is_a_method(source_dir, rng, backend):
     entries = registry_entries(source_dir)
-    assert len(entries) == 12
+    assert len(entries) == 14
     robot = underact.load(source_dir / "robots/uarm2.yaml", backend=backend)
     for name, inputs, doc in entries:
         method = getattr(robot, name)
@@ -432,7 +432,7 @@ def test_every_registry_kernel_is_a_method(source_dir, rng, backend):
         assert f"{name}(self: " in method.__doc__
         for a in inputs.split():
             assert f"{a}: object" in method.__doc__, (name, a)
-        widths = {"q": robot.n, "qd": robot.n, "tau": robot.n}
+        widths = {"q": robot.n, "qd": robot.n, "tau": robot.n, "qdd": robot.n}
         args = [rng.uniform(-1, 1, (4, widths.get(a, robot.r))) for a in inputs.split()]
         if name == "tip_rotation":  # a spatial arm's kernel: uarm2 is planar
             with pytest.raises(ValueError, match="planar"):
@@ -441,3 +441,48 @@ def test_every_registry_kernel_is_a_method(source_dir, rng, backend):
         assert method(*args) is not None
         with pytest.raises(TypeError):
             method(*args[:-1])
+
+
+def five_point(f, x):
+    """d f / d x at x by the five-point central difference, column j with step h a power of two
+    near 1e-3 max(1, |x_j|): numeric_model.h's central_differences."""
+    columns = []
+    for j in range(len(x)):
+        h = 2.0 ** numpy.floor(numpy.log2(1e-3 * max(1.0, abs(x[j]))))
+
+        def at(step):
+            y = x.copy()
+            y[j] += step
+            return f(y)
+
+        columns.append((8 * (at(h) - at(-h)) - (at(2 * h) - at(-2 * h))) / (12 * h))
+    return numpy.stack(columns, axis=1)
+
+
+@pytest.mark.parametrize("backend", ["generated", "numeric"])
+@pytest.mark.parametrize("name", ["arm3", "spatial4"])
+def test_derivatives_are_those_of_the_forward_dynamics(source_dir, rng, name, backend):
+    """robot.derivatives(q, qd, tau) = (d qdd / dq, d qdd / dqd, M^-1): against central
+    differences of robot.forward_dynamics (relative 1e-6 of each matrix's scale), one state and
+    a batch; robot.inverse_dynamics_derivatives' d tau / dqd against that of b."""
+    files = {"arm3": "robots/arm3.yaml", "spatial4": "robots/spatial4.urdf"}
+    robot = underact.load(source_dir / files[name], backend=backend)
+    n = robot.n
+    q, qd, _, tau = states(rng, robot, 3)
+    dq, dqd, minv = robot.derivatives(q, qd, tau)
+    assert dq.shape == dqd.shape == minv.shape == (3, n, n)
+
+    def close(a, b, tol):
+        numpy.testing.assert_allclose(a, b, rtol=0, atol=tol * numpy.max(numpy.abs(b)))
+
+    for k in range(3):
+        for a, b in zip(robot.derivatives(q[k], qd[k], tau[k]), (dq[k], dqd[k], minv[k])):
+            close(a, b, 1e-12)
+        numpy.testing.assert_allclose(minv[k] @ robot.mass_matrix(q[k]), numpy.eye(n), atol=1e-9)
+        close(dq[k], five_point(lambda x: robot.forward_dynamics(x, qd[k], tau[k]), q[k]), 1e-6)
+        close(dqd[k], five_point(lambda x: robot.forward_dynamics(q[k], x, tau[k]), qd[k]), 1e-6)
+    qdd = rng.uniform(-5, 5, n)
+    dtau_dq, dtau_dqd = robot.inverse_dynamics_derivatives(q[0], qd[0], qdd)
+    assert dtau_dq.shape == dtau_dqd.shape == (n, n)
+    # d tau / dqd of M qdd + b at qdd: that of b alone (M does not depend on qd).
+    close(dtau_dqd, five_point(lambda x: robot.bias(q[0], x), qd[0]), 1e-6)

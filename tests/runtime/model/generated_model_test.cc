@@ -18,6 +18,7 @@
 #include "tests/support/random_spatial_arm.h"
 #include "tests/support/random_spec.h"
 #include "tests/support/run_command.h"
+#include "tests/support/run_time_kernels.h"
 
 // tchain2..8 and 10 with NAME_forward_dynamics by the faster method (LDL^T up to n = 10),
 // taba2, taba3, taba8 forced to articulated bodies; tgeom2, tgeom3, tgeom4 and tabag3 (ABA)
@@ -38,46 +39,15 @@ using underact::testing::RandomArm;
 
 namespace {
 
-struct Robot {
-  const KernelTable* table;
-  description::RobotSpec spec;
-  std::shared_ptr<const LoadedKernels> owner = nullptr;  // run-time generated kernels
-};
-
-// Kernels generated and compiled at run time (kernel_cache.h) for random arms: make(n), n = 2,
-// 3, 5, named PREFIX + n and written as yaml(spec), once per build of underact-gen: the cache
-// folder is named after its modification time, so the test cases (each its own process under
-// ctest) share the objects, and a rebuilt generator makes new ones. is_kind(spec) must hold of
-// each as loaded back.
-template <class Make, class Yaml, class IsKind>
-std::vector<Robot> generated_at_run_time(const std::string& prefix, Make make, Yaml yaml,
-                                         IsKind is_kind) {
-  const std::string gen = UNDERACT_BINARY_DIR "/generator/underact-gen";
-  const auto stamp = std::filesystem::last_write_time(gen).time_since_epoch().count();
-  set_kernel_options(
-      {true, "", fmt::format("{}/tests/{}-kernels-{}", UNDERACT_BINARY_DIR, prefix, stamp)});
-  std::vector<Robot> out;
-  const std::string dir = underact::testing::temp_dir();
-  for (int n : {2, 3, 5}) {
-    description::RobotSpec s = make(n);
-    s.name = fmt::format("{}{}", prefix, n);
-    const std::string file = fmt::format("{}/{}.yaml", dir, s.name);
-    underact::testing::write_file(file, yaml(s));
-    const auto spec = description::load_robot_spec(file);
-    REQUIRE(is_kind(spec));
-    auto k = cached_kernels(spec);
-    out.push_back({&k->table(), spec, k});
-  }
-  set_kernel_options({});
-  return out;
-}
+using Robot = underact::testing::TestRobot;
+using underact::testing::generated_at_run_time;
 
 // Random arms with the general geometry (random axis signs and kinds of offset).
 const std::vector<Robot>& random_general_robots() {
   static const std::vector<Robot> robots = [] {
     RandomArm rnd(48);
     return generated_at_run_time(
-        "rgeom", [&](int n) { return underact::testing::random_spec(rnd, n, 1, true); },
+        "rgeom", {2, 3, 5}, [&](int n) { return underact::testing::random_spec(rnd, n, 1, true); },
         [&](const description::RobotSpec& s) {
           return underact::testing::spec_yaml(underact::testing::with_values(s, rnd.params(s)));
         },
@@ -91,7 +61,7 @@ const std::vector<Robot>& random_spatial_robots() {
   static const std::vector<Robot> robots = [] {
     RandomArm rnd(49);
     return generated_at_run_time(
-        "rspatial",
+        "rspatial", {2, 3, 5},
         [&](int n) { return underact::testing::random_spatial_arm(rnd, n, {.prismatic = 0.3}); },
         underact::testing::spatial_spec_yaml,
         [](const description::RobotSpec& s) { return s.spatial; });

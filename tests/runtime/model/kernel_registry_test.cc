@@ -2,7 +2,8 @@
 // evaluate gives what the typed methods give on the C ABI's row-major arrays; evaluate_batch
 // over structure-of-arrays states gives what evaluate gives state by state (to 1e-12), runs the
 // generated batched kernel exactly where the registry has one, and allocates nothing; the
-// Cartesian law's kernel is refused on an arm without it.
+// Cartesian law's kernel is refused on an arm without it, the derivatives on generated kernels
+// without them.
 #include "runtime/model/kernel_registry.h"
 
 #include <catch2/catch.hpp>
@@ -26,7 +27,7 @@ namespace {
 
 // uarm2 and arm3 (robots/, Cartesian law), tchain5 and tgeom4 (tests/specs/, n > 3; tgeom4 with
 // the general geometry), the spatial spatial4 (robots/), each by both backends on random
-// parameters.
+// parameters. The robots of robots/ have the derivative kernels, tchain5 and tgeom4 not.
 std::vector<std::unique_ptr<ArmModel>> models() {
   underact::testing::RandomArm rnd(77);
   std::vector<std::unique_ptr<ArmModel>> out;
@@ -46,9 +47,7 @@ std::vector<std::unique_ptr<ArmModel>> models() {
   return out;
 }
 
-bool has(const ArmModel& m, const KernelInfo& e) {
-  return kernel_available(e, m.partition().spatial, m.partition().has_cartesian());
-}
+bool has(const ArmModel& m, const KernelInfo& e) { return m.has_kernel(e.id); }
 
 // Random values for kernel k's inputs over `count` states (structure of arrays), and room for
 // its outputs: arrays[i] is array i of the registry's list, inputs then outputs.
@@ -220,5 +219,27 @@ TEST_CASE("the Cartesian law's kernel is refused on an arm without it, both back
     CHECK_THROWS_AS(m->evaluate_batch(KernelId::cartesian_torque, 4, s.in.data(), s.out.data(),
                                       s.status.data()),
                     std::logic_error);
+  }
+}
+
+TEST_CASE("the derivative kernels are refused by generated kernels without them",
+          "[registry][derivatives]") {
+  std::mt19937 rng(13);
+  for (const auto& m : models()) {
+    const bool generated = std::string(m->backend()) == "generated";
+    const bool derivatives = !generated || m->dof() <= 3 || m->partition().spatial;
+    INFO(m->backend() << " n = " << m->dof());
+    CHECK(m->has_derivatives() == derivatives);  // robots/ with them, tchain5 and tgeom4 not
+    if (derivatives) continue;
+    for (KernelId k :
+         {KernelId::inverse_dynamics_derivatives, KernelId::forward_dynamics_derivatives}) {
+      CHECK_FALSE(m->has_kernel(k));
+      States s(*m, k, 2, rng);
+      CHECK_THROWS_WITH(m->evaluate(k, s.in.data(), s.out.data()),
+                        Catch::Contains("generated without their derivatives") &&
+                            Catch::Contains("--derivatives"));
+      CHECK_THROWS_AS(m->evaluate_batch(k, 2, s.in.data(), s.out.data(), nullptr),
+                      std::logic_error);
+    }
   }
 }
