@@ -59,18 +59,18 @@ underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
           runtime/model/coupling_test.cc runtime/model/partition_test.cc
-          runtime/model/spatial_model_test.cc
+          runtime/model/spatial_model_test.cc runtime/model/linearization_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
   runtime/cli/sweep_command_test.cc runtime/cli/check_test.cc runtime/cli/export_test.cc
-  runtime/cli/uarm_test.cc LIBS underact_test_support underact_peers nlohmann_json::nlohmann_json)
+  runtime/cli/uarm_test.cc runtime/cli/linearize_test.cc LIBS underact_test_support underact_peers nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
   SOURCES runtime/sim/plant_test.cc runtime/sim/plant_batch_test.cc runtime/sim/scenario_test.cc runtime/sim/scenario_fuzz_test.cc
           runtime/sim/simulation_test.cc runtime/sim/gain_matching_test.cc
           runtime/sim/run_summary_test.cc runtime/sim/diagnosis_test.cc
-          runtime/sim/run_metrics_test.cc runtime/sim/spatial_runs_test.cc
+          runtime/sim/run_metrics_test.cc runtime/sim/spatial_runs_test.cc runtime/sim/lqr_runs_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_rt
@@ -91,7 +91,8 @@ underact_add_test(test_control
           runtime/control/pid_test.cc runtime/control/braking_sequence_test.cc
           runtime/control/joint_controller_test.cc runtime/control/cartesian_controller_test.cc
           runtime/control/controller_factory_test.cc runtime/control/ideal_sliding_test.cc
-          runtime/control/orientation_test.cc
+          runtime/control/orientation_test.cc runtime/control/lqr_test.cc
+          runtime/control/lqr_controller_test.cc $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_runtime)
 underact_add_test(test_bench
   SOURCES bench/kdl_chain_test.cc bench/mujoco_step_test.cc bench/mujoco_run_test.cc

@@ -154,6 +154,10 @@ sim::Scenario load_check_scenario(const std::string& path, const description::Ro
     root["controller"]["type"].fail(
         "check --scenario runs joint-space scenarios only: a Cartesian scenario's references "
         "are those of its own x_a, so another x_a would be another task");
+  if (!sc.controller.braking())
+    root["controller"]["type"].fail(
+        "check --scenario compares choices of q_c, which an LQR does not use (it balances with "
+        "every passive joint free)");
   if (const std::string why = arm_difference(sc.robot, spec); !why.empty())
     root["robot"].fail(fmt::format("must be the arm of the check's SPEC ('{}'): {}", spec.name, why));
   sc.backend = Backend::numeric;  // another q_c is other generated kernels; numeric needs none

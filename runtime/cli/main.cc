@@ -9,6 +9,7 @@
 #include "runtime/cli/cli_error.h"
 #include "runtime/cli/eval_command.h"
 #include "runtime/cli/export_command.h"
+#include "runtime/cli/linearize_command.h"
 #include "runtime/cli/reproduce_command.h"
 #include "runtime/cli/simulate_command.h"
 #include "runtime/cli/sweep_command.h"
@@ -38,6 +39,21 @@ int main(int argc, char** argv) {
   std::string kernels_file;
   eval_cmd->add_option("--kernels", kernels_file,
                        "use the kernels of this object (underact-gen --shared) for the spec");
+
+  cli::LinearizeOptions linearize;
+  auto* linearize_cmd = app.add_subcommand(
+      "linearize", "Print the linearisation A, B (actuated inputs) about one state as JSON");
+  linearize_cmd->add_option("SPEC", linearize.spec_path, kSpecHelp)->required();
+  linearize_cmd->add_option("--q", linearize.q, "joint positions, rad (m): a,b,...")->required();
+  linearize_cmd->add_option("--qd", linearize.qd, "joint velocities, rad/s (m/s): a,b,... (default 0)");
+  linearize_cmd->add_option("--tau", linearize.tau,
+                            "torques of the actuated joints, N m: a,b,... (default 0)");
+  linearize_cmd->add_option("--braked", linearize.braked,
+                            "also the system with these passive joints locked: names or numbers");
+  linearize_cmd->add_option("--dt", linearize.dt,
+                            "the zero-order-hold discrete system with this period, s");
+  linearize_cmd->add_option("--backend", linearize.backend,
+                            "numeric or generated (default: best available)");
 
   cli::CheckOptions check;
   auto* check_cmd = app.add_subcommand(
@@ -122,6 +138,7 @@ int main(int argc, char** argv) {
   set_kernel_options({true, kernels_file, ""});
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
+    if (*linearize_cmd) cli::run_linearize(linearize, std::cout);
     if (*check_cmd) cli::run_check(check, std::cout);
     if (*export_cmd) cli::run_export(export_options, std::cout);
     if (*simulate_cmd) return cli::run_simulate(simulate, std::cout, std::cerr);

@@ -12,6 +12,7 @@ const char* controller_name(ControllerType t) {
     case ControllerType::joint_pid: return "joint_pid";
     case ControllerType::cartesian_vsc: return "cartesian_vsc";
     case ControllerType::cartesian_pid: return "cartesian_pid";
+    case ControllerType::lqr: return "lqr";
   }
   return "?";
 }
@@ -31,7 +32,7 @@ std::unique_ptr<JointController> make_joint_controller(const ControllerSpec& c,
                                                        std::unique_ptr<ArmModel> model,
                                                        const Eigen::VectorXd& q0,
                                                        double gain_scale) {
-  if (c.cartesian())
+  if (!c.braking())
     throw std::invalid_argument(
         std::string("a joint-space controller was asked of a ") + controller_name(c.type));
   std::vector<Reference> refs = c.references;
@@ -66,10 +67,21 @@ std::unique_ptr<CartesianController> make_cartesian_controller(const ControllerS
                                                make_law(c, false, gain_scale));
 }
 
+std::unique_ptr<LqrController> make_lqr_controller(const ControllerSpec& c,
+                                                   std::unique_ptr<ArmModel> model) {
+  if (c.type != ControllerType::lqr)
+    throw std::invalid_argument(std::string("an LQR was asked of a ") + controller_name(c.type));
+  Eigen::VectorXd setpoint(static_cast<Eigen::Index>(c.references.size()));
+  for (std::size_t i = 0; i < c.references.size(); ++i)
+    setpoint[static_cast<Eigen::Index>(i)] = c.references[i].evaluate(0.0).value;
+  return std::make_unique<LqrController>(std::move(model), setpoint, c.lqr, c.period);
+}
+
 std::unique_ptr<Controller> make_controller(const ControllerSpec& c,
                                             std::unique_ptr<ArmModel> model,
                                             const Eigen::VectorXd& q0, double gain_scale) {
   if (c.cartesian()) return make_cartesian_controller(c, std::move(model), q0, gain_scale);
+  if (c.type == ControllerType::lqr) return make_lqr_controller(c, std::move(model));
   return make_joint_controller(c, std::move(model), q0, gain_scale);
 }
 

@@ -11,6 +11,7 @@
 #include "runtime/control/braking_sequence.h"
 #include "runtime/control/cartesian_controller.h"
 #include "runtime/control/joint_controller.h"
+#include "runtime/control/lqr_controller.h"
 #include "runtime/control/pid.h"
 #include "runtime/control/references.h"
 #include "runtime/control/vsc.h"
@@ -18,14 +19,19 @@
 
 namespace underact::control {
 
-enum class ControllerType { joint_vsc, joint_pid, cartesian_vsc, cartesian_pid };
-/// "joint_vsc", "joint_pid", "cartesian_vsc" or "cartesian_pid" (the scenario key's values).
+enum class ControllerType { joint_vsc, joint_pid, cartesian_vsc, cartesian_pid, lqr };
+/// "joint_vsc", "joint_pid", "cartesian_vsc", "cartesian_pid" or "lqr" (the scenario key's
+/// values).
 const char* controller_name(ControllerType t);
 inline bool is_cartesian(ControllerType t) {
   return t == ControllerType::cartesian_vsc || t == ControllerType::cartesian_pid;
 }
 inline bool is_pid(ControllerType t) {
   return t == ControllerType::joint_pid || t == ControllerType::cartesian_pid;
+}
+/// The joint-space task with the braking sequence (joint_vsc, joint_pid): the paper's.
+inline bool uses_brakes(ControllerType t) {
+  return t == ControllerType::joint_vsc || t == ControllerType::joint_pid;
 }
 
 /// A controller's description: its type, references and gains.
@@ -39,9 +45,12 @@ struct ControllerSpec {
   BrakeThresholds brake;     ///< joint space
   ErrorWrap wrap_after_brake = ErrorWrap::none;  ///< joint space: the active errors in (21)
   double gain_scale = 1.0;   ///< PID: lambda of PidGains::scaled
+  LqrWeights lqr;            ///< LQR: the weights (its set-point is references[i]'s value)
+  double period = 0;         ///< LQR: the control period its gain is designed for (s)
 
   bool cartesian() const { return is_cartesian(type); }
   bool pid_law() const { return is_pid(type); }
+  bool braking() const { return uses_brakes(type); }
 };
 
 /// The joint-space controller of `spec` (a joint_vsc or joint_pid) on `model` (the controller's
@@ -57,7 +66,11 @@ std::unique_ptr<CartesianController> make_cartesian_controller(const ControllerS
                                                                std::unique_ptr<ArmModel> model,
                                                                const Eigen::VectorXd& q0,
                                                                double gain_scale);
-/// Either of the two, as `spec.type` says.
+/// The LQR of `spec` (lqr) on `model`, balancing about its constant set-point. Throws
+/// std::invalid_argument for another type, and what LqrController throws.
+std::unique_ptr<LqrController> make_lqr_controller(const ControllerSpec& spec,
+                                                   std::unique_ptr<ArmModel> model);
+/// Any of the three, as `spec.type` says.
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             std::unique_ptr<ArmModel> model,
                                             const Eigen::VectorXd& q0, double gain_scale);

@@ -167,8 +167,10 @@ ExperimentConfig read_experiment(const Node& root) {
   const Node sn = root["scenario"];
   x.scenario = load_scenario_at(sn);
   const sim::Scenario& sc = x.scenario;
-  if (sc.controller.cartesian())
-    sn.fail(fmt::format("the U-ARM controller runs joint-space laws; '{}' is {}", sn.as_string(),
+  if (!sc.controller.braking())
+    sn.fail(fmt::format("the U-ARM controller runs the joint-space laws with the braking "
+                        "sequence (joint_vsc, joint_pid); '{}' is {}",
+                        sn.as_string(),
                         sim::controller_name(sc.controller.type)));
   const int n = sc.robot.dof();
   if (n > hw::kMaxJoints)

@@ -249,9 +249,11 @@ ControllerType read_controller_type(const Node& c, const Scenario& sc) {
   else if (ts == "joint_pid") t = ControllerType::joint_pid;
   else if (ts == "cartesian_vsc") t = ControllerType::cartesian_vsc;
   else if (ts == "cartesian_pid") t = ControllerType::cartesian_pid;
+  else if (ts == "lqr") t = ControllerType::lqr;
   else
-    type.fail(fmt::format(
-        "unknown controller '{}' (one of: joint_vsc, joint_pid, cartesian_vsc, cartesian_pid)", ts));
+    type.fail(fmt::format("unknown controller '{}' (one of: joint_vsc, joint_pid, cartesian_vsc, "
+                          "cartesian_pid, lqr)",
+                          ts));
   if (is_cartesian(t) && !sc.robot.has_cartesian())
     type.fail(sc.robot.spatial
                   ? fmt::format("robot '{}' has no Cartesian law (a spatial arm's x_a is r <= 3 "
@@ -314,6 +316,38 @@ void read_joint_controller(const Node& c, Scenario& sc) {
     b.expect_map({}, {"position_rad", "velocity_rad_s"});
     if (b.has("position_rad")) cs.brake.position = positive(b["position_rad"]);
     if (b.has("velocity_rad_s")) cs.brake.velocity = positive(b["velocity_rad_s"]);
+  }
+}
+
+/// controller: {type: lqr, setpoint_deg, weights: {q, qd, tau}}. The gain is designed here once
+/// on the numeric model with the controller's parameters, so that a set-point that is no
+/// equilibrium, or a linearisation the weights cannot stabilise, is an error at its key.
+void read_lqr_controller(const Node& c, Scenario& sc) {
+  const int n = sc.robot.dof(), r = sc.robot.actuated_count();
+  control::ControllerSpec& cs = sc.controller;
+  c.expect_map({"type", "setpoint_deg"}, {"weights"});
+  const Eigen::VectorXd setpoint = in_joint_units(sc.robot, read_vector(c["setpoint_deg"], n));
+  for (int i = 0; i < n; ++i) cs.references.push_back(control::Reference::constant(setpoint[i]));
+  if (c.has("weights")) {
+    const Node w = c["weights"];
+    w.expect_map({}, {"q", "qd", "tau"});
+    // Each one number for all, or one per joint: Q = diag(q, qd) >= 0, R = diag(tau) > 0.
+    const auto weight = [](const Node& v) {
+      const double x = v.as_double();
+      if (!(x >= 0 && x <= kMaxGain))
+        v.fail(fmt::format("expected a weight in [0, {:g}], got {}", kMaxGain, v.describe()));
+      return x;
+    };
+    const auto torque_weight = [](const Node& v) { return v.as_positive(kMaxGain); };
+    if (w.has("q")) cs.lqr.q = read_scalar_or_vector(w["q"], n, weight);
+    if (w.has("qd")) cs.lqr.qd = read_scalar_or_vector(w["qd"], n, weight);
+    if (w.has("tau")) cs.lqr.tau = read_scalar_or_vector(w["tau"], r, torque_weight);
+  }
+  cs.period = sc.period;
+  try {
+    control::make_lqr_controller(cs, make_numeric_model(sc.robot, controller_params(sc)));
+  } catch (const std::exception& e) {
+    c["setpoint_deg"].fail(e.what());
   }
 }
 
@@ -382,6 +416,7 @@ Scenario read_scenario(const Node& root, bool allow_match) {
   const Node c = root["controller"];
   sc.controller.type = read_controller_type(c, sc);
   if (sc.controller.cartesian()) read_cartesian_controller(c, sc);
+  else if (sc.controller.type == ControllerType::lqr) read_lqr_controller(c, sc);
   else read_joint_controller(c, sc);
   read_pid_tuning(c, sc, allow_match);
   return sc;

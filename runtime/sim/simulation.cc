@@ -65,9 +65,9 @@ void Simulation::reset() {
   limit_ = JointLimitHit{};
   finished_ = false;
   metrics_.reset(plant_->model().partition(),
-                 scenario_.controller.cartesian()
-                     ? std::nullopt
-                     : std::optional<control::BrakeThresholds>(scenario_.controller.brake));
+                 scenario_.controller.braking()
+                     ? std::optional<control::BrakeThresholds>(scenario_.controller.brake)
+                     : std::nullopt);
 }
 
 void Simulation::control_at(double t) noexcept {
@@ -104,7 +104,7 @@ void Simulation::update_metrics(double t) noexcept {
   metrics_.observe_error(t, e.size() ? e.cwiseAbs().maxCoeff() : 0.0,
                          cart ? scenario_.task_tolerance : scenario_.angle_tolerance, cart);
   metrics_.observe_joints(q_);
-  if (!cart) metrics_.observe_brake_window(e, qd_);
+  if (scenario_.controller.braking()) metrics_.observe_brake_window(e, qd_);
 }
 
 void Simulation::step() noexcept {
@@ -162,10 +162,11 @@ RunSummary Simulation::summary() const {
   s.brake_times_s = metrics_.brake_times();
   s.duration_s = step_ * scenario_.period;
   s.settle_time_s = metrics_.settle_time(s.duration_s, scenario_.period);
-  // The braking sequence is part of the joint-space task only.
+  // The braking sequence is part of the paper's joint-space task only (not of the Cartesian
+  // one, nor of the LQR's balancing, which leaves the passive joints free).
   const bool cart = controller_->cartesian();
   s.converged = finished_ && !limit_.reached() && metrics_.settled(s.duration_s) &&
-                (cart || metrics_.all_braked());
+                (!scenario_.controller.braking() || metrics_.all_braked());
   s.joint_limit = limit_;
   if (limit_.reached()) s.joint_limit.joint = scenario_.robot.joints[limit_.index].name;
   const Eigen::VectorXd& e = controller_->error();
