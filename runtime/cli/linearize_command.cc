@@ -86,13 +86,15 @@ void run_linearize(const LinearizeOptions& o, std::ostream& out) {
     const LinearModel c = linearize(*model, q, qd, tau, locked);
     return o.dt > 0 ? discretize(c, o.dt) : c;
   };
+  const LinearModel free = system({});
   io::Json j;
   j["robot"] = spec.name;
   j["backend"] = model->backend();
+  j["derivatives"] = free.derivatives;
   j["state"] = "x = (q, qd) of the joints listed; input tau_a of the inputs listed";
   j["time"] = o.dt > 0 ? "discrete (zero-order hold)" : "continuous";
   j["dt"] = o.dt > 0 ? io::number(o.dt) : io::Json(nullptr);
-  j["free"] = system_json(spec, system({}));
+  j["free"] = system_json(spec, free);
   j["braked"] = braked.empty() ? io::Json(nullptr) : system_json(spec, system(braked));
   out << io::dump(j, 2) << '\n';
 }

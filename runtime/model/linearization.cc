@@ -1,5 +1,7 @@
 #include "runtime/model/linearization.h"
 
+#include "runtime/model/numeric_model.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -61,13 +63,27 @@ LinearModel linearize(ArmModel& model, const Eigen::VectorXd& q, const Eigen::Ve
   Eigen::VectorXd qdd = Eigen::VectorXd::Zero(n);
   for (int i = 0; i < m; ++i) qdd(lin.joints[i]) = lin.qdd(i);
 
-  // The inverse dynamics' derivatives at that qdd (row-major n x n, entry (i, j) = d tau_i/d x_j),
-  // then d qdd_F / d x_F = -M_FF^-1 d tau_F / d x_F: eq. (1) differentiated at fixed tau.
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajor dq(n, n), dqd(n, n);
-  const double* in[] = {q.data(), qd_eff.data(), qdd.data()};
-  double* out[] = {dq.data(), dqd.data()};
-  model.evaluate(KernelId::inverse_dynamics_derivatives, in, out);
+  // The inverse dynamics' derivatives at that qdd (entry (i, j) = d tau_i / d x_j), then
+  // d qdd_F / d x_F = -M_FF^-1 d tau_F / d x_F: eq. (1) differentiated at fixed tau.
+  Eigen::MatrixXd dq(n, n), dqd(n, n);
+  if (model.has_derivatives()) {
+    model.inverse_dynamics_derivatives(q, qd_eff, qdd, dq, dqd);
+    lin.derivatives = "kernels";
+  } else {  // kernels generated without them: differences of the model's own M qdd + b
+    Eigen::MatrixXd Mx(n, n);
+    Eigen::VectorXd bx(n), up(n), down(n), qx = q, vx = qd_eff;
+    auto tau_at = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv, Eigen::VectorXd& t) {
+      model.mass_matrix(qq, Mx);
+      model.bias(qq, vv, bx);
+      t.noalias() = Mx * qdd;
+      t += bx;
+    };
+    central_differences(qx, [&](const Eigen::VectorXd& x, Eigen::VectorXd& t) { tau_at(x, vx, t); },
+                        dq, up, down);
+    central_differences(vx, [&](const Eigen::VectorXd& x, Eigen::VectorXd& t) { tau_at(qx, x, t); },
+                        dqd, up, down);
+    lin.derivatives = "central differences";
+  }
   const Eigen::MatrixXd Dq = rows_cols(dq, lin.joints, lin.joints);
   const Eigen::MatrixXd Dqd = rows_cols(dqd, lin.joints, lin.joints);
 

@@ -4,10 +4,11 @@
 // has their columns): the passive ones get no torque. With joints braked, those joints are
 // locked (q fixed, qd = qdd = 0) and the state holds the free joints only. The derivatives come
 // from the model's kernels (the generated ones, or the numeric model's), so this layer only
-// assembles them; docs/linearize.md says what each number is.
+// assembles them; docs/linearization.md says what each number is.
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "runtime/model/arm_model.h"
@@ -22,6 +23,10 @@ struct LinearModel {
   Eigen::MatrixXd B;        ///< 2m x inputs.size()
   Eigen::VectorXd qdd;      ///< the free joints' accelerations at the point (m): 0 at an equilibrium
   double dt = 0;            ///< 0: continuous time; else the zero-order-hold period (s)
+  /// How the inverse dynamics' derivatives were had: "kernels" (the model's derivative
+  /// kernels), or "central differences" of the model's own M q̈ + b (kernels generated without
+  /// them: numeric_model.h's five-point differences).
+  std::string derivatives;
 };
 
 /// The continuous-time linearisation of eq. (1) at (q, qd) with the actuated joints' torques

@@ -459,8 +459,10 @@ def five_point(f, x):
     return numpy.stack(columns, axis=1)
 
 
-@pytest.mark.parametrize("backend", ["generated", "numeric"])
-@pytest.mark.parametrize("name", ["arm3", "spatial4"])
+# spatial4's compiled kernels are generated without their derivatives (robots/CMakeLists.txt):
+# its numeric model's; the generated spatial derivatives are tested in C++ (tspatial3).
+@pytest.mark.parametrize("name, backend", [("arm3", "generated"), ("arm3", "numeric"),
+                                           ("spatial4", "numeric")])
 def test_derivatives_are_those_of_the_forward_dynamics(source_dir, rng, name, backend):
     """robot.derivatives(q, qd, tau) = (d qdd / dq, d qdd / dqd, M^-1): against central
     differences of robot.forward_dynamics (relative 1e-6 of each matrix's scale), one state and

@@ -40,7 +40,8 @@ TEST_CASE("linearize prints A, B and the controllability of the pendubot upright
   REQUIRE(r.exit_code == 0);
   j = nlohmann::json::parse(r.out);
   CHECK(j["dt"].get<double>() == 0.001);
-  CHECK(j["free"]["A"][0][0].get<double>() == Approx(1.0).margin(1e-5));  // I + A dt + ...
+  // A_d = I + A dt + A^2 dt^2 / 2 + ...: d q1 / d qd1 is dt to O(dt^3) (A's (3, 1) is ~30 / s^2).
+  CHECK(j["free"]["A"][0][2].get<double>() == Approx(0.001).epsilon(1e-4));
   CHECK(j["braked"].is_null());
 }
 

@@ -29,14 +29,14 @@ using underact::testing::TestRobot;
 
 namespace {
 
-// The robots of robots/ (uarm2, arm3 planar; iiwa7, spatial4 spatial), tchain3, tgeom3 (the
+// The robots of robots/ with them (uarm2, arm3: robots/CMakeLists.txt), tchain3, tgeom3 (the
 // general geometry) and tspatial3 (spatial, a prismatic joint), and random arms with their
 // derivative kernels generated at run time: planar with the general geometry (n = 2, 4) and
 // spatial with prismatic joints (n = 3).
 const std::vector<TestRobot>& derivative_robots() {
   static const std::vector<TestRobot> robots = [] {
     std::vector<TestRobot> out;
-    for (const char* name : {"uarm2", "arm3", "iiwa7", "spatial4"}) {
+    for (const char* name : {"uarm2", "arm3"}) {
       const std::string yaml = fmt::format("{}/robots/{}.yaml", UNDERACT_SOURCE_DIR, name);
       out.push_back({find_compiled_robot(name),
                      description::load_robot_description(

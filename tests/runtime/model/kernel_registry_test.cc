@@ -226,9 +226,10 @@ TEST_CASE("the derivative kernels are refused by generated kernels without them"
   std::mt19937 rng(13);
   for (const auto& m : models()) {
     const bool generated = std::string(m->backend()) == "generated";
-    const bool derivatives = !generated || m->dof() <= 3 || m->partition().spatial;
+    // robots/'s planar arms have them (uarm2, arm3); spatial4, tchain5 and tgeom4 not.
+    const bool derivatives = !generated || (m->dof() <= 3 && !m->partition().spatial);
     INFO(m->backend() << " n = " << m->dof());
-    CHECK(m->has_derivatives() == derivatives);  // robots/ with them, tchain5 and tgeom4 not
+    CHECK(m->has_derivatives() == derivatives);
     if (derivatives) continue;
     for (KernelId k :
          {KernelId::inverse_dynamics_derivatives, KernelId::forward_dynamics_derivatives}) {

@@ -113,7 +113,7 @@ TEST_CASE("discretize: the zero-order hold of a double integrator, and controlla
   CHECK_THROWS_AS(discretize(c, 0.0), std::invalid_argument);
 }
 
-TEST_CASE("linearize: the pendubot upright is controllable, its braked arm too; refusals") {
+TEST_CASE("linearize: the pendubot upright is controllable, its braked arm too, and the refusals") {
   const description::RobotSpec spec = robot_spec("uarm2");
   auto model = make_model(spec, Params::from_spec(spec));
   const Eigen::VectorXd q = Eigen::Vector2d(1.5707963267948966, 0), zero = Eigen::VectorXd::Zero(2);

@@ -95,7 +95,7 @@ TEST_CASE("scenario errors name the file, line, column, key and value", "[sim][s
         "/tmp/s.yaml:4:14: error: initial_deg: expected 2 values, got 1");
   CHECK(error_of(replace(base(), "joint_vsc", "joint_magic")) ==
         "/tmp/s.yaml:6:9: error: controller.type: unknown controller 'joint_magic' (one of: "
-        "joint_vsc, joint_pid, cartesian_vsc, cartesian_pid)");
+        "joint_vsc, joint_pid, cartesian_vsc, cartesian_pid, lqr)");
   CHECK(error_of(replace(base(), "eps: 0.1}\n  braked", "eps: -0.1}\n  braked")) ==
         "/tmp/s.yaml:8:39: error: controller.controlled.eps: must be positive, got '-0.1'");
   CHECK(error_of(replace(base(), "P: 25, eps: 0.1}\n  braked", "eps: 0.1}\n  braked")) ==

@@ -10,7 +10,7 @@
 #include "runtime/sim/simulation.h"
 #include "tests/support/heap_counter.h"
 #include "tests/support/run_command.h"
-#include "tests/support/sanitizers.h"
+#include "tests/support/run_backends.h"
 
 using namespace underact::sim;
 using underact::Backend;
@@ -71,12 +71,7 @@ TEST_CASE("F1-PID: the PID at F1's peak torque leaves the elbow outside the brak
   // gets inside the brake window, so the arm is never braked (docs/scenario.md).
   // The gain search runs F1-PID some 20 times: under ASan the numeric model's runs take minutes,
   // so the sanitizer builds check the generated backend only (the normal build checks both).
-#if defined(UNDERACT_TEST_ASAN) || defined(UNDERACT_TEST_TSAN)
-  const std::vector<Backend> backends{Backend::generated};
-#else
-  const std::vector<Backend> backends{Backend::generated, Backend::numeric};
-#endif
-  for (Backend backend : backends) {
+  for (Backend backend : underact::testing::whole_run_backends()) {
     Simulation vsc(scenario("F1", backend));
     vsc.run();
     const auto pid = run_scenario(scenario("F1-PID", backend));
@@ -143,7 +138,8 @@ TEST_CASE("F2: the small spatial arm's tip tracks its reference with the passive
 
 TEST_CASE("a joint past its limit stops the run and says which, when and where",
           "[sim][run][spatial]") {
-  Scenario sc = scenario("F1", Backend::numeric);
+  // The numeric model in the normal build, the generated kernels under the sanitizers.
+  Scenario sc = scenario("F1", underact::testing::whole_run_backends().back());
   // The driving joint 2 swings from 90 to 110 deg and back: a limit of 100 deg stops it.
   sc.robot.joints[1].limits = std::array<double, 2>{-1.0, 100.0 * underact::kRadPerDeg};
   Simulation sim(sc);
