@@ -10,8 +10,9 @@
 # generated code). SPEC is a YAML spec, a URDF or a URDF overlay (docs/spec.md); DEPENDS names
 # further files it reads (an overlay's URDF), so that a change to them regenerates too. BAKE
 # folds the spec's parameter values in as constants; DERIVATIVES also emits the derivative
-# kernels (underact-gen --derivatives; without, their table pointers are NULL: they triple a
-# 7-joint arm's compile time, docs/generator.md "Derivative kernels"); FORWARD_DYNAMICS forces
+# kernels (underact-gen --derivatives; without, their table pointers are NULL: they make a
+# 7-joint arm compile for four times as long, docs/generator.md "Derivative kernels");
+# FORWARD_DYNAMICS forces
 # the method of NAME_forward_dynamics (default: auto, the one with the shorter critical path).
 #
 # It works the same from an install (find_package(underact)) and from add_subdirectory() or

@@ -263,9 +263,14 @@ std::string kernel_declaration(const std::string& robot, const Kernel& k, const 
   for (const auto& in : k.inputs) args.push_back(fmt::format("const double{}{}", ptr, in.name));
   for (const auto& out : k.outputs) args.push_back(fmt::format("double{}{}", ptr, out.name));
   if (batch && k.returns_status) args.push_back(fmt::format("int{}status", ptr));
-  const std::string head =
-      fmt::format("{}{} {}_{}{}(", batch && definition ? "UNDERACT_BATCH " : "",
-                  k.returns_status ? "int" : "void", robot, k.name, batch ? "_batch" : "");
+  // The derivative kernels' batched forms, several times the others' size, are compiled once
+  // (for the baseline), not for every target_clones target (docs/generator.md, "Derivative
+  // kernels": cloned, they more than doubled the iiwa7's compile time again).
+  const KernelInfo* e = registry_entry(k.name);
+  const bool once = e && e->available == Availability::derivatives;
+  const std::string head = fmt::format(
+      "{}{} {}_{}{}(", batch && definition ? (once ? "UNDERACT_BATCH_ONCE " : "UNDERACT_BATCH ") : "",
+      k.returns_status ? "int" : "void", robot, k.name, batch ? "_batch" : "");
   return function_head(head, args, suffix);
 }
 

@@ -95,9 +95,9 @@ int main(int argc, char** argv) {
   bool derivatives = false;
   app.add_flag("--derivatives", derivatives,
                "also emit the derivative kernels (inverse_dynamics_derivatives, "
-               "forward_dynamics_derivatives: d tau / d(q, qd), d qdd / d(q, qd), M^-1); they "
-               "triple a 7-joint arm's compile time, so they are opt-in (NULL in the table "
-               "without)");
+               "forward_dynamics_derivatives: d tau / d(q, qd), d qdd / d(q, qd), M^-1); a "
+               "7-joint arm then compiles for four times as long, so they are opt-in (NULL in "
+               "the table without)");
   std::string fd = "auto";
   app.add_option("--forward-dynamics", fd,
                  "NAME_forward_dynamics by ldlt (of M), aba (articulated bodies) or auto: the one "

@@ -99,7 +99,7 @@ underact_add_test(test_bench
 
 # Test robots: generated at build time like robots/, linked into the kernel tests only. A few
 # with their derivative kernels (planar, the general geometry, spatial with a prismatic joint;
-# docs/generator.md, "Derivative kernels"), the rest without (the derivatives triple a large
+# docs/generator.md, "Derivative kernels"), the rest without (the derivatives quadruple a large
 # arm's compile time).
 file(GLOB _test_specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/*.yaml)
 set(_test_robot_libs "")

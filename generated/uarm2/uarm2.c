@@ -14,7 +14,9 @@
  * FMA) beside the baseline, the best the processor runs chosen when the program loads; without
  * it they are plain C. With GCC they do not assume
  * that floating point traps (no-trapping-math): a state whose guard fails still computes its
- * divisions, whose results the flag then discards, so the laws' loops can be vectorised. */
+ * divisions, whose results the flag then discards, so the laws' loops can be vectorised. The
+ * derivative kernels' batched forms (UNDERACT_BATCH_ONCE), several times larger, are compiled
+ * for the baseline only. */
 #if defined(UNDERACT_LIBMVEC) && defined(__GNUC__) && !defined(__clang__) && \
     defined(__x86_64__) && !defined(__cplusplus)
 __attribute__((simd("notinbranch"))) double sin(double);
@@ -23,10 +25,13 @@ __attribute__((simd("notinbranch"))) double cos(double);
 #define UNDERACT_BATCH                                                         \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), \
                  optimize("no-trapping-math")))
+#define UNDERACT_BATCH_ONCE __attribute__((optimize("no-trapping-math")))
 #elif defined(__GNUC__) && !defined(__clang__)
 #define UNDERACT_BATCH __attribute__((optimize("no-trapping-math")))
+#define UNDERACT_BATCH_ONCE UNDERACT_BATCH
 #else
 #define UNDERACT_BATCH
+#define UNDERACT_BATCH_ONCE
 #endif
 /* Their iterations are independent (the compiler cannot prove it for [i * count + k]). */
 #if defined(__clang__)
@@ -1273,7 +1278,7 @@ UNDERACT_BATCH int uarm2_cartesian_torque_batch(const uarm2_params* UNDERACT_RES
 
 /* uarm2_inverse_dynamics_derivatives over count states, structure of arrays (element i of state k
  * at [i * count + k]). */
-UNDERACT_BATCH void uarm2_inverse_dynamics_derivatives_batch(
+UNDERACT_BATCH_ONCE void uarm2_inverse_dynamics_derivatives_batch(
     const uarm2_params* UNDERACT_RESTRICT p, int count, const double* UNDERACT_RESTRICT q,
     const double* UNDERACT_RESTRICT qd, const double* UNDERACT_RESTRICT qdd,
     double* UNDERACT_RESTRICT dtau_dq, double* UNDERACT_RESTRICT dtau_dqd) UNDERACT_NOEXCEPT {
@@ -1360,7 +1365,7 @@ UNDERACT_BATCH void uarm2_inverse_dynamics_derivatives_batch(
 
 /* uarm2_forward_dynamics_derivatives over count states, structure of arrays (element i of state k
  * at [i * count + k]). */
-UNDERACT_BATCH void uarm2_forward_dynamics_derivatives_batch(
+UNDERACT_BATCH_ONCE void uarm2_forward_dynamics_derivatives_batch(
     const uarm2_params* UNDERACT_RESTRICT p, int count, const double* UNDERACT_RESTRICT q,
     const double* UNDERACT_RESTRICT qd, const double* UNDERACT_RESTRICT tau,
     double* UNDERACT_RESTRICT dqdd_dq, double* UNDERACT_RESTRICT dqdd_dqd,
