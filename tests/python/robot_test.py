@@ -387,6 +387,10 @@ def test_kernels_are_generated_at_run_time_for_an_arm_not_compiled_in(source_dir
     a, b = gen.joint_torque(q, qd, acc), num.joint_torque(q, qd, acc)
     numpy.testing.assert_allclose(a[0], b[0], rtol=1e-10, atol=1e-10)
     numpy.testing.assert_array_equal(a[1], b[1])
+    # Run-time kernels are generated without their derivatives; the numeric model has them.
+    with pytest.raises(ValueError, match="generated without their derivatives"):
+        gen.derivatives(q, qd, tau)
+    assert num.derivatives(q[0], qd[0], tau[0])[2].shape == (gen.n, gen.n)
 
 
 @pytest.mark.parametrize("backend", ["generated", "numeric"])
