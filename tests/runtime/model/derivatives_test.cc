@@ -157,12 +157,12 @@ TEST_CASE("generated d qdd / dq and d qdd / dqd equal central differences of MuJ
   // relative (generated_model_test.cc checks 1e-9): its rounding, about eps times M's condition
   // (up to 1e5 on iiwa7), 2e-11 |qdd|, becomes about 1.5 * 2e-11 / h = 3e-8 of the derivative's
   // scale, and the truncation error h^4 / 30 times the fifth derivative about 1e-13; 1e-6 of
-  // the matrix's scale leaves a factor of 30 (the planar arm3 and the spatial iiwa7,
-  // spatial4).
+  // the matrix's scale leaves a factor of 30 (the planar arm3 and the spatial tspatial3, with a
+  // prismatic joint; robots/'s spatial arms are compiled without their derivatives).
   RandomArm rnd(52);
   for (const TestRobot& r : derivative_robots()) {
     const std::string name = r.spec.name;
-    if (name != "arm3" && name != "iiwa7" && name != "spatial4") continue;
+    if (name != "arm3" && name != "tspatial3") continue;
     const int n = r.spec.dof();
     for (int set = 0; set < 2; ++set) {
       const Params p = rnd.params(r.spec);
