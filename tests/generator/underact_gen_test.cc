@@ -105,7 +105,7 @@ TEST_CASE("the --stats flag prints operation counts per kernel and stage times",
   CHECK(r.out.find("derivatives") == std::string::npos);  // opt-in
 }
 
-TEST_CASE("--derivatives emits the derivative kernels, and --stats counts them",
+TEST_CASE("underact-gen --derivatives emits the derivative kernels, and --stats counts them",
           "[generator][cli][derivatives]") {
   const std::string with = temp_dir(), without = temp_dir();
   const auto r =
