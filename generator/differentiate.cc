@@ -6,20 +6,7 @@
 
 namespace underact::gen {
 
-namespace {
-
 using SymbolSet = std::set<ex, GiNaC::ex_is_less>;
-
-// The symbols e reads (inputs, parameters, temporaries).
-void collect_symbols(const ex& e, SymbolSet& out) {
-  if (GiNaC::is_a<symbol>(e)) {
-    out.insert(e);
-    return;
-  }
-  for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
-}
-
-}  // namespace
 
 Tangents::Tangents(std::vector<ex> wrt) : wrt_(std::move(wrt)) {
   for (std::size_t j = 0; j < wrt_.size(); ++j) {

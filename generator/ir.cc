@@ -37,6 +37,14 @@ std::pair<GiNaC::numeric, ex> split_coefficient(const ex& term) {
   return {numeric(1), term};
 }
 
+void collect_symbols(const ex& e, std::set<ex, GiNaC::ex_is_less>& out) {
+  if (GiNaC::is_a<symbol>(e)) {
+    out.insert(e);
+    return;
+  }
+  for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
+}
+
 ex substitute_temporaries(const std::vector<Statement>& body, const ex& e) {
   GiNaC::exmap values;
   for (const auto& s : body)

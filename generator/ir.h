@@ -8,6 +8,7 @@
 
 #include <ginac/ginac.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,10 @@ class Builder {
 /// A term c * rest with its numeric coefficient c split off (c = 1 where there is none; a number
 /// is c * 1).
 std::pair<GiNaC::numeric, ex> split_coefficient(const ex& term);
+
+/// Adds the symbols in e (inputs, parameters, temporaries) to `out` (ordered by GiNaC's symbol
+/// serials: no string compares).
+void collect_symbols(const ex& e, std::set<ex, GiNaC::ex_is_less>& out);
 
 /// `e` with every temporary of `body` replaced by its value, recursively: the plain expression
 /// a straight-line program computes (for proofs in tests; it swells with n).

@@ -199,14 +199,6 @@ class ValueNumbering {
   int next_ = 0;
 };
 
-// The symbols in e (ordered by GiNaC's symbol serials: no string compares).
-void collect_symbols(const ex& e, std::set<ex, ex_is_less>& out) {
-  if (is_a<symbol>(e)) {
-    out.insert(e);
-    return;
-  }
-  for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
-}
 
 }  // namespace
 
