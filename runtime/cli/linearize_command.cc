@@ -7,6 +7,7 @@
 #include "description/robot_description.h"
 #include "runtime/cli/cli_error.h"
 #include "runtime/io/json.h"
+#include "runtime/model/coupling.h"
 #include "runtime/model/linearization.h"
 
 namespace underact::cli {
@@ -38,16 +39,10 @@ std::vector<int> parse_braked(const description::RobotSpec& spec, const std::str
   return joints;
 }
 
-io::Json names(const description::RobotSpec& spec, const std::vector<int>& joints) {
-  io::Json a = io::Json::array();
-  for (int j : joints) a.push_back(spec.joints[j].name);
-  return a;
-}
-
 io::Json system_json(const description::RobotSpec& spec, const LinearModel& m) {
   io::Json j;
-  j["joints"] = names(spec, m.joints);
-  j["inputs"] = names(spec, m.inputs);
+  j["joints"] = choice_names(spec, m.joints);
+  j["inputs"] = choice_names(spec, m.inputs);
   j["A"] = io::matrix(m.A);
   j["B"] = io::matrix(m.B);
   j["qdd"] = io::vector(m.qdd);

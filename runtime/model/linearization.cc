@@ -12,18 +12,6 @@
 
 namespace underact {
 
-namespace {
-
-Eigen::MatrixXd rows_cols(const Eigen::MatrixXd& m, const std::vector<int>& rows,
-                          const std::vector<int>& cols) {
-  Eigen::MatrixXd s(rows.size(), cols.size());
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t j = 0; j < cols.size(); ++j) s(i, j) = m(rows[i], cols[j]);
-  return s;
-}
-
-}  // namespace
-
 LinearModel linearize(ArmModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                       const Eigen::VectorXd& tau_a, const std::vector<int>& braked) {
   const Partition& part = model.partition();
@@ -56,10 +44,8 @@ LinearModel linearize(ArmModel& model, const Eigen::VectorXd& q, const Eigen::Ve
   model.mass_matrix(q, M);
   model.bias(q, qd_eff, b);
   // eq. (1) for the free joints: M_FF qdd_F = tau_F - b_F.
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(rows_cols(M, lin.joints, lin.joints));
-  Eigen::VectorXd rhs(m);
-  for (int i = 0; i < m; ++i) rhs(i) = tau(lin.joints[i]) - b(lin.joints[i]);
-  lin.qdd = ldlt.solve(rhs);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(M(lin.joints, lin.joints));
+  lin.qdd = ldlt.solve(tau(lin.joints) - b(lin.joints));
   Eigen::VectorXd qdd = Eigen::VectorXd::Zero(n);
   for (int i = 0; i < m; ++i) qdd(lin.joints[i]) = lin.qdd(i);
 
@@ -84,13 +70,11 @@ LinearModel linearize(ArmModel& model, const Eigen::VectorXd& q, const Eigen::Ve
                         dqd, up, down);
     lin.derivatives = "central differences";
   }
-  const Eigen::MatrixXd Dq = rows_cols(dq, lin.joints, lin.joints);
-  const Eigen::MatrixXd Dqd = rows_cols(dqd, lin.joints, lin.joints);
 
   lin.A = Eigen::MatrixXd::Zero(2 * m, 2 * m);
   lin.A.topRightCorner(m, m).setIdentity();
-  lin.A.bottomLeftCorner(m, m) = -ldlt.solve(Dq);
-  lin.A.bottomRightCorner(m, m) = -ldlt.solve(Dqd);
+  lin.A.bottomLeftCorner(m, m) = -ldlt.solve(dq(lin.joints, lin.joints));
+  lin.A.bottomRightCorner(m, m) = -ldlt.solve(dqd(lin.joints, lin.joints));
   Eigen::MatrixXd E = Eigen::MatrixXd::Zero(m, part.r());  // tau_F = E tau_a
   for (int k = 0; k < part.r(); ++k) {
     const auto at = std::find(lin.joints.begin(), lin.joints.end(), part.actuated[k]);
