@@ -10,8 +10,8 @@ target_compile_definitions(underact_bench_support PRIVATE
 
 # The 7-link chain is generated for the benchmarks only (robots/ ones come with the runtime);
 # chain7aba is the same chain with its forward dynamics forced to articulated bodies (LDL^T is
-# the one chosen for it).
-underact_add_compiled_robot(chain7 ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml)
+# the one chosen for it). chain7 carries its derivative kernels for derivatives_bench.
+underact_add_compiled_robot(chain7 ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml DERIVATIVES)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml _chain7)
 string(REPLACE "name: chain7" "name: chain7aba" _chain7aba "${_chain7}")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/chain7aba.yaml CONTENT "${_chain7aba}" @ONLY)
@@ -41,6 +41,13 @@ target_compile_definitions(sweep_bench PRIVATE UNDERACT_SOURCE_DIR="${PROJECT_SO
 add_executable(loaded_kernels_bench loaded_kernels_bench.cc)
 target_link_libraries(loaded_kernels_bench PRIVATE underact_bench_support underact_robot_chain7)
 add_dependencies(loaded_kernels_bench underact-gen)
+
+# The forward dynamics' derivatives against finite differences and MuJoCo's mjd_transitionFD;
+# iiwa7's kernels with derivatives are built at start-up (underact-gen --shared --derivatives).
+add_executable(derivatives_bench derivatives_bench.cc)
+target_link_libraries(derivatives_bench PRIVATE underact_bench_support underact_peers
+                      underact_robot_chain7)
+add_dependencies(derivatives_bench underact-gen)
 
 # Generation speed and operation counts (links the generator, so GiNaC).
 add_executable(generate_bench generate_bench.cc)

@@ -10,6 +10,7 @@
 #include "description/robot_description.h"
 #include "python/batch.h"
 #include "runtime/model/kernel_registry.h"
+#include "runtime/model/linearization.h"
 #include "runtime/model/params.h"
 
 namespace underact::python {
@@ -234,6 +235,43 @@ void bind_methods(py::class_<Robot>& c) {
   }
 }
 
+/// A matrix as a C-order NumPy array.
+py::array_t<double> to_matrix(const Eigen::MatrixXd& m) {
+  py::array_t<double> a({m.rows(), m.cols()});
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      a.mutable_data(), m.rows(), m.cols()) = m;
+  return a;
+}
+
+/// `value` as a vector of `size` numbers (None: zeros); py::value_error naming `what` otherwise.
+Eigen::VectorXd vector_arg(const char* what, const py::object& value, int size) {
+  if (value.is_none()) return Eigen::VectorXd::Zero(size);
+  const Array a = Array::ensure(value);
+  if (!a || a.ndim() != 1 || a.shape(0) != size)
+    throw py::value_error(fmt::format("{}: expected {} numbers", what, size));
+  return CVec(a.data(), size);
+}
+
+/// `braked` of linearize(): passive joints by name or 0-based index.
+std::vector<int> braked_joints(const Robot& r, const py::iterable& braked) {
+  std::vector<int> joints;
+  for (const py::handle& h : braked) {
+    int found = -1;
+    for (int i = 0; i < r.n(); ++i) {
+      const bool by_name =
+          py::isinstance<py::str>(h) && h.cast<std::string>() == r.spec().joints[i].name;
+      const bool by_index = py::isinstance<py::int_>(h) && h.cast<long>() == i;
+      if (by_name || by_index) found = i;
+    }
+    if (found < 0)
+      throw py::value_error(fmt::format("braked: {} is no joint of robot '{}' (a name, or an "
+                                        "index 0..{})",
+                                        py::repr(h).cast<std::string>(), r.spec().name, r.n() - 1));
+    joints.push_back(found);
+  }
+  return joints;
+}
+
 py::tuple names(const std::vector<int>& indices, const std::vector<std::string>& all) {
   py::tuple t(indices.size());
   for (std::size_t i = 0; i < indices.size(); ++i) t[i] = all[indices[i]];
@@ -292,6 +330,49 @@ void bind_robot(py::module_& m) {
                        r.backend());
   });
   bind_methods(c);
+  c.def(
+      "linearize",
+      [](Robot& r, const py::object& q, const py::object& qd, const py::object& tau,
+         const py::iterable& braked, const py::object& dt) {
+        const Eigen::VectorXd x = vector_arg("q", q, r.n()), v = vector_arg("qd", qd, r.n());
+        const Eigen::VectorXd u = vector_arg("tau", tau, r.r());
+        const std::vector<int> locked = braked_joints(r, braked);
+        const double period = dt.is_none() ? 0.0 : dt.cast<double>();
+        if (!dt.is_none() && !(period > 0.0))
+          throw py::value_error(fmt::format("dt: expected a period > 0 s, got {}", period));
+        LinearModel m;
+        {
+          std::lock_guard<std::mutex> lock(r.mutex());
+          m = linearize(r.model(), x, v, u, locked);  // std::invalid_argument: ValueError
+        }
+        if (period > 0.0) m = discretize(m, period);
+        const Controllability k = controllability(m);
+        const std::vector<std::string> all = joint_names(r.spec());
+        py::dict d;
+        d["joints"] = names(m.joints, all);
+        d["inputs"] = names(m.inputs, all);
+        d["A"] = to_matrix(m.A);
+        d["B"] = to_matrix(m.B);
+        d["qdd"] = to_array(m.qdd);
+        d["dt"] = period > 0.0 ? py::object(py::float_(period)) : py::none();
+        d["derivatives"] = m.derivatives;
+        py::dict kd;
+        kd["rank"] = k.rank;
+        kd["size"] = k.size;
+        kd["smallest_singular_value"] = k.smallest;
+        kd["largest_singular_value"] = k.largest;
+        kd["rank_threshold"] = k.threshold;
+        d["controllability"] = kd;
+        return d;
+      },
+      py::arg("q"), py::arg("qd") = py::none(), py::arg("tau") = py::none(),
+      py::arg("braked") = py::tuple(), py::arg("dt") = py::none(),
+      "The linearisation x' = A x + B tau_a of eq. (1) about (q, qd) with the actuated joints' "
+      "torques tau (r; None: zeros), as `underact linearize` (docs/linearization.md): a dict of "
+      "joints (the state x = (q, qd) of these), inputs (B's columns), A, B, qdd, dt (None: "
+      "continuous time; else the zero-order-hold period), derivatives ('kernels' or 'central "
+      "differences') and controllability (rank, size, smallest_singular_value, ...). braked: "
+      "passive joints (names or indices) locked by their brakes.");
 
   m.def(
       "load",

@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
                             "the zero-order-hold discrete system with this period, s");
   linearize_cmd->add_option("--backend", linearize.backend,
                             "numeric or generated (default: best available)");
+  linearize_cmd->add_option("--kernels", kernels_file,
+                            "use the kernels of this object (underact-gen --shared "
+                            "--derivatives) for the spec");
 
   cli::CheckOptions check;
   auto* check_cmd = app.add_subcommand(
@@ -135,7 +138,8 @@ int main(int argc, char** argv) {
 
   // Kernels for arms that are not compiled in are generated, compiled and cached on first use
   // (runtime/model/kernel_cache.h).
-  set_kernel_options({true, kernels_file, ""});
+  // `linearize` asks for their derivative kernels too (docs/linearization.md).
+  set_kernel_options({true, kernels_file, "", static_cast<bool>(*linearize_cmd)});
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
     if (*linearize_cmd) cli::run_linearize(linearize, std::cout);

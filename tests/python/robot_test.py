@@ -492,3 +492,49 @@ def test_derivatives_are_those_of_the_forward_dynamics(source_dir, rng, name, ba
     assert dtau_dq.shape == dtau_dqd.shape == (n, n)
     # d tau / dqd of M qdd + b at qdd: that of b alone (M does not depend on qd).
     close(dtau_dqd, five_point(lambda x: robot.bias(q[0], x), qd[0]), 1e-6)
+
+
+def test_linearize_is_the_jacobian_of_the_state_equation(source_dir):
+    """robot.linearize: A and B of x' = (qd, qdd(q, qd, tau)) against five-point differences of
+    robot.forward_dynamics, B holding the actuated joints' columns only; braked joints leave the
+    state; dt gives the zero-order-hold pair (A_d = exp(A dt)); bad arguments are
+    ValueErrors naming them."""
+    robot = underact.load(source_dir / "robots/uarm2.yaml")  # q1 actuated, q2 passive
+    q, qd, tau = numpy.array([0.4, -0.3]), numpy.array([0.5, -1.0]), numpy.array([0.7])
+    lin = robot.linearize(q, qd, tau)
+    assert lin["joints"] == ("q1", "q2") and lin["inputs"] == ("q1",)
+    assert lin["A"].shape == (4, 4) and lin["B"].shape == (4, 1) and lin["dt"] is None
+    assert lin["derivatives"] == "kernels"
+    full = numpy.array([tau[0], 0.0])
+
+    def f(x):
+        return numpy.concatenate([x[2:], robot.forward_dynamics(x[:2], x[2:], full)])
+
+    x = numpy.concatenate([q, qd])
+    numpy.testing.assert_allclose(lin["A"], five_point(f, x), rtol=0, atol=1e-6 * numpy.abs(lin["A"]).max())
+    minv = numpy.linalg.inv(robot.mass_matrix(q))
+    numpy.testing.assert_allclose(lin["B"][2:, 0], minv[:, 0], rtol=1e-9)
+    numpy.testing.assert_allclose(lin["B"][:2, 0], 0.0)
+    numpy.testing.assert_allclose(lin["qdd"], robot.forward_dynamics(q, qd, full), rtol=1e-9)
+    assert lin["controllability"]["rank"] == lin["controllability"]["size"] == 4
+
+    braked = robot.linearize(q, None, tau, braked=["q2"])
+    assert braked["joints"] == ("q1",) and braked["A"].shape == (2, 2)
+    assert robot.linearize(q, None, tau, braked=[1])["joints"] == ("q1",)
+
+    dt = 1e-4
+    discrete = robot.linearize(q, qd, tau, dt=dt)
+    assert discrete["dt"] == dt
+    # exp(A dt) by its Taylor series to the third order: the rest is below 1e-12 here.
+    a = lin["A"] * dt
+    numpy.testing.assert_allclose(discrete["A"], numpy.eye(4) + a + a @ a / 2 + a @ a @ a / 6,
+                                  rtol=0, atol=1e-12)
+
+    with pytest.raises(ValueError, match="q: expected 2 numbers"):
+        robot.linearize([0.1])
+    with pytest.raises(ValueError, match="braked: 'q9' is no joint"):
+        robot.linearize(q, braked=["q9"])
+    with pytest.raises(ValueError, match="passive"):
+        robot.linearize(q, braked=["q1"])
+    with pytest.raises(ValueError, match="dt: expected a period > 0"):
+        robot.linearize(q, dt=0.0)
