@@ -4,7 +4,7 @@
 # urdfdom itself links (its imported target names libtinyxml), gives the reader each element's
 # line and the <transmission> and <ros2_control> blocks urdfdom does not keep.
 add_library(underact_description STATIC yaml_node.cc robot_spec.cc structure_hash.cc mjcf.cc
-  rigid_body.cc urdf_document.cc urdf_frames.cc urdf_chain.cc urdf_actuation.cc urdf_inertia.cc
+  rigid_body.cc plane.cc planar_form.cc urdf_document.cc urdf_frames.cc urdf_chain.cc urdf_actuation.cc urdf_inertia.cc
   urdf_overlay.cc urdf_reader.cc robot_description.cc)
 target_link_libraries(underact_description PUBLIC yaml-cpp fmt::fmt
   PRIVATE urdfdom::urdfdom_model Eigen3::Eigen)

@@ -64,14 +64,10 @@ std::string vec3(const Eigen::Vector3d& v) {
   return fmt::format("{} {} {}", num(v.x()), num(v.y()), num(v.z()));
 }
 
-Eigen::Matrix3d rotation_of(const Transform& t) {
-  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(t.rotation.data());
-}
-
 // A frame's pos and, unless it is the identity, quat attributes (MuJoCo's quaternion: w x y z).
 std::string pose_attributes(const Transform& t) {
   std::string a = fmt::format("pos=\"{}\"", vec3(Eigen::Map<const Eigen::Vector3d>(t.xyz.data())));
-  const Eigen::Matrix3d R = rotation_of(t);
+  const Eigen::Matrix3d R = rotation_matrix(t);
   if (R != Eigen::Matrix3d::Identity()) {
     const Eigen::Quaterniond u(R);
     a += fmt::format(" quat=\"{} {} {} {}\"", num(u.w()), num(u.x()), num(u.y()), num(u.z()));

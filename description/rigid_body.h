@@ -35,6 +35,11 @@ void snap_unit_entries(std::array<double, N>& v) {
       x = x > 0 ? 1.0 : -1.0;
 }
 
+/// A Transform's rotation as a matrix (its row-major entries).
+inline Eigen::Matrix3d rotation_matrix(const Transform& t) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(t.rotation.data());
+}
+
 /// The rotation of URDF's rpy (fixed axes: roll about x, then pitch about y, then yaw about z),
 /// R = Rz(yaw) Ry(pitch) Rx(roll), row-major, its entries snapped (snap_unit_entries); the
 /// angles in rad.

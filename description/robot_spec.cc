@@ -6,6 +6,7 @@
 #include <cmath>
 #include <regex>
 
+#include "description/planar_form.h"
 #include "description/rigid_body.h"
 #include "description/units.h"
 
@@ -419,6 +420,9 @@ RobotSpec read_robot_spec(const Node& root) {
     spec.joints.push_back(std::move(j));
   }
   if (const std::string problem = arity_problem(spec); !problem.empty()) joints.fail(problem);
+  // A planar arm written in the spatial form is the planar spec of that arm (its kernels).
+  if (spec.spatial)
+    if (std::optional<RobotSpec> planar = planar_form(spec)) spec = std::move(*planar);
 
   if (root.has("control")) {
     const Node c = root["control"];

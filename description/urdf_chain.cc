@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "description/units.h"
-#include "description/urdf_reader.h"  // kAxisParallelTolerance
+#include "description/plane.h"
 
 namespace underact::description::urdf_import {
 
@@ -54,13 +54,9 @@ void Chain::walk_chain() {
   for (std::size_t k = 0; k < bodies_.size(); ++k) axis_of(k);
   // Planar: every joint revolute and every axis parallel to joint 1's. Otherwise the arm is
   // spatial, and the plane and the angles in it mean nothing.
-  auto off_normal = [&](const Vector3d& a) {
-    const double angle = std::atan2(a.cross(axes_[0]).norm(), a.dot(axes_[0]));
-    return std::min(angle, kPi - angle);
-  };
   for (std::size_t k = 0; k < bodies_.size(); ++k)
     if (joint(bodies_[k].joint).type == urdf::Joint::PRISMATIC ||
-        off_normal(axes_[k]) > kAxisParallelTolerance)
+        angle_between_lines(axes_[k], axes_[0]) > kAxisParallelTolerance)
       planar_ = false;
   if (!planar_) return;
   plane_ = make_plane(axes_[0]);
@@ -123,9 +119,7 @@ void Chain::axis_of(std::size_t k) {
 }
 
 Vector3d Chain::link_x(const std::string& link) const {
-  const Eigen::Matrix3d& r = poses_.at(link).linear();
-  const Vector3d x = plane_.project(r.col(0));
-  return x.norm() >= 0.5 ? x.normalized() : plane_.project(r.col(1)).normalized();
+  return plane_.reference(poses_.at(link).linear());
 }
 
 JointSpec Chain::joint_values(const Body& b, bool actuated) const {

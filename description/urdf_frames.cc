@@ -29,23 +29,4 @@ Transform to_transform(const Eigen::Isometry3d& t) {
   return x;
 }
 
-Plane make_plane(const Vector3d& axis) {
-  Plane p;
-  p.normal = axis.normalized();
-  const Vector3d up = p.project(Vector3d::UnitZ());
-  if (up.norm() >= 0.5) {
-    p.ey = up.normalized();
-    p.ex = p.ey.cross(p.normal);
-  } else {
-    p.ex = p.project(Vector3d::UnitX()).normalized();
-    p.ey = p.normal.cross(p.ex);
-  }
-  return p;
-}
-
-double wrap_angle(double a) {
-  a = std::remainder(a, 2.0 * kPi);
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
-
 }  // namespace underact::description::urdf_import

@@ -24,11 +24,9 @@ using urdf_import::lumped_body;
 using urdf_import::lumped_link;
 using urdf_import::Overlay;
 using urdf_import::parse_with_urdfdom;
-using urdf_import::Plane;
 using urdf_import::read_overlay;
 using urdf_import::SpatialBody;
 using urdf_import::to_transform;
-using urdf_import::wrap_angle;
 
 // The spec of a URDF (its text; `file` names it) under an overlay's choices.
 RobotSpec convert(const std::string& xml, const std::string& file, const Overlay& overlay) {

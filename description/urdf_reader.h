@@ -16,9 +16,6 @@
 
 namespace underact::description {
 
-/// The largest angle (rad) between two joint axes that still counts as parallel: 1e-4 rad
-/// passes an rpy of 1.5708 written for pi/2 (3.7e-6 off), and not 1.57 (8e-4 off).
-inline constexpr double kAxisParallelTolerance = 1e-4;
 /// World gravity of a URDF arm when no overlay sets it: the URDF root frame's -z, m/s².
 inline constexpr double kUrdfGravity = 9.81;
 

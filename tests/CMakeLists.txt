@@ -54,6 +54,7 @@ underact_add_test(test_description SOURCES description/yaml_node_test.cc descrip
   description/urdf_inertia_test.cc description/urdf_overlay_test.cc description/urdf_reader_test.cc
   description/mjcf_test.cc description/structure_hash_test.cc description/rigid_body_test.cc
   description/urdf_spatial_test.cc description/robot_spec_spatial_test.cc
+  description/plane_test.cc description/planar_form_test.cc
   LIBS underact_description underact_test_support underact_mujoco)
 underact_add_test(test_model
   SOURCES runtime/model/numeric_model_test.cc runtime/model/mujoco_test.cc

@@ -11,6 +11,11 @@ underact_add_robot(myarm ${CMAKE_CURRENT_SOURCE_DIR}/../common/myarm.yaml)
 add_executable(eq20 ../common/eq20.c)
 target_link_libraries(eq20 PRIVATE myarm)
 
+# A spatial arm from a URDF, the same way: the target `arm3d`.
+underact_add_robot(arm3d ${CMAKE_CURRENT_SOURCE_DIR}/../common/arm3d.urdf)
+add_executable(tip3d ../common/tip3d.c)
+target_link_libraries(tip3d PRIVATE arm3d)
+
 # underact's own libraries, for the numeric model to compare with.
 add_executable(compare ../common/compare.cc)
 set_target_properties(compare PROPERTIES CXX_STANDARD 20)

@@ -1,5 +1,5 @@
-// The frames of a URDF arm: a pose as an isometry, the plane of motion and its base axes, angles
-// wrapped into (-pi, pi]; and a horizontal arm's values in them.
+// The frames of a URDF arm: a pose as an isometry; and a horizontal arm's values in the plane
+// of motion (description/plane.h, tested in plane_test.cc).
 #include "description/urdf_frames.h"
 
 #include <catch2/catch.hpp>
@@ -22,34 +22,6 @@ TEST_CASE("a URDF pose as an isometry, and a pose with a NaN not finite", "[urdf
   CHECK((to_isometry(p) * Vector3d(1.0, 0.0, 0.0)).isApprox(Vector3d(1.0, 3.0, 3.0)));
   p.position.y = std::numeric_limits<double>::quiet_NaN();
   CHECK_FALSE(finite(p));
-}
-
-TEST_CASE("the plane of motion: the world's up as y, unless the plane is near horizontal",
-          "[urdf]") {
-  // A vertical plane (joint 1 along +y): y is up, x = y x n, the world's -x.
-  Plane p = make_plane(Vector3d(0.0, 2.0, 0.0));
-  CHECK(p.normal.isApprox(Vector3d::UnitY()));
-  CHECK(p.ey.isApprox(Vector3d::UnitZ()));
-  CHECK(p.ex.isApprox(-Vector3d::UnitX()));
-  CHECK(p.in_base(Vector3d(0.0, 0.0, -9.81))[1] == -9.81);
-  CHECK(p.project(Vector3d(1.0, 5.0, 2.0)).isApprox(Vector3d(1.0, 0.0, 2.0)));
-  CHECK(p.angle(Vector3d(0.0, 0.0, 1.0)) == Approx(kPi / 2));
-  // A horizontal plane: x is the root frame's x, y = n x x.
-  p = make_plane(Vector3d(0.0, 0.0, 1.0));
-  CHECK(p.ex.isApprox(Vector3d::UnitX()));
-  CHECK(p.ey.isApprox(Vector3d::UnitY()));
-  // Tilted by 0.4 rad, within 30 degrees of horizontal: still the root frame's x.
-  p = make_plane(Vector3d(0.0, std::sin(0.4), std::cos(0.4)));
-  CHECK(p.ex.isApprox(Vector3d::UnitX()));
-  CHECK(p.ey.isApprox(Vector3d(0.0, std::cos(0.4), -std::sin(0.4))));
-}
-
-TEST_CASE("angles wrap into the interval from -pi (open) to pi (closed)", "[urdf]") {
-  CHECK(wrap_angle(0.3) == 0.3);
-  CHECK(wrap_angle(1.5 * kPi) == Approx(-0.5 * kPi));
-  CHECK(wrap_angle(-kPi) == Approx(kPi));
-  CHECK(wrap_angle(kPi) == Approx(kPi));
-  CHECK(wrap_angle(-2.5 * kPi) == Approx(-0.5 * kPi));
 }
 
 TEST_CASE("a horizontal arm: no gravity in its plane, the base frame the world's x and y",

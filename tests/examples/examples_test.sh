@@ -17,6 +17,7 @@ echo "== find_package"
 cmake -S "$src/examples/find_package" -B "$work/fp" -DCMAKE_PREFIX_PATH="$prefix" > "$work/fp.log"
 cmake --build "$work/fp" -j 2 >> "$work/fp.log"
 "$work/fp/eq20"
+"$work/fp/tip3d" | grep -q "status 0"
 "$work/fp/compare" "$src/examples/common/myarm.yaml"
 # The robot is regenerated when its spec changes: a stale build would not see the new mass.
 cp -r "$src/examples" "$work/examples"
