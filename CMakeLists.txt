@@ -141,11 +141,11 @@ include(cmake/UnderactInstall.cmake)
 # `ninja api_docs`: the API reference (docs/api.md), when Doxygen is found.
 include(cmake/UnderactDocs.cmake)
 
-# Refresh the checked-in generated/ from robots/ (the drift test compares them with the build).
-file(GLOB _robot_specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
+# Refresh the checked-in generated/ (the paper's two arms of robots/, with their derivatives, as
+# the build makes them; the drift test compares them with the build).
 set(_update_commands "")
-foreach(spec IN LISTS _robot_specs)
-  get_filename_component(robot ${spec} NAME_WE)
-  list(APPEND _update_commands COMMAND underact-gen ${spec} --derivatives -o ${PROJECT_SOURCE_DIR}/generated/${robot})
+foreach(robot uarm2 arm3)
+  list(APPEND _update_commands COMMAND underact-gen ${PROJECT_SOURCE_DIR}/robots/${robot}.yaml
+       --derivatives -o ${PROJECT_SOURCE_DIR}/generated/${robot})
 endforeach()
 add_custom_target(update_generated ${_update_commands} COMMENT "Refreshing generated/" VERBATIM)

@@ -1,6 +1,6 @@
 // The torque laws of the paper, one evaluation each, with each peer beside the others:
 //
-//   BM_JointTorque/ROBOT/PEER       eq. (20), qd_dd from eq. (17)
+//   BM_JointTorque/ROBOT/PEER       eq. (20), qdrive_dd from eq. (17)
 //   BM_BrakedTorque/ROBOT/PEER      eq. (21), passive joints braked
 //   BM_CartesianTorque/ROBOT/PEER   eq. (12) (n <= 3)
 //

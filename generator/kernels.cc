@@ -216,7 +216,7 @@ std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const Mod
     Builder B;
     const Dynamics d = dynamics(B, sym, sym.qd, true, true);
     const auto tau = joint_torque_law(B, spec, d.M, d.b, sym.qc_dd);
-    ks.push_back(make_kernel("joint_torque", "tau_a of eq. (20), qd_dd from eq. (17)",
+    ks.push_back(make_kernel("joint_torque", "tau_a of eq. (20), qdrive_dd from eq. (17)",
                              {q, qd, {"qc_dd", sym.qc_dd}}, B, {{"tau_a", tau}}, true));
   }
   {

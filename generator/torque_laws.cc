@@ -233,7 +233,7 @@ std::vector<ex> joint_torque_law(Builder& B, const description::RobotSpec& spec,
   const auto& ctl = spec.controlled;
   const auto drv = spec.driving_joints();
   const int r = static_cast<int>(act.size()), p = static_cast<int>(pas.size());
-  // eq. (17): M_pd qd_dd = -(M_pc qc_dd + b_p).
+  // eq. (17): M_pd qdrive_dd = -(M_pc qc_dd + b_p).
   ExMatrix Mpd(p, p), rhs(p, 1);
   for (int i = 0; i < p; ++i) {
     ex s = b[pas[i]];
@@ -241,13 +241,13 @@ std::vector<ex> joint_torque_law(Builder& B, const description::RobotSpec& spec,
     rhs(i, 0) = B.let("rhs", -s);
     for (int j = 0; j < p; ++j) Mpd(i, j) = M(pas[i], drv[j]);
   }
-  const ExMatrix qd_dd = guarded_solve(B, Mpd, rhs, max_abs(entries_upper(M)), "mpd");
+  const ExMatrix qdrive_dd = guarded_solve(B, Mpd, rhs, max_abs(entries_upper(M)), "mpd");
   // eq. (20), from the first line of eq. (5).
   std::vector<ex> tau(r);
   for (int i = 0; i < r; ++i) {
     ex s = b[act[i]];
     for (int k = 0; k < r; ++k) s += M(act[i], ctl[k]) * qc_dd[k];
-    for (int j = 0; j < p; ++j) s += M(act[i], drv[j]) * qd_dd(j, 0);
+    for (int j = 0; j < p; ++j) s += M(act[i], drv[j]) * qdrive_dd(j, 0);
     tau[i] = s;
   }
   return tau;

@@ -687,7 +687,7 @@ void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* q
   a[2] = 0.0;
 }
 
-/* tau_a of eq. (20), qd_dd from eq. (17).
+/* tau_a of eq. (20), qdrive_dd from eq. (17).
  * 51 additions, 68 multiplications, 1 division, 6 sin/cos, 12 fabs/fmax/selects/guards. */
 int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, const double* qc_dd,
                       double* tau_a) UNDERACT_NOEXCEPT {

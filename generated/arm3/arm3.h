@@ -85,7 +85,7 @@ void arm3_jacobian(const arm3_params* p, const double* q, double* J) UNDERACT_NO
 /** Jdot(q, qd) qd, the velocity term of eq. (8). */
 void arm3_jacobian_dot_qd(const arm3_params* p, const double* q, const double* qd,
                           double* a) UNDERACT_NOEXCEPT;
-/** tau_a of eq. (20), qd_dd from eq. (17). */
+/** tau_a of eq. (20), qdrive_dd from eq. (17). */
 int arm3_joint_torque(const arm3_params* p, const double* q, const double* qd, const double* qc_dd,
                       double* tau_a) UNDERACT_NOEXCEPT;
 /** tau_a of eq. (21), passive joints braked. */

@@ -376,7 +376,7 @@ void uarm2_jacobian_dot_qd(const uarm2_params* p, const double* q, const double*
   a[2] = 0.0;
 }
 
-/* tau_a of eq. (20), qd_dd from eq. (17).
+/* tau_a of eq. (20), qdrive_dd from eq. (17).
  * 20 additions, 33 multiplications, 1 division, 4 sin/cos, 6 fabs/fmax/selects/guards. */
 int uarm2_joint_torque(const uarm2_params* p, const double* q, const double* qd,
                        const double* qc_dd, double* tau_a) UNDERACT_NOEXCEPT {

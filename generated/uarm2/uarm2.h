@@ -86,7 +86,7 @@ void uarm2_jacobian(const uarm2_params* p, const double* q, double* J) UNDERACT_
 /** Jdot(q, qd) qd, the velocity term of eq. (8). */
 void uarm2_jacobian_dot_qd(const uarm2_params* p, const double* q, const double* qd,
                            double* a) UNDERACT_NOEXCEPT;
-/** tau_a of eq. (20), qd_dd from eq. (17). */
+/** tau_a of eq. (20), qdrive_dd from eq. (17). */
 int uarm2_joint_torque(const uarm2_params* p, const double* q, const double* qd,
                        const double* qc_dd, double* tau_a) UNDERACT_NOEXCEPT;
 /** tau_a of eq. (21), passive joints braked. */

@@ -47,7 +47,7 @@ int joint_torque(const Params& prm, const Partition& part, TorqueLawData& d, con
 int joint_torque_law(const Partition& part, TorqueLawData& d, const VecRef& qc_dd,
                      Eigen::Ref<Eigen::VectorXd> tau_a) {
   const int r = part.r(), p = part.p();
-  // Second line of eq. (5): M_pd qd_dd = -(M_pc qc_dd + b_p), eq. (17). Solve for qd_dd.
+  // Second line of eq. (5): M_pd qdrive_dd = -(M_pc qc_dd + b_p), eq. (17). Solve for qdrive_dd.
   for (int i = 0; i < p; ++i) {
     const int row = part.passive[i];
     double s = d.b[row];
@@ -60,7 +60,7 @@ int joint_torque_law(const Partition& part, TorqueLawData& d, const VecRef& qc_d
     tau_a.setZero();
     return kTorqueSingular;
   }
-  // First line of eq. (5) with qd_dd from (17): this is eq. (20).
+  // First line of eq. (5) with qdrive_dd from (17): this is eq. (20).
   for (int i = 0; i < r; ++i) {
     const int row = part.actuated[i];
     double s = d.b[row];
