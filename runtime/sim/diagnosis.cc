@@ -77,13 +77,21 @@ CouplingReport cached_coupling(const description::RobotSpec& spec, const Params&
 }
 }  // namespace
 
-DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Params& params,
-                                   bool joint_space) {
+DiagnosisContext balancing_context(const description::RobotSpec& spec) {
   DiagnosisContext c;
   const auto names = [&](const std::vector<int>& idx) { return choice_names(spec, idx); };
   c.actuated = names(spec.actuated_joints());
   c.passive = names(spec.passive_joints());
   c.driving = names(spec.driving_joints());
+  for (const auto& j : spec.joints) c.names.push_back(j.name);
+  c.balancing = true;
+  return c;
+}
+
+DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Params& params,
+                                   bool joint_space) {
+  DiagnosisContext c = balancing_context(spec);
+  c.balancing = false;
   c.joint_space = joint_space;
   if (spec.passive_count() == 0) return c;
   const CouplingReport rep = cached_coupling(spec, params);
@@ -132,10 +140,22 @@ std::string diagnose(const RunSummary& s, const DiagnosisContext& c) {
           fmt::format("passive joint {} never inside the brake window (at best {:.3g} "
                       "times its size)",
                       c.passive[k], s.brake_window_closest[static_cast<Eigen::Index>(k)]));
+  // driving_joint_turns is of q_d; a balancing controller has none, but the same joints spin.
   for (Eigen::Index k = 0; k < s.driving_joint_turns.size(); ++k)
     if (s.driving_joint_turns[k] >= kSpinningTurns)
-      why.push_back(fmt::format("driving joint {} turned {:.3g} times",
+      why.push_back(fmt::format("{} joint {} turned {:.3g} times",
+                                c.balancing ? "actuated" : "driving",
                                 c.driving[static_cast<std::size_t>(k)], s.driving_joint_turns[k]));
+  if (c.balancing)
+    for (std::size_t k = 0; k < c.passive.size(); ++k) {
+      const auto it = std::find(c.names.begin(), c.names.end(), c.passive[k]);
+      const Eigen::Index i = it - c.names.begin();
+      if (it != c.names.end() && i < s.final_error_deg.size() &&
+          std::abs(s.final_error_deg[i]) >= kFallenDeg)
+        why.push_back(fmt::format("passive joint {} fell: it ended {:.3g} deg from its "
+                                  "set-point (the arm left the region the controller holds)",
+                                  c.passive[k], s.final_error_deg[i]));
+    }
   if (s.singular_steps > 0)
     why.push_back(fmt::format("the torque law was singular at {} steps", s.singular_steps));
   if (!c.choice.empty()) {

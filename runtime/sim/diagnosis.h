@@ -19,6 +19,7 @@ namespace underact::sim {
 struct DiagnosisContext {
   static constexpr double kUnbounded = std::numeric_limits<double>::infinity();
   std::vector<std::string> actuated, passive, driving;  ///< joint names, the summary's order
+  std::vector<std::string> names;  ///< every joint's name, spec order (final_error_deg's)
   bool joint_space = true;
   std::string choice_name;               ///< "q_c" or "x_a"
   std::vector<std::string> choice;       ///< the run's q_c (or x_a)
@@ -27,6 +28,9 @@ struct DiagnosisContext {
   coupling::AuthorityStats choice_authority = {0, kUnbounded, kUnbounded, kUnbounded, 0.0};
   std::vector<std::string> recommended;  ///< `underact check`'s first choice
   bool recommended_differs = false;      ///< not the run's choice (as a set)
+  /// A controller that balances the passive joints instead of braking them (the LQR): no q_c,
+  /// no driving joints; a passive joint far from its set-point has fallen.
+  bool balancing = false;
 };
 
 /// Runs the coupling check of the spec's partition (the index does not depend on delta, which
@@ -34,14 +38,20 @@ struct DiagnosisContext {
 DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Params& params,
                                    bool joint_space);
 
+/// The context of a balancing controller's run (the LQR, docs/linearization.md): the names
+/// only; no coupling check, since it controls no q_c.
+DiagnosisContext balancing_context(const description::RobotSpec& spec);
+
 /// Thresholds of the diagnosis (docs/scenario.md, "Diagnosis").
 inline constexpr double kSaturatedShare = 0.10;  ///< an actuator at its limit 10 % of the run
 inline constexpr double kSpinningTurns = 1.0;    ///< a driving joint more than a turn from q0
+inline constexpr double kFallenDeg = 90.0;       ///< a balanced passive joint this far off: fallen
 
 /// One line, the findings separated by "; ", for a run that did not converge (empty if it
 /// did): every actuator at its limit for at least kSaturatedShare of the run; every passive
 /// joint never inside the brake window (with brake_window_closest); every driving joint that
-/// turned kSpinningTurns or more; singular steps; in joint space a q_c short of torque
+/// turned kSpinningTurns or more (of a balancing controller: every actuated joint, and every
+/// passive joint kFallenDeg or more from its set-point at the end); singular steps; in joint space a q_c short of torque
 /// authority (AuthorityStats::enough()); a weakly coupled choice
 /// (CouplingStats::weak()) and the choice `underact check` ranks first where that is another,
 /// or a choice that is not weak but ranked below another (by the ranking of `underact check`:

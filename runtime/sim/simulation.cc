@@ -187,7 +187,9 @@ RunSummary Simulation::summary() const {
   s.matched_peak_torque = matched_peak_torque_;
   metrics_.fill(s, scenario_.period);
   if (!s.converged)
-    s.diagnosis = diagnose(s, diagnosis_context(scenario_.robot, scenario_.params, !cart));
+    s.diagnosis = diagnose(s, scenario_.controller.type == control::ControllerType::lqr
+                                  ? balancing_context(scenario_.robot)
+                                  : diagnosis_context(scenario_.robot, scenario_.params, !cart));
   return s;
 }
 

@@ -1,9 +1,10 @@
-// The diagnosis of a run that did not converge: its rules on a hand-made summary, and the
-// coupling check it reads, cached once per arm.
+// The diagnosis of a run that did not converge: its rules on a hand-made summary (a braking
+// controller's and a balancing one's), and the coupling check it reads, cached once per arm.
 #include "runtime/sim/diagnosis.h"
 
 #include <catch2/catch.hpp>
 
+#include "description/robot_spec.h"
 #include "runtime/model/coupling.h"
 
 using namespace underact;
@@ -65,6 +66,27 @@ TEST_CASE("the diagnosis names what the evidence shows", "[sim][metrics]") {
   CHECK(sim::to_json(s)["diagnosis"].is_null());
   s.diagnosis = "x";
   CHECK(sim::to_json(s)["diagnosis"] == "x");
+}
+
+TEST_CASE("a balancing controller's diagnosis: its actuated joint spins, its passive one fell",
+          "[sim][metrics]") {
+  const auto spec = description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
+  const sim::DiagnosisContext c = sim::balancing_context(spec);
+  CHECK(c.balancing);
+  CHECK(c.choice.empty());  // no q_c: no coupling finding
+  RunSummary s;
+  s.duration_s = 3.0;
+  s.converged = false;
+  s.saturated_time_s = Eigen::VectorXd::Zero(1);
+  s.driving_joint_turns = Eigen::VectorXd::Constant(1, 206.0);
+  s.final_error_deg = Eigen::Vector2d(-74327.9, 59677.7);
+  CHECK(sim::diagnose(s, c) ==
+        "actuated joint q1 turned 206 times; passive joint q2 fell: it ended 5.97e+04 deg from "
+        "its set-point (the arm left the region the controller holds)");
+  // Held near upright but not settled: the final error, no fall.
+  s.driving_joint_turns[0] = 0.1;
+  s.final_error_deg = Eigen::Vector2d(0.4, -2.5);
+  CHECK(sim::diagnose(s, c) == "not settled: final |q~| 2.5 deg");
 }
 
 TEST_CASE("the diagnosis's coupling check: once per arm, the same as a fresh check",
