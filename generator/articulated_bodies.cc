@@ -4,11 +4,14 @@
 
 #include <array>
 
+#include "generator/spatial_algebra.h"
+#include "generator/spatial_recursive_model.h"
+
 namespace underact::gen {
 
 namespace {
 
-using Vec3 = std::array<ex, 3>;  // (omega, vx, vy) or (n, fx, fy)
+// Vec3 (spatial_algebra.h) holds a planar motion (omega, vx, vy) or force (n, fx, fy).
 
 // The joint transform X_i of link i: c, s of its angle a_i q_i + o_i relative to the parent's
 // frame and the parent's vector to joint i, (l, ly) in the parent's frame ((0, 0) at the base).
@@ -117,6 +120,143 @@ std::vector<ex> articulated_body_forward_dynamics(Builder& B, const ParamExprs& 
     const ex udd = B.let("qdd", u[i] * Dinv[i] - a[0] - k1[i] * a[1] - k2[i] * a[2]);
     a[0] = B.let("aw", a[0] + udd);
     qdd[i] = p.axis[i] * udd;
+  }
+  return qdd;
+}
+
+}  // namespace underact::gen
+
+namespace underact::gen {
+
+namespace {
+
+/// A symmetric 6 x 6 spatial (articulated) inertia acting on motion (omega, v):
+/// (n, f) = [[A, Bm], [Bm^T, C]] (omega, v), A and C symmetric.
+struct Inertia6 {
+  Mat3 A, Bm, C;
+};
+
+/// M u v^T / d for 3-vectors: the outer product scaled.
+Mat3 outer(const Vec3& u, const Vec3& v, const ex& s) {
+  Mat3 P;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) P[3 * r + c] = s * u[r] * v[c];
+  return P;
+}
+
+Mat3 madd(const Mat3& a, const Mat3& b) {
+  Mat3 s;
+  for (int k = 0; k < 9; ++k) s[k] = a[k] + b[k];
+  return s;
+}
+
+Mat3 msub(const Mat3& a, const Mat3& b) {
+  Mat3 s;
+  for (int k = 0; k < 9; ++k) s[k] = a[k] - b[k];
+  return s;
+}
+
+}  // namespace
+
+std::vector<ex> spatial_articulated_body_forward_dynamics(Builder& B, const ParamExprs& prm,
+                                                          const SpatialJoints& k,
+                                                          const std::vector<ex>& qd,
+                                                          const std::vector<ex>& tau) {
+  const int n = k.n;
+  std::vector<Vec3> w(n), v(n), cw(n), cv(n), pn(n), pf(n);
+  std::vector<Inertia6> IA(n);
+  // Pass 1, outwards: velocities, velocity products c_i = v_i x S_i qd_i and bias forces
+  // p_i = v_i x* (I_i v_i) (Featherstone Table 7.1). The parent's motion in link i's frame:
+  // omega' = R^T omega, v' = R^T (v + omega x p).
+  Vec3 w_prev{0, 0, 0}, v_prev{0, 0, 0};
+  for (int i = 0; i < n; ++i) {
+    const auto& g = prm.joints3[i];
+    const Vec3 aq = qd[i] * g.axis;
+    Vec3 wi = times_t(k.R[i], w_prev), vi = times_t(k.R[i], v_prev + cross(w_prev, k.p[i]));
+    if (g.prismatic) {
+      w[i] = let3(B, fmt::format("bw{}", i), wi);
+      v[i] = let3(B, fmt::format("bv{}", i), vi + aq);
+      cw[i] = {0, 0, 0};
+      cv[i] = let3(B, fmt::format("bcv{}", i), cross(w[i], aq));
+    } else {
+      w[i] = let3(B, fmt::format("bw{}", i), wi + aq);
+      v[i] = let3(B, fmt::format("bv{}", i), vi);
+      cw[i] = let3(B, fmt::format("bcw{}", i), cross(w[i], aq));
+      cv[i] = let3(B, fmt::format("bcv{}", i), cross(v[i], aq));
+    }
+    // The rigid body's inertia at its origin: (n, f) = (Io omega + h x v, m v + omega x h).
+    const OriginInertia o = origin_inertia(B, prm, i);
+    const ex m = prm.mass[i];
+    IA[i] = {o.I, skew(o.h), {m, 0, 0, 0, m, 0, 0, 0, m}};
+    const Vec3 mom_n = let3(B, fmt::format("bmn{}", i), times(o.I, w[i]) + cross(o.h, v[i]));
+    const Vec3 mom_f = let3(B, fmt::format("bmf{}", i), m * v[i] + cross(w[i], o.h));
+    // v x* (n, f) = (omega x n + v x f, omega x f).
+    pn[i] = let3(B, fmt::format("bpn{}", i), cross(w[i], mom_n) + cross(v[i], mom_f));
+    pf[i] = let3(B, fmt::format("bpf{}", i), cross(w[i], mom_f));
+    w_prev = w[i];
+    v_prev = v[i];
+  }
+  // Pass 2, inwards: U_i = I^A_i S_i, D_i = S_i^T U_i, u_i = tau_i - S_i^T p^A_i; the articulated
+  // inertia and bias force handed to the parent, I^a = I^A - U U^T / D, p^a = p^A + I^a c + U u / D.
+  std::vector<Vec3> Ut(n), Ub(n);
+  std::vector<ex> Dinv(n), u(n);
+  for (int i = n - 1; i >= 0; --i) {
+    const auto& g = prm.joints3[i];
+    Inertia6& I = IA[i];
+    if (g.prismatic) {  // S = (0, a): U = (Bm a, C a)
+      Ut[i] = let3(B, fmt::format("but{}", i), times(I.Bm, g.axis));
+      Ub[i] = let3(B, fmt::format("bub{}", i), times(I.C, g.axis));
+      Dinv[i] = B.let(fmt::format("bdinv{}", i), 1 / dot(g.axis, Ub[i]));
+      u[i] = B.let(fmt::format("bu{}", i), tau[i] - dot(g.axis, pf[i]));
+    } else {  // S = (a, 0): U = (A a, Bm^T a)
+      Ut[i] = let3(B, fmt::format("but{}", i), times(I.A, g.axis));
+      Ub[i] = let3(B, fmt::format("bub{}", i), times_t(I.Bm, g.axis));
+      Dinv[i] = B.let(fmt::format("bdinv{}", i), 1 / dot(g.axis, Ut[i]));
+      u[i] = B.let(fmt::format("bu{}", i), tau[i] - dot(g.axis, pn[i]));
+    }
+    if (i == 0) break;
+    const Inertia6 Ia{let_symmetric(B, fmt::format("baA{}_", i), msub(I.A, outer(Ut[i], Ut[i], Dinv[i]))),
+                      let9(B, fmt::format("baB{}_", i), msub(I.Bm, outer(Ut[i], Ub[i], Dinv[i]))),
+                      let_symmetric(B, fmt::format("baC{}_", i), msub(I.C, outer(Ub[i], Ub[i], Dinv[i])))};
+    const ex uD = B.let(fmt::format("buD{}", i), u[i] * Dinv[i]);
+    const Vec3 an = let3(B, fmt::format("ban{}", i),
+                         pn[i] + times(Ia.A, cw[i]) + times(Ia.Bm, cv[i]) + uD * Ut[i]);
+    const Vec3 af = let3(B, fmt::format("baf{}", i),
+                         pf[i] + times_t(Ia.Bm, cw[i]) + times(Ia.C, cv[i]) + uD * Ub[i]);
+    // To the parent's frame: rotated, R X R^T per block, then moved to its origin (P = [p]x):
+    // A + P Bm^T - Bm P - P C P, Bm + P C, C; forces f' = R f, n' = R n + p x f'.
+    const Mat3& R = k.R[i];
+    const Mat3 P = skew(k.p[i]);
+    const Mat3 Ar = let_symmetric(B, fmt::format("brA{}_", i), times_bt(times(R, Ia.A), R));
+    const Mat3 Br = let9(B, fmt::format("brB{}_", i), times_bt(times(R, Ia.Bm), R));
+    const Mat3 Cr = let_symmetric(B, fmt::format("brC{}_", i), times_bt(times(R, Ia.C), R));
+    const Mat3 PC = let9(B, fmt::format("bPC{}_", i), times(P, Cr));
+    const Mat3 A2 = msub(madd(Ar, times_bt(P, Br)), madd(times(Br, P), times(PC, P)));
+    Inertia6& Ip = IA[i - 1];
+    Ip = {let_symmetric(B, fmt::format("bIA{}_", i - 1), madd(Ip.A, A2)),
+          let9(B, fmt::format("bIB{}_", i - 1), madd(Ip.Bm, madd(Br, PC))),
+          let_symmetric(B, fmt::format("bIC{}_", i - 1), madd(Ip.C, Cr))};
+    const Vec3 fp = let3(B, fmt::format("bfp{}", i), times(R, af));
+    pf[i - 1] = let3(B, fmt::format("bpf{}_", i - 1), pf[i - 1] + fp);
+    pn[i - 1] = let3(B, fmt::format("bpn{}_", i - 1), pn[i - 1] + times(R, an) + cross(k.p[i], fp));
+  }
+  // Pass 3, outwards: a'_i = X_i a_(i-1) + c_i, qdd_i = (u_i - U_i^T a'_i) / D_i,
+  // a_i = a'_i + S_i qdd_i; the base accelerates at -g (gravity on every link, for free).
+  Vec3 aw{0, 0, 0}, av{-prm.g3[0], -prm.g3[1], -prm.g3[2]};
+  std::vector<ex> qdd(n);
+  for (int i = 0; i < n; ++i) {
+    const auto& g = prm.joints3[i];
+    const Vec3 awi = let3(B, fmt::format("baw{}", i), times_t(k.R[i], aw) + cw[i]);
+    const Vec3 avi =
+        let3(B, fmt::format("bav{}", i), times_t(k.R[i], av + cross(aw, k.p[i])) + cv[i]);
+    qdd[i] = B.let(fmt::format("bqdd{}", i),
+                   (u[i] - dot(Ut[i], awi) - dot(Ub[i], avi)) * Dinv[i]);
+    aw = awi;
+    av = avi;
+    if (g.prismatic)
+      av = let3(B, fmt::format("bav{}_", i), av + qdd[i] * g.axis);
+    else
+      aw = let3(B, fmt::format("baw{}_", i), aw + qdd[i] * g.axis);
   }
   return qdd;
 }

@@ -116,7 +116,7 @@ std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const Mod
     ks.push_back(make_kernel("dynamics", "M(q) and b(q, qd) of eq. (1) together, sharing their work",
                              {q, qd}, B, {{"M", flatten(d.M)}, {"b", d.b}}, false));
   }
-  if (fd != ForwardDynamics::aba || sym.spatial) {
+  if (fd != ForwardDynamics::aba) {
     Builder B;
     const Dynamics d = dynamics(B, sym, sym.qd, true, true);
     ks.push_back(make_kernel("forward_dynamics",
@@ -125,9 +125,11 @@ std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const Mod
                              {{"qdd", forward_dynamics_law(B, d.M, d.b, sym.tau)}}, false));
     ks.back().method = "LDL^T";
   }
-  if (fd != ForwardDynamics::ldlt && !sym.spatial) {  // the articulated bodies: planar
+  if (fd != ForwardDynamics::ldlt) {  // the articulated bodies
     Builder B;
-    const auto qdd = articulated_body_forward_dynamics(B, p, sym.q, sym.qd, sym.tau);
+    const auto qdd = sym.spatial ? spatial_articulated_body_forward_dynamics(
+                                       B, p, spatial_joints(B, p, sym.q), sym.qd, sym.tau)
+                                 : articulated_body_forward_dynamics(B, p, sym.q, sym.qd, sym.tau);
     ks.push_back(make_kernel("forward_dynamics",
                              "qdd = M^-1 (tau - b) of eq. (1), by the articulated-body algorithm "
                              "(Featherstone 2008, Table 7.1)",

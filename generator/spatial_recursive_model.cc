@@ -2,78 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "generator/spatial_algebra.h"
+
 namespace underact::gen {
-
-namespace {
-
-// 3-vector and 3 x 3 algebra on expressions; GiNaC folds the exact zeros and ones of the baked
-// geometry, so a joint about a coordinate axis costs what its sparsity allows.
-ex dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 operator*(const ex& s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-/// R v.
-Vec3 mul(const Mat3& R, const Vec3& v) {
-  return {R[0] * v[0] + R[1] * v[1] + R[2] * v[2], R[3] * v[0] + R[4] * v[1] + R[5] * v[2],
-          R[6] * v[0] + R[7] * v[1] + R[8] * v[2]};
-}
-/// R^T v: a link i-1 vector in link i's frame.
-Vec3 mul_t(const Mat3& R, const Vec3& v) {
-  return {R[0] * v[0] + R[3] * v[1] + R[6] * v[2], R[1] * v[0] + R[4] * v[1] + R[7] * v[2],
-          R[2] * v[0] + R[5] * v[1] + R[8] * v[2]};
-}
-Mat3 mul(const Mat3& A, const Mat3& C) {
-  Mat3 P;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      P[3 * r + c] = A[3 * r] * C[c] + A[3 * r + 1] * C[3 + c] + A[3 * r + 2] * C[6 + c];
-  return P;
-}
-
-Vec3 let3(Builder& B, const std::string& hint, const Vec3& v) {
-  return {B.let(hint + "x", v[0]), B.let(hint + "y", v[1]), B.let(hint + "z", v[2])};
-}
-/// Binds a symmetric matrix's upper triangle once and mirrors it.
-Mat3 let_symmetric(Builder& B, const std::string& hint, const Mat3& S) {
-  Mat3 T;
-  for (int r = 0; r < 3; ++r)
-    for (int c = r; c < 3; ++c) {
-      T[3 * r + c] = B.let(fmt::format("{}{}{}", hint, r, c), S[3 * r + c]);
-      T[3 * c + r] = T[3 * r + c];
-    }
-  return T;
-}
-Mat3 let9(Builder& B, const std::string& hint, const Mat3& M) {
-  Mat3 T;
-  for (int k = 0; k < 9; ++k) T[k] = B.let(fmt::format("{}{}", hint, k), M[k]);
-  return T;
-}
-
-/// Link i's rotational inertia about its origin, I_c + m (|c|^2 1 - c c^T) (parallel axes),
-/// and its first moment h = m c.
-struct OriginInertia {
-  Mat3 I;
-  Vec3 h;
-};
-OriginInertia origin_inertia(Builder& B, const ParamExprs& prm, int i) {
-  const auto& c = prm.com3[i];
-  const auto& Ic = prm.inertia3[i];  // xx, xy, xz, yy, yz, zz
-  const ex m = prm.mass[i];
-  OriginInertia o;
-  o.h = let3(B, fmt::format("h{}", i), {m * c[0], m * c[1], m * c[2]});
-  const Mat3 about_com{Ic[0], Ic[1], Ic[2], Ic[1], Ic[3], Ic[4], Ic[2], Ic[4], Ic[5]};
-  Mat3 I;
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k)
-      I[3 * r + k] = about_com[3 * r + k] - o.h[r] * c[k] + (r == k ? dot(o.h, c) : ex(0));
-  o.I = let_symmetric(B, fmt::format("Io{}_", i), I);
-  return o;
-}
-
-}  // namespace
 
 SpatialJoints spatial_joints(Builder& B, const ParamExprs& prm, const std::vector<ex>& q) {
   SpatialJoints k;
@@ -82,7 +13,7 @@ SpatialJoints spatial_joints(Builder& B, const ParamExprs& prm, const std::vecto
     const auto& g = prm.joints3[i];
     if (g.prismatic) {
       k.R.push_back(g.rotation);
-      k.p.push_back(let3(B, fmt::format("p{}", i), g.xyz + q[i] * mul(g.rotation, g.axis)));
+      k.p.push_back(let3(B, fmt::format("p{}", i), g.xyz + q[i] * times(g.rotation, g.axis)));
       continue;
     }
     // Rot(a, q) = cos q 1 + sin q [a]x + (1 - cos q) a a^T (Rodrigues).
@@ -95,7 +26,7 @@ SpatialJoints spatial_joints(Builder& B, const ParamExprs& prm, const std::vecto
       for (int col = 0; col < 3; ++col)
         rot[3 * r + col] = c * ((r == col ? 1 : 0) - a[r] * a[col]) + a[r] * a[col] +
                            s * skew[3 * r + col];
-    k.R.push_back(let9(B, fmt::format("R{}_", i), mul(g.rotation, rot)));
+    k.R.push_back(let9(B, fmt::format("R{}_", i), times(g.rotation, rot)));
     k.p.push_back(g.xyz);
   }
   return k;
@@ -121,13 +52,13 @@ ExMatrix spatial_mass_matrix(Builder& B, const ParamExprs& prm, const SpatialJoi
     // The force (f, moment nm about the origin) that accelerating joint j by one unit needs of
     // the composite body j..n: revolute, the momentum of omega = a; prismatic, of v = a.
     Vec3 f = prismatic ? mc[j] * a : cross(a, hc[j]);
-    Vec3 nm = prismatic ? cross(hc[j], a) : mul(Ic[j], a);
+    Vec3 nm = prismatic ? cross(hc[j], a) : times(Ic[j], a);
     f = let3(B, fmt::format("F{}_{}", j, j), f);
     nm = let3(B, fmt::format("N{}_{}", j, j), nm);
     for (int i = j; i >= 0; --i) {
       if (i < j) {  // carried from link i+1's frame into link i's
-        f = let3(B, fmt::format("F{}_{}", i, j), mul(k.R[i + 1], f));
-        nm = let3(B, fmt::format("N{}_{}", i, j), mul(k.R[i + 1], nm) + cross(k.p[i + 1], f));
+        f = let3(B, fmt::format("F{}_{}", i, j), times(k.R[i + 1], f));
+        nm = let3(B, fmt::format("N{}_{}", i, j), times(k.R[i + 1], nm) + cross(k.p[i + 1], f));
       }
       const auto& ai = prm.joints3[i].axis;
       const ex mij = B.let(fmt::format("M{}_{}", i, j),
@@ -140,8 +71,8 @@ ExMatrix spatial_mass_matrix(Builder& B, const ParamExprs& prm, const SpatialJoi
     // origin: I += R I R^T + m (|p|^2 1 - p p^T) + 2 (p . h') 1 - h' p^T - p h'^T, h' = R h.
     const Mat3& R = k.R[j];
     const Vec3& p = k.p[j];
-    const Vec3 hr = let3(B, fmt::format("hr{}", j), mul(R, hc[j]));
-    const Mat3 RI = let9(B, fmt::format("RI{}_", j), mul(R, Ic[j]));
+    const Vec3 hr = let3(B, fmt::format("hr{}", j), times(R, hc[j]));
+    const Mat3 RI = let9(B, fmt::format("RI{}_", j), times(R, Ic[j]));
     const ex pp = B.let(fmt::format("pp{}", j), dot(p, p));
     const ex ph = B.let(fmt::format("ph{}", j), dot(p, hr));
     Mat3 I;
@@ -175,33 +106,33 @@ std::vector<ex> spatial_inverse_dynamics(Builder& B, const ParamExprs& prm, cons
   for (int i = 0; i < n; ++i) {
     const auto& g = prm.joints3[i];
     const Vec3& p = k.p[i];
-    const Vec3 u = let3(B, fmt::format("u{}", i), mul_t(k.R[i], w_prev));
+    const Vec3 u = let3(B, fmt::format("u{}", i), times_t(k.R[i], w_prev));
     // w x p and the acceleration bound before they are multiplied: a product with a sum of the
     // origin's numbers as a factor would have GiNaC pull the numbers' common denominator out
     // (2^-55 (2^55 a + 7367888990378131 b) for a + 0.2045 b), two multiplications where one does.
     const Vec3 wp = let3(B, fmt::format("wp{}", i), cross(w_prev, p));
     const Vec3 acc = let3(B, fmt::format("acc{}", i), vd_prev + cross(wd_prev, p) + cross(w_prev, wp));
-    Vec3 v = mul_t(k.R[i], acc);
+    Vec3 v = times_t(k.R[i], acc);
     // The joint's own acceleration a qdd_i: of the origin (prismatic) or angular (revolute);
     // zero in the bias.
     const Vec3 aqd = qd[i] * g.axis, aqdd = qdd[i] * g.axis;
     if (g.prismatic) {
       w[i] = u;
-      wd[i] = let3(B, fmt::format("wd{}", i), mul_t(k.R[i], wd_prev));
+      wd[i] = let3(B, fmt::format("wd{}", i), times_t(k.R[i], wd_prev));
       v = v + 2 * cross(u, aqd) + aqdd;
     } else {
       w[i] = let3(B, fmt::format("w{}", i), u + aqd);
-      wd[i] = let3(B, fmt::format("wd{}", i), mul_t(k.R[i], wd_prev) + cross(u, aqd) + aqdd);
+      wd[i] = let3(B, fmt::format("wd{}", i), times_t(k.R[i], wd_prev) + cross(u, aqd) + aqdd);
     }
     vd[i] = let3(B, fmt::format("vd{}", i), v);
     // The link's inertial force and moment about its origin:
     //   F = m vd + wd x h + w x (w x h),  N = I wd + w x (I w) + h x vd.
     const OriginInertia o = origin_inertia(B, prm, i);
-    const Vec3 Iw = let3(B, fmt::format("Iw{}", i), mul(o.I, w[i]));
+    const Vec3 Iw = let3(B, fmt::format("Iw{}", i), times(o.I, w[i]));
     F[i] = let3(B, fmt::format("Fi{}", i),
                 prm.mass[i] * vd[i] + cross(wd[i], o.h) + cross(w[i], cross(w[i], o.h)));
     N[i] = let3(B, fmt::format("Ni{}", i),
-                mul(o.I, wd[i]) + cross(w[i], Iw) + cross(o.h, vd[i]));
+                times(o.I, wd[i]) + cross(w[i], Iw) + cross(o.h, vd[i]));
     w_prev = w[i];
     wd_prev = wd[i];
     vd_prev = vd[i];
@@ -211,9 +142,9 @@ std::vector<ex> spatial_inverse_dynamics(Builder& B, const ParamExprs& prm, cons
   Vec3 f{0, 0, 0}, nm{0, 0, 0};
   for (int i = n - 1; i >= 0; --i) {
     if (i + 1 < n) {
-      const Vec3 fr = let3(B, fmt::format("fr{}", i), mul(k.R[i + 1], f));
+      const Vec3 fr = let3(B, fmt::format("fr{}", i), times(k.R[i + 1], f));
       f = let3(B, fmt::format("f{}", i), F[i] + fr);
-      nm = let3(B, fmt::format("n{}", i), N[i] + mul(k.R[i + 1], nm) + cross(k.p[i + 1], fr));
+      nm = let3(B, fmt::format("n{}", i), N[i] + times(k.R[i + 1], nm) + cross(k.p[i + 1], fr));
     } else {
       f = F[i];
       nm = N[i];
@@ -229,14 +160,14 @@ SpatialTip spatial_tip(Builder& B, const ParamExprs& prm, const SpatialJoints& k
   Vec3 o{0, 0, 0};
   for (int j = 0; j < k.n; ++j) {
     const auto& g = prm.joints3[j];
-    o = let3(B, fmt::format("o{}", j), o + mul(Rw, k.p[j]));
+    o = let3(B, fmt::format("o{}", j), o + times(Rw, k.p[j]));
     // Joint j's axis is fixed in link j-1 (Rot(a, q) a = a): R_w,j-1 R0_j a_j.
-    t.axis.push_back(let3(B, fmt::format("z{}", j), mul(Rw, mul(g.rotation, g.axis))));
+    t.axis.push_back(let3(B, fmt::format("z{}", j), times(Rw, times(g.rotation, g.axis))));
     t.origin.push_back(o);
-    Rw = let9(B, fmt::format("Rw{}_", j), mul(Rw, k.R[j]));
+    Rw = let9(B, fmt::format("Rw{}_", j), times(Rw, k.R[j]));
   }
-  t.x = let3(B, "xt", o + mul(Rw, prm.tip_xyz));
-  t.R = mul(Rw, prm.tip_rotation);
+  t.x = let3(B, "xt", o + times(Rw, prm.tip_xyz));
+  t.R = times(Rw, prm.tip_rotation);
   return t;
 }
 

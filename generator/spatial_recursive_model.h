@@ -16,12 +16,10 @@
 #include <vector>
 
 #include "generator/ir.h"
+#include "generator/spatial_algebra.h"
 #include "generator/symbols.h"
 
 namespace underact::gen {
-
-using Vec3 = std::array<ex, 3>;
-using Mat3 = std::array<ex, 9>;  ///< row-major
 
 /// Each joint's transform at q as temporaries: R_i (link i -> link i-1) and p_i.
 struct SpatialJoints {

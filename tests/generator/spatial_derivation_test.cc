@@ -86,8 +86,17 @@ TEST_CASE("the spatial kernels equal the numeric spatial model", "[generator][sp
     description::read_control(spec, nullptr);
     INFO("trial " << trial << ", n = " << n);
     const ModelSymbols sym = make_symbols(spec, false);
+    // forward_dynamics both ways (LDL^T, then the articulated bodies), each checked below;
+    // generate() emits the one with the shorter critical path.
     const std::vector<Kernel> kernels = derive_kernels(spec, sym);
-    CHECK_NOTHROW(check_against_registry(spec, kernels));
+    std::vector<Kernel> emitted;
+    std::vector<std::string> methods;
+    for (const Kernel& k : kernels) {
+      if (k.name == "forward_dynamics") methods.push_back(k.method);
+      if (emitted.empty() || emitted.back().name != k.name) emitted.push_back(k);
+    }
+    CHECK(methods == std::vector<std::string>{"LDL^T", "ABA"});
+    CHECK_NOTHROW(check_against_registry(spec, emitted));
     // The model's own parameters differ from the spec's: they are run-time inputs.
     Params p = Params::from_spec(spec).scaled(rnd.uniform(0.5, 1.5));
     p.gravity3 = {rnd.uniform(-9, 9), rnd.uniform(-9, 9), rnd.uniform(-9, 9)};

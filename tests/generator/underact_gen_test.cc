@@ -140,7 +140,8 @@ TEST_CASE("a 7-joint spatial URDF generates, with its operation counts", "[gener
   for (const char* k : {"dynamics", "forward_dynamics (LDL^T)", "tip_rotation", "jacobian_dot_qd",
                         "joint_torque", "braked_torque", "time: derive"})
     CHECK(r.out.find(k) != std::string::npos);
-  CHECK(r.out.find("ABA") == std::string::npos);  // articulated bodies: planar arms only
+  // Both forward dynamics derived; LDL^T has the shorter critical path at n = 7.
+  CHECK(r.out.find("forward_dynamics (ABA, not emitted)") != std::string::npos);
   CHECK(r.out.find("cartesian_torque") == std::string::npos);  // n = 7 > 3
   const std::string h = read_file(out + "/iiwa7.h");
   CHECK(h.find("#define iiwa7_SPATIAL 1") != std::string::npos);
