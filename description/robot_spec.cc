@@ -91,17 +91,10 @@ std::array<double, 3> read_vector3(const Node& n, double max) {
   return {n.at(0).as_bounded(max), n.at(1).as_bounded(max), n.at(2).as_bounded(max)};
 }
 
-/// A frame `{xyz: [x, y, z], rpy_deg: [roll, pitch, yaw]}` (each optional, zero by default):
-/// m, and degrees about the fixed x, y, z axes, as URDF's rpy.
+/// A frame `{xyz, rpy_deg}` and no other key.
 Transform read_frame(const Node& n) {
   n.expect_map({}, {"xyz", "rpy_deg"});
-  Transform t;
-  if (n.has("xyz")) t.xyz = read_vector3(n["xyz"], kMaxLength);
-  if (n.has("rpy_deg")) {
-    const std::array<double, 3> a = read_vector3(n["rpy_deg"], 360.0);
-    t.rotation = rpy_rotation(a[0] * kRadPerDeg, a[1] * kRadPerDeg, a[2] * kRadPerDeg);
-  }
-  return t;
+  return read_frame_keys(n);
 }
 
 /// A spatial link: `{mass, com: [x, y, z], inertia: {ixx, iyy, izz, ixy, ixz, iyz}}`.
@@ -330,6 +323,16 @@ std::vector<int> read_cartesian(const RobotSpec& spec, const Node* n) {
 }
 
 }  // namespace
+
+Transform read_frame_keys(const Node& n) {
+  Transform t;
+  if (n.has("xyz")) t.xyz = read_vector3(n["xyz"], kMaxLength);
+  if (n.has("rpy_deg")) {
+    const std::array<double, 3> a = read_vector3(n["rpy_deg"], 360.0);
+    t.rotation = rpy_rotation(a[0] * kRadPerDeg, a[1] * kRadPerDeg, a[2] * kRadPerDeg);
+  }
+  return t;
+}
 
 std::string read_spec_name(const Node& n) {
   const std::string name = n.as_string();

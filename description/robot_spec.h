@@ -167,4 +167,9 @@ std::string arity_problem(const RobotSpec& spec);
 /// docs/spec.md, "Defaults of control"). The joints must be set.
 void read_control(RobotSpec& spec, const Node* control);
 
+/// The keys `xyz: [x, y, z]` (m) and `rpy_deg: [roll, pitch, yaw]` (degrees about the fixed x,
+/// y, z axes, as URDF's rpy) of map `n`, each optional (zero): the frame they give. The map's
+/// other keys are the caller's to check.
+Transform read_frame_keys(const Node& n);
+
 }  // namespace underact::description

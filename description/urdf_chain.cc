@@ -7,6 +7,7 @@
 
 #include "description/units.h"
 #include "description/plane.h"
+#include "description/rigid_body.h"
 
 namespace underact::description::urdf_import {
 
@@ -180,16 +181,12 @@ Eigen::Isometry3d Chain::tip_frame(const std::optional<Node>& tip) const {
   const Body& last = bodies_.back();
   if (tip) {
     const Node& t = *tip;
-    Vector3d xyz = Vector3d::Zero();
+    Transform frame;  // in the tip link's frame
     std::optional<Node> link_node;
     if (t.is_map()) {
-      t.expect_map({"link"}, {"xyz"});
+      t.expect_map({"link"}, {"xyz", "rpy_deg"});
       link_node = t["link"];
-      if (t.has("xyz")) {
-        const Node x = t["xyz"];
-        x.expect_sequence(3);
-        for (int i = 0; i < 3; ++i) xyz[i] = x.at(i).as_bounded(kMaxLength);
-      }
+      frame = read_frame_keys(t);
     } else {
       link_node = t;
     }
@@ -199,7 +196,10 @@ Eigen::Isometry3d Chain::tip_frame(const std::optional<Node>& tip) const {
           fmt::format("'{}' is not link '{}' or a link fixed to it (the last moving "
                       "link)",
                       name, last.head));
-    return local_.at(name) * Eigen::Translation3d(xyz);
+    Eigen::Isometry3d in_link = Eigen::Isometry3d::Identity();
+    in_link.linear() = rotation_matrix(frame);
+    in_link.translation() = Vector3d(frame.xyz[0], frame.xyz[1], frame.xyz[2]);
+    return local_.at(name) * in_link;
   }
   const std::vector<std::string> leaves = tip_candidates();
   if (leaves.size() == 1) return local_.at(leaves[0]);

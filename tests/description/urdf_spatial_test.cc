@@ -158,7 +158,7 @@ TEST_CASE("a spatial body lumps its fixed links: rotated tensors, the parallel-a
   CHECK(spec.joints[0].spatial.inertia == std::array<double, 6>{0.02, 0, 0, 0.02, 0, 0.01});
 }
 
-TEST_CASE("a spatial URDF's tip: the overlay's link and xyz, else the last moving link",
+TEST_CASE("a spatial URDF's tip: the overlay's link, xyz and rpy, else the last moving link",
           "[urdf][spatial]") {
   const std::string dir = temp_dir();
   write_file(dir + "/tiny.urdf", kSpatialUrdf);
@@ -169,6 +169,17 @@ TEST_CASE("a spatial URDF's tip: the overlay's link and xyz, else the last movin
   // The block's frame moved 0.1 m along its x, which is l2's y.
   CHECK(isometry(spec.tip).translation().isApprox(Eigen::Vector3d(0.0, 0.3, 0.0)));
   CHECK(spec.gravity3 == std::array<double, 3>{0.0, -9.81, 0.0});
+  // Turned too: rpy_deg in the block's frame, after the block's own rotation.
+  write_file(dir + "/r.yaml",
+             "urdf: tiny.urdf\ntip: {link: block, xyz: [0.1, 0, 0], rpy_deg: [0, 90, 0]}\n");
+  const RobotSpec turned = load_robot_description(dir + "/r.yaml");
+  const Eigen::Isometry3d t = isometry(turned.tip);
+  CHECK(t.translation().isApprox(isometry(spec.tip).translation()));
+  CHECK(t.linear().isApprox(isometry(spec.tip).linear() *
+                            Eigen::AngleAxisd(underact::kPi / 2, Eigen::Vector3d::UnitY())
+                                .toRotationMatrix()));
+  write_file(dir + "/bad.yaml", "urdf: tiny.urdf\ntip: {link: block, rpy: [0, 90, 0]}\n");
+  CHECK_THROWS_WITH(load_robot_description(dir + "/bad.yaml"), Catch::Contains("rpy"));
   // No link fixed to the last moving one: the tip is its frame.
   const std::string bare = replaced(kSpatialUrdf, "<parent link=\"l2\"/>\n    <child link=\"block\"/>",
                                     "<parent link=\"l1\"/>\n    <child link=\"block\"/>");
