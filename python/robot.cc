@@ -70,10 +70,10 @@ Backend parse_backend(const py::object& backend) {
                                     py::repr(backend).cast<std::string>()));
 }
 
-Robot::Robot(const std::string& path, Backend backend)
+Robot::Robot(const std::string& path, Backend backend, bool derivatives)
     : spec_(description::load_robot_description(path)) {
   try {
-    model_ = make_model(spec_, Params::from_spec(spec_), backend);
+    model_ = make_model(spec_, Params::from_spec(spec_), backend, derivatives);
   } catch (const std::invalid_argument& e) {
     throw py::value_error(fmt::format("backend='generated': {}", e.what()));
   }
@@ -193,7 +193,8 @@ void bind_methods(py::class_<Robot>& c) {
                               r.spec().name)
             : e.available == Availability::derivatives
                 ? fmt::format("{}: the kernels of robot '{}' were generated without their "
-                              "derivatives (underact-gen --derivatives; or backend='numeric')",
+                              "derivatives (backend='numeric' has them; an arm not compiled "
+                              "in gets them with load(..., derivatives=True))",
                               e.name, r.spec().name)
                 : fmt::format("{}: robot '{}' has no Cartesian law (n = {} > 3)", e.name,
                               r.spec().name, r.n()));
@@ -376,13 +377,15 @@ void bind_robot(py::module_& m) {
 
   m.def(
       "load",
-      [](const py::object& path, const py::object& backend) {
+      [](const py::object& path, const py::object& backend, bool derivatives) {
         const Backend b = parse_backend(backend);
-        return std::make_unique<Robot>(fs_path(path), b);
+        return std::make_unique<Robot>(fs_path(path), b, derivatives);
       },
-      py::arg("path"), py::arg("backend") = py::none(),
+      py::arg("path"), py::arg("backend") = py::none(), py::arg("derivatives") = false,
       "Loads a robot spec (docs/spec.md). backend: None (generated kernels where available, "
-      "else the numeric model), 'numeric' or 'generated' (an error if none can be had).");
+      "else the numeric model), 'numeric' or 'generated' (an error if none can be had). "
+      "derivatives: kernels generated at run time for an arm not compiled in carry their "
+      "derivative kernels too (a longer first load; docs/python.md).");
 }
 
 }  // namespace underact::python

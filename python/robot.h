@@ -26,8 +26,9 @@ Backend parse_backend(const py::object& backend);
 class Robot {
  public:
   /// Loads the spec at `path` (SpecError on a bad one) and makes its model on the spec's
-  /// parameters; py::value_error if `backend` is generated and no kernels can be had.
-  Robot(const std::string& path, Backend backend);
+  /// parameters (kernels generated at run time with their derivatives where `derivatives`);
+  /// py::value_error if `backend` is generated and no kernels can be had.
+  Robot(const std::string& path, Backend backend, bool derivatives = false);
 
   const description::RobotSpec& spec() const { return spec_; }
   const Partition& partition() const { return model_->partition(); }

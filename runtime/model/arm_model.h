@@ -168,8 +168,11 @@ std::unique_ptr<ArmModel> make_numeric_model(const description::RobotSpec& spec,
 enum class Backend { best, numeric, generated };
 
 /// The generated backend where the spec's robot is compiled in (by name, and with the same
-/// joints and partition), else the numeric one; `generated` throws if it is not available.
+/// joints and partition), else kernels generated at run time where that is on
+/// (kernel_cache.h; with their derivative kernels where `derivatives` asks), else the numeric
+/// one; `generated` throws if none is available. Compiled-in kernels are taken as they are,
+/// with or without their derivatives (has_derivatives()).
 std::unique_ptr<ArmModel> make_model(const description::RobotSpec& spec, const Params& params,
-                                     Backend backend = Backend::best);
+                                     Backend backend = Backend::best, bool derivatives = false);
 
 }  // namespace underact

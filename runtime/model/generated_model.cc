@@ -352,24 +352,25 @@ namespace {
 
 /// Kernels for a spec that is not compiled in: the explicit object (--kernels) or the cache's;
 /// null where run-time generation is off.
-std::shared_ptr<const LoadedKernels> runtime_kernels(const description::RobotSpec& spec) {
+std::shared_ptr<const LoadedKernels> runtime_kernels(const description::RobotSpec& spec,
+                                                     bool derivatives) {
   const KernelOptions& o = kernel_options();
   if (!o.kernels_file.empty()) return load_kernels(o.kernels_file, spec);
-  if (o.generate) return cached_kernels(spec);
+  if (o.generate) return cached_kernels(spec, derivatives);
   return nullptr;
 }
 
 }  // namespace
 
 std::unique_ptr<ArmModel> make_model(const description::RobotSpec& spec, const Params& params,
-                                     Backend backend) {
+                                     Backend backend, bool derivatives) {
   if (backend == Backend::numeric) return make_numeric_model(spec, params);
   const KernelTable* t = find_compiled_robot(spec.name);
   if (t && !t->baked && kernel_mismatch(*t, spec).empty() && kernel_options().kernels_file.empty())
     return make_generated_model(*t, spec, params);
   if (backend == Backend::generated) {
     // Asked for: every failure is an error.
-    if (const auto k = runtime_kernels(spec)) return make_generated_model(k->table(), spec, params, k);
+    if (const auto k = runtime_kernels(spec, derivatives)) return make_generated_model(k->table(), spec, params, k);
     if (t) return make_generated_model(*t, spec, params);  // says why it does not fit
     throw std::invalid_argument(fmt::format(
         "no generated kernels are compiled in for robot '{}', and run-time generation is off "
@@ -377,7 +378,7 @@ std::unique_ptr<ArmModel> make_model(const description::RobotSpec& spec, const P
         spec.name));
   }
   try {
-    if (const auto k = runtime_kernels(spec)) return make_generated_model(k->table(), spec, params, k);
+    if (const auto k = runtime_kernels(spec, derivatives)) return make_generated_model(k->table(), spec, params, k);
   } catch (const KernelError& e) {
     if (!kernel_options().kernels_file.empty() || e.bad_input()) throw;
     // Not asked for: the numeric model does the same job, slower. Say so once per robot.

@@ -131,7 +131,7 @@ std::shared_ptr<const LoadedKernels> load_locked(const std::string& path,
 /// Runs underact-gen --shared on the spec into a private folder of `dir`, then renames the
 /// object to `target`.
 void build_into_cache(const description::RobotSpec& spec, const fs::path& dir,
-                      const fs::path& target) {
+                      const fs::path& target, bool derivatives) {
   const std::string gen = find_underact_gen();
   if (gen.empty())
     throw KernelError("cannot generate kernels: underact-gen was not found (beside this "
@@ -151,7 +151,7 @@ void build_into_cache(const description::RobotSpec& spec, const fs::path& dir,
     throw KernelError(fmt::format("cannot write the kernel cache folder '{}'", dir.string()), false);
   const fs::path work(tmpl);
   std::vector<std::string> argv{gen, spec.file, "-o", work.string(), "--shared"};
-  if (kernel_options().derivatives) argv.push_back("--derivatives");
+  if (derivatives) argv.push_back("--derivatives");
   const io::ProcessResult r = io::run_process(argv);
   const fs::path built = work / (spec.name + ".so");
   if (!r.started || r.exit_code != 0 || !fs::is_regular_file(built)) {
@@ -206,25 +206,27 @@ std::shared_ptr<const LoadedKernels> load_kernels(const std::string& path,
   return load_locked(path, spec);
 }
 
-std::string kernel_build_hash() {
+std::string kernel_build_hash(bool derivatives) {
   std::string text;
   for (const auto& argv : io::shared_object_commands("NAME.so", {"NAME.c", "NAME_table.c"}))
     text += fmt::format("{}\n", fmt::join(argv, " "));
-  if (g_options.derivatives) text += "--derivatives\n";
+  if (derivatives || g_options.derivatives) text += "--derivatives\n";
   return fmt::format("{:016x}", description::fnv1a(text));
 }
 
-std::string cached_kernel_path(const description::RobotSpec& spec) {
+std::string cached_kernel_path(const description::RobotSpec& spec, bool derivatives) {
   return (fs::path(kernel_cache_dir()) / fmt::format("{}-{}-{}.so", spec.name,
                                                      description::structure_hash(spec),
-                                                     kernel_build_hash()))
+                                                     kernel_build_hash(derivatives)))
       .string();
 }
 
-std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec& spec) {
+std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec& spec,
+                                                    bool derivatives) {
+  derivatives = derivatives || g_options.derivatives;
   std::lock_guard<std::mutex> lock(g_mutex);
   const fs::path dir = kernel_cache_dir();
-  const fs::path target = cached_kernel_path(spec);
+  const fs::path target = cached_kernel_path(spec, derivatives);
   std::error_code ec;
   if (fs::is_regular_file(target, ec)) {
     try {
@@ -235,7 +237,7 @@ std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec
       fs::remove(target, ec);
     }
   }
-  build_into_cache(spec, dir, target);
+  build_into_cache(spec, dir, target, derivatives);
   return load_locked(target.string(), spec);
 }
 

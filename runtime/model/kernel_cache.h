@@ -70,20 +70,22 @@ class LoadedKernels {
 /// process). Throws KernelError (bad input) naming the file if it is not kernels for the spec.
 std::shared_ptr<const LoadedKernels> load_kernels(const std::string& path,
                                                   const description::RobotSpec& spec);
-/// The kernels of `spec` from the cache, generated and compiled first if they are not there.
+/// The kernels of `spec` from the cache, generated and compiled first if they are not there;
+/// with the derivative kernels where `derivatives` or KernelOptions::derivatives asks for them.
 /// Throws KernelError.
-std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec& spec);
+std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec& spec,
+                                                    bool derivatives = false);
 
 /// The cache folder in use.
 std::string kernel_cache_dir();
 /// 16 hex digits of how this process's underact-gen --shared would build an object: the
 /// compiler command ($CC, else cc), its flags and libmvec (io::shared_object_commands), and
-/// whether with the derivative kernels (KernelOptions::derivatives). An object built another
-/// way (an older underact-gen without libmvec, another $CC) is not taken.
-std::string kernel_build_hash();
+/// whether with the derivative kernels (`derivatives` or KernelOptions::derivatives). An object
+/// built another way (an older underact-gen without libmvec, another $CC) is not taken.
+std::string kernel_build_hash(bool derivatives = false);
 /// The cache's file for `spec`: kernel_cache_dir()/NAME-STRUCTURE-BUILD.so, STRUCTURE its
-/// structure hash (description/structure_hash.h) and BUILD kernel_build_hash().
-std::string cached_kernel_path(const description::RobotSpec& spec);
+/// structure hash (description/structure_hash.h) and BUILD kernel_build_hash(derivatives).
+std::string cached_kernel_path(const description::RobotSpec& spec, bool derivatives = false);
 /// underact-gen: $UNDERACT_GEN, else beside this program, else the build tree's, else on PATH;
 /// empty if none is found.
 std::string find_underact_gen();

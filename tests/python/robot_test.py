@@ -538,3 +538,24 @@ def test_linearize_is_the_jacobian_of_the_state_equation(source_dir):
         robot.linearize(q, braked=["q1"])
     with pytest.raises(ValueError, match="dt: expected a period > 0"):
         robot.linearize(q, dt=0.0)
+
+
+def test_load_with_derivatives_generates_them_for_an_arm_not_compiled_in(source_dir, tmp_path):
+    """An arm not compiled in: its run-time kernels have no derivative kernels (a ValueError
+    saying how to get them, linearize differentiates M and b) unless loaded with
+    derivatives=True (then they are the kernels' own and equal the compiled-in uarm2's)."""
+    spec = tmp_path / "pend.yaml"
+    spec.write_text((source_dir / "robots/uarm2.yaml").read_text().replace("name: uarm2",
+                                                                           "name: pend"))
+    q, qd, tau = [0.4, -0.3], [0.5, -1.0], [0.7, 0.0]
+    plain = underact.load(spec)
+    assert plain.backend == "generated"
+    with pytest.raises(ValueError, match=r"derivatives=True"):
+        plain.derivatives(q, qd, tau)
+    assert plain.linearize(q, qd, tau[:1])["derivatives"] == "central differences"
+    robot = underact.load(spec, derivatives=True)
+    assert robot.backend == "generated"
+    assert robot.linearize(q, qd, tau[:1])["derivatives"] == "kernels"
+    compiled = underact.load(source_dir / "robots/uarm2.yaml")
+    for a, b in zip(robot.derivatives(q, qd, tau), compiled.derivatives(q, qd, tau)):
+        numpy.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-13)
