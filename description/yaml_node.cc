@@ -31,7 +31,8 @@ std::string with_path(const std::string& path, const std::string& message) {
 std::string child_path(const std::string& parent, std::string_view key) {
   return parent.empty() ? std::string(key) : fmt::format("{}.{}", parent, key);
 }
-bool contains(std::initializer_list<std::string_view> keys, std::string_view key) {
+template <class Keys>
+bool contains(const Keys& keys, std::string_view key) {
   for (auto k : keys)
     if (k == key) return true;
   return false;
@@ -58,6 +59,11 @@ std::string Node::describe() const {
 
 void Node::expect_map(std::initializer_list<std::string_view> required,
                       std::initializer_list<std::string_view> optional) const {
+  expect_map(required, std::vector<std::string_view>(optional));
+}
+
+void Node::expect_map(std::initializer_list<std::string_view> required,
+                      const std::vector<std::string_view>& optional) const {
   if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe()));
   std::vector<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {

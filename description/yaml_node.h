@@ -61,6 +61,9 @@ class Node {
   /// every key of `required` present. Unknown and repeated keys are errors at the key.
   void expect_map(std::initializer_list<std::string_view> required,
                   std::initializer_list<std::string_view> optional) const;
+  /// The same with optional keys known only at run time (a robot's joint names, say).
+  void expect_map(std::initializer_list<std::string_view> required,
+                  const std::vector<std::string_view>& optional) const;
   bool has(std::string_view key) const;
   /// The value under `key` of a map (the key must exist: call expect_map first).
   Node operator[](std::string_view key) const;

@@ -71,6 +71,7 @@ underact_add_test(test_sim
           runtime/sim/simulation_test.cc runtime/sim/gain_matching_test.cc
           runtime/sim/run_summary_test.cc runtime/sim/diagnosis_test.cc
           runtime/sim/run_metrics_test.cc runtime/sim/spatial_runs_test.cc runtime/sim/lqr_runs_test.cc
+          runtime/sim/signal_chain_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support)
 underact_add_test(test_rt

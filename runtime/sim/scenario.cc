@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -9,6 +10,7 @@
 #include "description/robot_description.h"
 #include "description/units.h"
 #include "description/yaml_node.h"
+#include "runtime/sim/random.h"
 #include "runtime/sim/yaml_values.h"
 
 namespace underact::sim {
@@ -23,6 +25,7 @@ constexpr double kMaxRk4Steps = 1e9;
 constexpr double kMaxLogValues = 1e8;  // 800 MB of doubles
 constexpr double kMaxDelta = 100.0;
 constexpr double kMaxSpeedDegS = 1e5;
+constexpr double kMaxDelayPeriods = 1e5;
 
 double gravity_value(const Node& n) { return n.as_bounded(description::kMaxGravity); }
 double speed_deg_s(const Node& n) { return n.as_bounded(kMaxSpeedDegS); }
@@ -210,6 +213,140 @@ Eigen::VectorXd in_joint_units(const description::RobotSpec& robot, Eigen::Vecto
   return v;
 }
 
+/// A seed: a whole number in [0, 2^53] (every one exact as a double).
+std::uint64_t read_seed(const Node& s) {
+  const double v = s.as_non_negative(9007199254740992.0);
+  if (v != std::floor(v)) s.fail(fmt::format("expected a whole number, got {}", s.describe()));
+  return static_cast<std::uint64_t>(v);
+}
+
+/// perturbation: {seed, pulses, min_gap_s, from_s, to_s, width_min_s, width_max_s,
+/// amplitude_min, amplitude_max}: per joint `pulses` Gaussian torque pulses, their centres
+/// uniform in [from_s, to_s] and at least min_gap_s apart, widths and |amplitudes| uniform in
+/// their ranges, signs even; drawn once here, so a seed is one profile.
+void read_perturbation(const Node& root, Scenario& sc) {
+  if (!root.has("perturbation")) return;
+  const Node p = root["perturbation"];
+  p.expect_map({"seed"}, {"pulses", "min_gap_s", "from_s", "to_s", "width_min_s", "width_max_s",
+                          "amplitude_min", "amplitude_max"});
+  const std::uint64_t seed = read_seed(p["seed"]);
+  const int pulses = p.has("pulses") ? integer_in(p["pulses"], 0, 1000) : 3;
+  const double gap = p.has("min_gap_s") ? p["min_gap_s"].as_non_negative(1e6) : 1.0;
+  const double from = p.has("from_s") ? p["from_s"].as_non_negative(1e9) : 0.0;
+  const double to = p.has("to_s") ? p["to_s"].as_non_negative(1e9) : 0.8 * sc.duration;
+  auto pair = [&](const char* lo_key, double lo, const char* hi_key, double hi, bool pos) {
+    if (p.has(lo_key)) lo = pos ? positive(p[lo_key]) : p[lo_key].as_non_negative(description::kMaxTorque);
+    if (p.has(hi_key)) hi = pos ? positive(p[hi_key]) : p[hi_key].as_non_negative(description::kMaxTorque);
+    if (hi < lo)
+      (p.has(hi_key) ? p[hi_key] : p[lo_key])
+          .fail(fmt::format("{} must be at least {} ({}), got {}", hi_key, lo_key, lo, hi));
+    return std::pair<double, double>{lo, hi};
+  };
+  const auto [w0, w1] = pair("width_min_s", 0.05, "width_max_s", 0.1, true);
+  const auto [a0, a1] = pair("amplitude_min", 0.1, "amplitude_max", 1.0, false);
+  if (to < from)
+    (p.has("to_s") ? p["to_s"] : p["from_s"])
+        .fail(fmt::format("to_s must be at least from_s ({}), got {}", from, to));
+  if (pulses > 1 && gap * (pulses - 1) > to - from)
+    p.fail_at_key(fmt::format("{} pulses at least {} s apart do not fit in [{}, {}] s", pulses,
+                              gap, from, to));
+  std::mt19937_64 g(splitmix64(seed));
+  const int n = sc.robot.dof();
+  for (int j = 0; j < n; ++j) {
+    // The centres: sorted uniform draws pushed apart by the gap (the gaps' slack drawn uniformly,
+    // so every draw succeeds): c_k = from + u_(k) (to - from - gap (pulses - 1)) + k gap.
+    std::vector<double> u(pulses);
+    for (double& x : u) x = unit_uniform(g);
+    std::sort(u.begin(), u.end());
+    const double slack = to - from - gap * (pulses - 1);
+    for (int k = 0; k < pulses; ++k) {
+      TorquePulse tp;
+      tp.joint = j;
+      tp.time = from + u[k] * slack + k * gap;
+      tp.width = w0 + (w1 - w0) * unit_uniform(g);
+      const double a = a0 + (a1 - a0) * unit_uniform(g);
+      tp.amplitude = unit_uniform(g) < 0.5 ? -a : a;
+      sc.disturbance.pulses.push_back(tp);
+    }
+  }
+}
+
+/// measurement: {counts_per_rev, position_noise_deg, velocity_noise_deg_s, delay_s, seed}.
+void read_measurement(const Node& root, Scenario& sc) {
+  const int n = sc.robot.dof();
+  sc.measurement = MeasurementConfig::none(n);
+  if (!root.has("measurement")) return;
+  const Node m = root["measurement"];
+  m.expect_map({}, {"counts_per_rev", "position_noise_deg", "velocity_noise_deg_s", "delay_s",
+                    "seed"});
+  MeasurementConfig& c = sc.measurement;
+  for (int i = 0; i < n; ++i) {
+    const double unit = joint_unit(sc.robot, i);
+    // Encoders count revolutions: a prismatic joint's position is not quantised.
+    if (m.has("counts_per_rev") && unit != 1.0)
+      c.count_step[i] = 2.0 * kPi / integer_in(m["counts_per_rev"], 1, 1'000'000'000);
+    if (m.has("position_noise_deg"))
+      c.position_sigma[i] = unit * m["position_noise_deg"].as_non_negative(kMaxSpeedDegS);
+    if (m.has("velocity_noise_deg_s"))
+      c.velocity_sigma[i] = unit * m["velocity_noise_deg_s"].as_non_negative(kMaxSpeedDegS);
+  }
+  if (m.has("delay_s")) {  // rounded to the nearest whole number of control periods
+    const Node d = m["delay_s"];
+    const double periods = std::round(d.as_non_negative(1e9) / sc.period);
+    if (periods > kMaxDelayPeriods)
+      d.fail(fmt::format("must be at most {:g} control periods, got {}", kMaxDelayPeriods,
+                         d.describe()));
+    c.delay_periods = static_cast<int>(periods);
+  }
+  if (m.has("seed")) c.seed = read_seed(m["seed"]);
+}
+
+/// actuation: {torque_noise, response_k, seed}.
+void read_actuation(const Node& root, Scenario& sc) {
+  if (!root.has("actuation")) return;
+  const Node a = root["actuation"];
+  a.expect_map({}, {"torque_noise", "response_k", "seed"});
+  if (a.has("torque_noise"))
+    sc.actuation.torque_noise = a["torque_noise"].as_non_negative(description::kMaxTorque);
+  if (a.has("response_k")) {
+    const Node k = a["response_k"];
+    sc.actuation.response_k = k.as_positive();
+    if (sc.actuation.response_k > 2.0)  // |1 - k| > 1: the response itself diverges
+      k.fail(fmt::format("must be in (0, 2] (above 2 the response diverges), got {}",
+                         k.describe()));
+  }
+  if (a.has("seed")) sc.actuation.seed = read_seed(a["seed"]);
+}
+
+/// model_errors: {JOINT: {mass, inertia, com, viscous, coulomb}, ...}: per link the factors on
+/// its mass, inertia and centre of mass (the side delta_on names) and offsets added to the
+/// plant's friction of its joint (clamped at zero).
+void read_model_errors(const Node& root, Scenario& sc) {
+  const int n = sc.robot.dof();
+  ModelErrors& e = sc.model_errors;
+  e.mass = e.inertia = e.com = Eigen::VectorXd::Ones(n);
+  if (!root.has("model_errors")) return;
+  const Node m = root["model_errors"];
+  std::vector<std::string> names;
+  for (const auto& j : sc.robot.joints) names.push_back(j.name);
+  std::vector<std::string_view> keys(names.begin(), names.end());
+  m.expect_map({}, keys);
+  auto factor = [](const Node& v) { return v.as_positive(kMaxDelta); };
+  for (int i = 0; i < n; ++i) {
+    if (!m.has(names[i])) continue;
+    const Node l = m[names[i]];
+    l.expect_map({}, {"mass", "inertia", "com", "viscous", "coulomb"});
+    if (l.has("mass")) e.mass[i] = factor(l["mass"]);
+    if (l.has("inertia")) e.inertia[i] = factor(l["inertia"]);
+    if (l.has("com")) e.com[i] = factor(l["com"]);
+    JointFriction& f = sc.friction.joints[i];
+    if (l.has("viscous"))
+      f.viscous = std::max(0.0, f.viscous + l["viscous"].as_bounded(description::kMaxFriction));
+    if (l.has("coulomb"))
+      f.coulomb = std::max(0.0, f.coulomb + l["coulomb"].as_bounded(description::kMaxFriction));
+  }
+}
+
 /// joint_limits: stop | ignore.
 void read_joint_limits(const Node& root, Scenario& sc) {
   if (!root.has("joint_limits")) return;
@@ -387,7 +524,8 @@ Scenario read_scenario(const Node& root, bool allow_match) {
   root.expect_map({"robot", "duration_s", "initial_deg", "controller"},
                   {"name", "gravity", "delta", "delta_on", "control_period_s", "substeps", "log_every",
                    "initial_velocity_deg_s", "friction", "friction_smoothing_rad_s",
-                   "torque_limit", "disturbance", "tolerance", "joint_limits"});
+                   "torque_limit", "disturbance", "tolerance", "joint_limits", "measurement",
+                   "actuation", "perturbation", "model_errors"});
   Scenario sc;
   sc.file = root.file();
   sc.name = root.has("name") ? root["name"].as_folder_name()  // runs/NAME by default
@@ -410,6 +548,10 @@ Scenario read_scenario(const Node& root, bool allow_match) {
   read_friction(root, sc);
   read_torque_limit(root, sc);
   read_disturbance(root, sc);
+  read_perturbation(root, sc);
+  read_measurement(root, sc);
+  read_actuation(root, sc);
+  read_model_errors(root, sc);
   read_tolerance(root, sc);
   read_joint_limits(root, sc);
 
@@ -428,13 +570,39 @@ const char* delta_side_name(DeltaSide side) {
   return side == DeltaSide::plant ? "plant" : "controller";
 }
 
-Params plant_params(const Scenario& sc) {
-  return sc.delta_on == DeltaSide::plant ? sc.params.scaled(sc.delta) : sc.params;
+bool ModelErrors::none() const {
+  return (mass.array() == 1.0).all() && (inertia.array() == 1.0).all() &&
+         (com.array() == 1.0).all();
 }
 
-Params controller_params(const Scenario& sc) {
-  return sc.delta_on == DeltaSide::controller ? sc.params.scaled(sc.delta) : sc.params;
+namespace {
+
+/// The parameters of the side `side`: delta (§5) and the per-link model errors where delta_on
+/// names it.
+Params side_params(const Scenario& sc, DeltaSide side) {
+  if (sc.delta_on != side) return sc.params;
+  Params p = sc.params.scaled(sc.delta);
+  const ModelErrors& e = sc.model_errors;
+  if (e.mass.size() == 0 || e.none()) return p;
+  p.mass.array() *= e.mass.array();
+  if (p.spatial()) {
+    for (int i = 0; i < p.dof(); ++i) {
+      p.inertia3.col(i) *= e.inertia[i];
+      p.com3.col(i) *= e.com[i];
+    }
+  } else {
+    p.inertia.array() *= e.inertia.array();
+    p.com.array() *= e.com.array();
+    p.com_across.array() *= e.com.array();
+  }
+  return p;
 }
+
+}  // namespace
+
+Params plant_params(const Scenario& sc) { return side_params(sc, DeltaSide::plant); }
+
+Params controller_params(const Scenario& sc) { return side_params(sc, DeltaSide::controller); }
 
 Scenario parse_scenario(const std::string& yaml, const std::string& file) {
   return read_scenario(description::parse_yaml(yaml, file), true);

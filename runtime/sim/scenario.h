@@ -17,6 +17,7 @@
 #include "runtime/model/params.h"
 #include "runtime/sim/disturbance.h"
 #include "runtime/sim/friction.h"
+#include "runtime/sim/signal_chain.h"
 
 namespace underact::sim {
 
@@ -33,6 +34,15 @@ enum class DeltaSide { controller, plant };
 /// "controller" or "plant" (the key's values).
 const char* delta_side_name(DeltaSide side);
 
+/// Per-link model errors (`model_errors`, docs/scenario.md): factors on each link's mass,
+/// inertia and centre of mass, applied on the side `delta_on` names, on top of delta. All 1 by
+/// default. (Its friction offsets are the plant's and already in Scenario::friction.)
+struct ModelErrors {
+  Eigen::VectorXd mass, inertia, com;  ///< factors per link (dim n)
+  /// Whether every factor is 1.
+  bool none() const;
+};
+
 struct Scenario {
   std::string file;  ///< where it was loaded from
   std::string name;  ///< the `name` key, else the file's stem
@@ -48,7 +58,10 @@ struct Scenario {
   Eigen::VectorXd q0, qd0;  ///< rad, rad/s (dim n)
   FrictionModel friction;
   Eigen::VectorXd torque_limit;  ///< N·m (dim r), +inf = none
-  Disturbance disturbance;
+  Disturbance disturbance;          ///< pulses: the `perturbation` profile, drawn from its seed
+  MeasurementConfig measurement;    ///< what the controller reads (off by default)
+  ActuationConfig actuation;        ///< what the actuators apply (off by default)
+  ModelErrors model_errors;         ///< per-link factors (all 1 by default)
 
   /// The controller: its type, references (q^d of the n joints, or x_a^d of the r active task
   /// coordinates) and gains.
@@ -67,9 +80,11 @@ struct Scenario {
   double task_tolerance = 0.001;                ///< m: task errors counted as settled
 };
 
-/// The plant's parameters: `params`, times delta on the plant side (the tilt is not applied).
+/// The plant's parameters: `params`, times delta and the model errors on the plant side (the
+/// tilt is not applied).
 Params plant_params(const Scenario& sc);
-/// The controller's parameters: `params`, times delta on the controller side.
+/// The controller's parameters: `params`, times delta and the model errors on the controller
+/// side.
 Params controller_params(const Scenario& sc);
 
 /// Loads and validates a scenario file; the robot path is relative to the scenario's folder.

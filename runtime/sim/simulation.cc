@@ -35,9 +35,16 @@ int TrajectoryLog::column(const std::string& name) const {
 Simulation::Simulation(const Scenario& sc, PidTuning tuning)
     : scenario_(sc),
       gain_scale_(std::isnan(tuning.gain_scale) ? sc.controller.gain_scale : tuning.gain_scale),
-      matched_peak_torque_(tuning.matched_peak_torque) {
+      matched_peak_torque_(tuning.matched_peak_torque),
+      measurement_(sc.measurement, sc.robot.dof()),
+      actuation_(sc.actuation, sc.robot.actuated_count()),
+      measuring_(sc.measurement.active()),
+      actuating_(sc.actuation.active()) {
   plant_ = make_plant(scenario_);
   const Partition& part = plant_->model().partition();
+  q_read_.resize(part.n);
+  qd_read_.resize(part.n);
+  tau_out_.resize(part.r());
   steps_ = std::lround(scenario_.duration / scenario_.period);
   LogColumns cols(LogColumns::joint_names(scenario_.robot), part);
   cols.time_and_state().actuated("tau_").surfaces().passive("brake_").passive("hold_").tip();
@@ -60,6 +67,8 @@ void Simulation::reset() {
   plant_->reset(0.0, scenario_.q0, scenario_.qd0);
   controller_ = control::make_controller(scenario_.controller, make_controller_model(scenario_),
                                          scenario_.q0, gain_scale_);
+  measurement_.reset();
+  actuation_.reset();
   step_ = 0;
   log_.count = 0;
   limit_ = JointLimitHit{};
@@ -70,10 +79,15 @@ void Simulation::reset() {
                      : std::nullopt);
 }
 
-void Simulation::control_at(double t) noexcept {
+void Simulation::control_at(double t, bool measured) noexcept {
   q_ = plant_->q();
   qd_ = plant_->qd();
-  controller_->step(t, q_, qd_, scenario_.period);
+  if (measuring_ && measured) {
+    measurement_.measure(q_, qd_, q_read_, qd_read_);
+    controller_->step(t, q_read_, qd_read_, scenario_.period);
+  } else {
+    controller_->step(t, q_, qd_, scenario_.period);
+  }
   const std::vector<char>& cmd = controller_->brakes();
   metrics_.observe_brakes(t, cmd);
   plant_->set_brakes(cmd);
@@ -114,7 +128,12 @@ void Simulation::step() noexcept {
   update_metrics(t);
   plant_->tip(x_);
   metrics_.observe_command(controller_->tau(), plant_->config().torque_limit);
-  plant_->step(controller_->tau(), scenario_.period);
+  if (actuating_) {
+    actuation_.apply(controller_->tau(), tau_out_);
+    plant_->step(tau_out_, scenario_.period);
+  } else {
+    plant_->step(controller_->tau(), scenario_.period);
+  }
   metrics_.observe_torques(plant_->applied_torque(), plant_->holding_torque());
   if (step_ % scenario_.log_every == 0) log_row(t, q_, qd_);
   ++step_;
@@ -141,7 +160,7 @@ void Simulation::finish() noexcept {
   if (finished_) return;
   finished_ = true;
   const double t = step_ * scenario_.period;
-  control_at(t);
+  control_at(t, false);  // the final errors of the true state, not of a measurement
   update_metrics(t);
   plant_->tip(x_);
   log_row(t, q_, qd_);

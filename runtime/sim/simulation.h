@@ -20,6 +20,7 @@
 #include "runtime/sim/plant.h"
 #include "runtime/sim/run_metrics.h"
 #include "runtime/sim/scenario.h"
+#include "runtime/sim/signal_chain.h"
 
 namespace underact::sim {
 
@@ -41,20 +42,22 @@ struct TrajectoryLog {
 
 class Simulation {
  public:
-  /// Builds the plant (plant_params, tilt, friction, limits) and the controller (on
-  /// controller_params: delta scales one of the two, `delta_on`) of `scenario`; a PID uses the tuning's gain scale if given, else the
-  /// scenario's.
+  /// Builds the plant (plant_params, tilt, friction, limits), the controller (on
+  /// controller_params: delta scales one of the two, `delta_on`) and the signal chain between
+  /// them (measurement, actuation: signal_chain.h) of `scenario`; a PID uses the tuning's gain
+  /// scale if given, else the scenario's.
   explicit Simulation(const Scenario& scenario, PidTuning tuning = {});
 
   /// Back to t = 0 at the scenario's initial state; clears the log and the metrics.
   void reset();
   /// True once all control periods are done.
   bool done() const { return step_ >= steps_ || limit_.reached(); }
-  /// One control period: control at t_k, brakes, the plant over [t_k, t_k + T], the log row and
+  /// One control period: control at t_k (on the measured state), brakes, the actuators, the plant over [t_k, t_k + T], the log row and
   /// the metrics, then the joint limits (a joint beyond its own ends the run, `joint_limits:
   /// stop`). Allocates nothing.
   void step() noexcept;
-  /// Evaluates the controller at the final time, logs the last row and closes the metrics.
+  /// Evaluates the controller at the final time on the true state (so the final errors are the
+  /// arm's, not a noisy or delayed reading's), logs the last row and closes the metrics.
   void finish() noexcept;
   /// reset(), every step(), finish().
   void run();
@@ -68,7 +71,9 @@ class Simulation {
   double gain_scale() const { return gain_scale_; }
 
  private:
-  void control_at(double t) noexcept;
+  /// The controller at t on the measured state (`measured`, where the scenario measures) or the
+  /// true one, and the brakes it commands.
+  void control_at(double t, bool measured = true) noexcept;
   void log_row(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) noexcept;
   void update_metrics(double t) noexcept;
   void check_joint_limits(double t) noexcept;
@@ -77,6 +82,9 @@ class Simulation {
   double gain_scale_, matched_peak_torque_;
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<control::Controller> controller_;
+  Measurement measurement_;  // what the controller reads (scenario `measurement`)
+  Actuation actuation_;      // what the actuators apply (scenario `actuation`)
+  bool measuring_ = false, actuating_ = false;  // off: the exact state and torques pass
   long steps_ = 0, step_ = 0;
   TrajectoryLog log_;
   RunMetrics metrics_;
@@ -85,6 +93,7 @@ class Simulation {
   JointLimitHit limit_;            // set once a joint passes its limit
   // Workspace.
   Eigen::VectorXd q_, qd_, x_;
+  Eigen::VectorXd q_read_, qd_read_, tau_out_;  // measured state, torques to the plant
 };
 
 /// The true arm of a scenario: plant_params(scenario), the plant's gravity (tilt included), friction,

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "description/units.h"
+#include "runtime/sim/random.h"
 #include "runtime/sweep/key_path.h"
 
 namespace underact::sweep {
@@ -26,6 +27,7 @@ void apply(YAML::Node doc, const Axis& axis, const AxisValue& v) {
     else
       set_key(doc, key, v.text);
   }
+  for (const auto& [key, text] : axis.with) set_key(doc, key, text);
 }
 
 Node root_node(YAML::Node doc, const std::string& file) {
@@ -35,15 +37,7 @@ Node root_node(YAML::Node doc, const std::string& file) {
   return Node(std::move(doc), std::make_shared<const std::string>(file), "", start);
 }
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-/// A double in [0, 1) from the top 53 bits.
-double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1p-53; }
+using sim::splitmix64;
 
 }  // namespace
 
@@ -135,11 +129,9 @@ CaseInputs Sweep::inputs(long index) const {
     for (std::size_t i = 0; i < axes.size(); ++i) {
       const Axis& a = axes[i];
       if (a.kind == AxisKind::uniform) {
-        c.values[i] = number_value(a.a + (a.b - a.a) * unit(g));
+        c.values[i] = number_value(a.a + (a.b - a.a) * sim::unit_uniform(g));
       } else if (a.kind == AxisKind::normal) {  // Box-Muller
-        const double u1 = 1.0 - unit(g), u2 = unit(g);
-        c.values[i] =
-            number_value(a.a + a.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2));
+        c.values[i] = number_value(a.a + a.b * sim::standard_normal(g));
       }
     }
   }

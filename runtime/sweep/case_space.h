@@ -12,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "description/yaml_node.h"
@@ -41,6 +42,9 @@ struct Axis {
   double a = 0.0, b = 0.0;                ///< uniform [a, b]; normal: mean a, standard deviation b
   std::optional<description::Node> node;  ///< the axis in the sweep file (for messages)
   std::vector<description::Node> value_nodes;  ///< per value (list, scale); one for the rest
+  /// Keys written with every value of this axis (not when it is left alone): the settings a
+  /// value needs beside it, as `perturbation.pulses` beside `perturbation.seed` in a score.
+  std::vector<std::pair<std::string, std::string>> with;
 
   bool random() const { return kind == AxisKind::uniform || kind == AxisKind::normal; }
   /// Where a message about value `k` points.

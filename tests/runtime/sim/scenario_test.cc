@@ -255,3 +255,90 @@ TEST_CASE("robot: takes a URDF, whose errors name the URDF's lines", "[sim][scen
   CHECK(error_of(replace(base(), kUarm2, UNDERACT_SOURCE_DIR "/tests/urdf/missing.urdf"))
             .rfind("/tmp/s.yaml:1:8: error: robot: cannot read the robot spec", 0) == 0);
 }
+
+TEST_CASE("measurement, actuation, perturbation and model_errors read into the scenario",
+          "[sim][scenario]") {
+  const Scenario off = parse_scenario(base(), "/tmp/s.yaml");
+  CHECK_FALSE(off.measurement.active());
+  CHECK_FALSE(off.actuation.active());
+  CHECK(off.disturbance.pulses.empty());
+  CHECK(off.model_errors.none());
+  const Scenario sc = parse_scenario(
+      base() +
+          "measurement: {counts_per_rev: 4096, position_noise_deg: 0.5, velocity_noise_deg_s: 2, "
+          "delay_s: 0.0026, seed: 9}\n"
+          "actuation: {torque_noise: 0.3, response_k: 0.5, seed: 4}\n"
+          "perturbation: {seed: 5, pulses: 2, min_gap_s: 0.3, to_s: 0.9}\n"
+          "model_errors: {q2: {mass: 1.25, com: 0.8, viscous: 0.1, coulomb: -1}}\n",
+      "/tmp/s.yaml");
+  CHECK(sc.measurement.count_step[1] == 2 * kPi / 4096);
+  CHECK(sc.measurement.position_sigma[0] == 0.5 * kRadPerDeg);
+  CHECK(sc.measurement.velocity_sigma[1] == 2 * kRadPerDeg);
+  CHECK(sc.measurement.delay_periods == 3);  // 2.6 periods, rounded to the nearest
+  CHECK(sc.measurement.seed == 9);
+  CHECK(sc.actuation.torque_noise == 0.3);
+  CHECK(sc.actuation.response_k == 0.5);
+  // Perturbation: 2 pulses per joint in [0, 0.9] s, 0.3 s apart, widths and amplitudes in the
+  // defaults' ranges, the same profile for the same seed.
+  REQUIRE(sc.disturbance.pulses.size() == 4);
+  for (int j = 0; j < 2; ++j) {
+    const TorquePulse& a = sc.disturbance.pulses[2 * j];
+    const TorquePulse& b = sc.disturbance.pulses[2 * j + 1];
+    CHECK(a.joint == j);
+    CHECK(b.time - a.time >= 0.3 - 1e-12);
+    CHECK(a.time >= 0.0);
+    CHECK(b.time <= 0.9);
+    for (const TorquePulse* p : {&a, &b}) {
+      CHECK(p->width >= 0.05);
+      CHECK(p->width <= 0.1);
+      CHECK(std::abs(p->amplitude) >= 0.1);
+      CHECK(std::abs(p->amplitude) <= 1.0);
+    }
+  }
+  const Scenario again = parse_scenario(
+      base() + "perturbation: {seed: 5, pulses: 2, min_gap_s: 0.3, to_s: 0.9}\n", "/tmp/s.yaml");
+  CHECK(again.disturbance.pulses[3].time == sc.disturbance.pulses[3].time);
+  CHECK(again.disturbance.pulses[3].amplitude == sc.disturbance.pulses[3].amplitude);
+  const Scenario other = parse_scenario(
+      base() + "perturbation: {seed: 6, pulses: 2, min_gap_s: 0.3, to_s: 0.9}\n", "/tmp/s.yaml");
+  CHECK(other.disturbance.pulses[3].time != sc.disturbance.pulses[3].time);
+  // Model errors: link q2's mass and COM on the plant (delta_on: plant), times delta; the
+  // friction offsets on the plant's friction, clamped at zero.
+  const underact::Params plant = plant_params(sc), ctrl = controller_params(sc);
+  CHECK(plant.mass[1] == sc.params.mass[1] * 1.3 * 1.25);
+  CHECK(plant.mass[0] == sc.params.mass[0] * 1.3);
+  CHECK(plant.com[1] == sc.params.com[1] * 0.8);
+  CHECK(plant.inertia[1] == sc.params.inertia[1] * 1.3);
+  CHECK(ctrl.mass == sc.params.mass);
+  CHECK(sc.friction.joints[1].viscous == off.friction.joints[1].viscous + 0.1);
+  CHECK(sc.friction.joints[1].coulomb == 0.0);
+  const Scenario on_ctrl = parse_scenario(
+      base() + "delta_on: controller\nmodel_errors: {q1: {inertia: 0.75}}\n", "/tmp/s.yaml");
+  CHECK(controller_params(on_ctrl).inertia[0] == on_ctrl.params.inertia[0] * 1.3 * 0.75);
+  CHECK(plant_params(on_ctrl).inertia == on_ctrl.params.inertia);
+}
+
+TEST_CASE("bad measurement, actuation, perturbation and model_errors values are errors at their key",
+          "[sim][scenario]") {
+  CHECK(error_of(base() + "measurement: {velocity_noise_deg_s: -1}\n") ==
+        "/tmp/s.yaml:10:37: error: measurement.velocity_noise_deg_s: must not be negative, got '-1'");
+  CHECK(error_of(base() + "measurement: {counts_per_rev: 10.5}\n").find(
+            "measurement.counts_per_rev: must be an integer in 1..1000000000, got '10.5'") !=
+        std::string::npos);
+  CHECK(error_of(base() + "actuation: {response_k: 0}\n").find(
+            "actuation.response_k: must be positive, got '0'") != std::string::npos);
+  CHECK(error_of(base() + "actuation: {response_k: 2.5}\n").find(
+            "actuation.response_k: must be in (0, 2]") != std::string::npos);
+  CHECK(error_of(base() + "actuation: {torque_noise: -0.1}\n").find(
+            "actuation.torque_noise: must not be negative") != std::string::npos);
+  CHECK(error_of(base() + "perturbation: {pulses: 3}\n").find("missing key 'seed'") !=
+        std::string::npos);
+  CHECK(error_of(base() + "perturbation: {seed: 1, pulses: 5, min_gap_s: 1}\n").find(
+            "5 pulses at least 1 s apart do not fit in [0, 0.8] s") != std::string::npos);
+  CHECK(error_of(base() + "model_errors: {q3: {mass: 1.1}}\n").find(
+            "model_errors.q3: unknown key 'q3' (allowed: q1, q2)") != std::string::npos);
+  CHECK(error_of(base() + "model_errors: {q1: {mass: 0}}\n").find(
+            "model_errors.q1.mass: must be positive, got '0'") != std::string::npos);
+  CHECK(error_of(base() + "measurement: {delay_s: 1e7}\n").find(
+            "measurement.delay_s: must be at most 100000 control periods") != std::string::npos);
+}

@@ -3,9 +3,12 @@
 // nothing.
 #include <catch2/catch.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "description/units.h"
+#include "runtime/sim/run_summary.h"
 #include "runtime/sim/simulation.h"
 #include "tests/support/heap_counter.h"
 #include "tests/support/run_command.h"
@@ -138,3 +141,85 @@ TEST_CASE("a control step and a simulation step allocate nothing", "[sim][alloc]
   }
 }
 
+
+namespace {
+
+/// J1's text with `extra` keys appended, over `duration` s.
+Scenario j1_with(const std::string& extra, double duration = 10.0) {
+  const std::string file = kScenarios + "J1.yaml";
+  Scenario sc = parse_scenario(underact::testing::read_file(file) + extra, file);
+  sc.duration = duration;
+  return sc;
+}
+
+}  // namespace
+
+TEST_CASE("the signal chain's, the perturbation's and the model errors' keys off leave a run bit-identical",
+          "[sim][run][signal_chain]") {
+  const Simulation base = run(j1_with("", 3.0));
+  for (const char* off :
+       {"measurement: {position_noise_deg: 0, velocity_noise_deg_s: 0, delay_s: 0, seed: 5}\n",
+        "measurement: {delay_s: 0.0004}\n",  // rounds to 0 periods
+        "actuation: {torque_noise: 0, response_k: 1, seed: 2}\n",
+        "perturbation: {seed: 3, pulses: 0}\n",
+        "model_errors: {q1: {mass: 1, inertia: 1, com: 1}, q2: {viscous: 0, coulomb: 0}}\n"}) {
+    const Simulation sim = run(j1_with(off, 3.0));
+    INFO(off);
+    CHECK(sim.trajectory().used() == base.trajectory().used());
+    CHECK(underact::sim::to_json(sim.summary()).dump() ==
+          underact::sim::to_json(base.summary()).dump());
+  }
+}
+
+TEST_CASE("a measurement delay of N periods shifts what the controller reads by exactly N periods",
+          "[sim][run][signal_chain]") {
+  // J1's law is a function of the state it reads (a constant set-point): delayed by N periods,
+  // it reads the initial state over periods 0 .. N (the first sample, while the line fills),
+  // then at period N + 1 the state after period 0, which the first command made as it made the
+  // undelayed run's: its torque is the undelayed run's of period 1.
+  const Simulation base = run(j1_with("", 0.05));
+  const TrajectoryLog& a = base.trajectory();
+  const int tau = a.column("tau_q1");
+  for (int n : {1, 5}) {
+    const Simulation late = run(j1_with(fmt::format("measurement: {{delay_s: {}}}\n", n * 0.001), 0.05));
+    const TrajectoryLog& b = late.trajectory();
+    INFO("delay " << n);
+    for (int k = 0; k <= n; ++k) CHECK(b.rows(k, tau) == a.rows(0, tau));
+    CHECK(b.rows(n + 1, tau) == a.rows(1, tau));
+    CHECK(a.rows(1, tau) != a.rows(0, tau));
+  }
+}
+
+TEST_CASE("on J1, more noise, delay, worse torque response, larger perturbations and model errors lower or keep success",
+          "[sim][run][signal_chain]") {
+  // Each list from no error to a large one: converged at the first, not at the last, and once
+  // lost never regained (success only falls as the error grows).
+  const std::vector<std::vector<std::string>> criteria = {
+      {"", "measurement: {delay_s: 0.01}\n", "measurement: {delay_s: 0.02}\n",
+       "measurement: {delay_s: 0.04}\n"},
+      {"", "measurement: {velocity_noise_deg_s: 28.6}\n",
+       "measurement: {velocity_noise_deg_s: 60}\n", "measurement: {velocity_noise_deg_s: 250}\n"},
+      {"", "measurement: {position_noise_deg: 0.5}\n", "measurement: {position_noise_deg: 2}\n"},
+      {"", "measurement: {counts_per_rev: 65536}\n", "measurement: {counts_per_rev: 256}\n"},
+      {"", "actuation: {torque_noise: 1.1}\n", "actuation: {torque_noise: 6}\n",
+       "actuation: {torque_noise: 10}\n"},
+      {"", "actuation: {response_k: 1.5}\n", "actuation: {response_k: 2}\n"},
+      {"", "perturbation: {seed: 1, amplitude_min: 2, amplitude_max: 2}\n",
+       "perturbation: {seed: 1, amplitude_min: 5, amplitude_max: 5}\n"},
+      {"", "model_errors: {q1: {viscous: 0.05}}\n", "model_errors: {q1: {viscous: 0.1}}\n"},
+      {"", "model_errors: {q1: {mass: 1.25}}\n"},
+  };
+  for (const auto& levels : criteria) {
+    bool lost = false;
+    for (std::size_t k = 0; k < levels.size(); ++k) {
+      const bool converged = run(j1_with(levels[k])).summary().converged;
+      INFO(levels.back() << " level " << k);
+      if (k == 0) CHECK(converged);
+      if (k + 1 == levels.size()) CHECK_FALSE(converged);
+      if (lost) CHECK_FALSE(converged);
+      lost = lost || !converged;
+    }
+  }
+  // The slow response keeps success here (J1's VSC brakes with k down to 0.1).
+  CHECK(run(j1_with("actuation: {response_k: 0.1}\n")).summary().converged);
+}
