@@ -20,4 +20,5 @@ target_link_libraries(underact_runtime INTERFACE underact_cli)
 add_executable(underact cli/main.cc)
 target_link_libraries(underact PRIVATE underact_cli CLI11::CLI11)
 # `underact reproduce` finds the scenarios in the source tree unless --scenarios says otherwise.
-target_compile_definitions(underact PRIVATE UNDERACT_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+target_compile_definitions(underact PRIVATE UNDERACT_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  UNDERACT_DEFAULT_CRITERIA="${PROJECT_SOURCE_DIR}/scores/realaigym-v2.yaml")

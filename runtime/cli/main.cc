@@ -12,6 +12,7 @@
 #include "runtime/cli/linearize_command.h"
 #include "runtime/cli/reproduce_command.h"
 #include "runtime/cli/simulate_command.h"
+#include "runtime/cli/score_command.h"
 #include "runtime/cli/sweep_command.h"
 #include "runtime/cli/uarm_command.h"
 #include "runtime/model/kernel_cache.h"
@@ -109,6 +110,25 @@ int main(int argc, char** argv) {
       "cases per journal block, flushed and fsync'ed (default 64; also every second)");
   sweep_cmd->add_option("--gnuplot", sweep.gnuplot, "the gnuplot program (default: gnuplot)");
 
+  cli::ScoreCommandOptions score;
+  score.criteria = UNDERACT_DEFAULT_CRITERIA;
+  auto* score_cmd = app.add_subcommand(
+      "score", "Score controllers' robustness, one criterion at a time; write score.json, "
+               "score.csv and figures/");
+  score_cmd->add_option("SCENARIO", score.scenarios, "scenario files (YAML, docs/scenario.md)")
+      ->required();
+  score_cmd->add_option("--criteria", score.criteria,
+                        "criteria file (default: RealAIGym v2's, scores/realaigym-v2.yaml)");
+  score_cmd->add_option("--out", score.out_dir, "output folder (default: runs/score-NAME)");
+  score_cmd->add_option(
+      "--threads", score.threads,
+      "threads (default 0: every core; under mpirun: the cores / the ranks here)");
+  score_cmd->add_flag("--resume", score.resume, "skip the runs in the output folder's journal");
+  score_cmd->add_option(
+      "--journal-block", score.journal_block,
+      "runs per journal block, flushed and fsync'ed (default 64; also every second)");
+  score_cmd->add_option("--gnuplot", score.gnuplot, "the gnuplot program (default: gnuplot)");
+
   cli::UarmOptions uarm;
   auto* uarm_cmd = app.add_subcommand(
       "uarm", "Run a U-ARM experiment on the real-time controller; write log.csv and summary.json");
@@ -144,6 +164,7 @@ int main(int argc, char** argv) {
     if (*simulate_cmd) return cli::run_simulate(simulate, std::cout, std::cerr);
     if (*reproduce_cmd) cli::run_reproduce(reproduce, std::cout);
     if (*sweep_cmd) return cli::run_sweep_command(sweep, std::cout);
+    if (*score_cmd) return cli::run_score_command(score, std::cout);
     if (*uarm_cmd) return cli::run_uarm(uarm, cli::install_stop_handlers(), std::cout, std::cerr);
   } catch (const description::SpecError& e) {
     std::cerr << e.what() << "\n";

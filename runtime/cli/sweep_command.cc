@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <thread>
 
@@ -44,31 +45,12 @@ void write_outputs(const sweep::Sweep& sw, const sweep::SweepRun& run, const fs:
 
 int run(const SweepCommandOptions& o, sweep::Transport* mpi, std::ostream& out) {
   const int rank = mpi ? mpi->rank() : 0;
-  if (o.threads < 0)
-    throw UsageError(fmt::format("--threads: expected 0 (every core) or more, got {}", o.threads));
-  if (o.journal_block < 1)
-    throw UsageError(fmt::format("--journal-block: expected 1 or more, got {}", o.journal_block));
+  check_run_options(o.threads, o.journal_block);
   const sweep::Sweep sw = sweep::load_sweep(o.sweep_path);
   const fs::path dir = o.out_dir.empty() ? check_out_dir("runs/" + sw.name, "output folder")
                                          : check_out_dir(o.out_dir, "--out");
-  if (!sw.figures.empty() && rank == 0 && report::find_program(o.gnuplot).empty())
-    throw report::GnuplotMissing(fmt::format(  // before the cases run, not after
-        "'{}' was not found on PATH: the sweep's figures need gnuplot (Debian: apt-get install "
-        "gnuplot-nox)",
-        o.gnuplot));
-  int threads = o.threads;
-  if (threads == 0 && mpi)  // the cores of this machine shared by its ranks
-    threads =
-        std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / sweep::local_ranks());
-  sweep::check_cases(sw, threads);  // every case's scenario, before anything is written
-  fs::create_directories(dir);
-  sweep::RunOptions ro;
-  ro.threads = threads;
-  ro.journal_dir = dir;
-  ro.resume = o.resume;
-  ro.journal_block = o.journal_block;
-  ro.transport = mpi;
-  const sweep::SweepRun result = sweep::run_sweep(sw, ro);
+  if (!sw.figures.empty() && rank == 0) check_gnuplot(o.gnuplot, "the sweep's figures");
+  const sweep::SweepRun result = run_cases(sw, dir, o.threads, o.resume, o.journal_block, mpi);
   if (rank != 0) return kExitOk;
   write_outputs(sw, result, dir, o.gnuplot);
   long converged = 0, failed = 0;
@@ -88,14 +70,44 @@ int run(const SweepCommandOptions& o, sweep::Transport* mpi, std::ostream& out) 
 
 }  // namespace
 
-int run_sweep_command(const SweepCommandOptions& o, std::ostream& out) {
+void check_run_options(int threads, int journal_block) {
+  if (threads < 0)
+    throw UsageError(fmt::format("--threads: expected 0 (every core) or more, got {}", threads));
+  if (journal_block < 1)
+    throw UsageError(fmt::format("--journal-block: expected 1 or more, got {}", journal_block));
+}
+
+void check_gnuplot(const std::string& gnuplot, const std::string& what) {
+  if (report::find_program(gnuplot).empty())
+    throw report::GnuplotMissing(fmt::format(  // before the cases run, not after
+        "'{}' was not found on PATH: {} need gnuplot (Debian: apt-get install gnuplot-nox)",
+        gnuplot, what));
+}
+
+sweep::SweepRun run_cases(const sweep::Sweep& sw, const fs::path& dir, int threads, bool resume,
+                          int journal_block, sweep::Transport* mpi) {
+  if (threads == 0 && mpi)  // the cores of this machine shared by its ranks
+    threads =
+        std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / sweep::local_ranks());
+  sweep::check_cases(sw, threads);  // every case's scenario, before anything is written
+  fs::create_directories(dir);
+  sweep::RunOptions ro;
+  ro.threads = threads;
+  ro.journal_dir = dir;
+  ro.resume = resume;
+  ro.journal_block = journal_block;
+  ro.transport = mpi;
+  return sweep::run_sweep(sw, ro);
+}
+
+int with_ranks(const std::function<int(sweep::Transport*)>& body) {
   std::unique_ptr<sweep::Transport> mpi = sweep::launched_by_mpi() ? sweep::start_mpi() : nullptr;
-  if (!mpi || mpi->size() == 1) return run(o, mpi.get(), out);
+  if (!mpi || mpi->size() == 1) return body(mpi.get());
   // Under MPI every rank checks the same input and fails alike on bad input (rank 0 says why);
   // any other failure ends the whole job, or the other ranks would wait for it.
   const bool quiet = mpi->rank() != 0;
   try {
-    return run(o, mpi.get(), out);
+    return body(mpi.get());
   } catch (const description::SpecError& e) {
     if (!quiet) std::cerr << e.what() << "\n";
     return kExitBadInput;
@@ -106,6 +118,10 @@ int run_sweep_command(const SweepCommandOptions& o, std::ostream& out) {
     std::cerr << fmt::format("underact: failure (rank {}): {}\n", mpi->rank(), e.what());
     sweep::abort_mpi(kExitFailure);
   }
+}
+
+int run_sweep_command(const SweepCommandOptions& o, std::ostream& out) {
+  return with_ranks([&](sweep::Transport* mpi) { return run(o, mpi, out); });
 }
 
 }  // namespace underact::cli

@@ -2,7 +2,7 @@
 # with its journal, cases.csv and summary.json), on TBB's thread pool; split across MPI ranks
 # when MPI is found (mpi_transport.h).
 find_package(TBB REQUIRED)
-set(_sweep_sources key_path.cc case_space.cc sweep_file.cc runner.cc outputs.cc)
+set(_sweep_sources key_path.cc case_space.cc sweep_file.cc runner.cc outputs.cc score.cc)
 set(_sweep_libs TBB::tbb yaml-cpp)
 find_package(MPI COMPONENTS C)
 if(MPI_C_FOUND AND UNDERACT_WITH_MPI)

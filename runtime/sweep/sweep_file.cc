@@ -92,12 +92,7 @@ Axis read_axis(const Node& n) {
       st.fail(fmt::format("expected a whole number, got {}", st.describe()));
     const long count = static_cast<long>(steps);
     if (count == 1 && from != to) st.fail("one step needs 'from' equal to 'to'");
-    // Rounded to 15 significant digits, so that 0.6 ... 1.7 in 12 steps holds 1.2, not
-    // 1.2000000000000002; the last value is `to` exactly.
-    for (long k = 0; k < count; ++k) {
-      const double v = k + 1 == count ? to : from + (to - from) * k / (count - 1);
-      a.values.push_back(number_value(std::stod(fmt::format("{:.15g}", v))));
-    }
+    a.values = range_values(from, to, count);
     a.value_nodes.push_back(r);
   } else if (n.has("uniform")) {
     a.kind = AxisKind::uniform;
@@ -164,13 +159,31 @@ std::string scenario_path(const Node& n, const SweepOptions& o) {
 }
 
 BaseScenario read_base(const Node& n, const SweepOptions& o) {
-  BaseScenario b;
-  b.file = scenario_path(n, o);
+  const std::string file = scenario_path(n, o);
   std::string text;
   if (o.scenarios_dir)
-    text = description::read_text_file(b.file);  // its own error
+    text = description::read_text_file(file);  // its own error
   else
     n.read_named_file("scenario", text);
+  return base_scenario(file, text);
+}
+
+}  // namespace
+
+std::vector<AxisValue> range_values(double from, double to, long count) {
+  // Rounded to 15 significant digits, so that 0.6 ... 1.7 in 12 steps holds 1.2, not
+  // 1.2000000000000002; the last value is `to` exactly.
+  std::vector<AxisValue> values;
+  for (long k = 0; k < count; ++k) {
+    const double v = k + 1 == count ? to : from + (to - from) * k / (count - 1);
+    values.push_back(number_value(std::stod(fmt::format("{:.15g}", v))));
+  }
+  return values;
+}
+
+BaseScenario base_scenario(const std::string& file, const std::string& text) {
+  BaseScenario b;
+  b.file = file;
   const sim::Scenario sc = sim::read_scenario(description::parse_yaml(text, b.file));
   b.name = sc.name;
   b.doc = YAML::Load(text);
@@ -181,7 +194,18 @@ BaseScenario read_base(const Node& n, const SweepOptions& o) {
   return b;
 }
 
-}  // namespace
+std::uint64_t add_scenario(Sweep& sw, BaseScenario base, const description::Node& where,
+                           std::uint64_t h) {
+  sw.scenarios.push_back(std::move(base));
+  for (std::size_t k = 0; k + 1 < sw.scenarios.size(); ++k)
+    if (sw.scenarios[k].name == sw.scenarios.back().name)
+      where.fail(fmt::format("a second scenario named '{}' (cases are told apart by name)",
+                             sw.scenarios.back().name));
+  h = fnv1a(YAML::Dump(sw.scenarios.back().doc), h);
+  if (!sw.scenarios.back().matched_file.empty())
+    h = fnv1a(YAML::Dump(sw.scenarios.back().matched_doc), h);
+  return h;
+}
 
 Sweep load_sweep(const std::string& path, const SweepOptions& options) {
   const std::string text = description::read_text_file(path);
@@ -192,16 +216,8 @@ Sweep load_sweep(const std::string& path, const SweepOptions& options) {
   sw.file = path;
   sw.name = root.has("name") ? root["name"].as_folder_name() : fs::path(path).stem().string();
   std::uint64_t h = fnv1a(text);
-  for (const Node& n : one_or_list(root, "scenario", "scenarios")) {
-    sw.scenarios.push_back(read_base(n, options));
-    for (std::size_t k = 0; k + 1 < sw.scenarios.size(); ++k)
-      if (sw.scenarios[k].name == sw.scenarios.back().name)
-        n.fail(fmt::format("a second scenario named '{}' (cases are told apart by name)",
-                           sw.scenarios.back().name));
-    h = fnv1a(YAML::Dump(sw.scenarios.back().doc), h);
-    if (!sw.scenarios.back().matched_file.empty())
-      h = fnv1a(YAML::Dump(sw.scenarios.back().matched_doc), h);
-  }
+  for (const Node& n : one_or_list(root, "scenario", "scenarios"))
+    h = add_scenario(sw, read_base(n, options), n, h);
   if (root.has("combine")) {
     const Node c = root["combine"];
     const std::string v = c.as_string();
@@ -243,6 +259,16 @@ Sweep load_sweep(const std::string& path, const SweepOptions& options) {
     if (v != std::floor(v)) s.fail(fmt::format("expected a whole number, got {}", s.describe()));
     sw.seed = static_cast<std::uint64_t>(v);
   }
+  if (root.has("figures")) {
+    const Node fs_ = root["figures"];
+    fs_.expect_sequence();
+    for (int k = 0; k < fs_.size(); ++k) sw.figures.push_back(read_figure(fs_.at(k), sw));
+  }
+  seal_sweep(sw, h, axes);
+  return sw;
+}
+
+void seal_sweep(Sweep& sw, std::uint64_t h, const description::Node& axes) {
   // The case count, guarded against overflow.
   double count = static_cast<double>(sw.scenarios.size());
   if (sw.combine == Combine::one_at_a_time) {
@@ -256,11 +282,6 @@ Sweep load_sweep(const std::string& path, const SweepOptions& options) {
   }
   if (count > static_cast<double>(kMaxCases))
     axes.fail(fmt::format("the sweep has {:g} cases, more than the limit of {}", count, kMaxCases));
-  if (root.has("figures")) {
-    const Node fs_ = root["figures"];
-    fs_.expect_sequence();
-    for (int k = 0; k < fs_.size(); ++k) sw.figures.push_back(read_figure(fs_.at(k), sw));
-  }
   // The cases themselves too (the values a range generates, the draws' parameters), so that a
   // journal written by another version of the value generation is not taken for this sweep's.
   for (const Axis& a : sw.axes) {
@@ -268,6 +289,7 @@ Sweep load_sweep(const std::string& path, const SweepOptions& options) {
                           axis_kind_name(a.kind), a.a, a.b),
               h);
     for (const AxisValue& v : a.values) h = fnv1a(v.text + "\n", h);
+    for (const auto& [key, text] : a.with) h = fnv1a(key + "=" + text + "\n", h);
   }
   h = fnv1a(
       fmt::format("{}|{}|{}|{}", combine_name(sw.combine), sw.samples, sw.seed, sw.case_count()),
@@ -302,7 +324,6 @@ Sweep load_sweep(const std::string& path, const SweepOptions& options) {
   for (const std::string& f : sources) canonical.insert(fs::weakly_canonical(f).string());
   for (const std::string& f : canonical) h = fnv1a(description::read_text_file(f), h);
   sw.fingerprint = fmt::format("{:016x}", h);
-  return sw;
 }
 
 }  // namespace underact::sweep
