@@ -64,7 +64,7 @@ underact_add_test(test_model
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
   runtime/cli/sweep_command_test.cc runtime/cli/check_test.cc runtime/cli/export_test.cc
-  runtime/cli/uarm_test.cc runtime/cli/linearize_test.cc LIBS underact_test_support underact_peers nlohmann_json::nlohmann_json)
+  runtime/cli/uarm_test.cc runtime/cli/linearize_test.cc runtime/cli/score_command_test.cc LIBS underact_test_support underact_peers nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
   SOURCES runtime/sim/plant_test.cc runtime/sim/plant_batch_test.cc runtime/sim/scenario_test.cc runtime/sim/scenario_fuzz_test.cc
@@ -86,6 +86,7 @@ underact_add_test(test_hw SOURCES runtime/hw/virtual_uarm_test.cc LIBS underact_
 underact_add_test(test_sweep
   SOURCES runtime/sweep/key_path_test.cc runtime/sweep/case_space_test.cc
           runtime/sweep/sweep_file_test.cc runtime/sweep/runner_test.cc runtime/sweep/outputs_test.cc
+          runtime/sweep/score_test.cc
   LIBS underact_test_support)
 underact_add_test(test_control
   SOURCES runtime/control/references_test.cc runtime/control/vsc_test.cc
