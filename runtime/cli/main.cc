@@ -96,6 +96,12 @@ int main(int argc, char** argv) {
   reproduce_cmd->add_option("--gnuplot", reproduce.gnuplot, "the gnuplot program (default: gnuplot)");
   reproduce_cmd->add_flag("--animate", reproduce.animate,
                           "also draw each run's motion as figures/NAME-motion.gif");
+  reproduce.criteria = UNDERACT_DEFAULT_CRITERIA;
+  reproduce_cmd->add_flag("--score", reproduce.score,
+                          "also score each VSC's robustness against its PID's (and L1's; "
+                          "docs/score.md)");
+  reproduce_cmd->add_option("--criteria", reproduce.criteria,
+                            "the score's criteria file (default: scores/realaigym-v2.yaml)");
   cli::SweepCommandOptions sweep;
   auto* sweep_cmd = app.add_subcommand(
       "sweep", "Run a sweep's cases in parallel; write cases.csv, summary.json and figures/");

@@ -11,6 +11,7 @@
 #include "runtime/report/gnuplot.h"
 #include "runtime/report/report_markdown.h"
 #include "runtime/report/reproduction.h"
+#include "runtime/report/score_figures.h"
 #include "runtime/io/json.h"
 #include "runtime/io/write_file.h"
 
@@ -30,6 +31,7 @@ void write_outputs(const report::Reproduction& rep, const fs::path& dir,
   io::Json summary;
   summary["runs"] = std::move(runs);
   summary["beyond_paper"] = std::move(beyond);
+  if (!rep.robustness.is_null()) summary["robustness"] = rep.robustness;
   write_atomically(dir / "summary.json", [&](std::ostream& f) { f << io::dump(summary) << '\n'; });
   write_atomically(dir / "report.md",
                    [&](std::ostream& f) { f << report::reproduction_report(rep, "figures"); });
@@ -42,6 +44,14 @@ void write_outputs(const report::Reproduction& rep, const fs::path& dir,
     write_atomically(figures / scripts.back(),
                      [&](std::ostream& f) { f << report::gnuplot_script(fig); });
   }
+  if (!rep.robustness.is_null())
+    for (report::Figure fig : report::score_figures(rep.robustness, figures,
+                                                    "underact reproduce --score")) {
+      fig.name = fig.name == "score" ? "robustness" : "robustness-" + fig.name;
+      scripts.push_back(fig.name + ".gp");
+      write_atomically(figures / scripts.back(),
+                       [&](std::ostream& f) { f << report::gnuplot_script(fig); });
+    }
   if (o.animate) {
     for (const std::vector<report::ReproducedRun>* set : {&rep.runs, &rep.beyond})
       for (const report::ReproducedRun& r : *set) {
@@ -67,7 +77,8 @@ void run_reproduce(const ReproduceOptions& o, std::ostream& out) {
         "'{}' was not found on PATH: the figures need gnuplot (Debian: apt-get install gnuplot-nox)",
         o.gnuplot));
 
-  const report::Reproduction rep = report::reproduce(o.scenarios_dir);
+  const report::Reproduction rep = report::reproduce(
+      o.scenarios_dir, report::default_sensitivity_sweep(), o.score ? o.criteria : std::string());
 
   io::replace_folder(dir, [&](const fs::path& stage) { write_outputs(rep, stage, o); });
   out << fmt::format("underact reproduce: {} runs of the paper, {} beyond it; report: {}\n",

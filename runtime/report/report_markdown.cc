@@ -1,8 +1,11 @@
 #include "runtime/report/report_markdown.h"
 
+#include <optional>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
+#include <optional>
 
 #include "description/units.h"
 #include "runtime/control/ideal_sliding.h"
@@ -317,6 +320,55 @@ std::string differences(const Reproduction& rep) {
 
 }  // namespace
 
+/// The robustness score of each VSC beside its PID (and the LQR): a table of every criterion's
+/// score, and per pair one line saying which is more robust on which criterion.
+std::string robustness(const Reproduction& rep, const std::string& figures) {
+  const io::Json& sc = rep.robustness["scenarios"];
+  std::vector<std::string> header{"criterion"};
+  for (const io::Json& s : sc) header.push_back(s["name"].get<std::string>());
+  MarkdownTable t(header, "l" + std::string(sc.size(), 'r'));
+  const io::Json& crit = sc[0]["criteria"];
+  auto score_of = [&](std::size_t s, std::size_t c) {
+    return c < crit.size() ? sc[s]["criteria"][c]["score"].get<double>() : sc[s]["total"].get<double>();
+  };
+  for (std::size_t c = 0; c <= crit.size(); ++c) {
+    std::vector<std::string> row{c < crit.size() ? crit[c]["criterion"].get<std::string>() : "**total**"};
+    for (std::size_t s = 0; s < sc.size(); ++s) row.push_back(fmt::format("{:.3f}", score_of(s, c)));
+    t.add_row(row);
+  }
+  std::string out = fmt::format(
+      "Each criterion of `{}` varied alone over its range (docs/score.md); a "
+      "criterion's score is the share of its runs that succeed (joint space and LQR: converged; "
+      "Cartesian: the largest task error below {} m), the total their mean.\n\n",
+      rep.robustness["criteria_file"].get<std::string>(),
+      rep.robustness["success"]["max_task_error_m"].get<double>());
+  out += t.render() + "\n";
+  auto index = [&](const std::string& name) -> std::optional<std::size_t> {
+    for (std::size_t s = 0; s < sc.size(); ++s)
+      if (sc[s]["name"] == name) return s;
+    return std::nullopt;
+  };
+  for (const PidPair& pair : pid_pairs()) {
+    const auto v = index(pair.vsc), p = index(pair.pid);
+    if (!v || !p) continue;
+    std::vector<std::string> vsc_better, pid_better, equal;
+    for (std::size_t c = 0; c < crit.size(); ++c) {
+      const double a = score_of(*v, c), b = score_of(*p, c);
+      (a > b ? vsc_better : a < b ? pid_better : equal).push_back(crit[c]["criterion"].get<std::string>());
+    }
+    auto list = [](const std::vector<std::string>& l) {
+      return l.empty() ? std::string("none") : fmt::format("{}", fmt::join(l, ", "));
+    };
+    out += fmt::format("- **{} against {}**: {} is more robust on {}; {} on {}; equal on {} "
+                       "(totals {:.3f} and {:.3f}).\n",
+                       pair.vsc, pair.pid, pair.vsc, list(vsc_better), pair.pid, list(pid_better),
+                       list(equal), score_of(*v, crit.size()), score_of(*p, crit.size()));
+  }
+  out += fmt::format("\n![robustness]({0}/robustness.png)\n\n![robustness curves]({0}/robustness-curves.png)\n",
+                     figures);
+  return out;
+}
+
 /// The runs beyond the paper: a failed joint on a 7-DoF arm, and tip tracking on a spatial arm.
 std::string beyond_paper(const Reproduction& rep, const std::string& figures) {
   MarkdownTable t({"Run", "Robot", "Controller", "δ", "Converged", "Brake applied at (s)",
@@ -383,6 +435,8 @@ std::string reproduction_report(const Reproduction& rep, const std::string& figu
   s += "\n## Sensitivity\n\nJ1 and C1 rerun with one choice changed at a time (everything else "
        "as in the scenarios).\n" + sensitivity_tables(rep);
   s += fmt::format("\n![sensitivity]({}/sensitivity.png)\n", figures);
+  if (!rep.robustness.is_null())
+    s += "\n## Robustness score: each VSC against its PID\n\n" + robustness(rep, figures);
   s += "\n## Beyond the paper: a failed joint on a 7-DoF arm\n\n" + beyond_paper(rep, figures);
   s += "\n## Figures\n\n";
   const char* captions[] = {

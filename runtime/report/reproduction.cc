@@ -1,12 +1,15 @@
 #include "runtime/report/reproduction.h"
 
+#include <optional>
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "description/units.h"
 #include "runtime/sweep/runner.h"
+#include "runtime/sweep/score.h"
 
 namespace underact::report {
 
@@ -204,12 +207,25 @@ const ReproducedRun& Reproduction::run(const std::string& name) const {
 
 std::filesystem::path default_sensitivity_sweep() { return UNDERACT_SENSITIVITY_SWEEP; }
 
+const std::vector<std::string>& robustness_runs() {
+  static const std::vector<std::string> names{"J1", "J1-PID", "J2", "J2-PID", "C1", "C1-PID", "L1"};
+  return names;
+}
+
 Reproduction reproduce(const std::filesystem::path& scenarios_dir,
-                       const std::filesystem::path& sensitivity_sweep) {
+                       const std::filesystem::path& sensitivity_sweep,
+                       const std::filesystem::path& criteria) {
   Reproduction rep;
   rep.scenarios_dir = scenarios_dir;
   // The sensitivity sweep reads J1 and C1 from the same folder as the runs.
   const sweep::Sweep grid = sweep::load_sweep(sensitivity_sweep.string(), {scenarios_dir.string()});
+  std::optional<sweep::Score> score;
+  if (!criteria.empty()) {
+    std::vector<std::string> files;
+    for (const std::string& name : robustness_runs())
+      files.push_back((scenarios_dir / (name + ".yaml")).string());
+    score.emplace(sweep::load_score(files, criteria.string()));
+  }
   // Every file is read and checked before anything runs.
   for (const auto& [names, set] : {std::pair{&reproduction_runs(), &rep.runs},
                                     std::pair{&beyond_paper_runs(), &rep.beyond}})
@@ -235,6 +251,10 @@ Reproduction reproduce(const std::filesystem::path& scenarios_dir,
       rep.pid_sweep.push_back({pair.pid, lambda, limit, simulate(sc, lambda)});
   }
   rep.sensitivity = sensitivity(grid);
+  if (score) {  // one criterion at a time (sweep/score.h), on every core
+    sweep::check_cases(score->sweep);
+    rep.robustness = sweep::score_json(*score, sweep::run_sweep(score->sweep, {}).results);
+  }
   // The other reading of the angles: a reflection y -> -y turns every angle's sign, so reading
   // the paper's angles clockwise is the same as keeping them and mirroring gravity.
   for (const std::string& name : joint_runs())

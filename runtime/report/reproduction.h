@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/io/json.h"
 #include "runtime/sim/scenario.h"
 #include "runtime/sim/simulation.h"
 
@@ -31,6 +32,10 @@ const std::vector<PidPair>& pid_pairs();
 /// iiwa's failed elbow under the joint VSC; F1-PID, its PID at F1's peak torque; F2, tip tracking
 /// on the small spatial arm. Reported in their own section; the paper's tables never see them.
 const std::vector<std::string>& beyond_paper_runs();
+/// The runs a robustness score compares (`reproduce --score`): each VSC beside its PID, J1 J1-PID
+/// J2 J2-PID C1 C1-PID, and the LQR's L1.
+const std::vector<std::string>& robustness_runs();
+
 /// The joint-space runs of Table 3 and the Cartesian runs of Table 4.
 const std::vector<std::string>& joint_runs();
 const std::vector<std::string>& cartesian_runs();
@@ -92,6 +97,7 @@ struct Reproduction {
   std::vector<SensitivityAxis> sensitivity;  ///< delta, friction, control period
   std::vector<ConventionRun> mirrored;       ///< J1-J3 with angles read clockwise
   std::vector<ReadingRow> readings;          ///< every reading x the nine runs; [0]: chosen
+  io::Json robustness;  ///< score.json of robustness_runs() (sweep/score.h), null unless scored
 
   /// The run named `name` (the paper's or beyond it); throws std::out_of_range if there is none.
   const ReproducedRun& run(const std::string& name) const;
@@ -105,10 +111,12 @@ std::filesystem::path default_sensitivity_sweep();
 
 /// Loads every scenario and the sensitivity sweep first (a bad one is a description::SpecError,
 /// before any run), then runs them all, the PID sweep and the sensitivity grid (the sweep, its
-/// J1 and C1 read from `scenarios_dir`, on every core). Throws std::runtime_error when a run fails
-/// (a PID gain that cannot be matched).
+/// J1 and C1 read from `scenarios_dir`, on every core), and, given a criteria file, the
+/// robustness score of robustness_runs() (read from `scenarios_dir` too). Throws
+/// std::runtime_error when a run fails (a PID gain that cannot be matched).
 Reproduction reproduce(
     const std::filesystem::path& scenarios_dir,
-    const std::filesystem::path& sensitivity_sweep = default_sensitivity_sweep());
+    const std::filesystem::path& sensitivity_sweep = default_sensitivity_sweep(),
+    const std::filesystem::path& criteria = {});
 
 }  // namespace underact::report

@@ -138,10 +138,11 @@ void read_perturbation(const Node& n, Score& sc) {
   sc.sweep.axes.push_back(std::move(a));
 }
 
-double largest(const io::Json& list) {
-  double m = -1.0;
-  if (!list.is_array()) return NAN;
-  for (const io::Json& v : list) m = std::max(m, cell_number(v));
+/// A summary field as one number: a number as it is, a list's largest entry (NaN: neither).
+double largest(const io::Json& v) {
+  if (!v.is_array()) return cell_number(v);
+  double m = NAN;
+  for (const io::Json& x : v) m = std::isnan(m) ? cell_number(x) : std::max(m, cell_number(x));
   return m;
 }
 

@@ -60,7 +60,12 @@ TEST_CASE("reproduce writes summary.json, report.md and the figures", "[.reprodu
   write_file(out + "/figures/fig3.png", "stale");
   // Without --animate: its GIFs take 2-3 s each (animation_test.cc and simulate_test.cc test
   // them); the reproduction's own output is what this test is for.
-  const auto r = run_command(kUnderact + " reproduce --out " + out);
+  // With the robustness score, on a small criteria file (a few seconds: 3 runs per scenario).
+  const std::string criteria = parent + "/criteria.yaml";
+  write_file(criteria, "steps: 2\ncriteria:\n  delay: {from: 0, to: 0.04}\n"
+                       "  perturbation: {profiles: 1}\n");
+  const auto r = run_command(kUnderact + " reproduce --out " + out + " --score --criteria " + criteria);
+  fs::remove(criteria);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find(out + "/report.md") != std::string::npos);
@@ -127,14 +132,27 @@ TEST_CASE("reproduce writes summary.json, report.md and the figures", "[.reprodu
   CHECK(beyond[2]["scenario"] == "F2");
   CHECK(beyond[2]["converged"] == true);
 
+  // The robustness score: each VSC beside its PID, and the LQR's L1.
+  const auto& score = j.at("robustness")["scenarios"];
+  REQUIRE(score.size() == 7);
+  CHECK(score[0]["name"] == "J1");
+  CHECK(score[1]["name"] == "J1-PID");
+  CHECK(score[6]["name"] == "L1");
+  CHECK(score[4]["judged_by"] == "max_task_error_m");
+  const auto& j1_delay = score[0]["criteria"][0];
+  CHECK(j1_delay["criterion"] == "delay");
+  CHECK(j1_delay["curves"][0]["success_rate"] == nlohmann::json::array({1.0, 0.0}));
+
   const std::string report = read_file(out + "/report.md");
-  for (const char* text : {"## Beyond the paper", "| F1-PID |", "| F2 |",
+  for (const char* text : {"## Robustness score: each VSC against its PID", "| **total** |",
+                           "- **J1 against J1-PID**: J1 is more robust on ",
+                           "- **C1 against C1-PID**: ", "## Beyond the paper", "| F1-PID |", "| F2 |",
                            "## Table 3", "## Table 4", "## PID comparisons", "## Choices the paper",
                            "## Sensitivity", "## Where we differ", "| J3 |", "| C2-PID |",
                            "## The readings chosen", "| earlier readings |"})
     CHECK(report.find(text) != std::string::npos);
   for (const char* fig : {"fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "sensitivity",
-                          "f1", "f1-pid", "f2"}) {
+                          "f1", "f1-pid", "f2", "robustness", "robustness-curves"}) {
     INFO(fig);
     const fs::path png = fs::path(out) / "figures" / (std::string(fig) + ".png");
     REQUIRE(fs::exists(png));

@@ -97,7 +97,7 @@ TEST_CASE("the score is the share of successes per criterion, the total their me
     if (in.scenario == 0) {
       r.summary = {{"converged", !late}};
     } else {
-      r.summary = {{"converged", false}, {"max_task_error_m", {late ? 0.003 : 0.001}}};
+      r.summary = {{"converged", false}, {"max_task_error_m", late ? 0.003 : 0.001}};
       if (in.value_index[0] == 1) r.ok = false;
     }
   }
