@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/io/write_file.h"
@@ -59,7 +60,7 @@ Figure bars(const io::Json& score, const fs::path& dir, const std::string& sourc
                                        score["score"].get<std::string>())),
            {p},
            1,
-           std::max(900, static_cast<int>(120 * names.size() * std::max<std::size_t>(S, 2) / 2)),
+           std::clamp(static_cast<int>(100 + 40 * names.size() * S), 900, 1600),
            600,
            source};
   return f;
