@@ -172,6 +172,12 @@ ExperimentConfig read_experiment(const Node& root) {
                         "sequence (joint_vsc, joint_pid); '{}' is {}",
                         sn.as_string(),
                         sim::controller_name(sc.controller.type)));
+  // The real-time run has its own encoder and actuator models (`encoder`, the virtual arm's).
+  if (sc.measurement.active() || sc.actuation.active())
+    sn.fail(fmt::format("'{}' sets the simulation's measurement or actuation keys; the "
+                        "real-time run has its own encoder and actuators (the experiment's "
+                        "`encoder`)",
+                        sn.as_string()));
   const int n = sc.robot.dof();
   if (n > hw::kMaxJoints)
     sn.fail(fmt::format("the real-time controller takes at most {} joints, got {}",

@@ -170,12 +170,15 @@ Score load_score(const std::vector<std::string>& scenarios, const std::string& c
   sc.sweep.name = sc.name;
   sc.sweep.combine = Combine::one_at_a_time;
   std::uint64_t h = description::fnv1a(text);
+  // The joints the model errors name: the first scenario's arm (every scenario must have them).
+  std::vector<std::string> joints;
   for (const std::string& f : scenarios) {
-    BaseScenario b = base_scenario(f, description::read_text_file(f));
-    const sim::Scenario s = sim::read_scenario(description::parse_yaml(
-        description::read_text_file(f), f));
+    const std::string scenario_text = description::read_text_file(f);
+    const sim::Scenario s = sim::read_scenario(description::parse_yaml(scenario_text, f));
     sc.cartesian.push_back(s.controller.cartesian());
-    h = add_scenario(sc.sweep, std::move(b), root, h);
+    if (joints.empty())
+      for (const auto& j : s.robot.joints) joints.push_back(j.name);
+    h = add_scenario(sc.sweep, base_scenario(f, scenario_text), root, h);
   }
   long steps = 21;
   if (root.has("steps")) steps = read_steps(root["steps"]);
@@ -188,11 +191,6 @@ Score load_score(const std::vector<std::string>& scenarios, const std::string& c
   if (!cs.is_map() || cs.size() < 1)
     cs.fail(fmt::format("expected a map of criteria (one of {}), got {}",
                         fmt::join(criterion_names(), ", "), cs.describe()));
-  // The joints the model errors name: the first scenario's arm (every scenario must have them).
-  std::vector<std::string> joints;
-  const sim::Scenario first = sim::read_scenario(description::parse_yaml(
-      YAML::Dump(sc.sweep.scenarios[0].doc), sc.sweep.scenarios[0].file));
-  for (const auto& j : first.robot.joints) joints.push_back(j.name);
   const YAML::Node raw = YAML::Load(text)["criteria"];
   for (auto it = raw.begin(); it != raw.end(); ++it) {
     const std::string name = it->first.Scalar();

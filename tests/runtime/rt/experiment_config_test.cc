@@ -6,6 +6,7 @@
 #include <string>
 
 #include "description/yaml_node.h"
+#include "tests/support/run_command.h"
 
 using underact::description::SpecError;
 using underact::rt::parse_experiment;
@@ -50,4 +51,28 @@ TEST_CASE("an experiment's name names one folder", "[rt][config]") {
                 "'../../etc'");
   CHECK(error_of("name: a..b\n") ==
         kFile + ":2:7: error: name: must not contain '..' (it names a folder), got 'a..b'");
+}
+
+TEST_CASE("a scenario with the simulation's measurement or actuation keys is refused",
+          "[rt][config]") {
+  // The real-time run reads its own encoder model and drives its own actuators: a scenario's
+  // `measurement` or `actuation` would be silently ignored there.
+  const std::string dir = underact::testing::temp_dir();
+  const std::string ej1 = underact::testing::read_file(UNDERACT_SOURCE_DIR "/scenarios/EJ1.yaml");
+  const std::string robot = "robot: " UNDERACT_SOURCE_DIR "/robots/";
+  std::string text = ej1;
+  text.replace(text.find("robot: ../robots/"), 17, robot);
+  for (const char* keys : {"measurement: {delay_s: 0.01}\n", "actuation: {response_k: 0.5}\n"}) {
+    underact::testing::write_file(dir + "/s.yaml", text + keys);
+    std::string error = "no error";
+    try {
+      parse_experiment("scenario: " + dir + "/s.yaml\n", kFile);
+    } catch (const SpecError& e) {
+      error = e.what();
+    }
+    INFO(keys);
+    CHECK(error.find("sets the simulation's measurement or actuation keys") != std::string::npos);
+  }
+  underact::testing::write_file(dir + "/s.yaml", text + "measurement: {delay_s: 0}\n");
+  CHECK_NOTHROW(parse_experiment("scenario: " + dir + "/s.yaml\n", kFile));  // off: accepted
 }
