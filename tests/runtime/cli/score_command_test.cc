@@ -1,5 +1,5 @@
-// `underact score`: the files it writes; the same score.json on 1 and 2 threads and after an
-// interrupted run resumed; exit code 2 with nothing written on a bad criteria file.
+// `underact score`: the files it writes; the same score.json on 1 and 2 threads, under
+// `mpirun -n 2` and after an interrupted run resumed; exit code 2 with nothing written on a bad criteria file.
 #include <fmt/format.h>
 
 #include <catch2/catch.hpp>
@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/support/mpirun.h"
 #include "tests/support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -90,6 +91,23 @@ TEST_CASE("a score interrupted and resumed writes the same score.json", "[cli][s
     CHECK(read_file(dir + "/cut/" + f) == read_file(dir + "/full/" + f));
   }
 }
+
+#ifdef UNDERACT_HAVE_MPI
+TEST_CASE("score under mpirun -n 2 writes the threaded run's bytes", "[cli][score][mpi]") {
+  const std::string dir = temp_dir();
+  const std::string crit = small_criteria(dir);
+  REQUIRE(score(crit, dir + "/threads").exit_code == 0);
+  const auto r = run_command(fmt::format("{}{} score {}J1.yaml --criteria {} --out {}/mpi --threads 1",
+                                         underact::testing::mpirun(2), kUnderact, kScenarios, crit,
+                                         dir));
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("2 ranks") != std::string::npos);
+  CHECK(fs::exists(dir + "/mpi/journal.rank-1.jsonl"));
+  for (const char* f : {"score.json", "score.csv", "cases.csv"})
+    CHECK(read_file(dir + "/threads/" + f) == read_file(dir + "/mpi/" + f));
+}
+#endif
 
 TEST_CASE("a bad criteria file is exit 2 with its file, line and key, and nothing written",
           "[cli][score]") {

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "tests/runtime/sweep/sweep_test_support.h"
+#include "tests/support/mpirun.h"
 #include "tests/support/run_command.h"
 #include "tests/support/sanitizers.h"
 
@@ -138,19 +139,7 @@ TEST_CASE("sweep under mpirun -n 2 is byte-identical to the threaded run", "[cli
   const std::string dir = temp_dir();
   const std::string path = small_sweep(dir);
   REQUIRE(run_command(kUnderact + " sweep " + path + " --out " + dir + "/threads").exit_code == 0);
-  // As root mpirun needs --allow-run-as-root; --oversubscribe lets 2 ranks run on 1 core too.
-  // Under ASan the ranks do not check leaks: OpenMPI's components leak at MPI_Finalize and are
-  // unloaded before the check, so LeakSanitizer can neither name nor suppress them (our own
-  // code's leaks are checked by the threaded runs of this file).
-#if defined(UNDERACT_TEST_ASAN)
-  const std::string no_leak_check = "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" ";
-#else
-  const std::string no_leak_check;
-#endif
-  const std::string mpirun = no_leak_check +
-                             "OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun " +
-                             std::string(::geteuid() == 0 ? "--allow-run-as-root " : "") +
-                             "--oversubscribe -n 2 ";
+  const std::string mpirun = underact::testing::mpirun(2);
   const auto r = run_command(mpirun + kUnderact + " sweep " + path + " --out " + dir + "/mpi");
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
