@@ -9,7 +9,7 @@
 
 #include "description/structure_hash.h"
 #include "description/yaml_node.h"
-#include "runtime/io/csv.h"
+#include "runtime/sweep/outputs.h"
 
 namespace underact::sweep {
 
@@ -299,21 +299,19 @@ io::Json score_json(const Score& sc, const std::vector<CaseResult>& results) {
 }
 
 std::string score_csv(const io::Json& score) {
-  std::string out = io::csv_header({"scenario", "controller", "criterion", "runs", "successes",
-                                    "score"});
+  CaseTable t;  // written as cases.csv is: strings bare unless they need quotes
+  t.columns = {"scenario", "controller", "criterion", "runs", "successes", "score"};
   for (const io::Json& s : score["scenarios"]) {
     long n = 0, w = 0;
     for (const io::Json& c : s["criteria"]) {
-      out += fmt::format("{},{},{},{},{},{}\n", s["name"].get<std::string>(),
-                         s["controller"].get<std::string>(), c["criterion"].get<std::string>(),
-                         c["runs"].get<long>(), c["successes"].get<long>(), io::dump(c["score"], -1));
+      t.rows.push_back({s["name"], s["controller"], c["criterion"], c["runs"], c["successes"],
+                        c["score"]});
       n += c["runs"].get<long>();
       w += c["successes"].get<long>();
     }
-    out += fmt::format("{},{},total,{},{},{}\n", s["name"].get<std::string>(),
-                       s["controller"].get<std::string>(), n, w, io::dump(s["total"], -1));
+    t.rows.push_back({s["name"], s["controller"], "total", n, w, s["total"]});
   }
-  return out;
+  return csv_text(t);
 }
 
 }  // namespace underact::sweep
