@@ -9,6 +9,7 @@
 
 #include "description/structure_hash.h"
 #include "description/yaml_node.h"
+#include "runtime/sweep/key_path.h"
 #include "runtime/sweep/outputs.h"
 
 namespace underact::sweep {
@@ -100,9 +101,13 @@ void read_model(const Node& n, Score& sc, const std::vector<std::string>& joints
       const bool factor = param == "mass" || param == "inertia" || param == "com";
       const char* from = n.has(p) ? p : (factor && n.has("factor") ? "factor" : nullptr);
       if (!from) continue;
+      const std::string key = fmt::format("model_errors.{}.{}", j, p);
+      if (parse_key_path(key).empty())  // a URDF's joint may be named `elbow-joint`, say
+        n.fail_at_key(fmt::format("joint '{}' cannot be named in a key path ({}): the model "
+                                  "criterion needs joint names of letters, digits and '_'",
+                                  j, key));
       c.axes.push_back(static_cast<int>(sc.sweep.axes.size()));
-      sc.sweep.axes.push_back(read_range(n[from], fmt::format("model.{}.{}", j, p),
-                                         fmt::format("model_errors.{}.{}", j, p), steps,
+      sc.sweep.axes.push_back(read_range(n[from], fmt::format("model.{}.{}", j, p), key, steps,
                                          factor ? Bound::positive : Bound::any,
                                          factor ? "a factor" : "an offset"));
     }
