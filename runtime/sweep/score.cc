@@ -179,11 +179,14 @@ Score load_score(const std::vector<std::string>& scenarios, const std::string& c
   std::vector<std::string> joints;
   for (const std::string& f : scenarios) {
     const std::string scenario_text = description::read_text_file(f);
-    const sim::Scenario s = sim::read_scenario(description::parse_yaml(scenario_text, f));
+    const Node doc = description::parse_yaml(scenario_text, f);
+    const sim::Scenario s = sim::read_scenario(doc);
     sc.cartesian.push_back(s.controller.cartesian());
     if (joints.empty())
       for (const auto& j : s.robot.joints) joints.push_back(j.name);
-    h = add_scenario(sc.sweep, base_scenario(f, scenario_text), root, h);
+    // A second scenario of one name: an error at its name (or its file's start).
+    const Node where = doc.is_map() && doc.has("name") ? doc["name"] : doc;
+    h = add_scenario(sc.sweep, base_scenario(f, scenario_text), where, h);
   }
   long steps = 21;
   if (root.has("steps")) steps = read_steps(root["steps"]);

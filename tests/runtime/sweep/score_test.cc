@@ -137,6 +137,15 @@ TEST_CASE("bad criteria files are errors at their file, line and key", "[sweep][
         ":2:28: error: criteria.perturbation.profiles: an empty range: expected 1 to 100000 "
         "profiles, got '0'");
   CHECK(score_error("criteria: {}\n").find("expected a map of criteria") != std::string::npos);
+  // The same scenario twice: an error at the second's file.
+  try {
+    load_score({kScenarios + "J1.yaml", kScenarios + "J1.yaml"},
+               criteria_file("criteria:\n  delay: {from: 0, to: 0.01}\n"));
+    FAIL("no error");
+  } catch (const SpecError& e) {
+    CHECK(e.file() == kScenarios + "J1.yaml");
+    CHECK(e.message().find("a second scenario named 'J1'") != std::string::npos);
+  }
   // A value the scenario rejects: the scenario's message at the criteria file's value.
   CHECK(score_error("criteria:\n  torque_response: {values: [3]}\n") ==
         ":2:30: error: criteria.torque_response.values[0]: torque_response = 3 in " + kScenarios +
