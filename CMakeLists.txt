@@ -141,11 +141,12 @@ include(cmake/UnderactInstall.cmake)
 # `ninja api_docs`: the API reference (docs/api.md), when Doxygen is found.
 include(cmake/UnderactDocs.cmake)
 
-# Refresh the checked-in generated/ from robots/ (the drift test compares them with the build).
+# Refresh the checked-in generated/ from robots/ (the drift test compares them with the build):
+# with the derivative kernels and the regressor, as robots/CMakeLists.txt compiles them.
 file(GLOB _robot_specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
 set(_update_commands "")
 foreach(spec IN LISTS _robot_specs)
   get_filename_component(robot ${spec} NAME_WE)
-  list(APPEND _update_commands COMMAND underact-gen ${spec} --derivatives -o ${PROJECT_SOURCE_DIR}/generated/${robot})
+  list(APPEND _update_commands COMMAND underact-gen ${spec} --derivatives --regressor -o ${PROJECT_SOURCE_DIR}/generated/${robot})
 endforeach()
 add_custom_target(update_generated ${_update_commands} COMMENT "Refreshing generated/" VERBATIM)

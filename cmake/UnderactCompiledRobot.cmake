@@ -1,4 +1,4 @@
-# underact_add_compiled_robot(NAME SPEC [BAKE] [DERIVATIVES] [FORWARD_DYNAMICS m])
+# underact_add_compiled_robot(NAME SPEC [BAKE] [DERIVATIVES] [REGRESSOR] [FORWARD_DYNAMICS m])
 # (underact's own build only)
 #
 # A robot compiled into the runtime: underact_add_robot() into ${PROJECT_BINARY_DIR}/generated/
@@ -6,13 +6,16 @@
 # Every robot added is recorded in the global property
 # UNDERACT_ROBOTS, which the model layer reads (runtime/model/CMakeLists.txt).
 function(underact_add_compiled_robot NAME SPEC)
-  cmake_parse_arguments(R "BAKE;DERIVATIVES" "FORWARD_DYNAMICS" "" ${ARGN})
+  cmake_parse_arguments(R "BAKE;DERIVATIVES;REGRESSOR" "FORWARD_DYNAMICS" "" ${ARGN})
   set(bake "")
   if(R_BAKE)
     set(bake BAKE)
   endif()
   if(R_DERIVATIVES)
     list(APPEND bake DERIVATIVES)
+  endif()
+  if(R_REGRESSOR)
+    list(APPEND bake REGRESSOR)
   endif()
   if(R_FORWARD_DYNAMICS)
     list(APPEND bake FORWARD_DYNAMICS ${R_FORWARD_DYNAMICS})

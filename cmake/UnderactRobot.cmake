@@ -1,5 +1,6 @@
-# underact_add_robot(NAME SPEC [BAKE] [DERIVATIVES] [FORWARD_DYNAMICS auto|ldlt|aba]
-#                    [OUTPUT_DIR dir] [TARGET target] [DEPENDS file...])
+# underact_add_robot(NAME SPEC [BAKE] [DERIVATIVES] [REGRESSOR]
+#                    [FORWARD_DYNAMICS auto|ldlt|aba] [OUTPUT_DIR dir] [TARGET target]
+#                    [DEPENDS file...])
 #
 # Runs underact-gen on SPEC at build time (again whenever SPEC or underact-gen changes) into
 # OUTPUT_DIR (default: ${CMAKE_CURRENT_BINARY_DIR}/underact/NAME) and makes the static C library
@@ -12,6 +13,7 @@
 # folds the spec's parameter values in as constants; DERIVATIVES also emits the derivative
 # kernels (underact-gen --derivatives; without, their table pointers are NULL: they make a
 # 7-joint arm compile for four times as long, docs/generator.md "Derivative kernels");
+# REGRESSOR also emits the regressor kernel (underact-gen --regressor, docs/identification.md);
 # FORWARD_DYNAMICS forces
 # the method of NAME_forward_dynamics (default: auto, the one with the shorter critical path).
 #
@@ -19,7 +21,8 @@
 # FetchContent: the generator is the target `underact-gen` in the tree, `underact::gen` when
 # installed.
 function(underact_add_robot NAME SPEC)
-  cmake_parse_arguments(R "BAKE;DERIVATIVES" "FORWARD_DYNAMICS;OUTPUT_DIR;TARGET" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(R "BAKE;DERIVATIVES;REGRESSOR" "FORWARD_DYNAMICS;OUTPUT_DIR;TARGET"
+                        "DEPENDS" ${ARGN})
   if(R_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "underact_add_robot: unknown arguments ${R_UNPARSED_ARGUMENTS}")
   endif()
@@ -47,6 +50,9 @@ function(underact_add_robot NAME SPEC)
   endif()
   if(R_DERIVATIVES)
     list(APPEND gen_flags "--derivatives")
+  endif()
+  if(R_REGRESSOR)
+    list(APPEND gen_flags "--regressor")
   endif()
   if(R_FORWARD_DYNAMICS)
     list(APPEND gen_flags "--forward-dynamics=${R_FORWARD_DYNAMICS}")

@@ -23,7 +23,8 @@ add_library(underact_generator STATIC
   ir.cc symbols.cc functions.cc differentiate.cc recursive_model.cc spatial_recursive_model.cc articulated_bodies.cc lagrangian.cc torque_laws.cc kernels.cc
   optimiser.cc c_printer.cc emitter.cc generate.cc coupling_warning.cc ${_embedded})
 # underact_coupling: the bottom layer that the weak-coupling warning shares with `underact check`.
-target_link_libraries(underact_generator PUBLIC underact_description underact_coupling PkgConfig::GINAC fmt::fmt)
+target_link_libraries(underact_generator PUBLIC underact_description underact_coupling PkgConfig::GINAC fmt::fmt
+  Eigen3::Eigen)
 target_sources(underact_generator INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.cc)
 
 add_executable(underact-gen main.cc)

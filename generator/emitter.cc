@@ -231,12 +231,13 @@ std::string table_wrapper(const std::string& robot, const KernelInfo& e, bool ba
 }  // namespace
 
 TableEntries table_entries(const std::string& robot, bool spatial, bool has_cartesian,
-                           bool derivatives) {
+                           bool derivatives, bool regressor) {
   TableEntries t;
   // The wrappers of the kernels the arm has, scalar then batched.
   for (bool batch : {false, true})
     for (const KernelInfo& e : kKernels)
-      if (kernel_available(e, spatial, has_cartesian, derivatives) && (!batch || e.batch))
+      if (kernel_available(e, spatial, has_cartesian, derivatives, regressor) &&
+          (!batch || e.batch))
         t.wrappers += (t.wrappers.empty() ? "" : "\n") + table_wrapper(robot, e, batch);
   // The table's pointers, in the order of underact_kernel_table: the scalar kernels, then the
   // batched forms; NULL, set off by an empty line before it, for a kernel the arm does not
@@ -245,7 +246,7 @@ TableEntries table_entries(const std::string& robot, bool spatial, bool has_cart
   for (bool batch : {false, true})
     for (const KernelInfo& e : kKernels)
       if (!batch || e.batch) {
-        const bool present = kernel_available(e, spatial, has_cartesian, derivatives);
+        const bool present = kernel_available(e, spatial, has_cartesian, derivatives, regressor);
         if (!present) lines.push_back("");
         lines.push_back(present ? fmt::format("    w_{}{},", e.name, batch ? "_batch" : "")
                                 : std::string("    NULL,"));
@@ -448,7 +449,8 @@ std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& 
 
 std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelSymbols& sym,
                                 const std::vector<Kernel>& optimised,
-                                const std::vector<OpCount>& ops, bool derivatives) {
+                                const std::vector<OpCount>& ops, bool derivatives,
+                                bool regressor) {
   mustache::data d;
   std::string upper = spec.name;
   std::transform(upper.begin(), upper.end(), upper.begin(),
@@ -607,7 +609,7 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
   }
   d.set("kernels", kernels);
   const TableEntries table =
-      table_entries(spec.name, spec.spatial, spec.has_cartesian(), derivatives);
+      table_entries(spec.name, spec.spatial, spec.has_cartesian(), derivatives, regressor);
   d.set("table_wrappers", table.wrappers);
   d.set("table_pointers", table.pointers);
 

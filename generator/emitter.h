@@ -64,7 +64,7 @@ struct TableEntries {
   std::string wrappers, pointers;
 };
 TableEntries table_entries(const std::string& robot, bool spatial, bool has_cartesian,
-                           bool derivatives = false);
+                           bool derivatives = false, bool regressor = false);
 
 /// `int NAME_kernel(args)` + suffix, wrapped at 100 columns as clang-format would; `batch`: the
 /// batched form's `[UNDERACT_BATCH] int NAME_kernel_batch(p, count, args, [status])`.
@@ -72,10 +72,12 @@ std::string kernel_declaration(const std::string& robot, const Kernel& k, const 
                                bool batch = false, bool definition = false);
 
 /// `ops`: count_ops of each kernel of `optimised` (for the comments), as generate() has them.
-/// `derivatives`: the derivative kernels are among `optimised` (the table points to them).
+/// `derivatives`: the derivative kernels are among `optimised` (the table points to them);
+/// `regressor`: the regressor kernel is.
 std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelSymbols& sym,
                                 const std::vector<Kernel>& optimised,
-                                const std::vector<OpCount>& ops, bool derivatives = false);
+                                const std::vector<OpCount>& ops, bool derivatives = false,
+                                bool regressor = false);
 
 /// The generator's version, written into every banner.
 extern const char* const kGeneratorVersion;

@@ -6,6 +6,9 @@
 #include <utility>
 
 #include "generator/kernels.h"
+#include "runtime/coupling/base_parameters.h"
+#include "runtime/coupling/configuration_sampler.h"
+#include "runtime/model/kernel_registry.h"
 
 namespace underact::gen {
 
@@ -15,12 +18,68 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
+Eigen::MatrixXd stacked_regressor(const description::RobotSpec& spec, int states,
+                                  std::uint64_t seed) {
+  const ModelSymbols sym = make_symbols(spec, true);  // the spec's values
+  Builder B;
+  const ExMatrix Y = derive_regressor(B, sym);
+  Kernel k;
+  k.name = "regressor";
+  k.inputs = {{"q", sym.q}, {"qd", sym.qd}, {"qdd", sym.qdd}};
+  k.body = B.take();
+  k.outputs = {{"Y", Y.data}};
+  const Kernel o = optimise(k);
+  const int n = sym.n, cols = Y.cols;
+  // q in [-pi, pi), qd in [-2, 2), qdd in [-5, 5) (rad or m, per s, per s²).
+  std::vector<std::array<double, 2>> ranges;
+  for (double r : {3.141592653589793, 2.0, 5.0})
+    for (int i = 0; i < n; ++i) ranges.push_back({-r, r});
+  coupling::ConfigurationSampler sampler(ranges, seed);
+  Eigen::VectorXd x(3 * n);
+  Eigen::MatrixXd W(static_cast<Eigen::Index>(states) * n, cols);
+  for (int s = 0; s < states; ++s) {
+    sampler.next(x);
+    GiNaC::exmap env;
+    for (int i = 0; i < n; ++i) {
+      env[sym.q[i]] = GiNaC::numeric(x[i]);
+      env[sym.qd[i]] = GiNaC::numeric(x[n + i]);
+      env[sym.qdd[i]] = GiNaC::numeric(x[2 * n + i]);
+    }
+    auto value = [&](const ex& e) {
+      const ex v = e.subs(env, GiNaC::subs_options::no_pattern).evalf();
+      if (!GiNaC::is_a<GiNaC::numeric>(v))
+        throw std::logic_error("stacked_regressor: the regressor reads more than q, qd, qdd");
+      return v;
+    };
+    for (const Statement& st : o.body)
+      if (st.kind == Statement::Kind::assign) env[st.target] = value(st.value);
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < cols; ++c)
+        W(static_cast<Eigen::Index>(s) * n + i, c) = GiNaC::ex_to<GiNaC::numeric>(
+            value(o.outputs[0].elements[static_cast<std::size_t>(i * cols + c)])).to_double();
+  }
+  return W;
+}
+
+std::string base_parameters_text(const description::RobotSpec& spec) {
+  const int n = spec.dof(), per = regressor_columns_per_joint(spec.spatial);
+  const int states = 4 * per;  // 4 P / n states: 4 P rows
+  const Eigen::MatrixXd W = stacked_regressor(spec, states, coupling::kDefaultSeed);
+  const coupling::BaseParameters b =
+      coupling::base_parameters(W, coupling::regressor_priority(n, spec.spatial));
+  return fmt::format(
+             "  base parameters: {} of {} (numerically: the regressors of {} random states "
+             "stacked, columns kept greedily; docs/identification.md)\n",
+             b.base.size(), b.columns, states) +
+         coupling::format_base_parameters(b, coupling::regressor_parameter_names(n, spec.spatial));
+}
+
 Generated generate(const description::RobotSpec& spec, const GenerateOptions& options) {
   Generated g;
   auto t0 = std::chrono::steady_clock::now();
   const ModelSymbols sym = make_symbols(spec, options.bake);
   std::vector<Kernel> kernels =
-      derive_kernels(spec, sym, options.forward_dynamics, options.derivatives);
+      derive_kernels(spec, sym, options.forward_dynamics, options.derivatives, options.regressor);
   if (options.lagrangian) {
     std::vector<Kernel> textbook = derive_lagrangian_kernels(sym);
     for (auto& k : kernels)
@@ -52,14 +111,15 @@ Generated generate(const description::RobotSpec& spec, const GenerateOptions& op
     optimised.push_back(std::move(o));
   }
   g.optimise_s = seconds_since(t0);
-  check_against_registry(spec, optimised, options.derivatives);
+  check_against_registry(spec, optimised, options.derivatives, options.regressor);
 
   t0 = std::chrono::steady_clock::now();
   std::vector<OpCount> ops;  // of the emitted kernels, in their order
   for (const auto& k : g.kernels)
     if (k.emitted) ops.push_back(k.ops);
-  g.files = emit(spec, sym, optimised, ops, options.derivatives);
+  g.files = emit(spec, sym, optimised, ops, options.derivatives, options.regressor);
   g.emit_s = seconds_since(t0);
+  if (options.regressor) g.base_parameters = base_parameters_text(spec);
   return g;
 }
 
@@ -76,7 +136,7 @@ std::string format_stats(const description::RobotSpec& spec, const Generated& g)
   }
   s += fmt::format("  time: derive {:.3f} s, optimise {:.3f} s, emit {:.3f} s, total {:.3f} s\n",
                    g.derive_s, g.optimise_s, g.emit_s, g.derive_s + g.optimise_s + g.emit_s);
-  return s;
+  return s + g.base_parameters;
 }
 
 }  // namespace underact::gen

@@ -6,6 +6,7 @@
 
 #include "generator/articulated_bodies.h"
 #include "generator/differentiate.h"
+#include "generator/functions.h"
 #include "generator/lagrangian.h"
 #include "generator/recursive_model.h"
 #include "generator/spatial_recursive_model.h"
@@ -85,14 +86,65 @@ TorqueJacobians inverse_dynamics_jacobians(Builder& B, const ModelSymbols& sym,
   return t;
 }
 
+// sign(x): 1, -1, or 0 at 0 (the Coulomb column of the regressor).
+ex sign_of(const ex& x) { return ifgt(x, 0, 1, ifgt(0, x, -1, 0)); }
+
 }  // namespace
+
+ExMatrix derive_regressor(Builder& B, const ModelSymbols& sym) {
+  const int n = sym.n, per = regressor_columns_per_joint(sym.spatial);
+  // The bodies' parameters as fresh symbols (not runtime inputs: differentiation directions,
+  // gone from the result because tau is linear in them), in pi's order.
+  ParamExprs p = sym.params;
+  std::vector<ex> pi;
+  std::vector<LinearBody> bodies;
+  auto fresh = [&](const std::string& name, int i) {
+    const ex s = symbol(fmt::format("pi_{}{}", name, i + 1));
+    pi.push_back(s);
+    return s;
+  };
+  for (int i = 0; i < n; ++i) {
+    p.mass[i] = fresh("m", i);
+    if (sym.spatial) {
+      p.first_moment3.push_back({fresh("mx", i), fresh("my", i), fresh("mz", i)});
+      p.origin_inertia3.push_back({fresh("xx", i), fresh("xy", i), fresh("xz", i), fresh("yy", i),
+                                   fresh("yz", i), fresh("zz", i)});
+    } else {
+      const ex hx = fresh("mx", i), hy = fresh("my", i), zz = fresh("zz", i);
+      bodies.push_back({p.mass[i], hx, hy, zz});
+    }
+  }
+  const std::size_t first = B.statements().size();
+  std::vector<ex> tau;
+  if (sym.spatial) {
+    tau = spatial_inverse_dynamics(B, p, spatial_joints(B, p, sym.q), sym.qd, sym.qdd);
+  } else {
+    const Kinematics k = forward_kinematics(B, p, sym.q, Frame::link1);
+    const auto [gx, gy] = gravity_in_link1(B, p, sym.q[0]);
+    tau = linear_inverse_dynamics(B, p, k, bodies, sym.qd, sym.qdd, gx, gy);
+  }
+  // d tau / d pi_k, forward mode: the tangents of a program linear in pi read only what does
+  // not depend on pi (the kinematics), so the program that computes tau itself is dead code.
+  const ExMatrix J = jacobian_of(B, differentiate(B, first, pi), tau, "Y");
+  const int inertial = inertial_parameters_per_body(sym.spatial);
+  ExMatrix Y(n, n * per);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k) {
+      for (int c = 0; c < inertial; ++c) Y(i, k * per + c) = J(i, k * inertial + c);
+      if (i == k) {  // friction: fv_i qd_i + fc_i sign(qd_i)
+        Y(i, k * per + inertial) = sym.qd[i];
+        Y(i, k * per + inertial + 1) = B.let("sgn", sign_of(sym.qd[i]));
+      }
+    }
+  return Y;
+}
 
 ExMatrix derive_mass_matrix(Builder& B, const ModelSymbols& sym) {
   return dynamics(B, sym, sym.qd, true, false).M;
 }
 
 std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const ModelSymbols& sym,
-                                   ForwardDynamics fd, bool derivatives) {
+                                   ForwardDynamics fd, bool derivatives, bool regressor) {
   const ParamExprs& p = sym.params;
   const Array q{"q", sym.q}, qd{"qd", sym.qd};
   std::vector<Kernel> ks;
@@ -246,7 +298,19 @@ std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const Mod
     ks.push_back(make_kernel("cartesian_torque", "tau_a of eq. (12), K = J^-1 of eq. (8)",
                              {q, qd, {"xa_dd", sym.xa_dd}}, B, {{"tau_a", tau}}, true));
   }
-  if (!derivatives) return ks;
+  auto with_regressor = [&]() {
+    if (!regressor) return;
+    Builder B;
+    const ExMatrix Y = derive_regressor(B, sym);
+    ks.push_back(make_kernel("regressor",
+                             "Y(q, qd, qdd) with tau = Y pi, eq. (1) with friction: Newton-Euler "
+                             "linear in the parameters, differentiated in them",
+                             {q, qd, {"qdd", sym.qdd}}, B, {{"Y", flatten(Y)}}, false));
+  };
+  if (!derivatives) {
+    with_regressor();
+    return ks;
+  }
   {
     Builder B;
     const TorqueJacobians t = inverse_dynamics_jacobians(B, sym, sym.qdd);
@@ -287,14 +351,15 @@ std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const Mod
         {q, qd, {"tau", sym.tau}}, B,
         {{"dqdd_dq", flatten(dq)}, {"dqdd_dqd", flatten(dqd)}, {"Minv", flatten(Minv)}}, false));
   }
+  with_regressor();
   return ks;
 }
 
 void check_against_registry(const description::RobotSpec& spec, const std::vector<Kernel>& kernels,
-                            bool derivatives) {
+                            bool derivatives, bool regressor) {
   std::size_t i = 0;
   for (const KernelInfo& e : kKernels) {
-    if (!kernel_available(e, spec.spatial, spec.has_cartesian(), derivatives)) continue;
+    if (!kernel_available(e, spec.spatial, spec.has_cartesian(), derivatives, regressor)) continue;
     if (i == kernels.size() || kernels[i].name != e.name)
       throw std::logic_error(fmt::format("kernel {} of the registry: {} derived in its place",
                                          e.name, i == kernels.size() ? "none" : kernels[i].name));

@@ -13,7 +13,8 @@ namespace underact::gen {
 /// braked_forward_dynamics (eq. (21) solved for qa_dd, with the brakes' holding torques), tip,
 /// jacobian, jacobian_dot_qd, joint_torque, braked_torque, where n <= 3 cartesian_torque and,
 /// with `derivatives`, inverse_dynamics_derivatives and forward_dynamics_derivatives (forward
-/// mode through the recursion: differentiate.h), in that order, derived by the recursive
+/// mode through the recursion: differentiate.h) and, with `regressor`, the regressor
+/// (derive_regressor), in that order, derived by the recursive
 /// formulation (docs/generator.md, "The C ABI in short", says why dynamics and both forward
 /// dynamics are in the ABI; "Derivative kernels" why the derivatives are opt-in).
 ///
@@ -23,7 +24,14 @@ namespace underact::gen {
 enum class ForwardDynamics { automatic, ldlt, aba };
 std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const ModelSymbols& sym,
                                    ForwardDynamics fd = ForwardDynamics::automatic,
-                                   bool derivatives = false);
+                                   bool derivatives = false, bool regressor = false);
+
+/// The regressor Y(q, qd, qdd) of eq. (1) with friction as statements of B, n x P (P = n *
+/// regressor_columns_per_joint, pi's layout of runtime/model/regressor.h): the inverse dynamics
+/// written linear in the bodies' parameters (fresh symbols), differentiated in them forward
+/// through the recursion (differentiate.h), then the joints' viscous (qd_i) and Coulomb
+/// (sign qd_i) columns. With `regressor`, derive_kernels' last kernel.
+ExMatrix derive_regressor(Builder& B, const ModelSymbols& sym);
 
 /// M(q) of eq. (1) as statements of B, as the mass_matrix kernel computes it: a planar arm's in
 /// link 1's frame (recursive_model.h), a spatial arm's in link frames
@@ -36,7 +44,7 @@ ExMatrix derive_mass_matrix(Builder& B, const ModelSymbols& sym);
 /// outputs and status. generate() checks the kernels it emits: a registry entry without a
 /// derivation, or one that differs, fails there.
 void check_against_registry(const description::RobotSpec& spec, const std::vector<Kernel>& kernels,
-                            bool derivatives = false);
+                            bool derivatives = false, bool regressor = false);
 
 /// The mass_matrix, bias and dynamics kernels from the Lagrangian formula instead (lagrangian.h):
 /// the textbook derivation, for comparing operation counts (`underact-gen --lagrangian`). It

@@ -1,5 +1,5 @@
 // underact-gen SPEC... -o DIR [--bake] [--stats] [--lagrangian] [--forward-dynamics M] [--shared]
-// [--derivatives]:
+// [--derivatives] [--regressor]:
 // emit the kernels of each robot spec. Every spec is loaded and generated before anything is
 // written; files are written to temporaries and renamed, so a failure leaves nothing half-written.
 #include <fmt/format.h>
@@ -98,6 +98,11 @@ int main(int argc, char** argv) {
                "forward_dynamics_derivatives: d tau / d(q, qd), d qdd / d(q, qd), M^-1); a "
                "7-joint arm then compiles for four times as long, so they are opt-in (NULL in "
                "the table without)");
+  bool regressor = false;
+  app.add_flag("--regressor", regressor,
+               "also emit the regressor kernel (tau = Y(q, qd, qdd) pi, the inertial parameters "
+               "and friction: docs/identification.md); with --stats, print the base parameters "
+               "(NULL in the table without)");
   std::string fd = "auto";
   app.add_option("--forward-dynamics", fd,
                  "NAME_forward_dynamics by ldlt (of M), aba (articulated bodies) or auto: the one "
@@ -134,7 +139,7 @@ int main(int argc, char** argv) {
       const ForwardDynamics method = fd == "ldlt"  ? ForwardDynamics::ldlt
                                      : fd == "aba" ? ForwardDynamics::aba
                                                    : ForwardDynamics::automatic;
-      const auto g = underact::gen::generate(spec, {bake, lagrangian, method, derivatives});
+      const auto g = underact::gen::generate(spec, {bake, lagrangian, method, derivatives, regressor});
       if (stats) std::cout << underact::gen::format_stats(spec, g);
       // A warning, not an error: the kernels are right, the partition may not work.
       if (const auto w = underact::gen::weak_coupling_warning(spec)) std::cerr << *w << "\n";

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <tuple>
+
 namespace underact::gen {
 
 Kinematics forward_kinematics(Builder& B, const ParamExprs& p, const std::vector<ex>& q,
@@ -70,6 +72,24 @@ ExMatrix mass_matrix(Builder& B, const ParamExprs& p, const Kinematics& k) {
   return M;
 }
 
+namespace {
+// Joint i+1's acceleration from joint i's (ax, ay): + alpha z × L - omega² L for the link
+// vector L = R(theta_i) (l_i, l_across,i), w2 = omega²; an across length that is an exact zero
+// drops out.
+std::pair<ex, ex> next_joint_acceleration(Builder& B, const ParamExprs& p, const Kinematics& k,
+                                          int i, const ex& w2, const ex& alpha, const ex& ax,
+                                          const ex& ay) {
+  const ex lw = B.let(fmt::format("lw{}", i), p.length[i] * w2);
+  const ex lwy = B.let(fmt::format("lwy{}", i), p.length_across[i] * w2);
+  const ex la = B.let(fmt::format("la{}", i), p.length[i] * alpha);
+  const ex lay = B.let(fmt::format("lay{}", i), p.length_across[i] * alpha);
+  return {B.let(fmt::format("ax{}", i + 1),
+                ax - lw * k.c[i] + lwy * k.s[i] - la * k.s[i] - lay * k.c[i]),
+          B.let(fmt::format("ay{}", i + 1),
+                ay - lw * k.s[i] - lwy * k.c[i] + la * k.c[i] - lay * k.s[i])};
+}
+}  // namespace
+
 std::vector<ex> bias(Builder& B, const ParamExprs& p, const Kinematics& k,
                      const std::vector<ex>& qd, const ex& gx, const ex& gy) {
   return inverse_dynamics(B, p, k, qd, std::vector<ex>(qd.size(), ex(0)), gx, gy);
@@ -98,16 +118,7 @@ std::vector<ex> inverse_dynamics(Builder& B, const ParamExprs& p, const Kinemati
                    ax - lcw * k.c[i] + lcwy * k.s[i] - lca * k.s[i] - lcay * k.c[i]);
     acy[i] = B.let(fmt::format("acy{}", i),
                    ay - lcw * k.s[i] - lcwy * k.c[i] + lca * k.c[i] - lcay * k.s[i]);
-    if (i + 1 < n) {
-      const ex lw = B.let(fmt::format("lw{}", i), p.length[i] * w2);
-      const ex lwy = B.let(fmt::format("lwy{}", i), p.length_across[i] * w2);
-      const ex la = B.let(fmt::format("la{}", i), p.length[i] * alpha);
-      const ex lay = B.let(fmt::format("lay{}", i), p.length_across[i] * alpha);
-      ax = B.let(fmt::format("ax{}", i + 1),
-                 ax - lw * k.c[i] + lwy * k.s[i] - la * k.s[i] - lay * k.c[i]);
-      ay = B.let(fmt::format("ay{}", i + 1),
-                 ay - lw * k.s[i] - lwy * k.c[i] + la * k.c[i] - lay * k.s[i]);
-    }
+    if (i + 1 < n) std::tie(ax, ay) = next_joint_acceleration(B, p, k, i, w2, alpha, ax, ay);
   }
   // Backward: force (fx, fy) and moment nz of link i-1 on link i at joint i; b_i is the moment
   // about joint i's axis, a_i nz (the generalised force conjugate to q_i).
@@ -129,6 +140,50 @@ std::vector<ex> inverse_dynamics(Builder& B, const ParamExprs& p, const Kinemati
     b[i] = k.axis[i] * nz;
   }
   return b;
+}
+
+std::vector<ex> linear_inverse_dynamics(Builder& B, const ParamExprs& p, const Kinematics& k,
+                                        const std::vector<LinearBody>& bodies,
+                                        const std::vector<ex>& qd, const std::vector<ex>& qdd,
+                                        const ex& gx, const ex& gy) {
+  const int n = k.n;
+  // Forward: as inverse_dynamics(), the joints' accelerations (ax, ay) only (no COM).
+  std::vector<ex> axs(n), ays(n), omegas(n), alphas(n);
+  ex omega = 0, alpha = 0, ax = -gx, ay = -gy;
+  for (int i = 0; i < n; ++i) {
+    omega = B.let(fmt::format("om{}", i), omega + k.axis[i] * qd[i]);
+    alpha = B.let(fmt::format("al{}", i), alpha + k.axis[i] * qdd[i]);
+    omegas[i] = omega;
+    alphas[i] = alpha;
+    axs[i] = ax;
+    ays[i] = ay;
+    if (i + 1 < n) {
+      const ex w2 = B.let(fmt::format("omsq{}", i), omega * omega);
+      std::tie(ax, ay) = next_joint_acceleration(B, p, k, i, w2, alpha, ax, ay);
+    }
+  }
+  // Backward: force (fx, fy) and moment nz of link i-1 on link i at joint i.
+  std::vector<ex> tau(n);
+  ex fx = 0, fy = 0, nz = 0;
+  for (int i = n - 1; i >= 0; --i) {
+    const LinearBody& body = bodies[static_cast<std::size_t>(i)];
+    // h in the frame of k: R(theta_i) (hx, hy).
+    const ex hwx = B.let(fmt::format("hwx{}", i), body.hx * k.c[i] - body.hy * k.s[i]);
+    const ex hwy = B.let(fmt::format("hwy{}", i), body.hx * k.s[i] + body.hy * k.c[i]);
+    const ex w2 = omegas[i] * omegas[i];
+    // The inertial force m a_i + alpha z × h - omega² h and its moment about joint i,
+    // zz alpha + h × a_i.
+    const ex mx = B.let(fmt::format("fix{}", i), body.m * axs[i] - alphas[i] * hwy - w2 * hwx);
+    const ex my = B.let(fmt::format("fiy{}", i), body.m * ays[i] + alphas[i] * hwx - w2 * hwy);
+    const ex moment = body.zz * alphas[i] + hwx * ays[i] - hwy * axs[i];
+    const ex arm_l = p.length[i] * (k.c[i] * fy - k.s[i] * fx) -
+                     p.length_across[i] * (k.s[i] * fy + k.c[i] * fx);
+    nz = B.let(fmt::format("nz{}", i), nz + moment + arm_l);
+    fx = B.let(fmt::format("fx{}", i), fx + mx);
+    fy = B.let(fmt::format("fy{}", i), fy + my);
+    tau[i] = k.axis[i] * nz;
+  }
+  return tau;
 }
 
 std::vector<ex> tip(const Kinematics& k) {

@@ -55,6 +55,22 @@ std::vector<ex> inverse_dynamics(Builder& B, const ParamExprs& p, const Kinemati
                                  const std::vector<ex>& qd, const std::vector<ex>& qdd,
                                  const ex& gx, const ex& gy);
 
+/// Link i's inertial parameters in the regressor's linear form (docs/identification.md): mass m,
+/// first moment (hx, hy) = m (l_c, l_across) in link i's frame, inertia zz about joint i.
+struct LinearBody {
+  ex m, hx, hy, zz;
+};
+
+/// tau = M(q) qdd + b(q, qd), eq. (1), by Newton–Euler written linear in the bodies' parameters
+/// (each link's inertial force m a_i + alpha z × h - omega² h and moment zz alpha + h × a_i about
+/// joint i, a_i joint i's acceleration, h the first moment in the frame of `k`): the program the
+/// regressor differentiates. Gravity and frame as bias(); p's masses, inertias and COMs are
+/// not read.
+std::vector<ex> linear_inverse_dynamics(Builder& B, const ParamExprs& p, const Kinematics& k,
+                                        const std::vector<LinearBody>& bodies,
+                                        const std::vector<ex>& qd, const std::vector<ex>& qdd,
+                                        const ex& gx, const ex& gy);
+
 /// The tip (x, y, phi), phi = theta_n.
 std::vector<ex> tip(const Kinematics& k);
 

@@ -59,6 +59,10 @@ struct OriginInertia {
   Vec3 h;
 };
 OriginInertia origin_inertia(Builder& B, const ParamExprs& prm, int i) {
+  if (!prm.first_moment3.empty()) {  // the regressor's linear form: symbols already
+    const auto& I = prm.origin_inertia3[i];
+    return {{I[0], I[1], I[2], I[1], I[3], I[4], I[2], I[4], I[5]}, prm.first_moment3[i]};
+  }
   const auto& c = prm.com3[i];
   const auto& Ic = prm.inertia3[i];  // xx, xy, xz, yy, yz, zz
   const ex m = prm.mass[i];

@@ -37,6 +37,11 @@ struct ParamExprs {
     std::array<ex, 3> axis;      ///< unit, in link i's frame
   };
   std::vector<SpatialJoint> joints3;
+  /// The regressor's linear form (docs/identification.md): where set (n each), link i's first
+  /// moment m c and its inertia about its origin (xx, xy, xz, yy, yz, zz) are these symbols, and
+  /// com3 and inertia3 are not read. Empty otherwise.
+  std::vector<std::array<ex, 3>> first_moment3;
+  std::vector<std::array<ex, 6>> origin_inertia3;
   std::array<ex, 9> tip_rotation;  ///< the tip frame in link n's frame
   std::array<ex, 3> tip_xyz;
 };

@@ -194,6 +194,10 @@ void bind_methods(py::class_<Robot>& c) {
                 ? fmt::format("{}: the kernels of robot '{}' were generated without their "
                               "derivatives (underact-gen --derivatives; or backend='numeric')",
                               e.name, r.spec().name)
+            : e.available == Availability::regressor
+                ? fmt::format("{}: the kernels of robot '{}' were generated without their "
+                              "regressor (underact-gen --regressor; or backend='numeric')",
+                              e.name, r.spec().name)
                 : fmt::format("{}: robot '{}' has no Cartesian law (n = {} > 3)", e.name,
                               r.spec().name, r.n()));
     };

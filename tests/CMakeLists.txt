@@ -101,7 +101,7 @@ underact_add_test(test_bench
 # Test robots: generated at build time like robots/, linked into the kernel tests only. A few
 # with their derivative kernels (planar, the general geometry, spatial with a prismatic joint;
 # docs/generator.md, "Derivative kernels"), the rest without (the derivatives quadruple a large
-# arm's compile time).
+# arm's compile time); tgeom3 and tspatial3 with their regressor too (docs/identification.md).
 file(GLOB _test_specs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/*.yaml)
 set(_test_robot_libs "")
 foreach(spec IN LISTS _test_specs)
@@ -110,7 +110,9 @@ foreach(spec IN LISTS _test_specs)
     underact_add_compiled_robot(${name} ${spec} BAKE)
   elseif(name MATCHES "^taba")
     underact_add_compiled_robot(${name} ${spec} FORWARD_DYNAMICS aba)
-  elseif(name MATCHES "^(tchain3|tgeom3|tspatial3)$")
+  elseif(name MATCHES "^(tgeom3|tspatial3)$")
+    underact_add_compiled_robot(${name} ${spec} DERIVATIVES REGRESSOR)
+  elseif(name MATCHES "^tchain3$")
     underact_add_compiled_robot(${name} ${spec} DERIVATIVES)
   else()
     underact_add_compiled_robot(${name} ${spec})
@@ -120,7 +122,7 @@ endforeach()
 
 underact_add_test(test_generated
   SOURCES runtime/model/generated_model_test.cc runtime/model/kernel_registry_test.cc
-          runtime/model/derivatives_test.cc
+          runtime/model/derivatives_test.cc runtime/model/regressor_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers ${_test_robot_libs})
 add_dependencies(test_generated underact-gen)  # random general-geometry arms, generated at run time
@@ -166,7 +168,7 @@ underact_add_test(test_io SOURCES runtime/io/json_test.cc runtime/io/write_file_
   LIBS underact_io underact_test_process)
 underact_add_test(test_coupling
   SOURCES runtime/coupling/coupling_index_test.cc runtime/coupling/coupling_stats_test.cc
-          runtime/coupling/torque_authority_test.cc
+          runtime/coupling/torque_authority_test.cc runtime/coupling/base_parameters_test.cc
   LIBS underact_coupling)
 
 # The examples, built against an install of this build (a few minutes: add_subdirectory builds

@@ -104,6 +104,10 @@ void arm3_inverse_dynamics_derivatives(const arm3_params* p, const double* q, co
 void arm3_forward_dynamics_derivatives(const arm3_params* p, const double* q, const double* qd,
                                        const double* tau, double* dqdd_dq, double* dqdd_dqd,
                                        double* Minv) UNDERACT_NOEXCEPT;
+/** Y(q, qd, qdd) with tau = Y pi, eq. (1) with friction: Newton-Euler linear in the parameters,
+ * differentiated in them. */
+void arm3_regressor(const arm3_params* p, const double* q, const double* qd, const double* qdd,
+                    double* Y) UNDERACT_NOEXCEPT;
 /** arm3_dynamics over count states, structure of arrays (element i of state k at [i * count +
  * k]). */
 void arm3_dynamics_batch(const arm3_params* UNDERACT_RESTRICT p, int count,

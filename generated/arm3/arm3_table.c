@@ -21,7 +21,7 @@
 #include <stddef.h>
 
 /** Raised whenever the layout of underact_kernel_table changes. */
-#define UNDERACT_KERNEL_ABI 3
+#define UNDERACT_KERNEL_ABI 4
 
 /** One robot's kernels and tables: NAME_kernel_table, defined in NAME_table.c. Each kernel
  * takes the NAME_params struct as `const void*` (`void*` for the two that fill it in) and is
@@ -71,6 +71,9 @@ typedef struct underact_kernel_table {
   void (*forward_dynamics_derivatives)(const void* p, const double* q, const double* qd,
                                        const double* tau, double* dqdd_dq, double* dqdd_dqd,
                                        double* Minv);
+  /* The regressor of eq. (1) with friction (docs/abi.md, "Regressor kernel"), n x P row-major;
+   * null in kernels generated without underact-gen --regressor. */
+  void (*regressor)(const void* p, const double* q, const double* qd, const double* qdd, double* Y);
   /* The batched forms over `count` states, structure of arrays (element i of state k at */
   /* [i * count + k]); the laws set status[k] and return how many states have status 1. */
   void (*dynamics_batch)(const void* p, int count, const double* q, const double* qd, double* M,
@@ -167,6 +170,10 @@ static void w_forward_dynamics_derivatives(const void* p, const double* q, const
                                            double* Minv) {
   arm3_forward_dynamics_derivatives((const P*)p, q, qd, tau, dqdd_dq, dqdd_dqd, Minv);
 }
+static void w_regressor(const void* p, const double* q, const double* qd, const double* qdd,
+                        double* Y) {
+  arm3_regressor((const P*)p, q, qd, qdd, Y);
+}
 static void w_dynamics_batch(const void* p, int count, const double* q, const double* qd, double* M,
                              double* b) {
   arm3_dynamics_batch((const P*)p, count, q, qd, M, b);
@@ -239,6 +246,7 @@ const underact_kernel_table arm3_kernel_table = {
     w_cartesian_torque,
     w_inverse_dynamics_derivatives,
     w_forward_dynamics_derivatives,
+    w_regressor,
     w_dynamics_batch,
     w_forward_dynamics_batch,
     w_joint_torque_batch,

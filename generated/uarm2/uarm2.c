@@ -864,6 +864,76 @@ void uarm2_forward_dynamics_derivatives(const uarm2_params* p, const double* q, 
   Minv[3] = t52;
 }
 
+/* Y(q, qd, qdd) with tau = Y pi, eq. (1) with friction: Newton-Euler linear in the parameters,
+ * differentiated in them.
+ * 12 additions, 19 multiplications, 0 divisions, 4 sin/cos, 4 fabs/fmax/selects/guards. */
+void uarm2_regressor(const uarm2_params* p, const double* q, const double* qd, const double* qdd,
+                     double* Y) UNDERACT_NOEXCEPT {
+  const double t0 = cos(q[1]);
+  const double t1 = sin(q[1]);
+  const double t2 = cos(q[0]);
+  const double t3 = sin(q[0]);
+  const double t4 = p->gravity[0] * t2;
+  const double t5 = p->gravity[1] * t3;
+  const double t6 = t4 + t5;
+  const double t7 = p->gravity[1] * t2;
+  const double t8 = p->gravity[0] * t3;
+  const double t9 = t7 - t8;
+  const double t10 = qd[0] * qd[0];
+  const double t11 = p->length[0] * t10;
+  const double t12 = p->length[0] * qdd[0];
+  const double t13 = t11 + t6;
+  const double t14 = -t12 + t9;
+  const double t15 = qd[0] + qd[1];
+  const double t16 = qdd[0] + qdd[1];
+  const double t17 = t15 * t15;
+  const double t18 = t0 * t17;
+  const double t19 = t1 * t16;
+  const double t20 = t18 + t19;
+  const double t21 = t0 * t16;
+  const double t22 = t1 * t17;
+  const double t23 = t21 - t22;
+  const double t24 = t0 * t14;
+  const double t25 = t1 * t13;
+  const double t26 = t24 - t25;
+  const double t27 = t1 * t14;
+  const double t28 = t0 * t13;
+  const double t29 = t27 + t28;
+  const double t30 = p->length[0] * t14;
+  const double t31 = p->length[0] * t23;
+  const double t32 = t26 - t31;
+  const double t33 = p->length[0] * t20;
+  const double t34 = t29 - t33;
+  const double t35 = 0.0 > qd[0] ? -1.0 : 0.0;
+  const double t36 = qd[0] > 0.0 ? 1.0 : t35;
+  const double t37 = 0.0 > qd[1] ? -1.0 : 0.0;
+  const double t38 = qd[1] > 0.0 ? 1.0 : t37;
+  Y[0] = 0.0;
+  Y[1] = -t9;
+  Y[2] = t6;
+  Y[3] = qdd[0];
+  Y[4] = qd[0];
+  Y[5] = t36;
+  Y[6] = -t30;
+  Y[7] = -t32;
+  Y[8] = t34;
+  Y[9] = t16;
+  Y[10] = 0.0;
+  Y[11] = 0.0;
+  Y[12] = 0.0;
+  Y[13] = 0.0;
+  Y[14] = 0.0;
+  Y[15] = 0.0;
+  Y[16] = 0.0;
+  Y[17] = 0.0;
+  Y[18] = 0.0;
+  Y[19] = -t26;
+  Y[20] = t29;
+  Y[21] = t16;
+  Y[22] = qd[1];
+  Y[23] = t38;
+}
+
 /* uarm2_dynamics over count states, structure of arrays (element i of state k at [i * count +
  * k]). */
 UNDERACT_BATCH void uarm2_dynamics_batch(const uarm2_params* UNDERACT_RESTRICT p, int count,

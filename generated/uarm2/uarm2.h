@@ -105,6 +105,10 @@ void uarm2_inverse_dynamics_derivatives(const uarm2_params* p, const double* q, 
 void uarm2_forward_dynamics_derivatives(const uarm2_params* p, const double* q, const double* qd,
                                         const double* tau, double* dqdd_dq, double* dqdd_dqd,
                                         double* Minv) UNDERACT_NOEXCEPT;
+/** Y(q, qd, qdd) with tau = Y pi, eq. (1) with friction: Newton-Euler linear in the parameters,
+ * differentiated in them. */
+void uarm2_regressor(const uarm2_params* p, const double* q, const double* qd, const double* qdd,
+                     double* Y) UNDERACT_NOEXCEPT;
 /** uarm2_dynamics over count states, structure of arrays (element i of state k at [i * count +
  * k]). */
 void uarm2_dynamics_batch(const uarm2_params* UNDERACT_RESTRICT p, int count,

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "runtime/model/numeric_model.h"
+#include "runtime/model/regressor.h"
 #include "runtime/model/small_solve.h"
 #include "runtime/model/torque_laws.h"
 
@@ -124,7 +125,7 @@ namespace {
 class NumericArmModel final : public ArmModel {
  public:
   NumericArmModel(Partition part, Params params)
-      : ArmModel(std::move(part), std::move(params)), laws_(partition_) {}
+      : ArmModel(std::move(part), std::move(params)), laws_(partition_), regressor_(params_) {}
 
   const char* backend() const override { return "numeric"; }
 
@@ -201,9 +202,14 @@ class NumericArmModel final : public ArmModel {
     underact::forward_dynamics_derivatives(params_, laws_.model, q, qd, tau, dqdd_dq, dqdd_dqd,
                                            Minv);
   }
+  void regressor(const VecRef& q, const VecRef& qd, const VecRef& qdd,
+                 Eigen::Ref<Eigen::MatrixXd> Y) override {
+    underact::regressor(params_, regressor_, q, qd, qdd, Y);
+  }
 
  private:
   TorqueLawData laws_;
+  RegressorData regressor_;
 };
 
 }  // namespace

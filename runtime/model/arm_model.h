@@ -76,11 +76,18 @@ class ArmModel {
   /// kernels were generated with them (underact-gen --derivatives), else they throw
   /// std::logic_error saying so.
   virtual bool has_derivatives() const { return true; }
-  /// Whether this arm has kernel k (kernel_available for its shape and has_derivatives()).
+  /// Whether this arm has the regressor kernel: the numeric backend always; the generated one
+  /// where its kernels were generated with it (underact-gen --regressor), else it throws
+  /// std::logic_error saying so.
+  virtual bool has_regressor() const { return true; }
+  /// Whether this arm has kernel k (kernel_available for its shape, has_derivatives() and
+  /// has_regressor()).
   bool has_kernel(KernelId k) const {
     return kernel_available(kernel_info(k), partition_.spatial, partition_.has_cartesian(),
-                            has_derivatives());
+                            has_derivatives(), has_regressor());
   }
+  /// The regressor's columns: n * regressor_columns_per_joint (kernel_registry.h).
+  int regressor_columns() const { return dof() * regressor_columns_per_joint(partition_.spatial); }
   /// The shape per state of kernel k's input i (i < its inputs), then of its outputs.
   ArrayShape array_shape(KernelId k, int i) const {
     return shapes_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
@@ -138,6 +145,12 @@ class ArmModel {
                                             Eigen::Ref<Eigen::MatrixXd> dqdd_dq,
                                             Eigen::Ref<Eigen::MatrixXd> dqdd_dqd,
                                             Eigen::Ref<Eigen::MatrixXd> Minv) = 0;
+  /// Y(q, qd, qdd), n x regressor_columns(), with tau = Y pi: M(q) qdd + b(q, qd) of eq. (1)
+  /// plus each joint's viscous and Coulomb friction (viscous_i qd_i + coulomb_i sign(qd_i)),
+  /// linear in the parameter vector pi (regressor.h: its layout, and pi of a Params). The
+  /// numeric backend from its inverse dynamics at parameter sets that single out each column.
+  virtual void regressor(const VecRef& q, const VecRef& qd, const VecRef& qdd,
+                         Eigen::Ref<Eigen::MatrixXd> Y) = 0;
 
  protected:
   /// Called after set_params() replaced params_ (a backend that keeps its own copy updates it).

@@ -125,6 +125,12 @@ std::string missing_kernel(KernelId k, const char* robot) {
           "them with underact-gen --derivatives, or DERIVATIVES in underact_add_robot; the "
           "numeric backend has them)",
           e.name, robot);
+    case Availability::regressor:
+      return fmt::format(
+          "{}: the kernels of robot '{}' were generated without their regressor (generate "
+          "them with underact-gen --regressor, or REGRESSOR in underact_add_robot; the numeric "
+          "backend has it)",
+          e.name, robot);
     default:
       return fmt::format(
           "{}: robot '{}' does not have it (it has no Cartesian law: that needs "
@@ -173,7 +179,8 @@ class GeneratedArmModel final : public ArmModel {
         storage_((t.params_size + sizeof(double) - 1) / sizeof(double)),
         M_(static_cast<std::size_t>(t.dof * t.dof)),
         J_(static_cast<std::size_t>(std::max(6 * t.dof, 9))),
-        D_(static_cast<std::size_t>(3 * t.dof * t.dof)) {
+        D_(static_cast<std::size_t>(3 * t.dof * t.dof)),
+        Y_(static_cast<std::size_t>(t.dof * t.dof * regressor_columns_per_joint(t.spatial != 0))) {
     params_changed();
   }
 
@@ -181,6 +188,7 @@ class GeneratedArmModel final : public ArmModel {
   bool has_derivatives() const override {
     return t_.inverse_dynamics_derivatives && t_.forward_dynamics_derivatives;
   }
+  bool has_regressor() const override { return t_.regressor != nullptr; }
 
   int evaluate(KernelId k, const double* const* in, double* const* out) override {
     switch (k) {
@@ -291,6 +299,13 @@ class GeneratedArmModel final : public ArmModel {
     dqdd_dqd = Eigen::Map<const RowMajor>(out[1], dof(), dof());
     Minv = Eigen::Map<const RowMajor>(out[2], dof(), dof());
   }
+  void regressor(const VecRef& q, const VecRef& qd, const VecRef& qdd,
+                 Eigen::Ref<Eigen::MatrixXd> Y) override {
+    double* out[] = {Y_.data()};
+    const double* in[] = {q.data(), qd.data(), qdd.data()};
+    evaluate(KernelId::regressor, in, out);
+    Y = Eigen::Map<const RowMajor>(out[0], dof(), regressor_columns());
+  }
 
  private:
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -327,6 +342,7 @@ class GeneratedArmModel final : public ArmModel {
   std::vector<double> storage_;  // the NAME_params struct: doubles only
   std::vector<double> M_, J_;    // row-major results
   std::vector<double> D_;        // the derivative kernels' n x n results, row-major, one by one
+  std::vector<double> Y_;        // the regressor's n x P, row-major
 };
 
 }  // namespace

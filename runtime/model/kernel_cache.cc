@@ -152,6 +152,7 @@ void build_into_cache(const description::RobotSpec& spec, const fs::path& dir,
   const fs::path work(tmpl);
   std::vector<std::string> argv{gen, spec.file, "-o", work.string(), "--shared"};
   if (kernel_options().derivatives) argv.push_back("--derivatives");
+  if (kernel_options().regressor) argv.push_back("--regressor");
   const io::ProcessResult r = io::run_process(argv);
   const fs::path built = work / (spec.name + ".so");
   if (!r.started || r.exit_code != 0 || !fs::is_regular_file(built)) {
@@ -211,6 +212,7 @@ std::string kernel_build_hash() {
   for (const auto& argv : io::shared_object_commands("NAME.so", {"NAME.c", "NAME_table.c"}))
     text += fmt::format("{}\n", fmt::join(argv, " "));
   if (g_options.derivatives) text += "--derivatives\n";
+  if (g_options.regressor) text += "--regressor\n";
   return fmt::format("{:016x}", description::fnv1a(text));
 }
 

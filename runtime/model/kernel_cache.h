@@ -30,6 +30,8 @@ struct KernelOptions {
   /// generate the derivative kernels too (underact-gen --derivatives; off: their pointers are
   /// null, and a 7-joint arm compiles in a quarter of the time)
   bool derivatives = false;
+  /// generate the regressor kernel too (underact-gen --regressor; off: its pointer is null)
+  bool regressor = false;
 };
 
 /// Process-wide; set once before models are made.

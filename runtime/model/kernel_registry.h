@@ -13,17 +13,19 @@
  *   STATUS     1: returns a status (0, or 1 where the matrix it inverts is singular);
  *   BATCH      1: has the batched form NAME_NAME_batch over count states (and the pointer);
  *   AVAILABLE  always, cartesian (only with the Cartesian law, n <= 3: else null), spatial
- *              (only on spatial arms: null on planar ones), or derivatives (on every arm, in
+ *              (only on spatial arms: null on planar ones), derivatives (on every arm, in
  *              kernels generated with underact-gen --derivatives: else null; the numeric
- *              backend always has them);
+ *              backend always has them), or regressor (likewise, with underact-gen
+ *              --regressor);
  *   EQUATION   the paper's equation it implements, "" for none;
  *   DOC        the Python method's docstring.
  *
  * Array shapes per state (docs/notation.md): q, qd, tau, qdd, b: n; M: n x n; x: 3; R: 3 x 3;
  * J: m x n and a: m, with m = 3 task rows on a planar arm (x, y, phi) and 6 on a spatial one
  * (linear, angular); qc_dd, qa_dd, xa_dd, tau_a: r; hold: p; the derivatives dtau_dq, dtau_dqd,
- * dqdd_dq, dqdd_dqd and Minv: n x n, entry (i, j) the derivative of output i in input j.
- * Matrices are row-major.
+ * dqdd_dq, dqdd_dqd and Minv: n x n, entry (i, j) the derivative of output i in input j; the
+ * regressor Y: n x P, P = n * regressor_columns_per_joint (below), entry (i, k) = d tau_i / d pi_k
+ * (docs/identification.md, "The parameter vector"). Matrices are row-major.
  *
  * Plain C (macros only) outside the C++ part at the end. */
 #ifndef UNDERACT_KERNEL_REGISTRY_H
@@ -67,7 +69,11 @@
   X(forward_dynamics_derivatives, "q qd tau", "dqdd_dq dqdd_dqd Minv", 0, 1, derivatives, "(1)",   \
     "(dqdd_dq, dqdd_dqd, Minv): the derivatives of qdd = M^-1 (tau - b), eq. (1) solved, in q "    \
     "and qd at fixed tau, entry (i, j) = d qdd_i / d x_j, and M^-1 = d qdd / d tau: (n, n) "       \
-    "each, or (N, n, n).")
+    "each, or (N, n, n).")                                                                         \
+  X(regressor, "q qd qdd", "Y", 0, 0, regressor, "(1)",                                            \
+    "Y(q, qd, qdd) with tau = Y pi: eq. (1), M qdd + b, plus the joints' viscous and Coulomb "     \
+    "friction, linear in the parameter vector pi (per joint: its body's mass, first moments and "  \
+    "inertia about the link frame's origin, then viscous, Coulomb): (n, P) or (N, n, P).")
 /* clang-format on */
 
 #ifdef __cplusplus
@@ -84,8 +90,9 @@ enum class KernelId : int {
 };
 
 /// Where a kernel exists: on every arm, only with the Cartesian law (n <= 3), only on spatial
-/// arms, or on every arm whose kernels were generated with their derivatives.
-enum class Availability { always, cartesian, spatial, derivatives };
+/// arms, on every arm whose kernels were generated with their derivatives, or with their
+/// regressor.
+enum class Availability { always, cartesian, spatial, derivatives, regressor };
 
 /// One entry of UNDERACT_KERNELS (the fields as described there).
 struct KernelInfo {
@@ -113,17 +120,27 @@ inline constexpr int kMaxKernelInputs = 3, kMaxKernelOutputs = 3;
 constexpr const KernelInfo& kernel_info(KernelId k) { return kKernels[static_cast<int>(k)]; }
 
 /// Whether an arm has kernel `e`: a spatial arm or a planar one, with the Cartesian law or not,
-/// with the derivative kernels or not (underact-gen --derivatives; the numeric backend: always).
+/// with the derivative kernels or not (underact-gen --derivatives; the numeric backend: always),
+/// with the regressor or not (underact-gen --regressor; the numeric backend: always).
 constexpr bool kernel_available(const KernelInfo& e, bool spatial, bool cartesian,
-                                bool derivatives) {
+                                bool derivatives, bool regressor) {
   switch (e.available) {
     case Availability::always: return true;
     case Availability::cartesian: return cartesian;
     case Availability::spatial: return spatial;
     case Availability::derivatives: return derivatives;
+    case Availability::regressor: return regressor;
   }
   return false;
 }
+
+/// The regressor's columns per joint i (docs/identification.md, "The parameter vector"): body
+/// i's inertial parameters, planar m, m c_x, m c_y, I_zz (4), spatial m, m c_x, m c_y, m c_z,
+/// I_xx, I_xy, I_xz, I_yy, I_yz, I_zz (10), c the COM in link i's frame and the inertia about
+/// that frame's origin, then joint i's viscous and Coulomb friction coefficients (2).
+constexpr int regressor_columns_per_joint(bool spatial) { return spatial ? 12 : 6; }
+/// The inertial parameters per body: 4 planar, 10 spatial.
+constexpr int inertial_parameters_per_body(bool spatial) { return spatial ? 10 : 4; }
 
 /// The rows of J and of Jdot qd (a): 3 on a planar arm (x, y, phi), 6 on a spatial one.
 constexpr int task_rows(bool spatial) { return spatial ? 6 : 3; }
@@ -166,6 +183,7 @@ constexpr ArrayShape array_shape(std::string_view name, int n, int r, int p, boo
   if (name == "J") return {m, n};
   if (name == "qc_dd" || name == "qa_dd" || name == "xa_dd" || name == "tau_a") return {r, 0};
   if (name == "hold") return {p, 0};
+  if (name == "Y") return {n, n * regressor_columns_per_joint(spatial)};
   return {};
 }
 

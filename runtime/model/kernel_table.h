@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 /** Raised whenever the layout of underact_kernel_table changes. */
-#define UNDERACT_KERNEL_ABI 3
+#define UNDERACT_KERNEL_ABI 4
 
 /** One robot's kernels and tables: NAME_kernel_table, defined in NAME_table.c. Each kernel
  * takes the NAME_params struct as `const void*` (`void*` for the two that fill it in) and is
@@ -63,6 +63,9 @@ typedef struct underact_kernel_table {
   void (*forward_dynamics_derivatives)(const void* p, const double* q, const double* qd,
                                        const double* tau, double* dqdd_dq, double* dqdd_dqd,
                                        double* Minv);
+  /* The regressor of eq. (1) with friction (docs/abi.md, "Regressor kernel"), n x P row-major;
+   * null in kernels generated without underact-gen --regressor. */
+  void (*regressor)(const void* p, const double* q, const double* qd, const double* qdd, double* Y);
   /* The batched forms over `count` states, structure of arrays (element i of state k at */
   /* [i * count + k]); the laws set status[k] and return how many states have status 1. */
   void (*dynamics_batch)(const void* p, int count, const double* q, const double* qd, double* M,

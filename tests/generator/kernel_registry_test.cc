@@ -38,14 +38,17 @@ TEST_CASE("derive_kernels gives the registry's kernels in its order, with its ar
   for (const char* file : {"/robots/uarm2.yaml", "/tests/specs/tchain4.yaml"}) {
     const auto spec = description::load_robot_spec(std::string(UNDERACT_SOURCE_DIR) + file);
     const ModelSymbols sym = make_symbols(spec, false);
-    const bool derivatives = spec.has_cartesian();
-    const std::vector<Kernel> ks = derive_kernels(spec, sym, ForwardDynamics::ldlt, derivatives);
-    CHECK_NOTHROW(check_against_registry(spec, ks, derivatives));
-    // The derivatives are the registry's last two: without them expected, with them extra.
-    CHECK_THROWS_AS(check_against_registry(spec, ks, !derivatives), std::logic_error);
+    const bool derivatives = spec.has_cartesian(), regressor = derivatives;
+    const std::vector<Kernel> ks =
+        derive_kernels(spec, sym, ForwardDynamics::ldlt, derivatives, regressor);
+    CHECK_NOTHROW(check_against_registry(spec, ks, derivatives, regressor));
+    // The derivatives and the regressor are the registry's last three: without them expected,
+    // with them extra.
+    CHECK_THROWS_AS(check_against_registry(spec, ks, !derivatives, regressor), std::logic_error);
+    CHECK_THROWS_AS(check_against_registry(spec, ks, derivatives, !regressor), std::logic_error);
     std::vector<std::string> expected;
     for (const KernelInfo& e : kKernels)
-      if (kernel_available(e, spec.spatial, spec.has_cartesian(), derivatives))
+      if (kernel_available(e, spec.spatial, spec.has_cartesian(), derivatives, regressor))
         expected.push_back(e.name);
     std::vector<std::string> names;
     for (const Kernel& k : ks) names.push_back(k.name);
@@ -54,19 +57,19 @@ TEST_CASE("derive_kernels gives the registry's kernels in its order, with its ar
 
     std::vector<Kernel> wrong = ks;  // an input renamed
     wrong[0].inputs[0].name = "theta";
-    CHECK_THROWS_WITH(check_against_registry(spec, wrong, derivatives),
+    CHECK_THROWS_WITH(check_against_registry(spec, wrong, derivatives, regressor),
                       Catch::Contains("mass_matrix: derived with inputs 'theta'"));
     wrong = ks;  // a status gained
     wrong.front().returns_status = true;
-    CHECK_THROWS_AS(check_against_registry(spec, wrong, derivatives), std::logic_error);
+    CHECK_THROWS_AS(check_against_registry(spec, wrong, derivatives, regressor), std::logic_error);
     wrong = ks;  // a registry kernel without its derivation
     wrong.erase(wrong.begin() + 1);
-    CHECK_THROWS_WITH(check_against_registry(spec, wrong, derivatives),
+    CHECK_THROWS_WITH(check_against_registry(spec, wrong, derivatives, regressor),
                       Catch::Contains("kernel bias of the registry"));
     wrong = ks;  // a derivation the registry does not have
     wrong.push_back(ks[0]);
     wrong.back().name = "extra";
-    CHECK_THROWS_WITH(check_against_registry(spec, wrong, derivatives),
+    CHECK_THROWS_WITH(check_against_registry(spec, wrong, derivatives, regressor),
                       Catch::Contains("extra: derived, not in the registry"));
   }
 }
@@ -76,10 +79,11 @@ TEST_CASE("every registry kernel has its wrappers and pointers in NAME_table.c",
   for (bool spatial : {false, true})
     for (bool cartesian : {true, false})
       for (bool derivatives : {true, false}) {
-        const TableEntries t = table_entries("arm", spatial, cartesian, derivatives);
+        const bool regressor = !derivatives;  // each with and without
+        const TableEntries t = table_entries("arm", spatial, cartesian, derivatives, regressor);
         int pointers = 0, missing = 0;
         for (const KernelInfo& e : kKernels) {
-          const bool present = kernel_available(e, spatial, cartesian, derivatives);
+          const bool present = kernel_available(e, spatial, cartesian, derivatives, regressor);
           INFO(e.name << (spatial ? " spatial" : " planar") << (cartesian ? " with" : " without")
                       << " the Cartesian law" << (derivatives ? ", with" : ", without")
                       << " the derivatives");
@@ -95,10 +99,11 @@ TEST_CASE("every registry kernel has its wrappers and pointers in NAME_table.c",
         }
         // One pointer line per kernel and batched form, NULL where the arm does not have it:
         // the Cartesian law's two without it, tip_rotation on a planar arm, the derivatives' four
-        // without them.
+        // without them, the regressor's one without it.
         CHECK(occurrences(t.pointers, "    w_") + occurrences(t.pointers, "    NULL,") == pointers);
         CHECK(occurrences(t.pointers, "    NULL,") == missing);
-        CHECK(missing == (cartesian ? 0 : 2) + (spatial ? 0 : 1) + (derivatives ? 0 : 4));
+        CHECK(missing ==
+              (cartesian ? 0 : 2) + (spatial ? 0 : 1) + (derivatives ? 0 : 4) + (regressor ? 0 : 1));
         CHECK(!contains(t.wrappers, "{{name}}"));
       }
 }

@@ -131,6 +131,29 @@ TEST_CASE("underact-gen --derivatives emits the derivative kernels, and --stats 
   CHECK(c_with.compare(0, cut, c, 0, cut) == 0);
 }
 
+TEST_CASE("underact-gen --regressor emits the regressor, and --stats prints the base parameters",
+          "[generator][cli][regressor]") {
+  const std::string with = temp_dir(), without = temp_dir();
+  const auto r =
+      run_command(kGen + " " + kSrc + "/robots/uarm2.yaml -o " + with + " --stats --regressor");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("  regressor ") != std::string::npos);
+  CHECK(read_file(with + "/uarm2.h").find("uarm2_regressor(") != std::string::npos);
+  CHECK(read_file(with + "/uarm2_table.c").find("    w_regressor,") != std::string::npos);
+  // uarm2 under gravity: 10 of 12, m2 regrouped into link 1's first moment (l1 = 0.26 m) and
+  // inertia (l1² = 0.0676 m²), m1 not in tau (docs/identification.md).
+  CHECK(r.out.find("base parameters: 10 of 12") != std::string::npos);
+  CHECK(r.out.find("  mx1 + 0.26 m2\n") != std::string::npos);
+  CHECK(r.out.find("  zz1 + 0.0676 m2\n") != std::string::npos);
+  CHECK(r.out.find("  not in tau: m1\n") != std::string::npos);
+  // Without the flag: not in NAME.h, NULL in the table, no base parameters.
+  const auto plain = run_command(kGen + " " + kSrc + "/robots/uarm2.yaml -o " + without + " --stats");
+  REQUIRE(plain.exit_code == 0);
+  CHECK(plain.out.find("base parameters") == std::string::npos);
+  CHECK(read_file(without + "/uarm2.h").find("regressor") == std::string::npos);
+  CHECK(read_file(without + "/uarm2_table.c").find("w_regressor") == std::string::npos);
+}
+
 TEST_CASE("a 7-joint spatial URDF generates, with its operation counts", "[generator][cli][spatial]") {
   const std::string out = temp_dir();
   const auto r = run_command(kGen + " " + kSrc + "/robots/iiwa7.urdf -o " + out + " --stats");

@@ -243,3 +243,20 @@ TEST_CASE("the derivative kernels are refused by generated kernels without them"
     }
   }
 }
+
+TEST_CASE("the regressor kernel is refused by generated kernels without it", "[registry]") {
+  std::mt19937 rng(17);
+  for (const auto& m : models()) {
+    const bool generated = std::string(m->backend()) == "generated";
+    // robots/'s planar arms have it (uarm2, arm3); spatial4, tchain5 and tgeom4 not.
+    const bool regressor = !generated || (m->dof() <= 3 && !m->partition().spatial);
+    INFO(m->backend() << " n = " << m->dof());
+    CHECK(m->has_regressor() == regressor);
+    CHECK(m->has_kernel(KernelId::regressor) == regressor);
+    if (regressor) continue;
+    States s(*m, KernelId::regressor, 2, rng);
+    CHECK_THROWS_WITH(m->evaluate(KernelId::regressor, s.in.data(), s.out.data()),
+                      Catch::Contains("generated without their regressor") &&
+                          Catch::Contains("--regressor"));
+  }
+}
