@@ -60,11 +60,12 @@ underact_add_test(test_model
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
           runtime/model/coupling_test.cc runtime/model/partition_test.cc
           runtime/model/spatial_model_test.cc runtime/model/linearization_test.cc
+          runtime/model/identification_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
   runtime/cli/sweep_command_test.cc runtime/cli/check_test.cc runtime/cli/export_test.cc
-  runtime/cli/uarm_test.cc runtime/cli/linearize_test.cc LIBS underact_test_support underact_peers nlohmann_json::nlohmann_json)
+  runtime/cli/uarm_test.cc runtime/cli/linearize_test.cc runtime/cli/identify_test.cc LIBS underact_test_support underact_peers nlohmann_json::nlohmann_json)
 add_dependencies(test_cli underact)
 underact_add_test(test_sim
   SOURCES runtime/sim/plant_test.cc runtime/sim/plant_batch_test.cc runtime/sim/scenario_test.cc runtime/sim/scenario_fuzz_test.cc
@@ -165,6 +166,7 @@ underact_add_test(test_kernel_cache SOURCES runtime/model/kernel_cache_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_kernel_cache underact underact-gen)
 underact_add_test(test_io SOURCES runtime/io/json_test.cc runtime/io/write_file_test.cc
+  runtime/io/csv_test.cc
   LIBS underact_io underact_test_process)
 underact_add_test(test_coupling
   SOURCES runtime/coupling/coupling_index_test.cc runtime/coupling/coupling_stats_test.cc

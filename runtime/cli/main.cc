@@ -9,6 +9,7 @@
 #include "runtime/cli/cli_error.h"
 #include "runtime/cli/eval_command.h"
 #include "runtime/cli/export_command.h"
+#include "runtime/cli/identify_command.h"
 #include "runtime/cli/linearize_command.h"
 #include "runtime/cli/reproduce_command.h"
 #include "runtime/cli/simulate_command.h"
@@ -40,6 +41,22 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--kernels", kernels_file,
                        "use the kernels of this object (underact-gen --shared) for the spec");
 
+  cli::IdentifyOptions identify;
+  auto* identify_cmd = app.add_subcommand(
+      "identify", "Identify the arm's base parameters (inertial, friction) from its logs");
+  identify_cmd->add_option("--robot", identify.robot, kSpecHelp)->required();
+  identify_cmd->add_option("--log", identify.logs,
+                           "a log: underact simulate's trajectory.csv or underact uarm's "
+                           "(repeat for more)")->required();
+  identify_cmd->add_option("--validate", identify.validate,
+                           "a log to print the identified model's relative torque error on");
+  identify_cmd->add_option("--cutoff", identify.cutoff_hz,
+                           "the zero-phase filter's cutoff, Hz (0: none; default 20)");
+  identify_cmd->add_option("--min-speed", identify.min_speed,
+                           "drop a joint's rows where it is slower than this, rad/s or m/s "
+                           "(friction near rest is not modelled; default 0.05)");
+  identify_cmd->add_option("--backend", identify.backend,
+                           "numeric or generated (default: generated where it has the regressor)");
   cli::LinearizeOptions linearize;
   auto* linearize_cmd = app.add_subcommand(
       "linearize", "Print the linearisation A, B (actuated inputs) about one state as JSON");
@@ -139,6 +156,7 @@ int main(int argc, char** argv) {
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
     if (*linearize_cmd) cli::run_linearize(linearize, std::cout);
+    if (*identify_cmd) cli::run_identify(identify, std::cout);
     if (*check_cmd) cli::run_check(check, std::cout);
     if (*export_cmd) cli::run_export(export_options, std::cout);
     if (*simulate_cmd) return cli::run_simulate(simulate, std::cout, std::cerr);

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,5 +14,30 @@ namespace underact::io {
 std::string csv_header(const std::vector<std::string>& columns);
 /// Appends one row of `count` values and a newline to `out`; allocates only if `out` must grow.
 void append_csv_row(fmt::memory_buffer& out, const double* values, int count);
+
+/// A CSV file that cannot be read, or is not a numeric table: what() is `FILE:LINE: MESSAGE`
+/// (LINE 0 where the file cannot be opened), the message naming the column and the value.
+class CsvError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A numeric table read back: the header's names and the rows, row-major (`rows * columns`
+/// values).
+struct CsvTable {
+  std::string file;
+  std::vector<std::string> columns;
+  std::vector<double> values;
+  std::size_t rows() const { return columns.empty() ? 0 : values.size() / columns.size(); }
+  double at(std::size_t row, std::size_t column) const {
+    return values[row * columns.size() + column];
+  }
+  /// The column called `name`, or -1.
+  int find(const std::string& name) const;
+};
+
+/// Reads `path` as written by csv_header and append_csv_row: a header of distinct, non-empty
+/// names, then rows of as many finite numbers (an empty last line is allowed). Throws CsvError.
+CsvTable read_csv(const std::string& path);
 
 }  // namespace underact::io

@@ -1,0 +1,27 @@
+// `underact identify --robot SPEC --log RUN.csv [--log ...] [--validate RUN2.csv] [--cutoff HZ]
+// [--min-speed V] [--backend numeric|generated]` (docs/cli.md): the arm's base parameters
+// identified from its logs (runtime/model/identification.h): the condition number of the
+// regressor, each base parameter with its standard deviation beside the spec's value, and the
+// validation log's relative torque error, as text on stdout.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace underact::cli {
+
+struct IdentifyOptions {
+  std::string robot;              ///< the robot spec (YAML, URDF or overlay)
+  std::vector<std::string> logs;  ///< trajectory.csv of underact simulate, or underact uarm's log
+  std::string validate;           ///< a log to validate on, or empty
+  double cutoff_hz = 20.0;        ///< the zero-phase filter's cutoff; 0: none
+  double min_speed = 0.05;        ///< rows of joints slower than this are dropped (rad/s, m/s)
+  std::string backend;            ///< "numeric", "generated", or empty: generated where it has Y
+};
+
+/// Runs the command; throws description::SpecError or UsageError on bad input (a bad log:
+/// UsageError naming the file, the line and the column, or the parameters not excited).
+void run_identify(const IdentifyOptions& options, std::ostream& out);
+
+}  // namespace underact::cli

@@ -1,0 +1,109 @@
+// Identification of an arm's base parameters from its own logs (docs/identification.md,
+// "Identifying from logs"): tau = Y(q, qd, qdd) pi (regressor.h), reduced to the base parameters
+// (coupling/base_parameters.h), solved by weighted least squares over the samples of one or
+// more logs of `underact simulate` (trajectory.csv) or `underact uarm`.
+#pragma once
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "description/robot_spec.h"
+#include "runtime/coupling/base_parameters.h"
+#include "runtime/io/csv.h"
+#include "runtime/model/arm_model.h"
+
+namespace underact {
+
+/// A log that cannot be identified from: a missing column, too few samples, a time column
+/// that is not uniform, an excitation that leaves base parameters undetermined. what() names
+/// the file and the column or the parameters.
+class IdentificationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One log's samples, in the spec's joint order.
+struct LogSamples {
+  std::string file;
+  double dt = 0;        ///< the sample period, s
+  Eigen::MatrixXd q;    ///< samples x n
+  Eigen::MatrixXd qd;   ///< samples x n; empty where the log has positions only
+  Eigen::MatrixXd tau;  ///< samples x n: the actuated joints' torques, zero on the passive
+  /// samples x n: 1 where a passive joint's brake is engaged (the log's brake_ columns), else 0
+  Eigen::MatrixXd braked;
+};
+
+/// The columns of a log for `spec`: t; each joint's position (its name); qdot_NAME where there
+/// (else the positions are differentiated); per actuated joint applied_NAME where there (what
+/// `underact uarm` logs the actuators applied), else tau_NAME; brake_NAME per passive joint where
+/// there (else free). t must rise uniformly (a last, shorter interval is dropped: a run's final
+/// row). Throws IdentificationError naming the file and the column.
+LogSamples log_samples(const io::CsvTable& log, const description::RobotSpec& spec);
+
+/// The zero-phase filter: a second-order Butterworth low-pass (cutoff `cutoff_hz`, bilinear
+/// transform with pre-warping) run forward, then backward over each column of x, each pass
+/// started at rest at its first sample's value. Its phase is zero and its gain the
+/// Butterworth's squared, |H(f)|^2 = 1 / (1 + (f / f_c)^4): -6 dB at the cutoff. In place.
+void zero_phase_lowpass(Eigen::Ref<Eigen::MatrixXd> x, double dt, double cutoff_hz);
+
+struct IdentificationOptions {
+  double cutoff_hz = 20.0;  ///< the zero-phase filter's cutoff; <= 0: no filtering
+  /// Joint i's row of a sample is dropped where |qd_i| is below this (rad/s, m/s): there the
+  /// plant's friction is smoothed and has its breakaway peak, which f = fv qd + fc sign(qd) does
+  /// not model.
+  double min_speed = 0.05;
+};
+
+/// The rows the samples give: per sample (the filter's edges dropped), one row per joint of
+/// Y_b (the base columns) and its torque; a braked passive joint's row dropped, a free passive
+/// joint's kept with torque 0.
+struct IdentificationRows {
+  Eigen::MatrixXd W;       ///< rows x base parameters
+  Eigen::VectorXd tau;     ///< rows
+  std::vector<int> joint;  ///< rows: the joint of each row
+  int samples = 0, braked_rows = 0, slow_rows = 0;
+};
+
+/// The rows of `logs` for the base parameters `base` with the arm's regressor (ArmModel::
+/// regressor of `model`: the geometry and gravity are the model's). Filters (zero-phase) the
+/// positions, the logged velocities and the torques, differentiates by central differences
+/// (the velocities where the log has none, then the accelerations) and averages the torques of
+/// the two periods each acceleration spans (each is held over its period). Throws
+/// IdentificationError for a log with too few samples.
+IdentificationRows identification_rows(ArmModel& model, const coupling::BaseParameters& base,
+                                       const std::vector<LogSamples>& logs,
+                                       const IdentificationOptions& options);
+
+/// The base parameters of `model`'s structure: its regressor at 4 P / n random states (q in
+/// [-pi, pi), qd in [-2, 2), qdd in [-5, 5), coupling::ConfigurationSampler's kDefaultSeed:
+/// the states underact-gen --stats takes), stacked, reduced by coupling::base_parameters with
+/// regressor_priority.
+coupling::BaseParameters model_base_parameters(ArmModel& model);
+
+struct Identification {
+  coupling::BaseParameters base;
+  std::vector<std::string> names;  ///< the base parameters' text, "zz1 + 0.0676 m2"
+  Eigen::VectorXd estimate;        ///< the base parameters, weighted least squares
+  Eigen::VectorXd deviation;       ///< their standard deviations
+  Eigen::VectorXd prior;           ///< the base parameters of the model's own parameters
+  double condition = 0;            ///< of the weighted base regressor (2-norm)
+  int samples = 0, rows = 0, braked_rows = 0, slow_rows = 0;
+  /// The relative torque error of `estimate` on the validation log, ||tau_a - Y_b pi_b|| /
+  /// ||tau_a|| over its actuated rows; NaN without one.
+  double validation_error = 0;
+};
+
+/// Identifies the base parameters from `logs`: weighted least squares, each joint's rows
+/// weighted by the inverse of its residuals' standard deviation in an ordinary least-squares
+/// fit first (so joints of different torque scales count alike), standard deviations from
+/// the weighted residual, sigma^2 (W^T W)^-1. With `validation`, its relative torque error.
+/// Throws IdentificationError where the rows leave base parameters undetermined (naming them)
+/// or are fewer than twice the base parameters. `prior_viscous` and `prior_coulomb` (dim n)
+/// complete the model's parameters for Identification::prior.
+Identification identify(ArmModel& model, const std::vector<LogSamples>& logs,
+                        const LogSamples* validation, const IdentificationOptions& options,
+                        const Eigen::VectorXd& prior_viscous, const Eigen::VectorXd& prior_coulomb);
+
+}  // namespace underact

@@ -1,0 +1,117 @@
+// `underact identify`: on J2's simulated log (the plant's masses and inertias 1.3 times the
+// spec's, viscous 0.001 and Coulomb 0.002 friction), the base parameters it prints are the
+// plant's; bad logs are exit 2 naming the file and the line or the column.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "tests/support/run_command.h"
+
+using underact::testing::kScenarios;
+using underact::testing::kUnderact;
+using underact::testing::read_file;
+using underact::testing::run_command;
+using underact::testing::temp_dir;
+using underact::testing::write_file;
+
+namespace {
+
+const std::string kRobot = " --robot " UNDERACT_SOURCE_DIR "/robots/uarm2.yaml";
+
+// J2's trajectory.csv, simulated once.
+const std::string& j2_log() {
+  static const std::string log = [] {
+    const std::string dir = temp_dir() + "/j2";
+    const auto r = run_command(kUnderact + " simulate " + kScenarios + "J2.yaml --out " + dir);
+    REQUIRE(r.exit_code == 0);
+    return dir + "/trajectory.csv";
+  }();
+  return log;
+}
+
+// The estimate printed for the base parameter `name` (its line's first number after it).
+double estimate(const std::string& out, const std::string& name) {
+  const std::size_t at = out.find("\n  " + name + " ");
+  REQUIRE(at != std::string::npos);
+  std::istringstream line(out.substr(at + 3 + name.size()));
+  double v = NAN;
+  line >> v;
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("identify on J2's log prints the plant's base parameters", "[cli][identify]") {
+  const auto r = run_command(kUnderact + " identify" + kRobot + " --log " + j2_log() +
+                             " --validate " + j2_log());
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("condition number of the weighted base regressor: ") != std::string::npos);
+  CHECK(r.out.find("10 base parameters of 12") != std::string::npos);
+  // The plant: the spec's masses and inertias times 1.3 (J2's delta), so its base parameters
+  // are 1.3 times the spec's (uarm2: l1 = 0.26, m2 = 0.29, lc2 = 0.25, I2 = 0.020).
+  CHECK(estimate(r.out, "mx2") == Approx(1.3 * 0.29 * 0.25).epsilon(0.01));
+  CHECK(estimate(r.out, "zz2") == Approx(1.3 * (0.020 + 0.29 * 0.25 * 0.25)).epsilon(0.01));
+  CHECK(estimate(r.out, "fv1") == Approx(0.001).epsilon(0.05));
+  CHECK(estimate(r.out, "fc1") == Approx(0.002).epsilon(0.05));
+  CHECK(r.out.find("validation (") != std::string::npos);
+}
+
+TEST_CASE("identify refuses bad logs with exit 2 naming the file and the column",
+          "[cli][identify]") {
+  const std::string dir = temp_dir();
+  std::string text = read_file(j2_log());
+  // A value that is not a number on line 3.
+  std::string bad = text;
+  const std::size_t line3 = bad.find('\n', bad.find('\n') + 1) + 1;
+  bad.replace(line3, bad.find(',', line3) - line3, "abc");
+  write_file(dir + "/bad.csv", bad);
+  auto r = run_command(kUnderact + " identify" + kRobot + " --log " + dir + "/bad.csv");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find(dir + "/bad.csv:3: column 't': 'abc' is not a finite number") !=
+        std::string::npos);
+  // A log without the torques.
+  write_file(dir + "/no_tau.csv", "t,q1,q2\n0,0,0\n0.001,0,0\n0.002,0,0\n");
+  r = run_command(kUnderact + " identify" + kRobot + " --log " + dir + "/no_tau.csv");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("no_tau.csv: no column 'tau_q1'") != std::string::npos);
+  // A file that is not there.
+  r = run_command(kUnderact + " identify" + kRobot + " --log " + dir + "/none.csv");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("none.csv:0: cannot be read") != std::string::npos);
+  // Too few samples.
+  write_file(dir + "/short.csv",
+             text.substr(0, text.find('\n') + 1) + "0,0,0,0,0,0,0,0,0,0,0,0,0,0\n");
+  r = run_command(kUnderact + " identify" + kRobot + " --log " + dir + "/short.csv");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("short.csv: 1 samples") != std::string::npos);
+}
+
+TEST_CASE("identify names the base parameters a log leaves unexcited", "[cli][identify]") {
+  // The arm at rest: nothing moves, so nothing is excited (every row is slower than the
+  // minimum speed: too few rows).
+  const std::string dir = temp_dir();
+  std::string log = "t,q1,q2,qdot_q1,qdot_q2,tau_q1,brake_q2\n";
+  for (int k = 0; k < 2000; ++k) log += std::to_string(k * 0.001) + ",0.1,0.2,0,0,0.5,1\n";
+  write_file(dir + "/rest.csv", log);
+  auto r = run_command(kUnderact + " identify" + kRobot + " --log " + dir + "/rest.csv");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("rest.csv: 0 rows for 10 base parameters") != std::string::npos);
+  // Only q1 moving, q2 braked (J2's first second has it free, the rest braked: the log cut to
+  // its braked part).
+  const std::string full = read_file(j2_log());
+  std::string braked = full.substr(0, full.find('\n') + 1);
+  std::istringstream in(full.substr(full.find('\n') + 1));
+  for (std::string line; std::getline(in, line);) {
+    // brake_q2 is column 8 (t, q1, q2, qdot_q1, qdot_q2, tau_q1, s1, brake_q2).
+    std::size_t at = 0;
+    for (int c = 0; c < 7; ++c) at = line.find(',', at) + 1;
+    if (line.compare(at, 2, "1,") == 0) braked += line + "\n";
+  }
+  write_file(dir + "/braked.csv", braked);
+  r = run_command(kUnderact + " identify" + kRobot + " --log " + dir + "/braked.csv");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("the logs do not excite every base parameter") != std::string::npos);
+  CHECK(r.err.find("fv2") != std::string::npos);
+}

@@ -1,0 +1,180 @@
+// identification.h on logs of a plant integrated here: uarm2 with every mass and inertia 1.3
+// times the spec's (the paper's delta), viscous and Coulomb friction, joint 1 driven by a sum of
+// sines held over each period, the passive joint 2 free or braked. The base parameters come
+// back; an unexcited joint, a missing column and a short log are refused; the zero-phase filter
+// has zero phase and the Butterworth's gain.
+#include "runtime/model/identification.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Core>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "description/robot_description.h"
+#include "runtime/model/regressor.h"
+#include "tests/support/run_command.h"
+
+using namespace underact;
+
+namespace {
+
+const description::RobotSpec& ident_spec() {
+  static const description::RobotSpec spec =
+      description::load_robot_description(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
+  return spec;
+}
+
+struct Plant {
+  Params params = Params::from_spec(ident_spec()).scaled(1.3);
+  Eigen::Vector2d viscous{0.05, 0.01}, coulomb{0.10, 0.02};
+  double smoothing = 1e-3;  // the Coulomb part's tanh, rad/s
+};
+
+// A log of `seconds` at 1 kHz (RK4 at 0.1 ms, the torque held over each millisecond) as
+// trajectory.csv has it: t, q1, q2, qdot_q1, qdot_q2, tau_q1, brake_q2.
+io::CsvTable plant_log(const Plant& plant, double seconds, bool braked, double phase) {
+  auto model = make_numeric_model(ident_spec(), plant.params);
+  const double dt = 1e-3, h = dt / 10;
+  Eigen::Vector2d q(0.3, -0.4), qd(0, 0), qdd, tau;
+  auto f = [&](const Eigen::Vector2d& x, const Eigen::Vector2d& v, Eigen::Vector2d& a) {
+    Eigen::Vector2d t = tau;
+    for (int i = 0; i < 2; ++i)
+      t[i] -= plant.viscous[i] * v[i] + plant.coulomb[i] * std::tanh(v[i] / plant.smoothing);
+    if (braked) {  // joint 2 held: joint 1 alone
+      Eigen::MatrixXd M(2, 2);
+      Eigen::VectorXd b(2);
+      model->dynamics(x, Eigen::Vector2d(v[0], 0.0), M, b);
+      a = {(t[0] - b[0]) / M(0, 0), 0.0};
+    } else {
+      Eigen::VectorXd out(2);
+      model->forward_dynamics(x, v, t, out);
+      a = out;
+    }
+  };
+  io::CsvTable log;
+  log.file = "plant.csv";
+  log.columns = {"t", "q1", "q2", "qdot_q1", "qdot_q2", "tau_q1", "brake_q2"};
+  const long samples = std::lround(seconds / dt);
+  for (long k = 0; k <= samples; ++k) {
+    const double t = k * dt;
+    tau = {2.0 * std::sin(1.3 * t + phase) + 1.5 * std::sin(3.1 * t + 2 * phase) +
+               0.8 * std::sin(7.7 * t),
+           0.0};
+    for (double v : {t, q[0], q[1], qd[0], qd[1], tau[0], braked ? 1.0 : 0.0})
+      log.values.push_back(v);
+    for (int s = 0; s < 10; ++s) {  // RK4
+      Eigen::Vector2d a1, a2, a3, a4;
+      f(q, qd, a1);
+      f(q + 0.5 * h * qd, qd + 0.5 * h * a1, a2);
+      f(q + 0.5 * h * (qd + 0.5 * h * a1), qd + 0.5 * h * a2, a3);
+      f(q + h * (qd + 0.5 * h * a2), qd + h * a3, a4);
+      q += h * qd + h * h / 6 * (a1 + a2 + a3);
+      qd += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+    }
+  }
+  return log;
+}
+
+Identification identify_plant(const Plant& plant, const std::vector<io::CsvTable>& tables,
+                              const io::CsvTable* validation, const IdentificationOptions& o) {
+  auto model = make_numeric_model(ident_spec(), Params::from_spec(ident_spec()));
+  std::vector<LogSamples> logs;
+  for (const auto& t : tables) logs.push_back(log_samples(t, ident_spec()));
+  std::optional<LogSamples> v;
+  if (validation) v = log_samples(*validation, ident_spec());
+  return identify(*model, logs, v ? &*v : nullptr, o, plant.viscous, plant.coulomb);
+}
+
+}  // namespace
+
+TEST_CASE("identify recovers the plant's base parameters from its logs", "[identify]") {
+  const Plant plant;
+  const std::vector<io::CsvTable> logs{plant_log(plant, 8.0, false, 0.0)};
+  const io::CsvTable other = plant_log(plant, 4.0, false, 1.0);
+  auto truth_model = make_numeric_model(ident_spec(), plant.params);
+  for (const double cutoff : {0.0, 20.0}) {
+    IdentificationOptions o;
+    o.cutoff_hz = cutoff;
+    const Identification id = identify_plant(plant, logs, &other, o);
+    const Eigen::VectorXd truth =
+        id.base.of(parameter_vector(plant.params, plant.viscous, plant.coulomb));
+    INFO("cutoff " << cutoff << " Hz, condition " << id.condition);
+    CHECK(id.names.size() == 10);  // uarm2 under gravity (docs/identification.md)
+    CHECK(id.rows > 10000);
+    CHECK(std::isfinite(id.condition));
+    for (std::size_t j = 0; j < id.names.size(); ++j) {
+      const auto k = static_cast<Eigen::Index>(j);
+      const std::string& name = id.names[j];
+      INFO(name << ": " << id.estimate[k] << " +- " << id.deviation[k] << ", truth " << truth[k]
+                << ", spec " << id.prior[k]);
+      // The inertial parameters within 1 %, friction within 5 % (the filter smears the torque's
+      // Coulomb steps at the reversals); a first moment across the link, zero here, within 1 %
+      // of the one along it (my1 beside mx1).
+      const bool friction = name.rfind("fv", 0) == 0 || name.rfind("fc", 0) == 0;
+      double scale = std::abs(truth[k]);
+      if (name.rfind("my", 0) == 0)
+        for (std::size_t a = 0; a < id.names.size(); ++a)
+          if (id.names[a].rfind("mx" + name.substr(2, 1), 0) == 0)
+            scale = std::abs(truth[static_cast<Eigen::Index>(a)]);
+      CHECK(std::abs(id.estimate[k] - truth[k]) <= (friction ? 0.05 : 0.01) * scale);
+      CHECK(id.deviation[k] >= 0);
+    }
+    CHECK(id.validation_error < 0.01);
+  }
+}
+
+TEST_CASE("identify names the base parameters a braked passive joint leaves unexcited",
+          "[identify]") {
+  const Plant plant;
+  // Joint 2 braked throughout: its rows are dropped and link 2's own parameters (its first
+  // moments and inertia, its friction) are not determined.
+  const std::vector<io::CsvTable> logs{plant_log(plant, 3.0, true, 0.0)};
+  CHECK_THROWS_WITH(identify_plant(plant, logs, nullptr, {}),
+                    Catch::Contains("plant.csv: the logs do not excite every base parameter") &&
+                        Catch::Contains("fv2") && Catch::Contains("fc2"));
+}
+
+TEST_CASE("log_samples names the file and the column a log lacks, and refuses short logs",
+          "[identify]") {
+  const Plant plant;
+  io::CsvTable log = plant_log(plant, 0.1, false, 0.0);
+  io::CsvTable renamed = log;
+  renamed.columns[5] = "torque_q1";
+  CHECK_THROWS_WITH(log_samples(renamed, ident_spec()),
+                    Catch::Contains("plant.csv: no column 'tau_q1'"));
+  io::CsvTable short_log = log;
+  short_log.values.resize(2 * log.columns.size());
+  CHECK_THROWS_WITH(log_samples(short_log, ident_spec()), Catch::Contains("2 samples"));
+  // 101 samples: too few for the 20 Hz filter's edges (2 x 102) and the differences.
+  auto model = make_numeric_model(ident_spec(), Params::from_spec(ident_spec()));
+  CHECK_THROWS_WITH(identify(*model, {log_samples(log, ident_spec())}, nullptr, {},
+                             Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)),
+                    Catch::Contains("101 samples, fewer than"));
+  io::CsvTable jump = log;
+  jump.values[3 * log.columns.size()] += 0.5e-3;  // t of the fourth sample
+  CHECK_THROWS_WITH(
+      log_samples(jump, ident_spec()),
+      Catch::Contains("plant.csv:5: column 't'") && Catch::Contains("the samples must be uniform"));
+}
+
+TEST_CASE("the zero-phase filter has no phase lag and the Butterworth's squared gain",
+          "[identify]") {
+  const double dt = 1e-3, fc = 20.0;
+  const int m = 20000;
+  for (const double f : {2.0, 20.0, 60.0}) {
+    Eigen::MatrixXd x(m, 1);
+    for (int k = 0; k < m; ++k) x(k, 0) = std::sin(2 * M_PI * f * k * dt);
+    Eigen::MatrixXd y = x;
+    zero_phase_lowpass(y, dt, fc);
+    // Away from the edges: y = g x, g = 1 / (1 + (f_w / fc)^4) with the bilinear transform's
+    // warped frequency tan(pi f dt) / tan(pi fc dt) in place of f / fc; no phase.
+    const double w = std::tan(M_PI * f * dt) / std::tan(M_PI * fc * dt);
+    const double gain = 1.0 / (1.0 + std::pow(w, 4));
+    const auto mid = y.middleRows(5000, 10000), xin = x.middleRows(5000, 10000);
+    INFO("f = " << f << " Hz");
+    CHECK((mid - gain * xin).cwiseAbs().maxCoeff() <= 1e-6);
+  }
+}
