@@ -60,7 +60,7 @@ underact_add_test(test_model
           runtime/model/torque_laws_test.cc runtime/model/allocation_test.cc
           runtime/model/coupling_test.cc runtime/model/partition_test.cc
           runtime/model/spatial_model_test.cc runtime/model/linearization_test.cc
-          runtime/model/identification_test.cc
+          runtime/model/identification_test.cc runtime/model/consistent_parameters_test.cc
           $<TARGET_OBJECTS:underact_heap_counter>
   LIBS underact_test_support underact_peers)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc

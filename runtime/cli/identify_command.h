@@ -1,8 +1,10 @@
 // `underact identify --robot SPEC --log RUN.csv [--log ...] [--validate RUN2.csv] [--cutoff HZ]
-// [--min-speed V] [--backend numeric|generated]` (docs/cli.md): the arm's base parameters
+// [--min-speed V] [--backend numeric|generated] [--out ARM-identified.yaml]` (docs/cli.md): the
+// arm's base parameters
 // identified from its logs (runtime/model/identification.h): the condition number of the
 // regressor, each base parameter with its standard deviation beside the spec's value, and the
-// validation log's relative torque error, as text on stdout.
+// validation log's relative torque error, as text on stdout; with --out, the spec with a full,
+// physically consistent parameter set that reproduces them.
 #pragma once
 
 #include <ostream>
@@ -18,6 +20,9 @@ struct IdentifyOptions {
   double cutoff_hz = 20.0;        ///< the zero-phase filter's cutoff; 0: none
   double min_speed = 0.05;        ///< rows of joints slower than this are dropped (rad/s, m/s)
   std::string backend;            ///< "numeric", "generated", or empty: generated where it has Y
+  /// The identified robot spec to write (a YAML spec's copy with a full, physically consistent
+  /// parameter set: runtime/model/consistent_parameters.h), or empty.
+  std::string out;
 };
 
 /// Runs the command; throws description::SpecError or UsageError on bad input (a bad log:

@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
   identify_cmd->add_option("--min-speed", identify.min_speed,
                            "drop a joint's rows where it is slower than this, rad/s or m/s "
                            "(friction near rest is not modelled; default 0.05)");
+  identify_cmd->add_option("--out", identify.out,
+                           "write the spec with a full, physically consistent parameter set "
+                           "reproducing the base parameters (YAML specs)");
   identify_cmd->add_option("--backend", identify.backend,
                            "numeric or generated (default: generated where it has the regressor)");
   cli::LinearizeOptions linearize;

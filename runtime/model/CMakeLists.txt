@@ -4,7 +4,7 @@
 underact_layer(model
   SOURCES params.cc numeric_model.cc spatial_model.cc partition.cc torque_laws.cc arm_model.cc
           generated_model.cc compiled_robots.cc kernel_cache.cc coupling.cc linearization.cc
-          regressor.cc identification.cc
+          regressor.cc identification.cc consistent_parameters.cc
   LAYERS io coupling
   LIBS underact_description Eigen3::Eigen fmt::fmt ${CMAKE_DL_LIBS})
 # Where the build tree's underact-gen is, for run-time kernel generation from the build tree

@@ -277,6 +277,26 @@ def test_parameters_can_be_read_and_set(source_dir, rng, backend):
     numpy.testing.assert_allclose(robot.bias(q, numpy.zeros((20, 2))), 0.0, atol=0)
 
 
+@pytest.mark.parametrize("backend", ["generated", "numeric"])
+def test_the_regressor_times_pi_is_the_inverse_dynamics(source_dir, rng, backend):
+    """robot.regressor(q, qd, qdd): (N, n, 6 n) arrays, Y pi = M qdd + b plus friction with pi
+    of uarm2's parameters (docs/identification.md, "The parameter vector")."""
+    robot = underact.load(source_dir / "robots/uarm2.yaml", backend=backend)
+    q, qd, qdd = (rng.uniform(-2, 2, (30, 2)) for _ in range(3))
+    Y = robot.regressor(q, qd, qdd)
+    assert Y.shape == (30, 2, 12) and Y.dtype == numpy.float64
+    assert robot.regressor(q[0], qd[0], qdd[0]).shape == (2, 12)
+    p = robot.params
+    fv, fc = [0.3, 0.1], [0.2, 0.05]
+    pi = []
+    for i in range(2):
+        m, c = p["mass"][i], p["com"][i]
+        pi += [m, m * c, 0.0, p["inertia"][i] + m * c * c, fv[i], fc[i]]
+    M, b = robot.dynamics(q, qd)
+    tau = numpy.einsum("kij,kj->ki", M, qdd) + b + numpy.array(fv) * qd + numpy.array(fc) * numpy.sign(qd)
+    numpy.testing.assert_allclose(Y @ numpy.array(pi), tau, rtol=0, atol=1e-10 * abs(tau).max())
+
+
 def test_bad_parameters_are_refused_and_change_nothing(source_dir):
     robot = underact.load(source_dir / "robots/uarm2.yaml")
     before = robot.mass_matrix([0.3, 0.4])
@@ -428,7 +448,7 @@ def registry_entries(source_dir):
 @pytest.mark.parametrize("backend", ["numeric", "generated"])
 def test_every_registry_kernel_is_a_method(source_dir, rng, backend):
     entries = registry_entries(source_dir)
-    assert len(entries) == 14
+    assert len(entries) == 15
     robot = underact.load(source_dir / "robots/uarm2.yaml", backend=backend)
     for name, inputs, doc in entries:
         method = getattr(robot, name)

@@ -58,6 +58,28 @@ TEST_CASE("identify on J2's log prints the plant's base parameters", "[cli][iden
   CHECK(r.out.find("validation (") != std::string::npos);
 }
 
+TEST_CASE("identify --out writes a spec with a consistent full parameter set that check takes",
+          "[cli][identify]") {
+  const std::string out = temp_dir() + "/uarm2-identified.yaml";
+  auto r = run_command(kUnderact + " identify" + kRobot + " --log " + j2_log() + " --out " + out);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("wrote " + out + ": a full, physically consistent parameter set") !=
+        std::string::npos);
+  const std::string text = read_file(out);
+  CHECK(text.find("# uarm2 identified by underact identify from ") == 0);
+  CHECK(text.find("#   viscous: [") != std::string::npos);
+  CHECK(text.find("name: uarm2") != std::string::npos);
+  r = run_command(kUnderact + " check " + out);
+  CHECK(r.exit_code == 0);
+  // A URDF's inertials are not rewritten: exit 2 before anything is read.
+  r = run_command(kUnderact +
+                  " identify --robot " UNDERACT_SOURCE_DIR "/robots/spatial4.urdf --log " +
+                  j2_log() + " --out " + out + ".2");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--out: robot 'spatial4' is a URDF") != std::string::npos);
+}
+
 TEST_CASE("identify refuses bad logs with exit 2 naming the file and the column",
           "[cli][identify]") {
   const std::string dir = temp_dir();
