@@ -1,9 +1,10 @@
-// The extension module underact._underact (pybind11): robots (robot.h) and simulation runs
-// (simulate.h) on NumPy arrays, and the translation of underact's errors into Python's. The
+// The extension module underact._underact (pybind11): robots (robot.h), simulation runs
+// (simulate.h) and identification from logs (identify.h) on NumPy arrays, and the translation of underact's errors into Python's. The
 // package python/underact/__init__.py re-exports it; docs/python.md is the reference.
 #include <pybind11/pybind11.h>
 
 #include "description/yaml_node.h"
+#include "python/identify.h"
 #include "python/robot.h"
 #include "python/simulate.h"
 #include "python/sweep.h"
@@ -50,4 +51,5 @@ PYBIND11_MODULE(_underact, m) {
   python::bind_robot(m);
   python::bind_simulate(m);
   python::bind_sweep(m);
+  python::bind_identify(m);
 }

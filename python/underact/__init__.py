@@ -28,7 +28,7 @@ if _install_paths is not None and "UNDERACT_GEN" not in os.environ:
 
 import numpy
 
-from ._underact import Robot, SpecError, load, to_yaml, _simulate, _sweep
+from ._underact import Robot, SpecError, identify, load, to_yaml, _simulate, _sweep
 
 def _derivatives(self, q, qd, tau):
     """(dqdd_dq, dqdd_dqd, Minv) of the forward dynamics qdd = M^-1 (tau - b), eq. (1) solved:

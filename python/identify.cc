@@ -1,0 +1,76 @@
+#include "python/identify.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <vector>
+
+#include "description/robot_description.h"
+#include "python/robot.h"
+#include "runtime/model/identification.h"
+
+namespace underact::python {
+
+namespace {
+
+py::array_t<double> to_numpy(const Eigen::VectorXd& v) {
+  py::array_t<double> a(v.size());
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.mutable_at(i) = v[i];
+  return a;
+}
+
+}  // namespace
+
+void bind_identify(py::module_& m) {
+  m.def(
+      "identify",
+      [](const py::object& robot, const std::vector<py::object>& logs, const py::object& validate,
+         double cutoff_hz, double min_speed, const py::object& backend) {
+        const description::RobotSpec spec = description::load_robot_description(fs_path(robot));
+        std::unique_ptr<ArmModel> model =
+            make_model(spec, Params::from_spec(spec), parse_backend(backend));
+        if (!model->has_regressor()) model = make_numeric_model(spec, Params::from_spec(spec));
+        IdentificationOptions o;
+        o.cutoff_hz = cutoff_hz;
+        o.min_speed = min_speed;
+        try {
+          std::vector<LogSamples> samples;
+          for (const py::object& f : logs)
+            samples.push_back(log_samples(io::read_csv(fs_path(f)), spec));
+          std::optional<LogSamples> v;
+          if (!validate.is_none()) v = log_samples(io::read_csv(fs_path(validate)), spec);
+          const int n = spec.dof();
+          Identification id;
+          {
+            py::gil_scoped_release release;
+            id = identify(*model, samples, v ? &*v : nullptr, o, Eigen::VectorXd::Zero(n),
+                          Eigen::VectorXd::Zero(n));
+          }
+          py::dict out;
+          out["names"] = id.names;
+          out["estimate"] = to_numpy(id.estimate);
+          out["deviation"] = to_numpy(id.deviation);
+          out["spec"] = to_numpy(id.prior);
+          out["condition"] = id.condition;
+          out["samples"] = id.samples;
+          out["rows"] = id.rows;
+          out["validation_error"] = id.validation_error;
+          return out;
+        } catch (const io::CsvError& e) {
+          throw py::value_error(e.what());
+        } catch (const IdentificationError& e) {
+          throw py::value_error(e.what());
+        }
+      },
+      py::arg("robot"), py::arg("logs"), py::arg("validate") = py::none(),
+      py::arg("cutoff_hz") = 20.0, py::arg("min_speed") = 0.05, py::arg("backend") = py::none(),
+      "The base parameters of the arm `robot` (a spec path) identified from `logs` (paths of "
+      "trajectory.csv files of underact simulate, or underact uarm's logs), as `underact "
+      "identify` (docs/identification.md): a dict with names (each base parameter's "
+      "combination, 'zz1 + 0.0676 m2'), estimate, deviation (standard deviations), spec (the "
+      "spec's own values), condition (of the weighted base regressor), samples, rows and "
+      "validation_error (NaN without `validate`). ValueError naming the file for a bad log.");
+}
+
+}  // namespace underact::python
