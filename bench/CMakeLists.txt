@@ -8,10 +8,11 @@ target_link_libraries(underact_bench_support PUBLIC underact_runtime benchmark::
 target_compile_definitions(underact_bench_support PRIVATE
   UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The 7-link chain is generated for the benchmarks only (robots/ ones come with the runtime);
+# The 7-link chain is generated for the benchmarks only (robots/ ones come with the runtime),
+# with its regressor (regressor_bench);
 # chain7aba is the same chain with its forward dynamics forced to articulated bodies (LDL^T is
 # the one chosen for it).
-underact_add_compiled_robot(chain7 ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml)
+underact_add_compiled_robot(chain7 ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml REGRESSOR)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/chain7.yaml _chain7)
 string(REPLACE "name: chain7" "name: chain7aba" _chain7aba "${_chain7}")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/chain7aba.yaml CONTENT "${_chain7aba}" @ONLY)
@@ -31,6 +32,10 @@ target_link_libraries(torque_law_bench PRIVATE underact_robot_chain7)
 target_link_libraries(forward_dynamics_bench PRIVATE underact_robot_chain7
                       underact_robot_chain7aba)
 target_compile_definitions(step_bench PRIVATE UNDERACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The regressor beside the inverse dynamics, and identification's cost.
+add_executable(regressor_bench regressor_bench.cc)
+target_link_libraries(regressor_bench PRIVATE underact_bench_support underact_robot_chain7)
 
 # underact sweep's cases per second on 1 and 2 threads, and its overhead per case.
 add_executable(sweep_bench sweep_bench.cc)
