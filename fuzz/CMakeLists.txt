@@ -1,25 +1,29 @@
 # The loaders' fuzz harnesses (docs/testing.md). Two ways to build them:
 #  - With clang and UNDERACT_BUILD_FUZZERS=ON (preset `fuzz`, or `asan` with the whole test
 #    suite beside them, as CI builds them): libFuzzer programs fuzz_spec,
-#    fuzz_scenario, fuzz_experiment, fuzz_urdf, and one ctest each that fuzzes for
+#    fuzz_scenario, fuzz_experiment, fuzz_urdf, fuzz_log (a log as underact identify reads it),
+#    and one ctest each that fuzzes for
 #    UNDERACT_FUZZ_SECONDS from the seed corpus (the shipped files) with the dictionary yaml.dict
 #    (urdf.dict for the URDF reader).
 #  - Otherwise (the normal GCC build with tests): the same harnesses linked to replay_main.cc,
 #    and one ctest each that replays the seed corpus once, so the harnesses keep building and the
 #    shipped files stay clean inputs.
-set(_harnesses spec scenario experiment urdf)
+set(_harnesses spec scenario experiment urdf log)
 set(_spec_seeds ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/tests/specs)
 set(_scenario_seeds ${PROJECT_SOURCE_DIR}/scenarios)
 set(_experiment_seeds ${PROJECT_SOURCE_DIR}/experiments)
 set(_urdf_seeds ${PROJECT_SOURCE_DIR}/tests/urdf)
+set(_log_seeds ${PROJECT_SOURCE_DIR}/tests/logs)
 set(_spec_lib underact_description)
 set(_scenario_lib underact_sim)
 set(_experiment_lib underact_rt)
 set(_urdf_lib underact_description)
+set(_log_lib underact_model)
 foreach(h IN LISTS _harnesses)
   set(_${h}_dict ${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict)
 endforeach()
 set(_urdf_dict ${CMAKE_CURRENT_SOURCE_DIR}/urdf.dict)
+set(_log_dict ${CMAKE_CURRENT_SOURCE_DIR}/log.dict)
 
 if(UNDERACT_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 #include <string_view>
 
 namespace underact::io {
@@ -42,8 +43,15 @@ std::vector<std::string_view> csv_fields(std::string_view line) {
 }  // namespace
 
 CsvTable read_csv(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw CsvError(fmt::format("{}:0: cannot be read", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_csv(text.str(), path);
+}
+
+CsvTable parse_csv(const std::string& contents, const std::string& path) {
+  std::istringstream in(contents);
   CsvTable t;
   t.file = path;
   std::string line;
@@ -58,7 +66,7 @@ CsvTable read_csv(const std::string& path) {
       throw CsvError(fmt::format("{}:1: column '{}' appears twice in the header", path, c));
   for (int no = 2; std::getline(in, line); ++no) {
     if (line.empty() || line == "\r") {
-      if (in.peek() == std::ifstream::traits_type::eof()) break;  // the last line
+      if (in.peek() == std::istringstream::traits_type::eof()) break;  // the last line
       throw CsvError(fmt::format("{}:{}: an empty line", path, no));
     }
     const std::vector<std::string_view> fields = csv_fields(line);

@@ -39,5 +39,7 @@ struct CsvTable {
 /// Reads `path` as written by csv_header and append_csv_row: a header of distinct, non-empty
 /// names, then rows of as many finite numbers (an empty last line is allowed). Throws CsvError.
 CsvTable read_csv(const std::string& path);
+/// read_csv of the text of a file called `file` (its name in the messages).
+CsvTable parse_csv(const std::string& text, const std::string& file);
 
 }  // namespace underact::io

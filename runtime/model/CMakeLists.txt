@@ -7,6 +7,10 @@ underact_layer(model
           regressor.cc identification.cc consistent_parameters.cc
   LAYERS io coupling
   LIBS underact_description Eigen3::Eigen fmt::fmt ${CMAKE_DL_LIBS})
+if(UNDERACT_FUZZ_COVERAGE)  # a log's reading, for the log fuzzer (fuzz/CMakeLists.txt)
+  set_source_files_properties(identification.cc PROPERTIES COMPILE_OPTIONS
+                              "${UNDERACT_FUZZ_COVERAGE}")
+endif()
 # Where the build tree's underact-gen is, for run-time kernel generation from the build tree
 # (an install finds it beside the underact program).
 target_compile_definitions(underact_model PRIVATE

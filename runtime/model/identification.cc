@@ -199,6 +199,10 @@ IdentificationRows identification_rows(ArmModel& model, const coupling::BasePara
     }
   out.W.conservativeResize(row, b);
   out.tau.conservativeResize(row);
+  if (!out.W.allFinite() || !out.tau.allFinite())
+    throw IdentificationError(fmt::format(
+        "{}: the samples' differences or torques overflow (values too large to identify from)",
+        logs.empty() ? "the logs" : logs.front().file));
   return out;
 }
 

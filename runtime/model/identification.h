@@ -71,7 +71,8 @@ struct IdentificationRows {
 /// positions, the logged velocities and the torques, differentiates by central differences
 /// (the velocities where the log has none, then the accelerations) and averages the torques of
 /// the two periods each acceleration spans (each is held over its period). Throws
-/// IdentificationError for a log with too few samples.
+/// IdentificationError for a log with too few samples, or values so large that the rows
+/// overflow.
 IdentificationRows identification_rows(ArmModel& model, const coupling::BaseParameters& base,
                                        const std::vector<LogSamples>& logs,
                                        const IdentificationOptions& options);
