@@ -372,6 +372,34 @@ void read_pid_tuning(const Node& c, Scenario& sc, bool allow_match) {
                        other.robot.actuated_count(), r));
 }
 
+/// model: another spec for the controller's model, of the robot's structure (its joints, which
+/// of them are actuated, its axis signs, a spatial arm's geometry).
+void read_model(const Node& root, Scenario& sc) {
+  if (!root.has("model")) return;
+  const Node node = root["model"];
+  const description::RobotSpec m = load_robot(node);
+  const int n = sc.robot.dof();
+  if (m.dof() != n || m.spatial != sc.robot.spatial)
+    node.fail(fmt::format("names a {} arm of n = {}; the robot is a {} arm of n = {}",
+                          m.spatial ? "spatial" : "planar", m.dof(),
+                          sc.robot.spatial ? "spatial" : "planar", n));
+  for (int i = 0; i < n; ++i)
+    if (m.joints[i].name != sc.robot.joints[i].name ||
+        m.joints[i].actuated != sc.robot.joints[i].actuated)
+      node.fail(fmt::format("joint {} is '{}' ({}), the robot's '{}' ({})", i + 1,
+                            m.joints[i].name, m.joints[i].actuated ? "actuated" : "passive",
+                            sc.robot.joints[i].name,
+                            sc.robot.joints[i].actuated ? "actuated" : "passive"));
+  Params p = Params::from_spec(m);
+  if (p.axis != sc.params.axis)
+    node.fail("its axis signs are not the robot's (they are its structure)");
+  if (p.spatial() && !(*p.geometry == *sc.params.geometry))
+    node.fail("its joints' origins, axes or tip frame are not the robot's (its structure)");
+  p.gravity = sc.params.gravity;
+  p.gravity3 = sc.params.gravity3;
+  sc.model = std::move(p);
+}
+
 /// delta, delta_on: the uncertainty and the side of the loop it scales.
 void read_uncertainty(const Node& root, Scenario& sc) {
   if (root.has("delta")) sc.delta = root["delta"].as_positive(kMaxDelta);
@@ -385,7 +413,7 @@ void read_uncertainty(const Node& root, Scenario& sc) {
 
 Scenario read_scenario(const Node& root, bool allow_match) {
   root.expect_map({"robot", "duration_s", "initial_deg", "controller"},
-                  {"name", "gravity", "delta", "delta_on", "control_period_s", "substeps", "log_every",
+                  {"name", "gravity", "model", "delta", "delta_on", "control_period_s", "substeps", "log_every",
                    "initial_velocity_deg_s", "friction", "friction_smoothing_rad_s",
                    "torque_limit", "disturbance", "tolerance", "joint_limits"});
   Scenario sc;
@@ -400,6 +428,7 @@ Scenario read_scenario(const Node& root, bool allow_match) {
     else sc.params.gravity = read_vector(root["gravity"], 2, 1.0, gravity_value);
   }
   sc.plant_gravity = sc.params.gravity;
+  read_model(root, sc);
   read_uncertainty(root, sc);
   read_timing(root, sc);
   sc.q0 = in_joint_units(sc.robot, read_vector(root["initial_deg"], n));
@@ -433,7 +462,8 @@ Params plant_params(const Scenario& sc) {
 }
 
 Params controller_params(const Scenario& sc) {
-  return sc.delta_on == DeltaSide::controller ? sc.params.scaled(sc.delta) : sc.params;
+  const Params& model = sc.model ? *sc.model : sc.params;
+  return sc.delta_on == DeltaSide::controller ? model.scaled(sc.delta) : model;
 }
 
 Scenario parse_scenario(const std::string& yaml, const std::string& file) {

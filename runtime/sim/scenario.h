@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct Scenario {
   description::RobotSpec robot;
   Params params;          ///< the spec's parameters (gravity override applied, no tilt)
   Eigen::Vector2d plant_gravity;  ///< the plant's gravity: params.gravity plus the tilt
+  /// The `model` key: the controller's model's parameters (masses, COMs, inertias and the
+  /// lengths) from another spec of the same structure, e.g. one `underact identify --out`
+  /// wrote; the gravity is the scenario's. Empty: the controller's model is the robot's.
+  std::optional<Params> model;
   double delta = 1.0;     ///< masses and inertias of one side = delta x the other's (§5)
   DeltaSide delta_on = DeltaSide::plant;  ///< the side delta scales
   double duration = 0.0;  ///< s

@@ -80,6 +80,38 @@ TEST_CASE("identify --out writes a spec with a consistent full parameter set tha
   CHECK(r.err.find("--out: robot 'spatial4' is a URDF") != std::string::npos);
 }
 
+TEST_CASE("J2 rerun with the model identified from its log brakes as J1 does", "[cli][identify]") {
+  // J2: the plant 1.3 times the controller's model (the spec). Identified from J2's own log
+  // and given to the controller as its model, the run is J1's again: the brake within 0.05 s
+  // of J1's brake time.
+  const std::string dir = temp_dir();
+  auto r = run_command(kUnderact + " identify" + kRobot + " --log " + j2_log() + " --out " + dir +
+                       "/uarm2-identified.yaml");
+  REQUIRE(r.exit_code == 0);
+  std::string j2 = read_file(kScenarios + "J2.yaml");
+  const std::size_t at = j2.find("robot: ../robots/uarm2.yaml");
+  REQUIRE(at != std::string::npos);
+  j2.replace(at, 27,
+             "robot: " UNDERACT_SOURCE_DIR "/robots/uarm2.yaml\nmodel: uarm2-identified.yaml");
+  write_file(dir + "/J2-identified.yaml", j2);
+  auto brake_time = [](const std::string& summary) {
+    const std::size_t k = summary.find("\"brake_times_s\": [");
+    REQUIRE(k != std::string::npos);
+    return std::stod(summary.substr(summary.find('[', k) + 1));
+  };
+  r = run_command(kUnderact + " simulate " + dir + "/J2-identified.yaml --out " + dir + "/j2i");
+  REQUIRE(r.exit_code == 0);
+  const double identified = brake_time(read_file(dir + "/j2i/summary.json"));
+  r = run_command(kUnderact + " simulate " + kScenarios + "J1.yaml --out " + dir + "/j1");
+  REQUIRE(r.exit_code == 0);
+  const double j1 = brake_time(read_file(dir + "/j1/summary.json"));
+  const double j2_time = brake_time(read_file(j2_log().substr(0, j2_log().rfind('/')) +
+                                              "/summary.json"));
+  INFO("J1 " << j1 << " s, J2 " << j2_time << " s, J2 with the identified model " << identified
+             << " s");
+  CHECK(std::abs(identified - j1) <= 0.05);
+}
+
 TEST_CASE("identify refuses bad logs with exit 2 naming the file and the column",
           "[cli][identify]") {
   const std::string dir = temp_dir();

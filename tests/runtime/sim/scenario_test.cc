@@ -212,6 +212,35 @@ TEST_CASE("a robot that is a device or a folder is an error at the key", "[sim][
         "a file");
 }
 
+TEST_CASE("model names the controller's model apart from the plant, of the robot's structure",
+          "[sim][scenario]") {
+  const std::string dir = underact::testing::temp_dir();
+  // uarm2 with link 2 twice as heavy: the controller's model; the plant stays uarm2 (times delta).
+  std::string spec = underact::testing::read_file(kUarm2);
+  spec = replace(spec, "mass: 0.29", "mass: 0.58");
+  underact::testing::write_file(dir + "/heavy.yaml", spec);
+  const Scenario sc = parse_scenario(base() + "model: heavy.yaml\n", dir + "/s.yaml");
+  REQUIRE(sc.model.has_value());
+  CHECK(controller_params(sc).mass[1] == 0.58);
+  CHECK(controller_params(sc).gravity == sc.params.gravity);
+  CHECK(plant_params(sc).mass[1] == Approx(1.3 * 0.29).epsilon(1e-15));
+  CHECK(controller_params(parse_scenario(base() + "model: heavy.yaml\ndelta_on: controller\n",
+                                         dir + "/s.yaml"))
+            .mass[1] == Approx(1.3 * 0.58).epsilon(1e-15));
+  // Another structure: joint 2 named otherwise.
+  underact::testing::write_file(
+      dir + "/other.yaml",
+      replace(replace(spec, "name: q2", "name: elbow"), "controlled: [q2]", "controlled: [elbow]"));
+  try {
+    parse_scenario(base() + "model: other.yaml\n", dir + "/s.yaml");
+    FAIL("no error");
+  } catch (const SpecError& e) {
+    CHECK(std::string(e.what()) ==
+          dir + "/s.yaml:10:8: error: model: joint 2 is 'elbow' (passive), the robot's 'q2' "
+                "(passive)");
+  }
+}
+
 TEST_CASE("delta_on picks the side delta scales, wrap_after_brake takes true, false or once",
           "[sim][scenario]") {
   using underact::control::ErrorWrap;
