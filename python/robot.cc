@@ -196,6 +196,10 @@ void bind_methods(py::class_<Robot>& c) {
                               "derivatives (backend='numeric' has them; an arm not compiled "
                               "in gets them with load(..., derivatives=True))",
                               e.name, r.spec().name)
+            : e.available == Availability::regressor
+                ? fmt::format("{}: the kernels of robot '{}' were generated without their "
+                              "regressor (underact-gen --regressor; or backend='numeric')",
+                              e.name, r.spec().name)
                 : fmt::format("{}: robot '{}' has no Cartesian law (n = {} > 3)", e.name,
                               r.spec().name, r.n()));
     };
