@@ -99,13 +99,13 @@ typedef struct underact_kernel_table {
 } underact_kernel_table;
 
 #ifdef __cplusplus
-namespace underact {
+namespace underact::model {
 using KernelTable = ::underact_kernel_table;
-}  // namespace underact
-/** Declares robot NAME's table (NAME_table.c) and underact::kernel_table_NAME() for C++. */
+}  // namespace underact::model
+/** Declares robot NAME's table (NAME_table.c) and underact::model::kernel_table_NAME() for C++. */
 #define UNDERACT_DECLARE_KERNEL_TABLE(NAME)                                         \
   extern "C" const underact_kernel_table NAME##_kernel_table;                       \
-  namespace underact {                                                              \
+  namespace underact::model {                                                       \
   inline const KernelTable& kernel_table_##NAME() { return ::NAME##_kernel_table; } \
   }
 #endif

@@ -13,7 +13,7 @@
 #include "runtime/model/small_solve.h"
 #include "runtime/model/torque_laws.h"
 
-namespace underact {
+namespace underact::model {
 
 ArmModel::ArmModel(Partition part, Params params)
     : partition_(std::move(part)), params_(std::move(params)) {
@@ -24,7 +24,7 @@ ArmModel::ArmModel(Partition part, Params params)
     const int inputs = array_count(k.inputs), outputs = array_count(k.outputs);
     std::size_t size = 0;
     for (int i = 0; i < inputs + outputs; ++i) {
-      const ArrayShape s = ::underact::array_shape(
+      const ArrayShape s = model::array_shape(
           array_name(i < inputs ? k.inputs : k.outputs, i < inputs ? i : i - inputs), n, r, p,
           partition_.spatial);
       shapes[static_cast<std::size_t>(i)] = s;
@@ -130,16 +130,16 @@ class NumericArmModel final : public ArmModel {
   const char* backend() const override { return "numeric"; }
 
   void mass_matrix(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> M) override {
-    underact::mass_matrix(params_, laws_.model, q, M);
+    model::mass_matrix(params_, laws_.model, q, M);
   }
   void bias(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> b) override {
-    underact::bias(params_, laws_.model, q, qd, b);
+    model::bias(params_, laws_.model, q, qd, b);
   }
   void forward_dynamics(const VecRef& q, const VecRef& qd, const VecRef& tau,
                         Eigen::Ref<Eigen::VectorXd> qdd) override {
     TorqueLawData& d = laws_;
-    underact::mass_matrix(params_, d.model, q, d.M);
-    underact::bias(params_, d.model, q, qd, d.b);
+    model::mass_matrix(params_, d.model, q, d.M);
+    model::bias(params_, d.model, q, qd, d.b);
     qdd = tau - d.b;
     cholesky_solve_in_place(d.M, qdd);  // M is positive definite
   }
@@ -150,8 +150,8 @@ class NumericArmModel final : public ArmModel {
     const Partition& part = partition_;
     d.qd_locked = qd;
     for (int j : part.passive) d.qd_locked[j] = 0.0;
-    underact::mass_matrix(params_, d.model, q, d.M);
-    underact::bias(params_, d.model, q, d.qd_locked, d.b);
+    model::mass_matrix(params_, d.model, q, d.M);
+    model::bias(params_, d.model, q, d.qd_locked, d.b);
     for (int i = 0; i < part.r(); ++i) {
       qa_dd[i] = tau[part.actuated[i]] - d.b[part.actuated[i]];
       for (int j = 0; j < part.r(); ++j) d.A_aa(i, j) = d.M(part.actuated[i], part.actuated[j]);
@@ -165,46 +165,45 @@ class NumericArmModel final : public ArmModel {
     }
   }
   void tip(const VecRef& q, Eigen::Ref<Eigen::VectorXd> x) override {
-    underact::tip(params_, laws_.model, q, x);
+    model::tip(params_, laws_.model, q, x);
   }
   void tip_rotation(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> R) override {
-    underact::tip_rotation(params_, laws_.model, q, R);
+    model::tip_rotation(params_, laws_.model, q, R);
   }
   void jacobian(const VecRef& q, Eigen::Ref<Eigen::MatrixXd> J) override {
-    underact::jacobian(params_, laws_.model, q, J);
+    model::jacobian(params_, laws_.model, q, J);
   }
   void jacobian_dot_qd(const VecRef& q, const VecRef& qd, Eigen::Ref<Eigen::VectorXd> a) override {
-    underact::jacobian_dot_qd(params_, laws_.model, q, qd, a);
+    model::jacobian_dot_qd(params_, laws_.model, q, qd, a);
   }
   int joint_torque(const VecRef& q, const VecRef& qd, const VecRef& qc_dd,
                    Eigen::Ref<Eigen::VectorXd> tau_a) override {
-    return underact::joint_torque(params_, partition_, laws_, q, qd, qc_dd, tau_a);
+    return model::joint_torque(params_, partition_, laws_, q, qd, qc_dd, tau_a);
   }
   int braked_torque(const VecRef& q, const VecRef& qd, const VecRef& qa_dd,
                     Eigen::Ref<Eigen::VectorXd> tau_a) override {
-    return underact::braked_torque(params_, partition_, laws_, q, qd, qa_dd, tau_a);
+    return model::braked_torque(params_, partition_, laws_, q, qd, qa_dd, tau_a);
   }
   int cartesian_torque(const VecRef& q, const VecRef& qd, const VecRef& xa_dd,
                        Eigen::Ref<Eigen::VectorXd> tau_a) override {
     if (!partition_.has_cartesian())
       throw std::logic_error("cartesian_torque: this robot has no Cartesian law (n > 3)");
-    return underact::cartesian_torque(params_, partition_, laws_, q, qd, xa_dd, tau_a);
+    return model::cartesian_torque(params_, partition_, laws_, q, qd, xa_dd, tau_a);
   }
   void inverse_dynamics_derivatives(const VecRef& q, const VecRef& qd, const VecRef& qdd,
                                     Eigen::Ref<Eigen::MatrixXd> dtau_dq,
                                     Eigen::Ref<Eigen::MatrixXd> dtau_dqd) override {
-    underact::inverse_dynamics_derivatives(params_, laws_.model, q, qd, qdd, dtau_dq, dtau_dqd);
+    model::inverse_dynamics_derivatives(params_, laws_.model, q, qd, qdd, dtau_dq, dtau_dqd);
   }
   void forward_dynamics_derivatives(const VecRef& q, const VecRef& qd, const VecRef& tau,
                                     Eigen::Ref<Eigen::MatrixXd> dqdd_dq,
                                     Eigen::Ref<Eigen::MatrixXd> dqdd_dqd,
                                     Eigen::Ref<Eigen::MatrixXd> Minv) override {
-    underact::forward_dynamics_derivatives(params_, laws_.model, q, qd, tau, dqdd_dq, dqdd_dqd,
-                                           Minv);
+    model::forward_dynamics_derivatives(params_, laws_.model, q, qd, tau, dqdd_dq, dqdd_dqd, Minv);
   }
   void regressor(const VecRef& q, const VecRef& qd, const VecRef& qdd,
                  Eigen::Ref<Eigen::MatrixXd> Y) override {
-    underact::regressor(params_, regressor_, q, qd, qdd, Y);
+    model::regressor(params_, regressor_, q, qd, qdd, Y);
   }
 
  private:
@@ -231,4 +230,4 @@ std::unique_ptr<ArmModel> make_numeric_model(const description::RobotSpec& spec,
   return std::make_unique<NumericArmModel>(Partition::from_spec(spec), params);
 }
 
-}  // namespace underact
+}  // namespace underact::model

@@ -15,7 +15,7 @@
 #include "runtime/model/params.h"
 #include "runtime/model/partition.h"
 
-namespace underact {
+namespace underact::model {
 
 using VecRef = Eigen::Ref<const Eigen::VectorXd>;
 
@@ -123,7 +123,7 @@ class ArmModel {
   virtual void jacobian_dot_qd(const VecRef& q, const VecRef& qd,
                                Eigen::Ref<Eigen::VectorXd> a) = 0;
   /// The rows of J: 3 (planar) or 6 (spatial).
-  int task_rows() const { return ::underact::task_rows(partition_.spatial); }
+  int task_rows() const { return model::task_rows(partition_.spatial); }
   /// eq. (20); qc_dd in the order of partition().controlled. Returns 0, or 1 if M_pd is singular.
   virtual int joint_torque(const VecRef& q, const VecRef& qd, const VecRef& qc_dd,
                            Eigen::Ref<Eigen::VectorXd> tau_a) = 0;
@@ -188,4 +188,4 @@ enum class Backend { best, numeric, generated };
 std::unique_ptr<ArmModel> make_model(const description::RobotSpec& spec, const Params& params,
                                      Backend backend = Backend::best, bool derivatives = false);
 
-}  // namespace underact
+}  // namespace underact::model

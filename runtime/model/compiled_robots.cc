@@ -6,7 +6,7 @@
 #include "compiled_robots.inc"
 #undef UNDERACT_ROBOT
 
-namespace underact {
+namespace underact::model {
 
 const std::vector<const KernelTable*>& compiled_robots() {
 #define UNDERACT_ROBOT(NAME) &kernel_table_##NAME(),
@@ -23,4 +23,4 @@ const KernelTable* find_compiled_robot(std::string_view name) {
   return nullptr;
 }
 
-}  // namespace underact
+}  // namespace underact::model

@@ -6,7 +6,7 @@
 #include "runtime/model/kernel_registry.h"
 #include "runtime/model/numeric_model.h"
 
-namespace underact {
+namespace underact::model {
 
 std::vector<std::array<double, 2>> joint_ranges(const description::RobotSpec& spec) {
   std::vector<std::array<double, 2>> r;
@@ -130,4 +130,4 @@ CouplingReport check_coupling(const description::RobotSpec& spec, const Params& 
   return rep;
 }
 
-}  // namespace underact
+}  // namespace underact::model

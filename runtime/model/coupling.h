@@ -19,7 +19,7 @@
 #include "runtime/coupling/torque_authority.h"
 #include "runtime/model/params.h"
 
-namespace underact {
+namespace underact::model {
 
 struct CouplingOptions {
   int samples = coupling::kDefaultSamples;
@@ -81,4 +81,4 @@ bool joint_ranks_above(const CouplingReport& report, int a, int b);
 CouplingReport check_coupling(const description::RobotSpec& spec, const Params& params,
                               const CouplingOptions& options = {});
 
-}  // namespace underact
+}  // namespace underact::model

@@ -15,7 +15,7 @@
 #include "description/structure_hash.h"
 #include "runtime/model/kernel_cache.h"
 
-namespace underact {
+namespace underact::model {
 
 std::string kernel_mismatch(const KernelTable& t, const description::RobotSpec& spec) {
   if (spec.name != t.name) return fmt::format("the kernels are for '{}'", t.name);
@@ -428,4 +428,4 @@ std::unique_ptr<ArmModel> make_model(const description::RobotSpec& spec, const P
   return make_numeric_model(spec, params);
 }
 
-}  // namespace underact
+}  // namespace underact::model

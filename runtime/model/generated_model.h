@@ -11,7 +11,7 @@
 #include "runtime/model/arm_model.h"
 #include "runtime/model/kernel_table.h"
 
-namespace underact {
+namespace underact::model {
 
 /// Whether `table`'s kernels were generated for this spec's structure: the same joints,
 /// actuated set, q_c and x_a, and the same structure hash (axis signs and which kinds of offset
@@ -39,4 +39,4 @@ const std::vector<const KernelTable*>& compiled_robots();
 /// The compiled-in robot of that name, or null.
 const KernelTable* find_compiled_robot(std::string_view name);
 
-}  // namespace underact
+}  // namespace underact::model

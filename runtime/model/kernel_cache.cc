@@ -19,7 +19,7 @@
 #include "runtime/io/process.h"
 #include "runtime/model/generated_model.h"
 
-namespace underact {
+namespace underact::model {
 
 namespace fs = std::filesystem;
 
@@ -257,4 +257,4 @@ std::shared_ptr<const LoadedKernels> cached_kernels(const description::RobotSpec
   return load_locked(target.string(), spec);
 }
 
-}  // namespace underact
+}  // namespace underact::model

@@ -21,7 +21,7 @@
 #include "description/robot_spec.h"
 #include "runtime/model/kernel_table.h"
 
-namespace underact {
+namespace underact::model {
 
 struct KernelOptions {
   bool generate = false;     ///< build and cache kernels for specs that are not compiled in
@@ -94,4 +94,4 @@ std::string cached_kernel_path(const description::RobotSpec& spec, bool derivati
 /// empty if none is found.
 std::string find_underact_gen();
 
-}  // namespace underact
+}  // namespace underact::model

@@ -80,7 +80,7 @@
 #include <cstddef>
 #include <string_view>
 
-namespace underact {
+namespace underact::model {
 
 /// A kernel of the registry, by its place in UNDERACT_KERNELS.
 enum class KernelId : int {
@@ -192,7 +192,7 @@ constexpr ArrayShape array_shape(std::string_view name, int n, int r, int p, boo
   return {};
 }
 
-}  // namespace underact
+}  // namespace underact::model
 #endif
 
 #endif /* UNDERACT_KERNEL_REGISTRY_H */

@@ -10,7 +10,7 @@
 
 #include "runtime/model/numeric_model.h"
 
-namespace underact {
+namespace underact::model {
 
 LinearModel linearize(ArmModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                       const Eigen::VectorXd& tau_a, const std::vector<int>& braked) {
@@ -121,4 +121,4 @@ Controllability controllability(const LinearModel& lin) {
   return c;
 }
 
-}  // namespace underact
+}  // namespace underact::model

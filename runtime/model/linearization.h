@@ -13,7 +13,7 @@
 
 #include "runtime/model/arm_model.h"
 
-namespace underact {
+namespace underact::model {
 
 /// A continuous- or discrete-time linear model x' = A x + B u (continuous: x' = dx/dt).
 struct LinearModel {
@@ -53,4 +53,4 @@ struct Controllability {
 };
 Controllability controllability(const LinearModel& m);
 
-}  // namespace underact
+}  // namespace underact::model

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace underact {
+namespace underact::model {
 
 NumericData::NumericData(int n_)
     : n(n_),
@@ -244,4 +244,4 @@ Eigen::Matrix3Xd joint_positions(const Params& p, const Eigen::VectorXd& q) {
   return points;
 }
 
-}  // namespace underact
+}  // namespace underact::model

@@ -23,7 +23,7 @@
 #include "runtime/model/params.h"
 #include "runtime/model/spatial_model.h"
 
-namespace underact {
+namespace underact::model {
 
 /// Scratch space for the numeric model of an n-joint arm. Sized once, reused by every call.
 struct NumericData {
@@ -152,4 +152,4 @@ double total_energy(const Params& p, NumericData& d, const VecRef& q, const VecR
 /// the base. Builds a workspace and calls forward_kinematics: allocates, not for control loops.
 Eigen::Matrix3Xd joint_positions(const Params& p, const Eigen::VectorXd& q);
 
-}  // namespace underact
+}  // namespace underact::model

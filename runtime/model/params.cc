@@ -1,6 +1,6 @@
 #include "runtime/model/params.h"
 
-namespace underact {
+namespace underact::model {
 
 bool SpatialGeometry::operator==(const SpatialGeometry& o) const {
   if (type != o.type || axis != o.axis || origin.size() != o.origin.size() ||
@@ -71,4 +71,4 @@ Params Params::scaled(double delta) const {
   return p;
 }
 
-}  // namespace underact
+}  // namespace underact::model

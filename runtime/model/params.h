@@ -10,7 +10,7 @@
 
 #include "description/robot_spec.h"
 
-namespace underact {
+namespace underact::model {
 
 /// The kinematic structure of a spatial arm (docs/spec.md, "Spatial arms"): its joints' kinds,
 /// origins and axes and the tip frame. Structural like the planar axis signs: the generated
@@ -58,4 +58,4 @@ struct Params {
   Params scaled(double delta) const;
 };
 
-}  // namespace underact
+}  // namespace underact::model

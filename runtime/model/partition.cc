@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace underact {
+namespace underact::model {
 
 Partition Partition::from_spec(const description::RobotSpec& spec) {
   Partition part;
@@ -20,4 +20,4 @@ Partition Partition::from_spec(const description::RobotSpec& spec) {
   return part;
 }
 
-}  // namespace underact
+}  // namespace underact::model

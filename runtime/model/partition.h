@@ -6,7 +6,7 @@
 
 #include "description/robot_spec.h"
 
-namespace underact {
+namespace underact::model {
 
 struct Partition {
   int n = 0;                    ///< joints
@@ -28,4 +28,4 @@ struct Partition {
   static Partition from_spec(const description::RobotSpec& spec);
 };
 
-}  // namespace underact
+}  // namespace underact::model

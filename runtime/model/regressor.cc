@@ -5,7 +5,7 @@
 #include "description/rigid_body.h"
 #include "runtime/model/kernel_registry.h"
 
-namespace underact {
+namespace underact::model {
 
 Eigen::VectorXd parameter_vector(const Params& p, const Eigen::VectorXd& viscous,
                                  const Eigen::VectorXd& coulomb) {
@@ -111,4 +111,4 @@ void regressor(const Params& p, RegressorData& d, const VecRef& q, const VecRef&
   }
 }
 
-}  // namespace underact
+}  // namespace underact::model

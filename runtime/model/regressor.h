@@ -18,7 +18,7 @@
 #include "runtime/model/numeric_model.h"
 #include "runtime/model/params.h"
 
-namespace underact {
+namespace underact::model {
 
 /// The names of pi's entries, "m1", "mx1", ... "fc1", "m2", ... (base_parameters.h).
 using coupling::regressor_parameter_names;
@@ -48,4 +48,4 @@ struct RegressorData {
 void regressor(const Params& p, RegressorData& d, const VecRef& q, const VecRef& qd,
                const VecRef& qdd, Eigen::Ref<Eigen::MatrixXd> Y);
 
-}  // namespace underact
+}  // namespace underact::model

@@ -9,7 +9,7 @@
 
 #include "description/singular_tolerance.h"
 
-namespace underact {
+namespace underact::model {
 
 /// Solves A X = B for X, overwriting B with X and destroying A (k x k, B k x m).
 /// Returns false, leaving B unspecified, if A is singular relative to `scale`.
@@ -72,4 +72,4 @@ bool cholesky_solve_in_place(MatA& A, VecB& b) {
   return true;
 }
 
-}  // namespace underact
+}  // namespace underact::model

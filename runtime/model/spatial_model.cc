@@ -1,6 +1,6 @@
 #include "runtime/model/spatial_model.h"
 
-namespace underact {
+namespace underact::model {
 
 SpatialData::SpatialData(int n_)
     : n(n_),
@@ -209,4 +209,4 @@ double total_energy(const Params& p, SpatialData& d, const VecRef& q, const VecR
   return energy;
 }
 
-}  // namespace underact
+}  // namespace underact::model

@@ -22,7 +22,7 @@
 
 #include "runtime/model/params.h"
 
-namespace underact {
+namespace underact::model {
 
 using VecRef = Eigen::Ref<const Eigen::VectorXd>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -86,4 +86,4 @@ void jacobian_dot_qd(const Params& p, SpatialData& d, const VecRef& q, const Vec
 /// Kinetic plus potential energy (the potential is zero at the base frame's origin).
 double total_energy(const Params& p, SpatialData& d, const VecRef& q, const VecRef& qd);
 
-}  // namespace underact
+}  // namespace underact::model

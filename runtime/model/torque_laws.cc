@@ -3,7 +3,7 @@
 #include "runtime/model/kernel_registry.h"
 #include "runtime/model/small_solve.h"
 
-namespace underact {
+namespace underact::model {
 
 TorqueLawData::TorqueLawData(const Partition& part)
     : model(part.n),
@@ -200,4 +200,4 @@ int cartesian_torque_law_joint_space(const Partition& part, TorqueLawData& d, co
   return kTorqueOk;
 }
 
-}  // namespace underact
+}  // namespace underact::model

@@ -10,7 +10,7 @@
 #include "runtime/model/numeric_model.h"
 #include "runtime/model/partition.h"
 
-namespace underact {
+namespace underact::model {
 
 /// Scratch space of the torque laws for one partition. Sized once.
 /// The numeric laws' scratch space (sized once for a partition; the laws allocate nothing).
@@ -67,4 +67,4 @@ int cartesian_torque_law(const Partition& part, TorqueLawData& d, const VecRef& 
 int cartesian_torque_law_joint_space(const Partition& part, TorqueLawData& d, const VecRef& xa_dd,
                                      Eigen::Ref<Eigen::VectorXd> tau_a);
 
-}  // namespace underact
+}  // namespace underact::model
