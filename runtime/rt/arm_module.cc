@@ -4,16 +4,34 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "runtime/sim/log_columns.h"
 
 namespace underact::rt {
 
+ArmModule::Owned ArmModule::own(std::unique_ptr<control::JointController> c) {
+  control::JointController* joint = c.get();
+  return {std::move(c), joint};
+}
+
 ArmModule::ArmModule(std::unique_ptr<control::JointController> controller, SafetyGate& gate,
                      StateTable& table, SafetyLimits limits, LogRing& log, double period,
                      double tolerance, double brake_settle)
-    : controller_(std::move(controller)),
+    : ArmModule(own(std::move(controller)), gate, table, std::move(limits), log, period, tolerance,
+                brake_settle) {}
+
+ArmModule::ArmModule(std::unique_ptr<control::TrajectoryController> controller, SafetyGate& gate,
+                     StateTable& table, SafetyLimits limits, LogRing& log, double period,
+                     double tolerance)
+    : ArmModule(Owned{std::move(controller), nullptr}, gate, table, std::move(limits), log, period,
+                tolerance, 0.0) {}
+
+ArmModule::ArmModule(Owned controller, SafetyGate& gate, StateTable& table, SafetyLimits limits,
+                     LogRing& log, double period, double tolerance, double brake_settle)
+    : controller_(std::move(controller.controller)),
+      joint_(controller.joint),
       gate_(gate),
       limits_(std::move(limits)),
       log_(log),
@@ -31,7 +49,9 @@ ArmModule::ArmModule(std::unique_ptr<control::JointController> controller, Safet
     throw std::invalid_argument("arm: too many joints for a log record");
   q_ = Eigen::VectorXd::Zero(n_);
   qd_ = Eigen::VectorXd::Zero(n_);
-  metrics_.run.reset(part, controller_->braking().thresholds());
+  metrics_.run.reset(
+      part, joint_ ? std::optional<control::BrakeThresholds>(joint_->braking().thresholds())
+                   : std::nullopt);
   metrics_.final_error = Eigen::VectorXd::Zero(n_);
   out_ = table.declare(kArmCommand, 2 * r_ + p_);
 }
@@ -80,10 +100,11 @@ void ArmModule::cycle(double t) noexcept {
     const auto& tau = controller_->tau();
     const auto& brakes = controller_->brakes();
     const auto& s = controller_->surface();
-    if (controller_->in_braked_stage() && all_braked_at_ < 0.0) all_braked_at_ = t;
+    const bool braked_stage = in_braked_stage();
+    if (braked_stage && all_braked_at_ < 0.0) all_braked_at_ = t;
     const bool settling = all_braked_at_ >= 0.0 && t - all_braked_at_ < brake_settle_;
     for (int k = 0; k < r_; ++k) {
-      if (!controller_->in_braked_stage()) held_tau_[k] = tau[k];
+      if (!braked_stage) held_tau_[k] = tau[k];
       cmd_[k] = settling ? held_tau_[k] : tau[k];
     }
     for (int k = 0; k < p_; ++k) cmd_[r_ + k] = brakes[k] ? 1.0 : 0.0;
@@ -94,7 +115,7 @@ void ArmModule::cycle(double t) noexcept {
     metrics_.final_error = e;
     metrics_.run.observe_error(t, e.cwiseAbs().maxCoeff(), tolerance_, false);
     metrics_.run.observe_joints(q_);
-    metrics_.run.observe_brake_window(e, qd_);
+    if (joint_) metrics_.run.observe_brake_window(e, qd_);
     metrics_.last_t = t;
     ++metrics_.cycles;
   }

@@ -170,10 +170,11 @@ ExperimentConfig read_experiment(const Node& root) {
   const Node sn = root["scenario"];
   x.scenario = load_scenario_at(sn);
   const sim::Scenario& sc = x.scenario;
-  if (!sc.controller.braking())
+  if (!sc.controller.braking() && sc.controller.type != control::ControllerType::trajectory)
     sn.fail(
         fmt::format("the U-ARM controller runs the joint-space laws with the braking "
-                    "sequence (joint_vsc, joint_pid); '{}' is {}",
+                    "sequence (joint_vsc, joint_pid) or an exciting run's tracker (trajectory, "
+                    "underact excite); '{}' is {}",
                     sn.as_string(), sim::controller_name(sc.controller.type)));
   // The real-time run has its own encoder and actuator models (`encoder`, the virtual arm's).
   if (sc.measurement.active() || sc.actuation.active())

@@ -61,11 +61,16 @@ UarmRig::UarmRig(const ExperimentConfig& cfg, double duration, std::FILE* log,
   plant_ = std::make_unique<PlantModule>(*hw_);
   gate_ = std::make_unique<SafetyGate>(*hw_);
   encoder_ = std::make_unique<EncoderModule>(*hw_, table_, cfg.velocity_cutoff_hz);
-  arm_ = std::make_unique<ArmModule>(
-      control::make_joint_controller(sc.controller, sim::make_controller_model(sc), sc.q0,
-                                     sc.controller.gain_scale),
-      *gate_, table_, cfg.limits, ring_, 1.0 / cfg.arm.rate_hz, sc.angle_tolerance,
-      cfg.brake_settle);
+  if (sc.controller.type == control::ControllerType::trajectory)  // an exciting run
+    arm_ = std::make_unique<ArmModule>(
+        control::make_trajectory_controller(sc.controller, sim::make_controller_model(sc), sc.q0),
+        *gate_, table_, cfg.limits, ring_, 1.0 / cfg.arm.rate_hz, sc.angle_tolerance);
+  else
+    arm_ = std::make_unique<ArmModule>(
+        control::make_joint_controller(sc.controller, sim::make_controller_model(sc), sc.q0,
+                                       sc.controller.gain_scale),
+        *gate_, table_, cfg.limits, ring_, 1.0 / cfg.arm.rate_hz, sc.angle_tolerance,
+        cfg.brake_settle);
   actuator_ = std::make_unique<ActuatorModule>(*hw_, *gate_, table_, sc.torque_limit);
   arm_->connect(table_);
   logger_ = std::make_unique<LoggerModule>(ring_, log, arm_->log_columns(names_));
@@ -143,8 +148,11 @@ ExperimentResult UarmRig::run(ClockMode clock) {
   res.fault = gate.fault();
   res.fault_detail = describe_fault(res.fault, gate.detail(), exec_, names_);
   res.safe_at_s = gate.at();
-  s.converged =
-      res.fault == Fault::shutdown && m.run.settled(m.last_t) && m.run.all_braked() && m.cycles > 0;
+  // The braking sequence converges with every passive joint braked; an exciting run (its
+  // brakes released throughout) once its actuated joints track their references.
+  const bool braking = arm_->joint_controller() != nullptr;
+  s.converged = res.fault == Fault::shutdown && m.run.settled(m.last_t) &&
+                (!braking || m.run.all_braked()) && m.cycles > 0;
   m.run.fill(s, arm_period);
   // The actuator module saturates, at its own rate.
   for (int k = 0; k < part.r(); ++k)

@@ -6,7 +6,8 @@
 //   modules and the state table (one writer per variable):
 //     plant    (virtual arm, 10 kHz)  integrates the true arm; its registers are the hardware
 //     encoder  (2 kHz)   counts -> q, filtered qdot        writes joint_state
-//     arm      (1 kHz)   VSC + braking sequence (20)/(21)  reads joint_state, writes arm_command
+//     arm      (1 kHz)   VSC + braking sequence (20)/(21), or an exciting run's tracker
+//                        (brakes released)                 reads joint_state, writes arm_command
 //     actuator (2 kHz)   saturation, DAC counts, brakes    reads arm_command, writes
 //     actuator_output watchdog (1 kHz)   heartbeats, stale data, signals   latches the safety gate
 //     logger   (50 Hz)   drains the log ring to the CSV

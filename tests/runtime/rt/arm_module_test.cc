@@ -3,6 +3,7 @@
 // them under its columns; a non-finite measurement or a joint outside its position or velocity
 // limit trips the gate with the right fault and joint, after which it commands zero torque and
 // every brake; for brake_settle after the brake it holds eq. (20)'s last torque; its metrics.
+// With the trajectory tracker of an exciting run it writes the tracker's torque and never a brake.
 #include "runtime/rt/arm_module.h"
 
 #include <catch2/catch.hpp>
@@ -40,6 +41,14 @@ SafetyLimits limits() {
 struct ArmRig {
   explicit ArmRig(double brake_settle = 0.0)
       : arm(uarm_controller(), gate, table, limits(), log, kPeriod, kTolerance, brake_settle) {
+    connect();
+  }
+  /// With the trajectory tracker.
+  explicit ArmRig(std::unique_ptr<control::TrajectoryController> tracker)
+      : arm(std::move(tracker), gate, table, limits(), log, kPeriod, kTolerance) {
+    connect();
+  }
+  void connect() {
     arm.connect(table);
     command = table.reader(ArmModule::kArmCommand);
   }
@@ -89,6 +98,29 @@ TEST_CASE("before a fault the arm writes and logs the controller's eq. (20) torq
   const std::vector<double> want{
       0.25, q[0], q[1], qd[0], qd[1], twin->tau()[0], 1.25, twin->surface()[0], 0.0, 0.0};
   CHECK(std::vector<double>(rec.value, rec.value + rec.count) == want);
+}
+
+TEST_CASE("with the trajectory tracker the arm writes its torque and keeps the brake released",
+          "[rt][arm]") {
+  auto tracker = [] {
+    return std::make_unique<control::TrajectoryController>(
+        spec_model(robot_spec("uarm2")), moving_references(1, 0.3), pid_gains(1, 400, 40, 0));
+  };
+  ArmRig rig(tracker());
+  CHECK(rig.arm.joint_controller() == nullptr);
+  auto twin = tracker();
+  for (int k = 0; k < 5; ++k) {
+    const double t = 0.1 * k;
+    const Eigen::Vector2d q(0.1 + 0.01 * k, -0.4 + 0.05 * k), qd(0.2, 0.3);
+    rig.cycle(t, q, qd);
+    twin->step(t, q, qd, kPeriod);
+    const std::vector<double> c = rig.commanded();
+    CHECK(c[0] == twin->tau()[0]);
+    CHECK(c[1] == 0.0);  // brake released
+    CHECK(!rig.arm.in_braked_stage());
+  }
+  CHECK(!rig.gate.tripped());
+  CHECK(std::isnan(rig.arm.metrics().run.brake_times()[0]));
 }
 
 TEST_CASE("the guards trip the gate with the fault and the joint, then zero torque, every brake",
@@ -155,7 +187,7 @@ TEST_CASE("for brake_settle after the brake the arm holds eq. (20)'s last torque
     for (double t : times) {
       INFO("t = " << t);
       rig.cycle(t, at_rest, qd);
-      REQUIRE(rig.arm.controller().in_braked_stage());
+      REQUIRE(rig.arm.in_braked_stage());
       const double tau21 = rig.arm.controller().tau()[0];
       REQUIRE(tau21 != tau20);
       const bool held = t - braked_at < brake_settle;

@@ -78,3 +78,30 @@ TEST_CASE("a scenario with the simulation's measurement or actuation keys is ref
   underact::testing::write_file(dir + "/s.yaml", text + "measurement: {delay_s: 0}\n");
   CHECK_NOTHROW(parse_experiment("scenario: " + dir + "/s.yaml\n", kFile));  // off: accepted
 }
+
+TEST_CASE("an exciting run's trajectory scenario is accepted, the other controllers refused",
+          "[rt][config]") {
+  const std::string dir = underact::testing::temp_dir();
+  underact::testing::write_file(dir + "/excite.yaml", "robot: " UNDERACT_SOURCE_DIR
+                                                      "/robots/uarm2.yaml\n"
+                                                      "duration_s: 1.0\n"
+                                                      "initial_deg: [0, 0]\n"
+                                                      "controller:\n"
+                                                      "  type: trajectory\n"
+                                                      "  reference: [{sine: {amplitude: 10, "
+                                                      "period_s: 1}}]\n"
+                                                      "  gains: {kp: 400, kd: 40, ki: 0}\n");
+  const auto x = parse_experiment("scenario: " + dir + "/excite.yaml\n", kFile);
+  CHECK(x.scenario.controller.type == underact::control::ControllerType::trajectory);
+  CHECK(x.duration == 1.0);
+  std::string error = "no error";
+  try {
+    parse_experiment("scenario: ../scenarios/C1.yaml\n", kFile);
+  } catch (const SpecError& e) {
+    error = e.what();
+  }
+  CHECK(error.find(kFile + ":1:11: error: scenario: the U-ARM controller runs the joint-space "
+                           "laws with the braking sequence (joint_vsc, joint_pid) or an exciting "
+                           "run's tracker (trajectory, underact excite); '../scenarios/C1.yaml' "
+                           "is cartesian_vsc") == 0);
+}

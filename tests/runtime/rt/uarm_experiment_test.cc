@@ -1,9 +1,11 @@
 // The U-ARM controller end to end against the virtual U-ARM: EJ1-EJ3 reach the set-point with
 // the brake applied (simulated clock: deterministic; and EJ1 on real threads), the watchdog
-// trips on an injected stall and leaves the arm braked with zero torque, and no module's cycle
-// allocates.
+// trips on an injected stall and leaves the arm braked with zero torque, an exciting run (the
+// trajectory tracker) plays with the brake released until the end, and no module's cycle
+// allocates, with either controller.
 #include "runtime/rt/uarm_experiment.h"
 
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -12,6 +14,7 @@
 
 #include "runtime/rt/experiment_config.h"
 #include "tests/support/heap_counter.h"
+#include "tests/support/run_command.h"
 
 using namespace underact::rt;
 
@@ -48,7 +51,85 @@ void check_reached(const ExperimentResult& r) {
   CHECK(r.log_dropped == 0);
 }
 
+// An exciting run of the U-ARM under gravity: q1 on one harmonic (0.5 Hz, 60 deg/s about
+// 20 deg), q2 free; 2 s. Its experiment file in a fresh folder, the scenario beside it.
+std::string exciting_experiment() {
+  const std::string dir = underact::testing::temp_dir();
+  underact::testing::write_file(dir + "/excite.yaml", "robot: " UNDERACT_SOURCE_DIR
+                                                      "/robots/uarm2.yaml\n"
+                                                      "duration_s: 2.0\n"
+                                                      "initial_deg: [20, 0]\n"
+                                                      "initial_velocity_deg_s: [60, 0]\n"
+                                                      "tolerance: {angle_deg: 1.0}\n"
+                                                      "controller:\n"
+                                                      "  type: trajectory\n"
+                                                      "  reference:\n"
+                                                      "    - fourier:\n"
+                                                      "        base_frequency_hz: 0.5\n"
+                                                      "        offset: 20\n"
+                                                      "        a: [60]\n"
+                                                      "        b: [0]\n"
+                                                      "  gains: {kp: 400, kd: 40, ki: 0}\n");
+  underact::testing::write_file(dir + "/excite-rt.yaml",
+                                "scenario: excite.yaml\n"
+                                "safety: {position_limit_deg: [[-180, 180], [-360, 360]]}\n");
+  return dir + "/excite-rt.yaml";
+}
+
+// Drives the modules by hand from 0 to `end` in steps of 0.1 ms (the plant at 10 kHz, the
+// encoder and actuator at 2 kHz, the arm at 1 kHz), calling `after` after each step; the
+// heap calls of the cycles. Not the watchdog: the executive's heartbeats do not beat here.
+template <class After>
+std::size_t drive_by_hand(UarmRig& rig, double end, After after) {
+  std::size_t calls = 0;
+  for (int k = 0; k * 1e-4 <= end + 1e-9; ++k) {
+    const double t = k * 1e-4;
+    underact::testing::HeapCounter heap;
+    rig.hardware().advance(t);
+    if (k % 5 == 0) rig.encoder().cycle(t);
+    if (k % 10 == 0) rig.arm().cycle(t);
+    if (k % 5 == 0) rig.actuator().cycle(t);
+    calls += heap.calls();
+    after();
+  }
+  return calls;
+}
+
+// The watchdog at t, its heartbeats at 0: a stall, the gate latches; then the arm, actuator and
+// plant in the safe state. The heap calls.
+std::size_t trip_by_hand(UarmRig& rig, double t) {
+  underact::testing::HeapCounter heap;
+  rig.watchdog().cycle(t);
+  rig.arm().cycle(t);
+  rig.actuator().cycle(t);
+  rig.hardware().advance(t);
+  return heap.calls();
+}
+
 }  // namespace
+
+TEST_CASE("an exciting run plays on the simulated clock with the brake released to its end",
+          "[rt][experiment]") {
+  const ExperimentConfig cfg = load_experiment(exciting_experiment());
+  NullLog log;
+  ExperimentOptions o;
+  o.clock = ClockMode::simulated;
+  const ExperimentResult r = run_experiment(cfg, o, log.f);
+  INFO(r.summary.diagnosis << " final errors " << r.summary.final_error_deg.transpose());
+  CHECK(r.summary.controller == "trajectory");
+  CHECK(r.fault == Fault::shutdown);
+  CHECK(r.summary.converged);  // q1 tracked within 1 deg to the end, no brake needed
+  REQUIRE(r.summary.brake_times_s.size() == 1);
+  CHECK(std::isnan(r.summary.brake_times_s[0]));  // never commanded by the controller
+  // The brake held only once the safe state (the end of the controlled phase) engaged it.
+  CHECK(r.brake_engaged_s[0] >= r.safe_at_s);
+  CHECK(r.safe_at_s == Approx(2.0).margin(0.002));
+  CHECK(r.safe_state);
+  CHECK(std::abs(r.summary.final_error_deg[0]) < 1.0);
+  CHECK(r.summary.driving_joint_turns.size() == 1);
+  CHECK(r.log_dropped == 0);
+  CHECK(r.log_rows > 1900);
+}
 
 TEST_CASE("EJ1-EJ3 on the simulated clock reach the set-point with the brake applied",
           "[rt][experiment]") {
@@ -132,29 +213,35 @@ TEST_CASE("no module's cycle allocates", "[rt][experiment][heap]") {
     calls += heap.calls();
   }
   CHECK(!rig.gate().tripped());
-  // Drive the modules by hand through a second and a half: the swing, the brake, eq. (21).
-  // (Not the watchdog: the executive's heartbeats do not beat here.)
+  // A second and a half: the swing, the brake, eq. (21).
   long braked_cycles = 0;
-  for (int k = 0; k <= 15000; ++k) {
-    const double t = k * 1e-4;
-    underact::testing::HeapCounter heap;
-    rig.hardware().advance(t);
-    if (k % 5 == 0) rig.encoder().cycle(t);
-    if (k % 10 == 0) rig.arm().cycle(t);
-    if (k % 5 == 0) rig.actuator().cycle(t);
-    calls += heap.calls();
-    if (rig.arm().controller().in_braked_stage()) ++braked_cycles;
-  }
+  calls += drive_by_hand(rig, 1.5, [&] { braked_cycles += rig.arm().in_braked_stage(); });
   CHECK(braked_cycles > 0);  // both stages of the law ran
   CHECK(!rig.gate().tripped());
-  {
-    underact::testing::HeapCounter heap;
-    rig.watchdog().cycle(1.6);  // heartbeats at 0: a stall, the gate latches
-    rig.arm().cycle(1.6);
-    rig.actuator().cycle(1.6);
-    rig.hardware().advance(1.6);
-    calls += heap.calls();
-  }
+  calls += trip_by_hand(rig, 1.6);
+  CHECK(rig.gate().tripped());
+  CHECK(calls == 0);
+}
+
+TEST_CASE("no module's cycle allocates in an exciting run", "[rt][experiment][heap]") {
+  const ExperimentConfig cfg = load_experiment(exciting_experiment());
+  NullLog log;
+  std::atomic<int> stop{0};
+  UarmRig rig(cfg, 2.0, log.f, stop);
+  REQUIRE(rig.arm().joint_controller() == nullptr);  // the trajectory tracker
+  // A second of the run, the swing of the free joint included, then the safe state.
+  double q2_lo = 0.0, q2_hi = 0.0;
+  bool released = true;
+  std::size_t calls = drive_by_hand(rig, 1.0, [&] {
+    const underact::hw::VirtualArmState s = rig.hardware().state();
+    q2_lo = std::min(q2_lo, s.q[1]);
+    q2_hi = std::max(q2_hi, s.q[1]);
+    released = released && s.brakes[0] == 0.0;
+  });
+  CHECK(released);             // the brake released throughout
+  CHECK(q2_hi - q2_lo > 0.1);  // the free joint swung by coupling
+  CHECK(!rig.gate().tripped());
+  calls += trip_by_hand(rig, 1.1);
   CHECK(rig.gate().tripped());
   CHECK(calls == 0);
 }
