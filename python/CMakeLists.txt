@@ -47,7 +47,7 @@ message(STATUS "underact Python package: ${Python3_EXECUTABLE} (Python ${Python3
 include(GNUInstallDirs)
 set(_package_dir ${CMAKE_BINARY_DIR}/python/underact)
 pybind11_add_module(underact_python MODULE NO_EXTRAS underact_module.cc robot.cc simulate.cc sweep.cc
-  batch.cc identify.cc)
+  batch.cc identify.cc excite.cc)
 set_target_properties(underact_python PROPERTIES
   OUTPUT_NAME _underact
   LIBRARY_OUTPUT_DIRECTORY ${_package_dir}

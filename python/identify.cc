@@ -12,16 +12,6 @@
 
 namespace underact::python {
 
-namespace {
-
-py::array_t<double> to_numpy(const Eigen::VectorXd& v) {
-  py::array_t<double> a(v.size());
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.mutable_at(i) = v[i];
-  return a;
-}
-
-}  // namespace
-
 void bind_identify(py::module_& m) {
   m.def(
       "identify",
@@ -58,9 +48,9 @@ void bind_identify(py::module_& m) {
           }
           py::dict out;
           out["names"] = id.names;
-          out["estimate"] = to_numpy(id.estimate);
-          out["deviation"] = to_numpy(id.deviation);
-          out["spec"] = to_numpy(id.prior);
+          out["estimate"] = to_array(id.estimate);
+          out["deviation"] = to_array(id.deviation);
+          out["spec"] = to_array(id.prior);
           out["condition"] = id.condition;
           out["samples"] = id.samples;
           out["rows"] = id.rows;

@@ -15,6 +15,20 @@
 
 namespace underact::python {
 
+py::array_t<double> to_array(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  py::array_t<double> a(v.size());
+  Eigen::Map<Eigen::VectorXd>(a.mutable_data(), v.size()) = v;
+  return a;
+}
+
+/// A matrix as a C-order NumPy array.
+py::array_t<double> to_matrix(const Eigen::MatrixXd& m) {
+  py::array_t<double> a({m.rows(), m.cols()});
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      a.mutable_data(), m.rows(), m.cols()) = m;
+  return a;
+}
+
 namespace {
 
 using CVec = Eigen::Map<const Eigen::VectorXd>;
@@ -38,12 +52,6 @@ const ParamRule kParamRules[] = {
     {"com", &Params::com, description::kMaxLength, true},
     {"gravity", nullptr, description::kMaxGravity, true},
 };
-
-py::array_t<double> to_array(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  py::array_t<double> a(v.size());
-  Vec(a.mutable_data(), v.size()) = v;
-  return a;
-}
 
 void check_param(const ParamRule& rule, int i, double v) {
   const bool ok = std::isfinite(v) && (rule.is_signed ? v >= -rule.max : v > 0.0) && v <= rule.max;
@@ -238,14 +246,6 @@ void bind_methods(py::class_<Robot>& c) {
     }
     next_name += static_cast<std::size_t>(array_count(e.inputs));
   }
-}
-
-/// A matrix as a C-order NumPy array.
-py::array_t<double> to_matrix(const Eigen::MatrixXd& m) {
-  py::array_t<double> a({m.rows(), m.cols()});
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      a.mutable_data(), m.rows(), m.cols()) = m;
-  return a;
 }
 
 /// `value` as a vector of `size` numbers (None: zeros); py::value_error naming `what` otherwise.

@@ -2,6 +2,7 @@
 // kinematics and torque laws evaluated on NumPy arrays, one state or N at a time.
 #pragma once
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
@@ -18,6 +19,11 @@ namespace py = pybind11;
 
 /// A path argument (str, bytes or os.PathLike) as a string: os.fsdecode; TypeError otherwise.
 std::string fs_path(const py::handle& path);
+
+/// A vector as a NumPy array (a copy).
+py::array_t<double> to_array(const Eigen::Ref<const Eigen::VectorXd>& v);
+/// A matrix as a C-order NumPy array (a copy).
+py::array_t<double> to_matrix(const Eigen::MatrixXd& m);
 
 /// `backend=` of load() and simulate(): None (the best available), "numeric" or "generated";
 /// py::value_error otherwise.

@@ -1,10 +1,11 @@
 // The extension module underact._underact (pybind11): robots (robot.h), simulation runs
-// (simulate.h) and identification from logs (identify.h) on NumPy arrays, and the translation of
-// underact's errors into Python's. The package python/underact/__init__.py re-exports it;
-// docs/python.md is the reference.
+// (simulate.h), identification from logs (identify.h) and exciting runs (excite.h) on NumPy arrays,
+// and the translation of underact's errors into Python's. The package python/underact/__init__.py
+// re-exports it; docs/python.md is the reference.
 #include <pybind11/pybind11.h>
 
 #include "description/yaml_node.h"
+#include "python/excite.h"
 #include "python/identify.h"
 #include "python/robot.h"
 #include "python/simulate.h"
@@ -53,4 +54,5 @@ PYBIND11_MODULE(_underact, m) {
   python::bind_simulate(m);
   python::bind_sweep(m);
   python::bind_identify(m);
+  python::bind_excite(m);
 }

@@ -65,7 +65,7 @@ underact_add_test(test_model
   LIBS underact_test_support underact_peers)
 underact_add_test(test_ident
   SOURCES runtime/ident/identification_test.cc runtime/ident/consistent_parameters_test.cc
-          runtime/ident/excitation_test.cc
+          runtime/ident/excitation_test.cc runtime/ident/excite_request_test.cc
   LIBS underact_test_support)
 underact_add_test(test_cli SOURCES runtime/cli/eval_test.cc runtime/cli/simulate_test.cc
   runtime/cli/sweep_command_test.cc runtime/cli/check_test.cc runtime/cli/export_test.cc

@@ -28,7 +28,7 @@ if _install_paths is not None and "UNDERACT_GEN" not in os.environ:
 
 import numpy
 
-from ._underact import Robot, SpecError, identify, load, to_yaml, _simulate, _sweep
+from ._underact import Robot, SpecError, excite, identify, load, to_yaml, _simulate, _sweep
 
 def _derivatives(self, q, qd, tau):
     """(dqdd_dq, dqdd_dqd, Minv) of the forward dynamics qdd = M^-1 (tau - b), eq. (1) solved:
@@ -39,7 +39,8 @@ def _derivatives(self, q, qd, tau):
 Robot.derivatives = _derivatives
 
 __all__ = [
-    "Robot", "SpecError", "SimulationResult", "SweepResult", "load", "simulate", "sweep", "to_yaml"
+    "Robot", "SpecError", "SimulationResult", "SweepResult", "excite", "identify", "load",
+    "simulate", "sweep", "to_yaml"
 ]
 
 

@@ -79,33 +79,34 @@ int main(int argc, char** argv) {
                          "optimised for the regressor's condition number");
   excite_cmd->add_option("--robot", excite.robot, kSpecHelp)->required();
   excite_cmd->add_option("--out", excite.out, "the scenario to write (YAML)")->required();
-  excite_cmd->add_option("--duration", excite.duration, "the run, s (default 10)");
-  excite_cmd->add_option("--harmonics", excite.harmonics,
+  excite_cmd->add_option("--duration", excite.request.duration, "the run, s (default 10)");
+  excite_cmd->add_option("--harmonics", excite.request.harmonics,
                          "harmonics of each actuated joint's series (default 4)");
-  excite_cmd->add_option("--base-frequency", excite.base_hz,
+  excite_cmd->add_option("--base-frequency", excite.request.base_hz,
                          "the series' base frequency, Hz (default 0.2)");
-  excite_cmd->add_option("--seed", excite.seed, "seed of the random starts (default 1)");
-  excite_cmd->add_option("--restarts", excite.restarts, "random starts (default 4)");
-  excite_cmd->add_option("--iterations", excite.iterations,
+  excite_cmd->add_option("--seed", excite.request.seed, "seed of the random starts (default 1)");
+  excite_cmd->add_option("--restarts", excite.request.restarts, "random starts (default 4)");
+  excite_cmd->add_option("--iterations", excite.request.iterations,
                          "Nelder-Mead iterations per start (default 200)");
-  excite_cmd->add_option("--max-speed", excite.max_speed,
+  excite_cmd->add_option("--max-speed", excite.request.max_speed,
                          "speed limit of every actuated joint, rad/s or m/s (default 2)");
-  excite_cmd->add_option("--max-passive-speed", excite.max_passive_speed,
+  excite_cmd->add_option("--max-passive-speed", excite.request.max_passive_speed,
                          "speed limit of every passive joint, rad/s or m/s (default 12)");
-  excite_cmd->add_option("--max-torque", excite.max_torque,
+  excite_cmd->add_option("--max-torque", excite.request.max_torque,
                          "torque limit of actuated joints without the spec's torque_limit, N m "
                          "(default 5)");
-  excite_cmd->add_option("--range-deg", excite.range_deg,
+  excite_cmd->add_option("--range-deg", excite.request.range_deg,
                          "an actuated joint without limits stays within this of its offset, deg "
                          "(default 90)");
   excite_cmd
-      ->add_option("--initial-deg", excite.initial_deg,
+      ->add_option("--initial-deg", excite.request.initial_deg,
                    "n values: the actuated joints' offsets and the passive joints' start, "
                    "deg (default: the limits' middle, else 0)")
       ->delimiter(',');
-  excite_cmd->add_option("--kp", excite.kp,
+  excite_cmd->add_option("--kp", excite.request.kp,
                          "the scenario's tracking gain K_p, 1/s^2 (default 400)");
-  excite_cmd->add_option("--kd", excite.kd, "the scenario's tracking gain K_d, 1/s (default 40)");
+  excite_cmd->add_option("--kd", excite.request.kd,
+                         "the scenario's tracking gain K_d, 1/s (default 40)");
   cli::LinearizeOptions linearize;
   auto* linearize_cmd = app.add_subcommand(
       "linearize", "Print the linearisation A, B (actuated inputs) about one state as JSON");
