@@ -3,7 +3,9 @@
 // friction (EJ1's: a motor and gearbox on joint 1, a bearing on joint 2) and its 1 mrad
 // encoder, identify recovers the plant's base parameters from the run's log (its positions
 // quantised as the encoder gives them, no velocities) and J2 rerun with the identified model
-// brakes where J1 does. Bad options are exit 2 with nothing written.
+// brakes where J1 does. The same loop through the real-time controller: the exciting run
+// played by `underact uarm` on the virtual U-ARM of that plant, identified from its log's
+// encoder positions. Bad options are exit 2 with nothing written.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -14,12 +16,10 @@
 #include "tests/support/identify_output.h"
 #include "tests/support/run_command.h"
 
-using underact::testing::kScenarios;
 using underact::testing::kUnderact;
 using underact::testing::printed_estimate;
 using underact::testing::read_file;
 using underact::testing::run_command;
-using underact::testing::summary_brake_time;
 using underact::testing::temp_dir;
 using underact::testing::write_file;
 
@@ -75,6 +75,57 @@ std::string encoder_log(const std::string& csv, const std::vector<std::string>& 
     out += text + "\n";
   }
   return out;
+}
+
+// excite's scenario of uarm2 (10 s, the defaults) with the plant's keys: 1.3 times the spec's
+// masses and inertias, the U-ARM's friction, and `extra`.
+std::string excite_on_plant(const std::string& dir, const std::string& extra) {
+  const auto r = run_command(kUnderact + " excite --robot " + kUarm2 + " --out " + dir +
+                             "/excite.yaml --duration 10");
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  return read_file(dir + "/excite.yaml") +
+         "delta: 1.3\n"
+         "delta_on: plant\n"
+         "torque_limit: 10.0\n"
+         "friction:\n"
+         "  - {viscous: 0.05, coulomb: 0.15, static: 0.3, stribeck_rad_s: 0.02}\n"
+         "  - {viscous: 0.002, coulomb: 0.005}\n"
+         "friction_smoothing_rad_s: 0.001\n" +
+         extra;
+}
+
+// identify on the encoder log `log` (--cutoff 8 --min-speed 0.2) recovers the plant's base
+// parameters (1 %) and friction (5 %), and J2 rerun with the model it wrote brakes within
+// 0.05 s of J1.
+void check_identified(const std::string& dir, const std::string& log) {
+  // The encoder's 1 mrad steps differentiated twice: the filter's cutoff lowered from 20 Hz to
+  // 8 Hz (at 20 Hz the quantisation noise in the accelerations biases the inertias by a fifth
+  // towards zero), and the rows slower than 0.2 rad/s dropped (about the velocity reversals,
+  // where the filter smears the Coulomb step; docs/identification.md).
+  auto r = run_command(kUnderact + " identify --robot " + kUarm2 + " --log " + log +
+                       " --cutoff 8 --min-speed 0.2 --out " + dir + "/uarm2-identified.yaml");
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  // The plant's base parameters (uarm2: l1 = 0.26, m1 = 1.06, I1 = 0.031, c1 = 0.12; m2 = 0.29,
+  // I2 = 0.020, c2 = 0.25), times delta = 1.3.
+  const double d = 1.3;
+  CHECK(printed_estimate(r.out, "mx1 + 0.26 m2") == Approx(d * 0.2026).epsilon(0.01));
+  CHECK(printed_estimate(r.out, "zz1 + 0.0676 m2") == Approx(d * 0.065868).epsilon(0.01));
+  CHECK(printed_estimate(r.out, "mx2") == Approx(d * 0.0725).epsilon(0.01));
+  CHECK(printed_estimate(r.out, "zz2") == Approx(d * 0.038125).epsilon(0.01));
+  // The across moments are zero: within 1 % of the link's first moment.
+  CHECK(std::abs(printed_estimate(r.out, "my1")) <= 0.01 * d * 0.2026);
+  CHECK(std::abs(printed_estimate(r.out, "my2")) <= 0.01 * d * 0.0725);
+  CHECK(printed_estimate(r.out, "fv1") == Approx(0.05).epsilon(0.05));
+  CHECK(printed_estimate(r.out, "fc1") == Approx(0.15).epsilon(0.05));
+  CHECK(printed_estimate(r.out, "fv2") == Approx(0.002).epsilon(0.05));
+  CHECK(printed_estimate(r.out, "fc2") == Approx(0.005).epsilon(0.05));
+  // J2 with the identified model: it brakes within 0.05 s of J1.
+  const auto [j1, identified] = underact::testing::rerun_j2_with(dir, "uarm2-identified.yaml");
+  INFO("J1 " << j1 << " s, J2 with the model identified from the exciting run " << identified
+             << " s");
+  CHECK(std::abs(identified - j1) <= 0.05);
 }
 
 }  // namespace
@@ -137,61 +188,36 @@ TEST_CASE("excite refuses bad options with exit 2 and writes nothing", "[cli][ex
 TEST_CASE("the loop closed: excite, simulate on the heavier plant, identify, J2 brakes as J1",
           "[cli][excite]") {
   const std::string dir = temp_dir();
-  auto r = run_command(kUnderact + " excite --robot " + kUarm2 + " --out " + dir +
-                       "/excite.yaml --duration 10");
-  INFO(r.out << r.err);
-  REQUIRE(r.exit_code == 0);
-  // The plant: 1.3 times the spec's masses and inertias, the U-ARM's friction, its encoder.
-  std::string scenario = read_file(dir + "/excite.yaml");
-  scenario +=
-      "delta: 1.3\n"
-      "delta_on: plant\n"
-      "torque_limit: 10.0\n"
-      "friction:\n"
-      "  - {viscous: 0.05, coulomb: 0.15, static: 0.3, stribeck_rad_s: 0.02}\n"
-      "  - {viscous: 0.002, coulomb: 0.005}\n"
-      "friction_smoothing_rad_s: 0.001\n"
-      "measurement: {counts_per_rev: 6283}\n";
-  write_file(dir + "/excite-plant.yaml", scenario);
-  r = run_command(kUnderact + " simulate " + dir + "/excite-plant.yaml --out " + dir + "/run");
+  // The plant's encoder: the controller reads counts.
+  write_file(dir + "/excite-plant.yaml",
+             excite_on_plant(dir, "measurement: {counts_per_rev: 6283}\n"));
+  const auto r =
+      run_command(kUnderact + " simulate " + dir + "/excite-plant.yaml --out " + dir + "/run");
   REQUIRE(r.exit_code == 0);
   write_file(dir + "/encoder.csv",
              encoder_log(read_file(dir + "/run/trajectory.csv"), {"q1", "q2"}));
-  // The encoder's 1 mrad steps differentiated twice: the filter's cutoff lowered from 20 Hz to
-  // 8 Hz (at 20 Hz the quantisation noise in the accelerations biases the inertias by a fifth
-  // towards zero), and the rows slower than 0.2 rad/s dropped (about the velocity reversals,
-  // where the filter smears the Coulomb step; docs/identification.md).
-  r = run_command(kUnderact + " identify --robot " + kUarm2 + " --log " + dir + "/encoder.csv" +
-                  " --cutoff 8 --min-speed 0.2 --out " + dir + "/uarm2-identified.yaml");
+  check_identified(dir, dir + "/encoder.csv");
+}
+
+TEST_CASE("the loop on the real-time controller: excite, uarm on the virtual U-ARM, identify",
+          "[cli][excite][uarm]") {
+  const std::string dir = temp_dir();
+  // The virtual U-ARM's plant is the scenario's; its encoder and DAC the experiment's (6283
+  // counts/rev, 12 bits at the 10 N m torque limit). The free link swings past 180 deg.
+  write_file(dir + "/excite-plant.yaml", excite_on_plant(dir, ""));
+  write_file(dir + "/excite-rt.yaml",
+             "scenario: excite-plant.yaml\n"
+             "safety: {position_limit_deg: [[-180, 180], [-360, 360]]}\n");
+  const auto r = run_command(kUnderact + " uarm --experiment " + dir +
+                             "/excite-rt.yaml --clock simulated --out " + dir + "/uarm");
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
-  // The plant's base parameters (uarm2: l1 = 0.26, m1 = 1.06, I1 = 0.031, c1 = 0.12; m2 = 0.29,
-  // I2 = 0.020, c2 = 0.25), times delta = 1.3.
-  const double d = 1.3;
-  CHECK(printed_estimate(r.out, "mx1 + 0.26 m2") == Approx(d * 0.2026).epsilon(0.01));
-  CHECK(printed_estimate(r.out, "zz1 + 0.0676 m2") == Approx(d * 0.065868).epsilon(0.01));
-  CHECK(printed_estimate(r.out, "mx2") == Approx(d * 0.0725).epsilon(0.01));
-  CHECK(printed_estimate(r.out, "zz2") == Approx(d * 0.038125).epsilon(0.01));
-  // The across moments are zero: within 1 % of the link's first moment.
-  CHECK(std::abs(printed_estimate(r.out, "my1")) <= 0.01 * d * 0.2026);
-  CHECK(std::abs(printed_estimate(r.out, "my2")) <= 0.01 * d * 0.0725);
-  CHECK(printed_estimate(r.out, "fv1") == Approx(0.05).epsilon(0.05));
-  CHECK(printed_estimate(r.out, "fc1") == Approx(0.15).epsilon(0.05));
-  CHECK(printed_estimate(r.out, "fv2") == Approx(0.002).epsilon(0.05));
-  CHECK(printed_estimate(r.out, "fc2") == Approx(0.005).epsilon(0.05));
-  // J2 with the identified model: it brakes within 0.05 s of J1.
-  std::string j2 = read_file(kScenarios + "J2.yaml");
-  const std::size_t at = j2.find("robot: ../robots/uarm2.yaml");
-  REQUIRE(at != std::string::npos);
-  j2.replace(at, 27, "robot: " + kUarm2 + "\nmodel: uarm2-identified.yaml");
-  write_file(dir + "/J2-identified.yaml", j2);
-  r = run_command(kUnderact + " simulate " + dir + "/J2-identified.yaml --out " + dir + "/j2i");
-  REQUIRE(r.exit_code == 0);
-  const double identified = summary_brake_time(read_file(dir + "/j2i/summary.json"));
-  r = run_command(kUnderact + " simulate " + kScenarios + "J1.yaml --out " + dir + "/j1");
-  REQUIRE(r.exit_code == 0);
-  const double j1 = summary_brake_time(read_file(dir + "/j1/summary.json"));
-  INFO("J1 " << j1 << " s, J2 with the model identified from the exciting run " << identified
-             << " s");
-  CHECK(std::abs(identified - j1) <= 0.05);
+  const std::string summary = read_file(dir + "/uarm/summary.json");
+  CHECK(summary.find("\"controller\": \"trajectory\"") != std::string::npos);
+  CHECK(summary.find("\"tripped\": false") != std::string::npos);
+  // The log's positions are the encoders' counts already; its filtered velocities are dropped.
+  const std::string log = read_file(dir + "/uarm/log.csv");
+  REQUIRE(log.rfind("t,q1,q2,qdot_q1,qdot_q2,tau_q1,applied_q1,s1,brake_q2,safe\n", 0) == 0);
+  write_file(dir + "/encoder.csv", encoder_log(log, {"q1", "q2"}));
+  check_identified(dir, dir + "/encoder.csv");
 }

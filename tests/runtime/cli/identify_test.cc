@@ -117,19 +117,8 @@ TEST_CASE("J2 rerun with the model identified from its log brakes as J1 does", "
   auto r = run_command(kUnderact + " identify" + kRobot + " --log " + j2_log() + " --out " + dir +
                        "/uarm2-identified.yaml");
   REQUIRE(r.exit_code == 0);
-  std::string j2 = read_file(kScenarios + "J2.yaml");
-  const std::size_t at = j2.find("robot: ../robots/uarm2.yaml");
-  REQUIRE(at != std::string::npos);
-  j2.replace(at, 27,
-             "robot: " UNDERACT_SOURCE_DIR "/robots/uarm2.yaml\nmodel: uarm2-identified.yaml");
-  write_file(dir + "/J2-identified.yaml", j2);
+  const auto [j1, identified] = underact::testing::rerun_j2_with(dir, "uarm2-identified.yaml");
   const auto brake_time = underact::testing::summary_brake_time;
-  r = run_command(kUnderact + " simulate " + dir + "/J2-identified.yaml --out " + dir + "/j2i");
-  REQUIRE(r.exit_code == 0);
-  const double identified = brake_time(read_file(dir + "/j2i/summary.json"));
-  r = run_command(kUnderact + " simulate " + kScenarios + "J1.yaml --out " + dir + "/j1");
-  REQUIRE(r.exit_code == 0);
-  const double j1 = brake_time(read_file(dir + "/j1/summary.json"));
   const double j2_time =
       brake_time(read_file(j2_log().substr(0, j2_log().rfind('/')) + "/summary.json"));
   INFO("J1 " << j1 << " s, J2 " << j2_time << " s, J2 with the identified model " << identified
