@@ -20,7 +20,7 @@ namespace {
 // Link i's mass, COM and inertia (about the COM) of `p` into the map `link`: spatial {mass,
 // com: [x, y, z], inertia: {ixx, ...}}, planar {mass, inertia, com: [along, across]} (`across`
 // false: com the number along the link).
-void set_inertial(YAML::Node& link, const Params& p, int i, bool across) {
+void set_inertial(YAML::Node& link, const model::Params& p, int i, bool across) {
   link["mass"] = p.mass[i];
   if (p.spatial()) {
     link["com"] = std::vector<double>{p.com3(0, i), p.com3(1, i), p.com3(2, i)};
@@ -117,7 +117,7 @@ void run_identify(const IdentifyOptions& options, std::ostream& out) {
   if (!(options.min_speed >= 0) || !std::isfinite(options.min_speed))
     throw UsageError(fmt::format("--min-speed: {} is not a speed >= 0", options.min_speed));
   const description::RobotSpec spec = description::load_robot_description(options.robot);
-  const Backend backend = parse_backend(options.backend);
+  const model::Backend backend = parse_backend(options.backend);
   // The arm as the logs ran it: the spec under --gravity where given (the regressor's gravity
   // columns and so the base parameters depend on it). --out writes the spec's own gravity.
   description::RobotSpec run;
@@ -126,14 +126,15 @@ void run_identify(const IdentifyOptions& options, std::ostream& out) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(fmt::format("--gravity: {}", e.what()));
   }
-  std::unique_ptr<ArmModel> model = make_model(run, Params::from_spec(run), backend);
+  std::unique_ptr<model::ArmModel> model =
+      model::make_model(run, model::Params::from_spec(run), backend);
   if (!model->has_regressor()) {
-    if (backend == Backend::generated)
+    if (backend == model::Backend::generated)
       throw UsageError(fmt::format(
           "--backend generated: the kernels of robot '{}' have no regressor (underact-gen "
           "--regressor)",
           spec.name));
-    model = make_numeric_model(run, Params::from_spec(run));
+    model = model::make_numeric_model(run, model::Params::from_spec(run));
   }
   ident::IdentificationOptions o;
   o.cutoff_hz = options.cutoff_hz;
@@ -177,7 +178,7 @@ void run_identify(const IdentifyOptions& options, std::ostream& out) {
                          options.validate, id.validation_error, 100.0 * id.validation_error);
     if (!options.out.empty()) {
       const ident::ConsistentParameters full = ident::consistent_parameters(
-          id.base, id.estimate, id.deviation, Params::from_spec(spec), viscous, coulomb);
+          id.base, id.estimate, id.deviation, model::Params::from_spec(spec), viscous, coulomb);
       const std::string text = is_yaml_spec(spec)
                                    ? identified_spec_yaml(spec, full, options.logs)
                                    : identified_overlay_yaml(spec, full, options.logs, options.out);

@@ -188,8 +188,9 @@ ExciteResult excite(const description::RobotSpec& spec, const ExciteRequest& req
     throw ExciteRequestError(fmt::format("excite: robot '{}' has no actuated joint", spec.name));
   ExciteResult res;
   res.options = excitation_options(request, spec, style);
-  std::unique_ptr<ArmModel> model = make_model(spec, Params::from_spec(spec));
-  if (!model->has_regressor()) model = make_numeric_model(spec, Params::from_spec(spec));
+  std::unique_ptr<model::ArmModel> model = model::make_model(spec, model::Params::from_spec(spec));
+  if (!model->has_regressor())
+    model = model::make_numeric_model(spec, model::Params::from_spec(spec));
   res.backend = model->backend();
   const auto start = std::chrono::steady_clock::now();
   res.excitation = optimise_excitation(*model, res.options);
