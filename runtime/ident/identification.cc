@@ -83,6 +83,7 @@ LogSamples log_samples(const io::CsvTable& log, const description::RobotSpec& sp
         "{}:{}: column 't': {} is not one period ({} s) after {}: the samples must be uniform",
         log.file, k + 2, log.at(k, t_col), dt, log.at(k - 1, t_col)));
   }
+  s.t0 = log.at(0, t_col);
   s.dt = dt;
   const Eigen::Index m = static_cast<Eigen::Index>(rows);
   s.q.resize(m, n);
@@ -122,62 +123,74 @@ void zero_phase_lowpass(Eigen::Ref<Eigen::MatrixXd> x, double dt, double cutoff_
     }
 }
 
+namespace {
+
+// A log filtered and differentiated for its rows: the samples first to last (exclusive) kept.
+struct PreparedLog {
+  Eigen::MatrixXd q, qd, qdd, tau;
+  const LogSamples* log;
+  Eigen::Index first, last;
+};
+
+// Filters (zero-phase) the positions, the logged velocities and the torques, differentiates by
+// central differences (the velocities where the log has none, then the accelerations) and
+// averages the torques of the two periods each acceleration spans.
+PreparedLog prepare_log(const LogSamples& s, int n, const IdentificationOptions& options) {
+  PreparedLog p;
+  p.log = &s;
+  const Eigen::Index m = s.q.rows();
+  const bool filter = options.cutoff_hz > 0;
+  if (filter && !(options.cutoff_hz < 0.5 / s.dt))
+    throw IdentificationError(
+        fmt::format("{}: the filter's cutoff {} Hz is not below half the sampling rate ({} Hz)",
+                    s.file, options.cutoff_hz, 0.5 / s.dt));
+  // The filter's start and end transients: about two periods of the cutoff at each end.
+  const Eigen::Index edge =
+      2 + (filter ? static_cast<Eigen::Index>(std::ceil(2.0 / (options.cutoff_hz * s.dt))) : 0);
+  if (m < 2 * edge + 3)
+    throw IdentificationError(
+        fmt::format("{}: {} samples, fewer than the {} the filter's edges and the differences need",
+                    s.file, m, 2 * edge + 3));
+  p.q = s.q;
+  p.tau = s.tau;
+  if (filter) {
+    zero_phase_lowpass(p.q, s.dt, options.cutoff_hz);
+    zero_phase_lowpass(p.tau, s.dt, options.cutoff_hz);
+  }
+  auto central = [&](const Eigen::MatrixXd& x) {
+    Eigen::MatrixXd d = Eigen::MatrixXd::Zero(m, n);
+    d.middleRows(1, m - 2) = (x.bottomRows(m - 2) - x.topRows(m - 2)) / (2.0 * s.dt);
+    return d;
+  };
+  if (s.qd.size()) {
+    p.qd = s.qd;
+    if (filter) zero_phase_lowpass(p.qd, s.dt, options.cutoff_hz);
+  } else {
+    p.qd = central(p.q);
+  }
+  p.qdd = central(p.qd);
+  // qdd_k is the mean acceleration over [t_(k-1), t_(k+1)], where the torques tau_(k-1) and
+  // tau_k were held: their mean.
+  Eigen::MatrixXd held = p.tau;
+  held.bottomRows(m - 1) = 0.5 * (p.tau.bottomRows(m - 1) + p.tau.topRows(m - 1));
+  p.tau = held;
+  p.first = edge;
+  p.last = m - edge;
+  return p;
+}
+
+}  // namespace
+
 IdentificationRows identification_rows(ArmModel& model, const coupling::BaseParameters& base,
                                        const std::vector<LogSamples>& logs,
                                        const IdentificationOptions& options) {
   const int n = model.dof(), P = model.regressor_columns();
   const Eigen::Index b = static_cast<Eigen::Index>(base.base.size());
-  // Filtered, differentiated copies of each log, then the rows.
-  struct Prepared {
-    Eigen::MatrixXd q, qd, qdd, tau;
-    const LogSamples* log;
-    Eigen::Index first, last;  // the samples kept
-  };
-  std::vector<Prepared> prepared;
+  std::vector<PreparedLog> prepared;
   Eigen::Index total = 0;
   for (const LogSamples& s : logs) {
-    Prepared p;
-    p.log = &s;
-    const Eigen::Index m = s.q.rows();
-    const bool filter = options.cutoff_hz > 0;
-    if (filter && !(options.cutoff_hz < 0.5 / s.dt))
-      throw IdentificationError(
-          fmt::format("{}: the filter's cutoff {} Hz is not below half the sampling rate ({} Hz)",
-                      s.file, options.cutoff_hz, 0.5 / s.dt));
-    // The filter's start and end transients: about two periods of the cutoff at each end.
-    const Eigen::Index edge =
-        2 + (filter ? static_cast<Eigen::Index>(std::ceil(2.0 / (options.cutoff_hz * s.dt))) : 0);
-    if (m < 2 * edge + 3)
-      throw IdentificationError(fmt::format(
-          "{}: {} samples, fewer than the {} the filter's edges and the differences need", s.file,
-          m, 2 * edge + 3));
-    p.q = s.q;
-    p.tau = s.tau;
-    if (filter) {
-      zero_phase_lowpass(p.q, s.dt, options.cutoff_hz);
-      zero_phase_lowpass(p.tau, s.dt, options.cutoff_hz);
-    }
-    auto central = [&](const Eigen::MatrixXd& x) {
-      Eigen::MatrixXd d = Eigen::MatrixXd::Zero(m, n);
-      d.middleRows(1, m - 2) = (x.bottomRows(m - 2) - x.topRows(m - 2)) / (2.0 * s.dt);
-      return d;
-    };
-    if (s.qd.size()) {
-      p.qd = s.qd;
-      if (filter) zero_phase_lowpass(p.qd, s.dt, options.cutoff_hz);
-    } else {
-      p.qd = central(p.q);
-    }
-    p.qdd = central(p.qd);
-    // qdd_k is the mean acceleration over [t_(k-1), t_(k+1)], where the torques tau_(k-1) and
-    // tau_k were held: their mean.
-    Eigen::MatrixXd held = p.tau;
-    held.bottomRows(m - 1) = 0.5 * (p.tau.bottomRows(m - 1) + p.tau.topRows(m - 1));
-    p.tau = held;
-    p.first = edge;
-    p.last = m - edge;
-    total += p.last - p.first;
-    prepared.push_back(std::move(p));
+    prepared.push_back(prepare_log(s, n, options));
+    total += prepared.back().last - prepared.back().first;
   }
   IdentificationRows out;
   out.W.resize(total * n, b);
@@ -186,7 +199,7 @@ IdentificationRows identification_rows(ArmModel& model, const coupling::BasePara
   Eigen::MatrixXd Y(n, P);
   Eigen::Index row = 0;
   const Partition& part = model.partition();
-  for (const Prepared& p : prepared)
+  for (const PreparedLog& p : prepared)
     for (Eigen::Index k = p.first; k < p.last; ++k) {
       ++out.samples;
       const Eigen::VectorXd q = p.q.row(k).transpose(), qd = p.qd.row(k).transpose(),
@@ -218,6 +231,30 @@ IdentificationRows identification_rows(ArmModel& model, const coupling::BasePara
     throw IdentificationError(fmt::format(
         "{}: the samples' differences or torques overflow (values too large to identify from)",
         logs.empty() ? "the logs" : logs.front().file));
+  return out;
+}
+
+TorquePrediction predicted_torques(ArmModel& model, const coupling::BaseParameters& base,
+                                   const Eigen::VectorXd& estimate, const LogSamples& log,
+                                   const IdentificationOptions& options) {
+  const int n = model.dof(), P = model.regressor_columns();
+  const PreparedLog p = prepare_log(log, n, options);
+  const Eigen::Index m = p.last - p.first;
+  TorquePrediction out;
+  out.t.resize(m);
+  out.logged = log.tau.middleRows(p.first, m);
+  out.predicted.resize(m, n);
+  Eigen::MatrixXd Y(n, P);
+  for (Eigen::Index k = p.first; k < p.last; ++k) {
+    model.regressor(p.q.row(k).transpose(), p.qd.row(k).transpose(), p.qdd.row(k).transpose(), Y);
+    out.t[k - p.first] = log.t0 + static_cast<double>(k) * log.dt;
+    for (int i = 0; i < n; ++i) {
+      double tau = 0;  // Y_b pi_b: the base columns of Y
+      for (std::size_t j = 0; j < base.base.size(); ++j)
+        tau += Y(i, base.base[j]) * estimate[static_cast<Eigen::Index>(j)];
+      out.predicted(k - p.first, i) = tau;
+    }
+  }
   return out;
 }
 

@@ -28,6 +28,7 @@ class IdentificationError : public std::runtime_error {
 /// One log's samples, in the spec's joint order.
 struct LogSamples {
   std::string file;
+  double t0 = 0;        ///< the first sample's time, s
   double dt = 0;        ///< the sample period, s
   Eigen::MatrixXd q;    ///< samples x n
   Eigen::MatrixXd qd;   ///< samples x n; empty where the log has positions only
@@ -81,6 +82,21 @@ struct IdentificationRows {
 IdentificationRows identification_rows(ArmModel& model, const coupling::BaseParameters& base,
                                        const std::vector<LogSamples>& logs,
                                        const IdentificationOptions& options);
+
+/// A log's torques beside the ones base parameters predict, per sample the rows would take (the
+/// filter's edges dropped; the slow and braked ones kept, as a time series).
+struct TorquePrediction {
+  Eigen::VectorXd t;          ///< samples: the log's time, s
+  Eigen::MatrixXd logged;     ///< samples x n: the log's torques, as logged
+  Eigen::MatrixXd predicted;  ///< samples x n: Y_b pi_b at the filtered, differentiated states
+};
+
+/// The torques `estimate` (the base parameters `base`) predicts on `log`: the states filtered
+/// and differentiated as identification_rows does with `options`, Y_b(q, qd, qdd) pi_b per
+/// sample. Throws IdentificationError as identification_rows does.
+TorquePrediction predicted_torques(ArmModel& model, const coupling::BaseParameters& base,
+                                   const Eigen::VectorXd& estimate, const LogSamples& log,
+                                   const IdentificationOptions& options);
 
 /// The base parameters of `model`'s structure: its regressor at 4 P / n random states (q in
 /// [-pi, pi), qd in [-2, 2), qdd in [-5, 5), coupling::ConfigurationSampler's kDefaultSeed:
