@@ -156,6 +156,7 @@ underact_add_test(test_report
   SOURCES runtime/report/reproduce_test.cc runtime/report/markdown_table_test.cc
           runtime/report/gnuplot_test.cc runtime/report/sweep_figures_test.cc
           runtime/report/claims_test.cc runtime/report/animation_test.cc
+          runtime/report/identification_figure_test.cc
   LIBS underact_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_report underact)
 # The cases that need a whole reproduction (hidden from the discovery above): the program once,

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "runtime/io/write_file.h"
+
 namespace underact::report {
 
 namespace fs = std::filesystem;
@@ -118,6 +120,26 @@ void run_gnuplot(const fs::path& dir, const std::vector<std::string>& scripts,
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error(
         fmt::format("gnuplot failed in '{}':\n{}", dir.string(), messages.str()));
+}
+
+void draw_png(const fs::path& png, const std::function<Figure(const fs::path& dir)>& make,
+              const std::string& program) {
+  const fs::path parent = png.parent_path().empty() ? fs::path(".") : png.parent_path();
+  const fs::path stage = parent / fmt::format(".{}.tmp-{}", png.filename().string(), ::getpid());
+  std::error_code ec;
+  fs::remove_all(stage, ec);
+  try {
+    fs::create_directories(stage);
+    const Figure figure = make(stage);
+    io::write_atomically(stage / (figure.name + ".gp"),
+                         [&](std::ostream& f) { f << gnuplot_script(figure); });
+    run_gnuplot(stage, {figure.name + ".gp"}, program);
+    fs::rename(stage / (figure.name + ".png"), png);
+  } catch (...) {
+    fs::remove_all(stage, ec);
+    throw;
+  }
+  fs::remove_all(stage, ec);
 }
 
 }  // namespace underact::report

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -68,5 +69,13 @@ class GnuplotMissing : public std::runtime_error {
 /// gnuplot's messages) when it fails.
 void run_gnuplot(const std::filesystem::path& dir, const std::vector<std::string>& scripts,
                  const std::string& program = "gnuplot");
+
+/// Draws one figure as the PNG file `png`, whole or not at all: `make` writes the figure's data
+/// into a fresh folder beside `png` (`.FILE.tmp-PID`) and returns the Figure, whose script is
+/// written there and run with `program` (run_gnuplot); its PNG is renamed to `png`, and the
+/// folder is removed, on failure too (the exception propagates).
+void draw_png(const std::filesystem::path& png,
+              const std::function<Figure(const std::filesystem::path& dir)>& make,
+              const std::string& program = "gnuplot");
 
 }  // namespace underact::report
