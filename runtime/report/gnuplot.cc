@@ -135,6 +135,10 @@ void draw_png(const fs::path& png, const std::function<Figure(const fs::path& di
                          [&](std::ostream& f) { f << gnuplot_script(figure); });
     run_gnuplot(stage, {figure.name + ".gp"}, program);
     fs::rename(stage / (figure.name + ".png"), png);
+  } catch (const fs::filesystem_error& e) {  // the folder or the rename: the file's name, why
+    fs::remove_all(stage, ec);
+    throw std::runtime_error(
+        fmt::format("cannot write '{}': {}", png.string(), e.code().message()));
   } catch (...) {
     fs::remove_all(stage, ec);
     throw;

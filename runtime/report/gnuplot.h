@@ -73,7 +73,8 @@ void run_gnuplot(const std::filesystem::path& dir, const std::vector<std::string
 /// Draws one figure as the PNG file `png`, whole or not at all: `make` writes the figure's data
 /// into a fresh folder beside `png` (`.FILE.tmp-PID`) and returns the Figure, whose script is
 /// written there and run with `program` (run_gnuplot); its PNG is renamed to `png`, and the
-/// folder is removed, on failure too (the exception propagates).
+/// folder is removed, on failure too (the exception propagates; std::runtime_error `cannot write
+/// 'PNG': REASON` where the folder cannot be made or the PNG not renamed into place).
 void draw_png(const std::filesystem::path& png,
               const std::function<Figure(const std::filesystem::path& dir)>& make,
               const std::string& program = "gnuplot");

@@ -114,6 +114,11 @@ TEST_CASE("draw_png renders the identification figure as one PNG, or leaves noth
   const auto make = [](const fs::path& at) { return identification_figure(small_data(), at); };
   CHECK_THROWS_AS(draw_png(png, make, "no-such-gnuplot"), GnuplotMissing);
   CHECK(fs::is_empty(dir));  // the folder of the script and the data removed
+  // A file where the PNG's folder should be: its folder beside it cannot be made.
+  const fs::path other = temp_dir();
+  underact::testing::write_file((other / "file").string(), "");
+  CHECK_THROWS_WITH(draw_png(other / "file" / "id.png", make),
+                    "cannot write '" + (other / "file" / "id.png").string() + "': Not a directory");
   if (find_program("gnuplot").empty()) {
     WARN("gnuplot is not on PATH: the PNG is not drawn");  // Catch2 2 has no SKIP
     return;
