@@ -1,17 +1,22 @@
 #include "runtime/cli/identify_command.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "description/robot_description.h"
 #include "runtime/cli/cli_error.h"
+#include "runtime/cli/sweep_command.h"
 #include "runtime/ident/consistent_parameters.h"
 #include "runtime/ident/identification.h"
 #include "runtime/io/write_file.h"
+#include "runtime/model/regressor.h"
+#include "runtime/report/identification_figure.h"
 
 namespace underact::cli {
 
@@ -108,6 +113,90 @@ bool is_yaml_spec(const description::RobotSpec& spec) {
   return (ext == ".yaml" || ext == ".yml") && spec.sources.size() <= 1;
 }
 
+// --figure's file: a .png (the pngcairo terminal) in a writable folder, not a folder itself.
+void check_figure(const std::string& figure) {
+  namespace fs = std::filesystem;
+  const fs::path png(figure);
+  if (png.extension() != ".png")
+    throw UsageError(
+        fmt::format("--figure: '{}' is not a .png file (the figure is drawn as PNG)", figure));
+  const fs::path dir = png.parent_path().empty() ? fs::path(".") : png.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw UsageError(
+        fmt::format("--figure: '{}': its folder '{}' does not exist", figure, dir.string()));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UsageError(
+        fmt::format("--figure: '{}': its folder '{}' is not writable", figure, dir.string()));
+  if (fs::is_directory(png, ec))
+    throw UsageError(fmt::format("--figure: '{}' is a folder", figure));
+}
+
+// --truth's robot: a description of the spec's joints (names, actuated and passive alike).
+description::RobotSpec load_truth(const std::string& file, const description::RobotSpec& spec) {
+  description::RobotSpec truth;
+  try {
+    truth = description::load_robot_description(file);
+  } catch (const description::SpecError& e) {
+    throw UsageError(fmt::format("--truth: {}", e.what()));
+  }
+  bool same = truth.dof() == spec.dof() && truth.spatial == spec.spatial;
+  for (int i = 0; same && i < spec.dof(); ++i)
+    same = truth.joints[i].name == spec.joints[i].name &&
+           truth.joints[i].actuated == spec.joints[i].actuated;
+  if (!same) {
+    auto joints = [](const description::RobotSpec& r) {
+      std::string s;
+      for (const auto& j : r.joints)
+        s += fmt::format("{}{}{}", s.empty() ? "" : ", ", j.name, j.actuated ? "" : " (passive)");
+      return s;
+    };
+    throw UsageError(fmt::format(
+        "--truth: '{}' is robot '{}' of joints {}; robot '{}' has {}: the truth needs the same",
+        file, truth.name, joints(truth), spec.name, joints(spec)));
+  }
+  return truth;
+}
+
+// The figure of --figure: the torques predicted on `shown` against its logged ones, per actuated
+// joint, and the base parameters against the truth's (the same base-parameter map applied to
+// the truth's parameters) or the spec's.
+void draw_figure(const IdentifyOptions& options, const description::RobotSpec& spec,
+                 const std::optional<description::RobotSpec>& truth, ArmModel& model,
+                 const ident::Identification& id, const ident::LogSamples& shown,
+                 const ident::IdentificationOptions& o) {
+  report::IdentificationFigureData d;
+  d.robot = spec.name;
+  d.log = std::filesystem::path(shown.file).filename().string();
+  const ident::TorquePrediction p = ident::predicted_torques(model, id.base, id.estimate, shown, o);
+  d.t.assign(p.t.data(), p.t.data() + p.t.size());
+  for (int i = 0; i < spec.dof(); ++i) {
+    if (!spec.joints[i].actuated) continue;
+    report::TorqueTrace j{spec.joints[i].name, {}, {}};
+    for (Eigen::Index k = 0; k < p.t.size(); ++k) {
+      j.logged.push_back(p.logged(k, i));
+      j.predicted.push_back(p.predicted(k, i));
+    }
+    d.torques.push_back(std::move(j));
+  }
+  Eigen::VectorXd reference = id.prior;
+  if (truth) {
+    const auto [viscous, coulomb] = ident::spec_friction(*truth);
+    reference = id.base.of(parameter_vector(Params::from_spec(*truth), viscous, coulomb));
+    d.reference_label = "truth";
+  }
+  d.names = id.names;
+  for (Eigen::Index k = 0; k < id.estimate.size(); ++k) {
+    d.estimate.push_back(id.estimate[k]);
+    d.deviation.push_back(id.deviation[k]);
+    d.reference.push_back(reference[k]);
+  }
+  d.source = "underact identify --figure";
+  report::draw_png(options.figure, [&](const std::filesystem::path& dir) {
+    return report::identification_figure(d, dir);
+  });
+}
+
 }  // namespace
 
 void run_identify(const IdentifyOptions& options, std::ostream& out) {
@@ -116,7 +205,19 @@ void run_identify(const IdentifyOptions& options, std::ostream& out) {
     throw UsageError(fmt::format("--cutoff: {} is not a frequency >= 0 (Hz)", options.cutoff_hz));
   if (!(options.min_speed >= 0) || !std::isfinite(options.min_speed))
     throw UsageError(fmt::format("--min-speed: {} is not a speed >= 0", options.min_speed));
+  if (!options.truth.empty() && options.figure.empty())
+    throw UsageError(fmt::format(
+        "--truth: {}: the reference of --figure's parameters; give --figure FILE.png too",
+        options.truth));
+  if (!options.figure.empty()) {
+    check_figure(options.figure);
+    check_gnuplot("gnuplot", "--figure needs");  // before the work, not after
+  }
   const description::RobotSpec spec = description::load_robot_description(options.robot);
+  const std::optional<description::RobotSpec> truth =
+      options.truth.empty()
+          ? std::nullopt
+          : std::optional<description::RobotSpec>(load_truth(options.truth, spec));
   const Backend backend = parse_backend(options.backend);
   // The arm as the logs ran it: the spec under --gravity where given (the regressor's gravity
   // columns and so the base parameters depend on it). --out writes the spec's own gravity.
@@ -195,6 +296,14 @@ void run_identify(const IdentifyOptions& options, std::ostream& out) {
             "warning: Levenberg-Marquardt stopped at its cap of {} iterations before converging: "
             "the set is physically consistent but may not be the nearest one\n",
             ident::kMaxConsistentIterations);
+    }
+    if (!options.figure.empty()) {
+      const ident::LogSamples& shown = validation ? *validation : logs.front();
+      draw_figure(options, spec, truth, *model, id, shown, o);
+      out << fmt::format(
+          "wrote {}: the torques on {}, logged and predicted; the base parameters against the {} "
+          "({}), in % of its values with ±2 standard deviations\n",
+          options.figure, shown.file, truth ? "truth" : "spec", truth ? truth->file : spec.file);
     }
   } catch (const io::CsvError& e) {
     throw UsageError(e.what());

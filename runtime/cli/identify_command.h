@@ -1,11 +1,12 @@
 // `underact identify --robot SPEC --log RUN.csv [--log ...] [--validate RUN2.csv] [--cutoff HZ]
-// [--min-speed V] [--backend numeric|generated] [--gravity G] [--out ARM-identified.yaml]`
-// (docs/cli.md): the
-// arm's base parameters
-// identified from its logs (runtime/ident/identification.h): the condition number of the
-// regressor, each base parameter with its standard deviation beside the spec's value, and the
-// validation log's relative torque error, as text on stdout; with --out, the spec with a full,
-// physically consistent parameter set that reproduces them.
+// [--min-speed V] [--backend numeric|generated] [--gravity G] [--out ARM-identified.yaml]
+// [--figure FILE.png [--truth ROBOT]]` (docs/cli.md): the arm's base parameters identified from
+// its logs (runtime/ident/identification.h): the condition number of the regressor, each base
+// parameter with its standard deviation beside the spec's value, and the validation log's
+// relative torque error, as text on stdout; with --out, the spec with a full, physically
+// consistent parameter set that reproduces them; with --figure, the torques predicted against
+// the logged and the parameters against the truth's or the spec's, drawn with gnuplot
+// (runtime/report/identification_figure.h).
 #pragma once
 
 #include <ostream>
@@ -28,10 +29,18 @@ struct IdentifyOptions {
   /// parameter set: runtime/ident/consistent_parameters.h; for a URDF robot an overlay of its
   /// URDF with that set and the friction under `joints:`), or empty.
   std::string out;
+  /// The figure to draw (a .png; gnuplot): the torques on the validation log (else the first
+  /// log), logged and predicted, and the base parameters against the reference; or empty.
+  std::string figure;
+  /// The reference of the figure's parameters: a robot description of the same joints whose
+  /// base parameters are the truth (a simulated plant's); empty: the spec's, labelled "spec".
+  std::string truth;
 };
 
 /// Runs the command; throws description::SpecError or UsageError on bad input (a bad log:
-/// UsageError naming the file, the line and the column, or the parameters not excited).
+/// UsageError naming the file, the line and the column, or the parameters not excited; a bad
+/// --figure or --truth: UsageError naming the option and the value); report::GnuplotMissing
+/// for --figure without gnuplot, before any work.
 void run_identify(const IdentifyOptions& options, std::ostream& out);
 
 }  // namespace underact::cli

@@ -72,6 +72,14 @@ int main(int argc, char** argv) {
                    "the gravity the logs ran under, m/s^2: gx,gy (planar) or gx,gy,gz (spatial); "
                    "default the spec's (a U-ARM experiment's is 0,0)")
       ->delimiter(',');
+  identify_cmd->add_option("--figure", identify.figure,
+                           "draw FILE.png with gnuplot: the torques predicted against the logged "
+                           "(on --validate's log, else the first) and the base parameters against "
+                           "the reference");
+  identify_cmd->add_option("--truth", identify.truth,
+                           "the figure's reference: a robot description of the same joints (a "
+                           "simulated plant's) whose base parameters are the truth (default: "
+                           "--robot's, labelled spec)");
   cli::ExciteOptions excite;
   auto* excite_cmd =
       app.add_subcommand("excite",

@@ -26,7 +26,7 @@ int run(const ScoreCommandOptions& o, sweep::Transport* mpi, std::ostream& out) 
   const sweep::Score sc = sweep::load_score(o.scenarios, o.criteria);
   const fs::path dir = o.out_dir.empty() ? check_out_dir("runs/score-" + sc.name, "output folder")
                                          : check_out_dir(o.out_dir, "--out");
-  if (rank == 0) check_gnuplot(o.gnuplot, "the score's figures");
+  if (rank == 0) check_gnuplot(o.gnuplot, "the score's figures need");
   const sweep::SweepRun run = run_cases(sc.sweep, dir, o.threads, o.resume, o.journal_block, mpi);
   if (rank != 0) return kExitOk;
   const io::Json score = sweep::score_json(sc, run.results);

@@ -49,7 +49,7 @@ int run(const SweepCommandOptions& o, sweep::Transport* mpi, std::ostream& out) 
   const sweep::Sweep sw = sweep::load_sweep(o.sweep_path);
   const fs::path dir = o.out_dir.empty() ? check_out_dir("runs/" + sw.name, "output folder")
                                          : check_out_dir(o.out_dir, "--out");
-  if (!sw.figures.empty() && rank == 0) check_gnuplot(o.gnuplot, "the sweep's figures");
+  if (!sw.figures.empty() && rank == 0) check_gnuplot(o.gnuplot, "the sweep's figures need");
   const sweep::SweepRun result = run_cases(sw, dir, o.threads, o.resume, o.journal_block, mpi);
   if (rank != 0) return kExitOk;
   write_outputs(sw, result, dir, o.gnuplot);
@@ -77,11 +77,11 @@ void check_run_options(int threads, int journal_block) {
     throw UsageError(fmt::format("--journal-block: expected 1 or more, got {}", journal_block));
 }
 
-void check_gnuplot(const std::string& gnuplot, const std::string& what) {
+void check_gnuplot(const std::string& gnuplot, const std::string& who_needs) {
   if (report::find_program(gnuplot).empty())
     throw report::GnuplotMissing(fmt::format(  // before the cases run, not after
-        "'{}' was not found on PATH: {} need gnuplot (Debian: apt-get install gnuplot-nox)",
-        gnuplot, what));
+        "'{}' was not found on PATH: {} gnuplot (Debian: apt-get install gnuplot-nox)", gnuplot,
+        who_needs));
 }
 
 sweep::SweepRun run_cases(const sweep::Sweep& sw, const fs::path& dir, int threads, bool resume,

@@ -28,8 +28,9 @@ int run_sweep_command(const SweepCommandOptions& options, std::ostream& out);
 
 /// `--threads` (0 or more) and `--journal-block` (1 or more), else a UsageError.
 void check_run_options(int threads, int journal_block);
-/// Throws report::GnuplotMissing when `gnuplot` cannot be found (`what` says who needs it).
-void check_gnuplot(const std::string& gnuplot, const std::string& what);
+/// Throws report::GnuplotMissing when `gnuplot` cannot be found (`who_needs` says who needs it,
+/// with its verb: "the sweep's figures need").
+void check_gnuplot(const std::string& gnuplot, const std::string& who_needs);
 /// Runs the cases of `sweep` as `underact sweep` does, with the journal in `dir` (created):
 /// every case's scenario checked first, then threads (0: every core, under MPI shared by the
 /// ranks of this machine), the ranks of `mpi` (or null), `--resume`.

@@ -3,7 +3,8 @@
 // friction (EJ1's: a motor and gearbox on joint 1, a bearing on joint 2) and its 1 mrad
 // encoder, identify recovers the plant's base parameters from the run's log (its positions
 // quantised as the encoder gives them, no velocities) and J2 rerun with the identified model
-// brakes where J1 does. Bad options are exit 2 with nothing written.
+// brakes where J1 does (the figure of docs/identification.md drawn on the way). Bad options are
+// exit 2 with nothing written.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/report/gnuplot.h"
 #include "tests/support/identify_output.h"
 #include "tests/support/run_command.h"
 
@@ -161,10 +163,20 @@ TEST_CASE("the loop closed: excite, simulate on the heavier plant, identify, J2 
   // 8 Hz (at 20 Hz the quantisation noise in the accelerations biases the inertias by a fifth
   // towards zero), and the rows slower than 0.2 rad/s dropped (about the velocity reversals,
   // where the filter smears the Coulomb step; docs/identification.md).
+  // With the figure of docs/identification.md where gnuplot is installed: the plant's base
+  // parameters (examples/identification/uarm2-plant.yaml) as the truth.
+  const bool gnuplot = !underact::report::find_program("gnuplot").empty();
+  const std::string figure = " --figure " + dir + "/identification.png --truth " +
+                             UNDERACT_SOURCE_DIR "/examples/identification/uarm2-plant.yaml";
   r = run_command(kUnderact + " identify --robot " + kUarm2 + " --log " + dir + "/encoder.csv" +
-                  " --cutoff 8 --min-speed 0.2 --out " + dir + "/uarm2-identified.yaml");
+                  " --cutoff 8 --min-speed 0.2 --out " + dir + "/uarm2-identified.yaml" +
+                  (gnuplot ? figure : ""));
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
+  if (gnuplot)
+    CHECK(read_file(dir + "/identification.png").rfind("\x89PNG\r\n\x1a\n", 0) == 0);
+  else
+    WARN("gnuplot is not on PATH: the figure is not drawn");
   // The plant's base parameters (uarm2: l1 = 0.26, m1 = 1.06, I1 = 0.031, c1 = 0.12; m2 = 0.29,
   // I2 = 0.020, c2 = 0.25), times delta = 1.3.
   const double d = 1.3;

@@ -1,11 +1,14 @@
 // `underact identify`: on J2's simulated log (the plant's masses and inertias 1.3 times the
 // spec's, viscous 0.001 and Coulomb 0.002 friction), the base parameters it prints are the
-// plant's; bad logs are exit 2 naming the file and the line or the column.
+// plant's; bad logs are exit 2 naming the file and the line or the column; --figure draws the
+// PNG (a bad --figure or --truth: exit 2 naming the option and the value, nothing written).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <string>
 
+#include "runtime/report/gnuplot.h"
 #include "tests/support/identify_output.h"
 #include "tests/support/run_command.h"
 
@@ -228,4 +231,68 @@ TEST_CASE("identify --gravity: a U-ARM log of the horizontal plane under its own
   r = run_command(kUnderact + " identify" + kRobot + log + " --gravity 0,nan");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("--gravity") != std::string::npos);
+}
+
+TEST_CASE("identify --figure draws the torques and the parameters as one PNG", "[cli][identify]") {
+  if (underact::report::find_program("gnuplot").empty()) {
+    WARN("gnuplot is not on PATH: not run");  // Catch2 2 has no SKIP
+    return;
+  }
+  const std::string dir = temp_dir();
+  const std::string urdf = UNDERACT_SOURCE_DIR "/tests/urdf/uarm2.urdf";
+  auto r = run_command(kUnderact + " identify" + kRobot + " --log " + j2_log() + " --validate " +
+                       j2_log() + " --figure " + dir + "/id.png --truth " + urdf);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("wrote " + dir + "/id.png: the torques on " + j2_log() +
+                   ", logged and predicted; the base parameters against the truth (" + urdf +
+                   ")") != std::string::npos);
+  CHECK(read_file(dir + "/id.png").rfind("\x89PNG\r\n\x1a\n", 0) == 0);
+  // Only the PNG: the script and its data were drawn in a folder since removed.
+  CHECK(std::distance(std::filesystem::directory_iterator(dir),
+                      std::filesystem::directory_iterator()) == 1);
+  // Without --truth the reference is the spec, and says so.
+  r = run_command(kUnderact + " identify" + kRobot + " --log " + j2_log() + " --figure " + dir +
+                  "/spec.png");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("the base parameters against the spec (") != std::string::npos);
+}
+
+TEST_CASE("identify refuses a bad --figure or --truth with exit 2, writing nothing",
+          "[cli][identify]") {
+  const std::string dir = temp_dir() + "/bad";
+  std::filesystem::create_directories(dir);
+  const std::string base = kUnderact + " identify" + kRobot + " --log " + j2_log();
+  auto r = run_command(base + " --figure " + dir + "/id.svg");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--figure: '" + dir + "/id.svg' is not a .png file") != std::string::npos);
+  r = run_command(base + " --figure " + dir + "/none/id.png");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--figure: '" + dir + "/none/id.png': its folder '" + dir +
+                   "/none' does not exist") != std::string::npos);
+  r = run_command(base + " --figure " + dir + "/id.png --truth " + dir + "/missing.yaml");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--truth: " + dir + "/missing.yaml") != std::string::npos);
+  const std::string arm3 = UNDERACT_SOURCE_DIR "/robots/arm3.yaml";
+  r = run_command(base + " --figure " + dir + "/id.png --truth " + arm3);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--truth: '" + arm3 + "' is robot 'arm3' of joints") != std::string::npos);
+  r = run_command(base + " --truth " + arm3);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--truth: " + arm3 + ": the reference of --figure's parameters") !=
+        std::string::npos);
+  CHECK(std::filesystem::is_empty(dir));
+}
+
+TEST_CASE("identify --figure without gnuplot: exit 1 before the work, saying so",
+          "[cli][identify]") {
+  const std::string dir = temp_dir();
+  const auto r = run_command("PATH=" + dir + " " + kUnderact + " identify" + kRobot + " --log " +
+                             j2_log() + " --figure " + dir + "/id.png");
+  CHECK(r.exit_code == 1);
+  CHECK(r.err ==
+        "underact: failure: 'gnuplot' was not found on PATH: --figure needs gnuplot (Debian: "
+        "apt-get install gnuplot-nox)\n");
+  CHECK(r.out.empty());
+  CHECK(std::filesystem::is_empty(dir));
 }
