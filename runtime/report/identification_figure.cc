@@ -70,6 +70,7 @@ PlotPanel parameter_panel(const IdentificationFigureData& d, const fs::path& dir
   const std::string file = "data/parameters.csv";
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::string> settings;
+  const std::string quoted_label = gnuplot_string(d.reference_label);  // its quotes escaped
   io::write_atomically(dir / file, [&](std::ostream& o) {
     o << "k,estimate,deviation,reference,error_pct,two_sigma_pct\n";
     for (std::size_t k = 0; k < b; ++k) {
@@ -78,12 +79,11 @@ PlotPanel parameter_panel(const IdentificationFigureData& d, const fs::path& dir
       const double error = zero ? nan : 100.0 * (d.estimate[k] - ref) / std::abs(ref);
       const double band = zero ? nan : 200.0 * d.deviation[k] / std::abs(ref);
       o << fmt::format("{},{},{},{},{},{}\n", k, d.estimate[k], d.deviation[k], ref, error, band);
-      if (zero)
-        settings.push_back(
-            fmt::format("set label {} at {}, graph 0.04 left rotate by 90 font \",9\"",
-                        gnuplot_string(fmt::format("{:.3g} ± {:.2g} ({} 0)", d.estimate[k],
-                                                   2 * d.deviation[k], d.reference_label)),
-                        k));
+      if (zero)  // three short lines in the bar's place (the label is a number and a word)
+        settings.push_back(fmt::format(
+            "set label \"{:.3g}\\n± {:.2g}\\n({} 0)\" at {}, graph 0.5 center "
+            "font \",9\"",
+            d.estimate[k], 2 * d.deviation[k], quoted_label.substr(1, quoted_label.size() - 2), k));
     }
   });
   std::string tics = "set xtics (";
@@ -102,7 +102,7 @@ PlotPanel parameter_panel(const IdentificationFigureData& d, const fs::path& dir
           fmt::format("(estimate − {0}) / |{0}| (%)", label),
           {{file, "\"k\"", "\"error_pct\"", "estimate", "boxes lc rgb \"#2e86c1\""},
            {file, "\"k\"", "\"error_pct\":\"two_sigma_pct\"", "±2σ",
-            "yerrorbars ps 0 lw 1.5 lc rgb \"black\""}},
+            "yerrorbars pt 7 ps 0.5 lw 1.5 lc rgb \"black\""}},
           {},
           settings,
           "top right"};

@@ -96,8 +96,8 @@ TEST_CASE("the identification figure's script: literal names, the zero reference
   CHECK(s.find("\"mx1 + 0.26 m2\" 0, \"my\\\\_1\" 1, \"fc1\" 2") != std::string::npos);
   CHECK(s.find("against the truth") != std::string::npos);
   CHECK(s.find("(estimate − truth) / |truth| (%)") != std::string::npos);
-  CHECK(s.find("set label \"0.002 ± 0.002 (truth 0)\" at 1, graph") != std::string::npos);
-  CHECK(s.find("using \"k\":\"error_pct\":\"two_sigma_pct\" with yerrorbars ps 0") !=
+  CHECK(s.find("set label \"0.002\\n± 0.002\\n(truth 0)\" at 1, graph") != std::string::npos);
+  CHECK(s.find("using \"k\":\"error_pct\":\"two_sigma_pct\" with yerrorbars pt 7") !=
         std::string::npos);
   IdentificationFigureData bad = small_data();
   bad.deviation.pop_back();
