@@ -1,8 +1,8 @@
 // identification.h on logs of a plant integrated here: uarm2 with every mass and inertia 1.3
 // times the spec's (the paper's delta), viscous and Coulomb friction, joint 1 driven by a sum of
 // sines held over each period, the passive joint 2 free or braked. The base parameters come
-// back; an unexcited joint, a missing column and a short log are refused; the zero-phase filter
-// has zero phase and the Butterworth's gain.
+// back, and predict the logged torques; an unexcited joint, a missing column and a short log are
+// refused; the zero-phase filter has zero phase and the Butterworth's gain.
 #include "runtime/ident/identification.h"
 
 #include <fmt/format.h>
@@ -130,6 +130,34 @@ TEST_CASE("identify recovers the plant's base parameters from its logs", "[ident
     }
     CHECK(id.validation_error < 0.01);
   }
+}
+
+TEST_CASE("predicted_torques with the plant's base parameters gives its logged torques",
+          "[identify]") {
+  // No filter on the noise-free log: the edges are 2 samples; joint 1's prediction, the mean of
+  // the two torques held over its acceleration's span, within 1 % of the logged (rms), and the
+  // free passive joint's, whose torque is zero, within 1 % of joint 1's.
+  const Plant plant;
+  const io::CsvTable table = plant_log(plant, 4.0, false, 0.5);
+  const LogSamples log = log_samples(table, ident_spec());
+  auto model = make_numeric_model(ident_spec(), Params::from_spec(ident_spec()));
+  const coupling::BaseParameters base = model_base_parameters(*model);
+  const Eigen::VectorXd truth =
+      base.of(parameter_vector(plant.params, plant.viscous, plant.coulomb));
+  IdentificationOptions o;
+  o.cutoff_hz = 0;
+  o.min_speed = 0;
+  const TorquePrediction p = predicted_torques(*model, base, truth, log, o);
+  const Eigen::Index m = log.q.rows() - 4;
+  REQUIRE(p.t.size() == m);
+  REQUIRE(p.logged.rows() == m);
+  REQUIRE(p.predicted.rows() == m);
+  CHECK(p.t[0] == Approx(log.t0 + 2 * log.dt));
+  CHECK(p.t[m - 1] == Approx(log.t0 + static_cast<double>(m + 1) * log.dt));
+  CHECK(p.logged.col(0).cwiseEqual(log.tau.col(0).segment(2, m)).all());
+  const double norm = p.logged.col(0).norm();
+  CHECK((p.predicted.col(0) - p.logged.col(0)).norm() <= 0.01 * norm);
+  CHECK(p.predicted.col(1).norm() <= 0.01 * norm);
 }
 
 TEST_CASE("identify names the base parameters a braked passive joint leaves unexcited",
