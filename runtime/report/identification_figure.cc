@@ -92,6 +92,7 @@ PlotPanel parameter_panel(const IdentificationFigureData& d, const fs::path& dir
   settings.insert(settings.begin(),
                   {tics + ") rotate by -30 font \",10\"",
                    fmt::format("set xrange [-0.6:{}]", static_cast<double>(b) - 0.4),
+                   "set yrange [*<0:0<*]",  // autoscaled, 0 within: the bars start at it
                    "set xzeroaxis lt -1 lw 1", "set boxwidth 0.6",
                    "set style fill solid 0.7 border -1", "set grid noxtics ytics"});
   const std::string label = d.reference_label;

@@ -95,6 +95,7 @@ TEST_CASE("the identification figure's script: literal names, the zero reference
   CHECK(s.find("(a) q\\\\_1: torque") != std::string::npos);
   CHECK(s.find("\"mx1 + 0.26 m2\" 0, \"my\\\\_1\" 1, \"fc1\" 2") != std::string::npos);
   CHECK(s.find("against the truth") != std::string::npos);
+  CHECK(s.find("set yrange [*<0:0<*]") != std::string::npos);  // the bars' base, 0, in view
   CHECK(s.find("(estimate − truth) / |truth| (%)") != std::string::npos);
   CHECK(s.find("set label \"0.002\\n± 0.002\\n(truth 0)\" at 1, graph") != std::string::npos);
   CHECK(s.find("using \"k\":\"error_pct\":\"two_sigma_pct\" with yerrorbars pt 7") !=
