@@ -18,7 +18,7 @@ BenchRobot bench_robot(const std::string& name) {
   if (!std::filesystem::exists(path)) path = source + "/robots/" + name + ".urdf";
   BenchRobot r;
   r.spec = description::load_robot_description(path);
-  r.params = Params::from_spec(r.spec);
+  r.params = model::Params::from_spec(r.spec);
   return r;
 }
 

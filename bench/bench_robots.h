@@ -13,7 +13,7 @@ namespace underact::bench {
 
 struct BenchRobot {
   description::RobotSpec spec;
-  Params params;  ///< the spec's values
+  model::Params params;  ///< the spec's values
   const std::string& name() const { return spec.name; }
   int dof() const { return spec.dof(); }
 };

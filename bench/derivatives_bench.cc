@@ -21,7 +21,7 @@
 //       integrator, so this is its fastest way to the same information: A_euler = I + h F with
 //       F the continuous-time Jacobian the rows above give, B_euler = h [0; M^-1 S_a].
 //   BM_Linearize/ROBOT/kernels
-//       underact::linearize (runtime/model/linearization.h): the continuous-time A and B of
+//       underact::model::linearize (runtime/model/linearization.h): the continuous-time A and B of
 //       the actuated inputs from the derivative kernels, as `underact linearize` and an LQR
 //       design call it (allocates: it is not a control-cycle call)
 //
@@ -60,7 +60,7 @@ std::string row(const char* what, const BenchRobot& r, const char* peer) {
   return std::string(what) + "/" + r.name() + "/" + peer;
 }
 
-std::vector<double> default_params(const KernelTable& t) {
+std::vector<double> default_params(const model::KernelTable& t) {
   std::vector<double> p((t.params_size + sizeof(double) - 1) / sizeof(double));
   t.default_params(p.data());
   return p;
@@ -74,7 +74,7 @@ Eigen::VectorXd joint_torques(const BenchRobot& r) {
   return tau;
 }
 
-void register_generated(const BenchRobot& r, const KernelTable& t,
+void register_generated(const BenchRobot& r, const model::KernelTable& t,
                         std::shared_ptr<const void> keep) {
   benchmark::RegisterBenchmark(row("BM_ForwardDynamicsDerivatives", r, "generated").c_str(),
                                [r, &t, keep](benchmark::State& st) {
@@ -191,16 +191,16 @@ void register_mujoco(const BenchRobot& r) {
       });
 }
 
-void register_linearize(const BenchRobot& r, const KernelTable& t,
+void register_linearize(const BenchRobot& r, const model::KernelTable& t,
                         std::shared_ptr<const void> keep) {
   benchmark::RegisterBenchmark(
       row("BM_Linearize", r, "kernels").c_str(), [r, &t, keep](benchmark::State& st) {
         const States s = random_states(r.dof());
-        const auto model = make_generated_model(t, r.spec, r.params);
+        const auto model = model::make_generated_model(t, r.spec, r.params);
         const Eigen::VectorXd tau = Eigen::VectorXd::LinSpaced(r.spec.actuated_count(), -1, 1);
         std::size_t i = 0;
         for (auto _ : st) {
-          const LinearModel lin = linearize(*model, s.q_at(i), s.qd_at(i), tau, {});
+          const model::LinearModel lin = linearize(*model, s.q_at(i), s.qd_at(i), tau, {});
           ++i;
           benchmark::DoNotOptimize(lin.A.data());
         }
@@ -212,22 +212,22 @@ void register_all() {
   const std::string cache =
       (std::filesystem::temp_directory_path() / "underact-derivatives-bench-cache").string();
   std::filesystem::remove_all(cache);
-  set_kernel_options({true, "", cache, true});
+  model::set_kernel_options({true, "", cache, true});
   for (const char* name : {"arm3", "chain7", "iiwa7"}) {
     const BenchRobot r = bench_robot(name);
-    std::shared_ptr<const LoadedKernels> loaded;
-    const KernelTable* t = nullptr;
+    std::shared_ptr<const model::LoadedKernels> loaded;
+    const model::KernelTable* t = nullptr;
     if (r.name() == "chain7") {
-      t = &kernel_table_chain7();
+      t = &model::kernel_table_chain7();
     } else if (r.name() == "iiwa7") {
       std::fprintf(stderr,
                    "derivatives_bench: generating iiwa7's kernels with derivatives "
                    "into %s ...\n",
                    cache.c_str());
-      loaded = cached_kernels(r.spec);
+      loaded = model::cached_kernels(r.spec);
       t = &loaded->table();
     } else {
-      t = find_compiled_robot(r.name());
+      t = model::find_compiled_robot(r.name());
     }
     register_generated(r, *t, loaded);
     register_mujoco(r);

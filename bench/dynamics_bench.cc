@@ -1,7 +1,7 @@
 // M(q) and b(q, qd) of eq. (1), one evaluation of both, with each peer beside the others:
 //
-//   BM_MassBias/ROBOT/numeric            underact::mass_matrix + underact::bias (NumericData)
-//   BM_MassBias/ROBOT/numeric_arm_model  the same through ArmModel (virtual calls)
+//   BM_MassBias/ROBOT/numeric            underact::model::mass_matrix + underact::model::bias
+//   (NumericData) BM_MassBias/ROBOT/numeric_arm_model  the same through ArmModel (virtual calls)
 //   BM_MassBias/ROBOT/kdl                KDL ChainDynParam: JntToMass, JntToCoriolis, JntToGravity
 //   BM_MassBias/ROBOT/generated          the generated NAME_mass_matrix + NAME_bias
 //   BM_MassBias/ROBOT/generated_dynamics the generated NAME_dynamics (M and b in one kernel)
@@ -175,8 +175,8 @@ void register_all() {
     const BenchRobot r = bench_robot(name);
 
     register_mass_bias(r, "numeric", [](const BenchRobot& robot) {
-      return [p = robot.params, d = NumericData(robot.dof())](const auto& q, const auto& qd,
-                                                              auto& M, auto& b) mutable {
+      return [p = robot.params, d = model::NumericData(robot.dof())](const auto& q, const auto& qd,
+                                                                     auto& M, auto& b) mutable {
         mass_matrix(p, d, q, M);
         bias(p, d, q, qd, b);
       };
@@ -184,7 +184,7 @@ void register_all() {
 
     register_mass_bias(r, "numeric_arm_model", [](const BenchRobot& robot) {
       // Backend::numeric, not best: once generated kernels are compiled in, best picks them.
-      auto model = make_model(robot.spec, robot.params, Backend::numeric);
+      auto model = model::make_model(robot.spec, robot.params, model::Backend::numeric);
       return [model = std::move(model)](const auto& q, const auto& qd, auto& M, auto& b) {
         model->mass_matrix(q, M);
         model->bias(q, qd, b);

@@ -43,10 +43,10 @@ UNDERACT_DECLARE_KERNEL_TABLE(chain7aba)  // the same, forward dynamics by ABA
 namespace underact::bench {
 namespace {
 
-const KernelTable& table_of(const std::string& name) {
-  if (name == "chain7") return kernel_table_chain7();
-  if (name == "chain7aba") return kernel_table_chain7aba();
-  return *find_compiled_robot(name);
+const model::KernelTable& table_of(const std::string& name) {
+  if (name == "chain7") return model::kernel_table_chain7();
+  if (name == "chain7aba") return model::kernel_table_chain7aba();
+  return *model::find_compiled_robot(name);
 }
 
 /// Registers BM_ForwardDynamics/ROBOT/PEER: make(r) builds the peer (outside the timing loop)
@@ -70,7 +70,7 @@ void register_fd(const BenchRobot& r, const std::string& peer, MakePeer make) {
   });
 }
 
-void register_generated(const BenchRobot& r, const std::string& peer, const KernelTable& t) {
+void register_generated(const BenchRobot& r, const std::string& peer, const model::KernelTable& t) {
   register_fd(r, peer, [&t](const BenchRobot&) {
     std::vector<double> p(t.params_size / sizeof(double));
     t.default_params(p.data());
@@ -81,7 +81,7 @@ void register_generated(const BenchRobot& r, const std::string& peer, const Kern
 }
 
 /// `model`: through a generated ArmModel's evaluate_batch, else the table's pointer itself.
-void register_batch(const BenchRobot& r, const KernelTable& t, bool model) {
+void register_batch(const BenchRobot& r, const model::KernelTable& t, bool model) {
   const std::string name =
       "BM_ForwardDynamics/" + r.name() + (model ? "/model_batch" : "/generated_batch");
   benchmark::RegisterBenchmark(name.c_str(), [r, &t, model](benchmark::State& st) {
@@ -89,7 +89,7 @@ void register_batch(const BenchRobot& r, const KernelTable& t, bool model) {
     const States s = random_states(n);
     std::vector<double> p(t.params_size / sizeof(double));
     t.default_params(p.data());
-    const auto arm = make_generated_model(t, r.spec, r.params);
+    const auto arm = model::make_generated_model(t, r.spec, r.params);
     // Structure of arrays: element i of state k at [i * count + k].
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> q(n, count),
         qd(n, count), tau(n, count), qdd(n, count);
@@ -101,7 +101,7 @@ void register_batch(const BenchRobot& r, const KernelTable& t, bool model) {
     double* out[] = {qdd.data()};
     for (auto _ : st) {
       if (model)
-        arm->evaluate_batch(KernelId::forward_dynamics, count, in, out, nullptr);
+        arm->evaluate_batch(model::KernelId::forward_dynamics, count, in, out, nullptr);
       else
         t.forward_dynamics_batch(p.data(), count, q.data(), qd.data(), tau.data(), qdd.data());
       benchmark::DoNotOptimize(qdd.data());
@@ -117,7 +117,7 @@ void register_all() {
     const BenchRobot r = bench_robot(name);
     register_fd(r, "numeric", [](const BenchRobot& robot) {
       const int n = robot.dof();
-      return [p = robot.params, d = NumericData(n), M = Eigen::MatrixXd(n, n),
+      return [p = robot.params, d = model::NumericData(n), M = Eigen::MatrixXd(n, n),
               b = Eigen::VectorXd(n), llt = Eigen::LLT<Eigen::MatrixXd>(n)](
                  const auto& q, const auto& qd, const auto& tau, auto& qdd) mutable {
         mass_matrix(p, d, q, M);
@@ -139,7 +139,7 @@ void register_all() {
         mj->forward_dynamics(q, qd, tau, qdd);
       };
     });
-    const KernelTable& t = table_of(name);
+    const model::KernelTable& t = table_of(name);
     register_generated(r, "generated", t);
     if (r.name() == "chain7") register_generated(r, "generated_aba", table_of("chain7aba"));
     register_batch(r, t, false);

@@ -24,7 +24,7 @@ UNDERACT_DECLARE_KERNEL_TABLE(chain7)  // bench/chain7.yaml, generated for the b
 namespace underact::bench {
 namespace {
 
-void register_table(const BenchRobot& r, const std::string& kind, const KernelTable& t,
+void register_table(const BenchRobot& r, const std::string& kind, const model::KernelTable& t,
                     std::shared_ptr<const void> keep) {
   const std::string name = "BM_LoadedMassBias/" + r.name() + "/" + kind;
   benchmark::RegisterBenchmark(name.c_str(), [r, &t, keep](benchmark::State& st) {
@@ -48,13 +48,13 @@ void register_all() {
   const std::string cache =
       (std::filesystem::temp_directory_path() / "underact-loaded-bench-cache").string();
   std::filesystem::remove_all(cache);
-  set_kernel_options({true, "", cache});
+  model::set_kernel_options({true, "", cache});
   for (const char* name : {"uarm2", "arm3", "chain7"}) {
     const BenchRobot r = bench_robot(name);
-    const KernelTable* compiled =
-        r.name() == "chain7" ? &kernel_table_chain7() : find_compiled_robot(r.name());
+    const model::KernelTable* compiled =
+        r.name() == "chain7" ? &model::kernel_table_chain7() : model::find_compiled_robot(r.name());
     register_table(r, "compiled_in", *compiled, nullptr);
-    const std::shared_ptr<const LoadedKernels> loaded = cached_kernels(r.spec);
+    const std::shared_ptr<const model::LoadedKernels> loaded = model::cached_kernels(r.spec);
     register_table(r, "loaded", loaded->table(), loaded);
   }
 }

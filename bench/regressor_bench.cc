@@ -30,8 +30,8 @@ UNDERACT_DECLARE_KERNEL_TABLE(chain7)  // bench/chain7.yaml
 namespace underact::bench {
 namespace {
 
-const KernelTable& robot_table(const std::string& name) {
-  return name == "chain7" ? kernel_table_chain7() : *find_compiled_robot(name);
+const model::KernelTable& robot_table(const std::string& name) {
+  return name == "chain7" ? model::kernel_table_chain7() : *model::find_compiled_robot(name);
 }
 
 void register_regressor(const BenchRobot& r, bool generated) {
@@ -39,16 +39,16 @@ void register_regressor(const BenchRobot& r, bool generated) {
   benchmark::RegisterBenchmark(name.c_str(), [r, generated](benchmark::State& st) {
     const int n = r.dof();
     const States s = random_states(n);
-    std::shared_ptr<ArmModel> m(generated
-                                    ? make_generated_model(robot_table(r.name()), r.spec, r.params)
-                                    : make_numeric_model(r.spec, r.params));
+    std::shared_ptr<model::ArmModel> m(
+        generated ? model::make_generated_model(robot_table(r.name()), r.spec, r.params)
+                  : model::make_numeric_model(r.spec, r.params));
     std::vector<double> Y(static_cast<std::size_t>(n * m->regressor_columns()));
     std::size_t i = 0;
     for (auto _ : st) {
       // qdd: the next state's velocities (any numbers do).
       const double* in[] = {s.q_at(i).data(), s.qd_at(i).data(), s.qd_at(i + 1).data()};
       double* out[] = {Y.data()};
-      m->evaluate(KernelId::regressor, in, out);
+      m->evaluate(model::KernelId::regressor, in, out);
       ++i;
       benchmark::DoNotOptimize(Y.data());
       benchmark::ClobberMemory();
@@ -62,9 +62,9 @@ void register_inverse_dynamics(const BenchRobot& r, bool generated) {
   benchmark::RegisterBenchmark(name.c_str(), [r, generated](benchmark::State& st) {
     const int n = r.dof();
     const States s = random_states(n);
-    std::shared_ptr<ArmModel> m(
-        generated ? make_generated_model(robot_table(r.name()), r.spec, r.params) : nullptr);
-    NumericData d(n);
+    std::shared_ptr<model::ArmModel> m(
+        generated ? model::make_generated_model(robot_table(r.name()), r.spec, r.params) : nullptr);
+    model::NumericData d(n);
     Eigen::MatrixXd M(n, n);
     Eigen::VectorXd b(n), tau(n);
     std::size_t i = 0;
@@ -88,7 +88,7 @@ void register_inverse_dynamics(const BenchRobot& r, bool generated) {
 void register_identify() {
   benchmark::RegisterBenchmark("BM_Identify/uarm2/100000", [](benchmark::State& st) {
     const BenchRobot r = bench_robot("uarm2");
-    auto m = make_generated_model(robot_table("uarm2"), r.spec, r.params);
+    auto m = model::make_generated_model(robot_table("uarm2"), r.spec, r.params);
     const int samples = 100000;
     ident::LogSamples log;
     log.file = "memory";

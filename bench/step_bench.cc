@@ -56,11 +56,12 @@ namespace underact::bench {
 namespace {
 
 // The generated kernels: compiled into the runtime (uarm2) or for the benchmarks (chain7).
-std::unique_ptr<ArmModel> generated_model(const BenchRobot& r) {
-  if (r.name() == "chain7") return make_generated_model(kernel_table_chain7(), r.spec, r.params);
+std::unique_ptr<model::ArmModel> generated_model(const BenchRobot& r) {
+  if (r.name() == "chain7")
+    return model::make_generated_model(model::kernel_table_chain7(), r.spec, r.params);
   if (r.name() == "chain7aba")
-    return make_generated_model(kernel_table_chain7aba(), r.spec, r.params);
-  return make_model(r.spec, r.params, Backend::generated);
+    return model::make_generated_model(model::kernel_table_chain7aba(), r.spec, r.params);
+  return model::make_model(r.spec, r.params, model::Backend::generated);
 }
 
 constexpr double kDt = 0.001;  // s: the plant's 1 kHz
@@ -116,7 +117,7 @@ void register_plant(const BenchRobot& r, const std::string& name) {
   });
 }
 
-sim::Scenario scenario(const std::string& name, Backend backend) {
+sim::Scenario scenario(const std::string& name, model::Backend backend) {
   sim::Scenario sc =
       sim::load_scenario(std::string(UNDERACT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
   sc.backend = backend;
@@ -182,10 +183,10 @@ void register_all() {
       register_plant(aba, "BM_Step/chain7/plant_aba");
     }
   }
-  register_run("BM_Run/J1", scenario("J1", Backend::best));
-  const sim::Scenario f1 = scenario("F1", Backend::generated);
+  register_run("BM_Run/J1", scenario("J1", model::Backend::best));
+  const sim::Scenario f1 = scenario("F1", model::Backend::generated);
   register_run("BM_Run/F1/generated", f1);
-  register_run("BM_Run/F1/numeric", scenario("F1", Backend::numeric));
+  register_run("BM_Run/F1/numeric", scenario("F1", model::Backend::numeric));
   register_mujoco_run("BM_Run/F1/mujoco_rk4", f1);
 }
 

@@ -58,7 +58,7 @@ void register_law(const BenchRobot& r, Law law, const std::string& peer,
   });
 }
 
-LawFn through_model(std::shared_ptr<ArmModel> m, Law law) {
+LawFn through_model(std::shared_ptr<model::ArmModel> m, Law law) {
   return [m, law](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& acc,
                   Eigen::VectorXd& tau) {
     switch (law) {
@@ -76,11 +76,11 @@ LawFn through_model(std::shared_ptr<ArmModel> m, Law law) {
 LawFn through_kdl(const BenchRobot& r, Law law) {
   struct State {
     State(const BenchRobot& r)
-        : kdl(r.params), part(Partition::from_spec(r.spec)), d(part), p(r.params) {}
+        : kdl(r.params), part(model::Partition::from_spec(r.spec)), d(part), p(r.params) {}
     peers::KdlDynamics kdl;
-    Partition part;
-    TorqueLawData d;
-    Params p;
+    model::Partition part;
+    model::TorqueLawData d;
+    model::Params p;
     Eigen::VectorXd locked;
   };
   auto s = std::make_shared<State>(r);
@@ -90,34 +90,36 @@ LawFn through_kdl(const BenchRobot& r, Law law) {
     switch (law) {
       case Law::joint:
         s->kdl.bias(q, qd, s->d.b);
-        return joint_torque_law(s->part, s->d, acc, tau);
+        return model::joint_torque_law(s->part, s->d, acc, tau);
       case Law::braked:
         s->d.qd_locked = qd;
         for (int j : s->part.passive) s->d.qd_locked[j] = 0.0;
         s->kdl.bias(q, s->d.qd_locked, s->d.b);
-        return braked_torque_law(s->part, s->d, acc, tau);
+        return model::braked_torque_law(s->part, s->d, acc, tau);
       default:
         s->kdl.bias(q, qd, s->d.b);
         jacobian(s->p, s->d.model, q, s->d.J);
         jacobian_dot_qd(s->p, s->d.model, q, qd, s->d.a);
-        return cartesian_torque_law(s->part, s->d, acc, tau);
+        return model::cartesian_torque_law(s->part, s->d, acc, tau);
     }
   };
 }
 
-std::shared_ptr<ArmModel> generated(const BenchRobot& r) {
-  if (r.name() == "chain7") return make_generated_model(kernel_table_chain7(), r.spec, r.params);
-  return make_model(r.spec, r.params, Backend::generated);
+std::shared_ptr<model::ArmModel> generated(const BenchRobot& r) {
+  if (r.name() == "chain7")
+    return model::make_generated_model(model::kernel_table_chain7(), r.spec, r.params);
+  return model::make_model(r.spec, r.params, model::Backend::generated);
 }
 
-const KernelTable& table_of(const BenchRobot& r) {
-  return r.name() == "chain7" ? kernel_table_chain7() : *find_compiled_robot(r.name());
+const model::KernelTable& table_of(const BenchRobot& r) {
+  return r.name() == "chain7" ? model::kernel_table_chain7()
+                              : *model::find_compiled_robot(r.name());
 }
 
 void register_batch(const BenchRobot& r, Law law) {
   const std::string name = std::string(law_name(law)) + "/" + r.name() + "/generated_batch";
   benchmark::RegisterBenchmark(name.c_str(), [r, law](benchmark::State& st) {
-    const KernelTable& t = table_of(r);
+    const model::KernelTable& t = table_of(r);
     const auto batch = law == Law::joint    ? t.joint_torque_batch
                        : law == Law::braked ? t.braked_torque_batch
                                             : t.cartesian_torque_batch;
@@ -150,7 +152,7 @@ void register_all() {
       register_law(r, law, "generated",
                    [law](const BenchRobot& b) { return through_model(generated(b), law); });
       register_law(r, law, "numeric", [law](const BenchRobot& b) {
-        return through_model(make_model(b.spec, b.params, Backend::numeric), law);
+        return through_model(model::make_model(b.spec, b.params, model::Backend::numeric), law);
       });
       register_law(r, law, "kdl", [law](const BenchRobot& b) { return through_kdl(b, law); });
       register_batch(r, law);

@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace underact;
   static const description::RobotSpec spec =
       description::load_robot_description(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
-  static const std::unique_ptr<ArmModel> model = make_numeric_model(spec, Params::from_spec(spec));
+  static const std::unique_ptr<model::ArmModel> model =
+      model::make_numeric_model(spec, model::Params::from_spec(spec));
   const std::string text(reinterpret_cast<const char*>(data), size);
   auto names_file = [](const char* what) {
     if (std::string(what).rfind("fuzz.csv", 0) != 0) std::abort();

@@ -53,14 +53,14 @@ std::string plural(int count, const char* one, const char* many) {
 
 }  // namespace
 
-const KernelInfo* registry_entry(const std::string& name) {
-  for (const KernelInfo& e : kKernels)
+const model::KernelInfo* registry_entry(const std::string& name) {
+  for (const model::KernelInfo& e : model::kKernels)
     if (name == e.name) return &e;
   return nullptr;
 }
 
 bool has_batch_form(const Kernel& k) {
-  const KernelInfo* e = registry_entry(k.name);
+  const model::KernelInfo* e = registry_entry(k.name);
   return e && e->batch;
 }
 
@@ -70,16 +70,16 @@ namespace {
 // `robot`, taking the table's void* p. The laws' wrappers name their acceleration acc and their
 // torque tau (one shape for the three). On one line where that fits, else the call wrapped
 // after its '(' as the head is, as clang-format lays them out.
-std::string table_wrapper(const std::string& robot, const KernelInfo& e, bool batch) {
+std::string table_wrapper(const std::string& robot, const model::KernelInfo& e, bool batch) {
   std::vector<std::string> params{"const void* p"}, args{"(const P*)p"};
   if (batch) {
     params.push_back("int count");
     args.push_back("count");
   }
-  const int inputs = array_count(e.inputs), outputs = array_count(e.outputs);
+  const int inputs = model::array_count(e.inputs), outputs = model::array_count(e.outputs);
   for (int i = 0; i < inputs + outputs; ++i) {
     const bool input = i < inputs;
-    std::string name(array_name(input ? e.inputs : e.outputs, input ? i : i - inputs));
+    std::string name(model::array_name(input ? e.inputs : e.outputs, input ? i : i - inputs));
     if (e.status) name = input ? (i < 2 ? name : "acc") : "tau";
     params.push_back(fmt::format("{}double* {}", input ? "const " : "", name));
     args.push_back(name);
@@ -110,8 +110,8 @@ TableEntries table_entries(const std::string& robot, bool spatial, bool has_cart
   TableEntries t;
   // The wrappers of the kernels the arm has, scalar then batched.
   for (bool batch : {false, true})
-    for (const KernelInfo& e : kKernels)
-      if (kernel_available(e, spatial, has_cartesian, derivatives, regressor) &&
+    for (const model::KernelInfo& e : model::kKernels)
+      if (model::kernel_available(e, spatial, has_cartesian, derivatives, regressor) &&
           (!batch || e.batch))
         t.wrappers += (t.wrappers.empty() ? "" : "\n") + table_wrapper(robot, e, batch);
   // The table's pointers, in the order of underact_kernel_table: the scalar kernels, then the
@@ -119,9 +119,10 @@ TableEntries table_entries(const std::string& robot, bool spatial, bool has_cart
   // have.
   std::vector<std::string> lines;
   for (bool batch : {false, true})
-    for (const KernelInfo& e : kKernels)
+    for (const model::KernelInfo& e : model::kKernels)
       if (!batch || e.batch) {
-        const bool present = kernel_available(e, spatial, has_cartesian, derivatives, regressor);
+        const bool present =
+            model::kernel_available(e, spatial, has_cartesian, derivatives, regressor);
         if (!present) lines.push_back("");
         lines.push_back(present ? fmt::format("    w_{}{},", e.name, batch ? "_batch" : "")
                                 : std::string("    NULL,"));
@@ -142,8 +143,8 @@ std::string kernel_declaration(const std::string& robot, const Kernel& k, const 
   // The derivative kernels' batched forms, several times the others' size, are compiled once
   // (for the baseline), not for every target_clones target (docs/generator.md, "Derivative
   // kernels": cloned, they more than doubled the iiwa7's compile time again).
-  const KernelInfo* e = registry_entry(k.name);
-  const bool once = e && e->available == Availability::derivatives;
+  const model::KernelInfo* e = registry_entry(k.name);
+  const bool once = e && e->available == model::Availability::derivatives;
   const std::string head =
       fmt::format("{}{} {}_{}{}(",
                   batch && definition ? (once ? "UNDERACT_BATCH_ONCE " : "UNDERACT_BATCH ") : "",
@@ -331,7 +332,7 @@ std::vector<GeneratedFile> emit(const description::RobotSpec& spec, const ModelS
   };
   d.set("spatial", flag(spec.spatial));
   d.set("planar", flag(!spec.spatial));
-  d.set("task_rows", std::to_string(task_rows(spec.spatial)));
+  d.set("task_rows", std::to_string(model::task_rows(spec.spatial)));
   if (spec.spatial) {
     // docs/abi.md, "Spatial arms": per link the mass, the first moment m c (3) and the inertia
     // about the link frame's origin (6), the linear form the runtime converts to (the same

@@ -52,7 +52,7 @@ std::vector<std::string> kernel_batch_body(const Kernel& k, const ModelSymbols& 
                                            const std::vector<std::string>& values);
 
 /// The registry's entry of the kernel called `name` (runtime/model/kernel_registry.h), or null.
-const KernelInfo* registry_entry(const std::string& name);
+const model::KernelInfo* registry_entry(const std::string& name);
 
 /// The kernels that also get a batched form NAME_KERNEL_batch (the registry's BATCH).
 bool has_batch_form(const Kernel& k);

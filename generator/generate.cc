@@ -64,7 +64,7 @@ Eigen::MatrixXd stacked_regressor(const description::RobotSpec& spec, int states
 }
 
 std::string base_parameters_text(const description::RobotSpec& spec) {
-  const int n = spec.dof(), per = regressor_columns_per_joint(spec.spatial);
+  const int n = spec.dof(), per = model::regressor_columns_per_joint(spec.spatial);
   const int states = 4 * per;  // 4 P / n states: 4 P rows
   const Eigen::MatrixXd W = stacked_regressor(spec, states, coupling::kDefaultSeed);
   const coupling::BaseParameters b =

@@ -92,7 +92,7 @@ ex sign_of(const ex& x) { return ifgt(x, 0, 1, ifgt(0, x, -1, 0)); }
 }  // namespace
 
 ExMatrix derive_regressor(Builder& B, const ModelSymbols& sym) {
-  const int n = sym.n, per = regressor_columns_per_joint(sym.spatial);
+  const int n = sym.n, per = model::regressor_columns_per_joint(sym.spatial);
   // The bodies' parameters as fresh symbols (not runtime inputs: differentiation directions,
   // gone from the result because tau is linear in them), in pi's order.
   ParamExprs p = sym.params;
@@ -130,7 +130,7 @@ ExMatrix derive_regressor(Builder& B, const ModelSymbols& sym) {
   // d tau / d pi_k, forward mode: the tangents of a program linear in pi read only what does
   // not depend on pi (the kinematics), so the program that computes tau itself is dead code.
   const ExMatrix J = jacobian_of(B, differentiate(B, first, pi), tau, "Y");
-  const int inertial = inertial_parameters_per_body(sym.spatial);
+  const int inertial = model::inertial_parameters_per_body(sym.spatial);
   ExMatrix Y(n, n * per);
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < n; ++k) {
@@ -364,8 +364,9 @@ std::vector<Kernel> derive_kernels(const description::RobotSpec& spec, const Mod
 void check_against_registry(const description::RobotSpec& spec, const std::vector<Kernel>& kernels,
                             bool derivatives, bool regressor) {
   std::size_t i = 0;
-  for (const KernelInfo& e : kKernels) {
-    if (!kernel_available(e, spec.spatial, spec.has_cartesian(), derivatives, regressor)) continue;
+  for (const model::KernelInfo& e : model::kKernels) {
+    if (!model::kernel_available(e, spec.spatial, spec.has_cartesian(), derivatives, regressor))
+      continue;
     if (i == kernels.size() || kernels[i].name != e.name)
       throw std::logic_error(fmt::format("kernel {} of the registry: {} derived in its place",
                                          e.name, i == kernels.size() ? "none" : kernels[i].name));

@@ -58,7 +58,7 @@ class Inputs {
 /// for a batch, and optionally a status per state.
 class Outputs {
  public:
-  static constexpr std::size_t kMaxResults = kMaxKernelOutputs;
+  static constexpr std::size_t kMaxResults = model::kMaxKernelOutputs;
   /// A result's shape per state: (rows,) or (rows, cols).
   struct Shape {
     py::ssize_t rows, cols = -1;

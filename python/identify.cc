@@ -35,9 +35,10 @@ void bind_identify(py::module_& m) {
         } catch (const std::invalid_argument& e) {
           throw py::value_error(std::string("gravity: ") + e.what());
         }
-        std::unique_ptr<ArmModel> model =
-            make_model(spec, Params::from_spec(spec), parse_backend(backend));
-        if (!model->has_regressor()) model = make_numeric_model(spec, Params::from_spec(spec));
+        std::unique_ptr<model::ArmModel> model =
+            model::make_model(spec, model::Params::from_spec(spec), parse_backend(backend));
+        if (!model->has_regressor())
+          model = model::make_numeric_model(spec, model::Params::from_spec(spec));
         ident::IdentificationOptions o;
         o.cutoff_hz = cutoff_hz;
         o.min_speed = min_speed;

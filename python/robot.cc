@@ -26,16 +26,16 @@ using Vec = Eigen::Map<Eigen::VectorXd>;
 /// number form's positive length and non-negative COM are among them.
 struct ParamRule {
   const char* key;
-  Eigen::VectorXd Params::*field;  // null: gravity
+  Eigen::VectorXd model::Params::*field;  // null: gravity
   double max;
   bool is_signed;  // within ±max; else positive and at most max
 };
 
 const ParamRule kParamRules[] = {
-    {"mass", &Params::mass, description::kMaxMass, false},
-    {"inertia", &Params::inertia, description::kMaxInertia, false},
-    {"length", &Params::length, description::kMaxLength, true},
-    {"com", &Params::com, description::kMaxLength, true},
+    {"mass", &model::Params::mass, description::kMaxMass, false},
+    {"inertia", &model::Params::inertia, description::kMaxInertia, false},
+    {"length", &model::Params::length, description::kMaxLength, true},
+    {"com", &model::Params::com, description::kMaxLength, true},
     {"gravity", nullptr, description::kMaxGravity, true},
 };
 
@@ -59,21 +59,21 @@ std::string fs_path(const py::handle& path) {
   return py::module_::import("os").attr("fsdecode")(path).cast<std::string>();
 }
 
-Backend parse_backend(const py::object& backend) {
-  if (backend.is_none()) return Backend::best;
+model::Backend parse_backend(const py::object& backend) {
+  if (backend.is_none()) return model::Backend::best;
   if (py::isinstance<py::str>(backend)) {
     const std::string text = backend.cast<std::string>();
-    if (text == "numeric") return Backend::numeric;
-    if (text == "generated") return Backend::generated;
+    if (text == "numeric") return model::Backend::numeric;
+    if (text == "generated") return model::Backend::generated;
   }
   throw py::value_error(fmt::format("backend: {} is not a backend (None, 'numeric' or 'generated')",
                                     py::repr(backend).cast<std::string>()));
 }
 
-Robot::Robot(const std::string& path, Backend backend, bool derivatives)
+Robot::Robot(const std::string& path, model::Backend backend, bool derivatives)
     : spec_(description::load_robot_description(path)) {
   try {
-    model_ = make_model(spec_, Params::from_spec(spec_), backend, derivatives);
+    model_ = model::make_model(spec_, model::Params::from_spec(spec_), backend, derivatives);
   } catch (const std::invalid_argument& e) {
     throw py::value_error(fmt::format("backend='generated': {}", e.what()));
   }
@@ -81,7 +81,7 @@ Robot::Robot(const std::string& path, Backend backend, bool derivatives)
 
 py::dict Robot::params() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  const Params& p = model_->params();
+  const model::Params& p = model_->params();
   py::dict d;
   for (const ParamRule& rule : kParamRules)
     d[rule.key] = to_array(rule.field ? p.*rule.field : Eigen::VectorXd(p.gravity));
@@ -89,7 +89,7 @@ py::dict Robot::params() const {
 }
 
 void Robot::set_params(const py::dict& values) {
-  Params p = model_->params();
+  model::Params p = model_->params();
   for (const auto& [key, value] : values) {
     const std::string name = py::str(key).cast<std::string>();
     const ParamRule* rule = nullptr;
@@ -129,13 +129,13 @@ namespace {
 /// run time, both built with libmvec's vector sin and cos where the platform has it), M from
 /// the batched dynamics at qd = 0 (the zeroed scratch, b into the rest of it); else state by
 /// state.
-py::object evaluate(Robot& robot, KernelId k, const Inputs& in) {
-  const KernelInfo& info = kernel_info(k);
-  ArmModel& m = robot.model();
-  const int inputs = array_count(info.inputs), outputs = array_count(info.outputs);
+py::object evaluate(Robot& robot, model::KernelId k, const Inputs& in) {
+  const model::KernelInfo& info = model::kernel_info(k);
+  model::ArmModel& m = robot.model();
+  const int inputs = model::array_count(info.inputs), outputs = model::array_count(info.outputs);
   std::array<Outputs::Shape, Outputs::kMaxResults> shapes{};
   for (int i = 0; i < outputs; ++i) {
-    const ArrayShape s = m.array_shape(k, inputs + i);
+    const model::ArrayShape s = m.array_shape(k, inputs + i);
     shapes[static_cast<std::size_t>(i)] = {s.rows, s.cols > 0 ? s.cols : -1};
   }
   Outputs out(in, shapes.data(), static_cast<std::size_t>(outputs), info.status);
@@ -144,18 +144,19 @@ py::object evaluate(Robot& robot, KernelId k, const Inputs& in) {
                    [&](int count, const double* const* a, double* const* r, int* status, double*) {
                      m.evaluate_batch(k, count, a, r, status);
                    });
-  } else if (in.batched() && k == KernelId::mass_matrix && m.batched(KernelId::dynamics)) {
+  } else if (in.batched() && k == model::KernelId::mass_matrix &&
+             m.batched(model::KernelId::dynamics)) {
     const int n = m.dof();
     for_each_chunk(in, out, robot.mutex(), 2 * n,
                    [&](int count, const double* const* a, double* const* r, int*, double* extra) {
                      const double* x[] = {a[0], extra};
                      double* y[] = {r[0], extra + n * kChunk};
-                     m.evaluate_batch(KernelId::dynamics, count, x, y, nullptr);
+                     m.evaluate_batch(model::KernelId::dynamics, count, x, y, nullptr);
                    });
   } else {
     for_each_state(in, robot.mutex(), [&](py::ssize_t j) {
-      std::array<const double*, kMaxKernelInputs> x{};
-      std::array<double*, kMaxKernelOutputs> y{};
+      std::array<const double*, model::kMaxKernelInputs> x{};
+      std::array<double*, model::kMaxKernelOutputs> y{};
       for (int i = 0; i < inputs; ++i) x[static_cast<std::size_t>(i)] = in.at(i, j);
       for (int i = 0; i < outputs; ++i) y[static_cast<std::size_t>(i)] = out.at(i, j);
       const int status = m.evaluate(k, x.data(), y.data());
@@ -172,31 +173,32 @@ void bind_methods(py::class_<Robot>& c) {
   // The arguments' names, kept for as long as the module (pybind11 keeps the pointers).
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
-    for (const KernelInfo& e : kKernels)
-      for (int i = 0; i < array_count(e.inputs); ++i) v.emplace_back(array_name(e.inputs, i));
+    for (const model::KernelInfo& e : model::kKernels)
+      for (int i = 0; i < model::array_count(e.inputs); ++i)
+        v.emplace_back(model::array_name(e.inputs, i));
     return v;
   }();
   std::size_t next_name = 0;
-  for (const KernelInfo& e : kKernels) {
-    const KernelId k = e.id;
+  for (const model::KernelInfo& e : model::kKernels) {
+    const model::KernelId k = e.id;
     // Argument i of robot r with value h: its name and width.
     auto arg = [k](Robot& r, int i, const py::handle& h) {
-      return std::pair{h,
-                       Arg{array_name(kernel_info(k).inputs, i), r.model().array_shape(k, i).rows}};
+      return std::pair{h, Arg{model::array_name(model::kernel_info(k).inputs, i),
+                              r.model().array_shape(k, i).rows}};
     };
     auto check = [k](Robot& r) {
-      const KernelInfo& e = kernel_info(k);
+      const model::KernelInfo& e = model::kernel_info(k);
       if (!r.model().has_kernel(k))
         throw py::value_error(
-            e.available == Availability::spatial
+            e.available == model::Availability::spatial
                 ? fmt::format("{}: robot '{}' is planar (a spatial arm's kernel)", e.name,
                               r.spec().name)
-            : e.available == Availability::derivatives
+            : e.available == model::Availability::derivatives
                 ? fmt::format("{}: the kernels of robot '{}' were generated without their "
                               "derivatives (backend='numeric' has them; an arm not compiled "
                               "in gets them with load(..., derivatives=True))",
                               e.name, r.spec().name)
-            : e.available == Availability::regressor
+            : e.available == model::Availability::regressor
                 ? fmt::format("{}: the kernels of robot '{}' were generated without their "
                               "regressor (underact-gen --regressor; or backend='numeric')",
                               e.name, r.spec().name)
@@ -204,7 +206,7 @@ void bind_methods(py::class_<Robot>& c) {
                               r.spec().name, r.n()));
     };
     const char* first = names[next_name].c_str();
-    switch (array_count(e.inputs)) {
+    switch (model::array_count(e.inputs)) {
       case 1:
         c.def(
             e.name,
@@ -236,7 +238,7 @@ void bind_methods(py::class_<Robot>& c) {
       default:
         throw std::logic_error(fmt::format("{}: a kernel of {} inputs", e.name, e.inputs));
     }
-    next_name += static_cast<std::size_t>(array_count(e.inputs));
+    next_name += static_cast<std::size_t>(model::array_count(e.inputs));
   }
 }
 
@@ -346,13 +348,13 @@ void bind_robot(py::module_& m) {
         const double period = dt.is_none() ? 0.0 : dt.cast<double>();
         if (!dt.is_none() && !(period > 0.0))
           throw py::value_error(fmt::format("dt: expected a period > 0 s, got {}", period));
-        LinearModel m;
+        model::LinearModel m;
         {
           std::lock_guard<std::mutex> lock(r.mutex());
           m = linearize(r.model(), x, v, u, locked);  // std::invalid_argument: ValueError
         }
         if (period > 0.0) m = discretize(m, period);
-        const Controllability k = controllability(m);
+        const model::Controllability k = controllability(m);
         const std::vector<std::string> all = joint_names(r.spec());
         py::dict d;
         d["joints"] = names(m.joints, all);
@@ -383,7 +385,7 @@ void bind_robot(py::module_& m) {
   m.def(
       "load",
       [](const py::object& path, const py::object& backend, bool derivatives) {
-        const Backend b = parse_backend(backend);
+        const model::Backend b = parse_backend(backend);
         return std::make_unique<Robot>(fs_path(path), b, derivatives);
       },
       py::arg("path"), py::arg("backend") = py::none(), py::arg("derivatives") = false,

@@ -21,17 +21,17 @@ std::string fs_path(const py::handle& path);
 
 /// `backend=` of load() and simulate(): None (the best available), "numeric" or "generated";
 /// py::value_error otherwise.
-Backend parse_backend(const py::object& backend);
+model::Backend parse_backend(const py::object& backend);
 
 class Robot {
  public:
   /// Loads the spec at `path` (SpecError on a bad one) and makes its model on the spec's
   /// parameters (kernels generated at run time with their derivatives where `derivatives`);
   /// py::value_error if `backend` is generated and no kernels can be had.
-  Robot(const std::string& path, Backend backend, bool derivatives = false);
+  Robot(const std::string& path, model::Backend backend, bool derivatives = false);
 
   const description::RobotSpec& spec() const { return spec_; }
-  const Partition& partition() const { return model_->partition(); }
+  const model::Partition& partition() const { return model_->partition(); }
   int n() const { return spec_.dof(); }
   int r() const { return model_->partition().r(); }
   const char* backend() const { return model_->backend(); }
@@ -43,12 +43,12 @@ class Robot {
   void set_params(const py::dict& values);
 
   /// The model; hold mutex() while using it (its scratch space is shared).
-  ArmModel& model() { return *model_; }
+  model::ArmModel& model() { return *model_; }
   std::mutex& mutex() { return mutex_; }
 
  private:
   description::RobotSpec spec_;
-  std::unique_ptr<ArmModel> model_;
+  std::unique_ptr<model::ArmModel> model_;
   mutable std::mutex mutex_;
 };
 

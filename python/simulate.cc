@@ -91,7 +91,7 @@ void bind_simulate(py::module_& m) {
   m.def(
       "_simulate",
       [](const py::object& scenario, const py::object& backend) {
-        const Backend b = parse_backend(backend);
+        const model::Backend b = parse_backend(backend);
         sim::Scenario sc = py::isinstance<py::dict>(scenario)
                                ? sim::parse_scenario(to_yaml(scenario), kDictFile)
                                : sim::load_scenario(fs_path(scenario));

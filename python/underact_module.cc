@@ -39,7 +39,7 @@ PYBIND11_MODULE(_underact, m) {
       err.attr("column") = e.column();
       err.attr("message") = e.message();
       PyErr_SetObject(spec_error, err.ptr());
-    } catch (const KernelError& e) {
+    } catch (const model::KernelError& e) {
       // A kernel object that is not for the spec is bad input; a tool that failed is not.
       PyErr_SetString(e.bad_input() ? PyExc_ValueError : PyExc_RuntimeError, e.what());
     }
@@ -47,7 +47,7 @@ PYBIND11_MODULE(_underact, m) {
 
   // As the command line does: kernels for an arm that is not compiled in are generated,
   // compiled and cached on first use (runtime/model/kernel_cache.h, docs/generator.md).
-  set_kernel_options({true, "", ""});
+  model::set_kernel_options({true, "", ""});
 
   python::bind_robot(m);
   python::bind_simulate(m);

@@ -18,8 +18,8 @@ namespace {
 // inertia the spec's (RigidBodyInertia about the COM, in the link frame's axes). A prismatic
 // joint's KDL pose is the slide alone, the origin again in the tip frame. Last, a fixed segment
 // to the tip frame where it is not link n's frame itself.
-KDL::Chain kdl_spatial_chain(const Params& p) {
-  const SpatialGeometry& g = *p.geometry;
+KDL::Chain kdl_spatial_chain(const model::Params& p) {
+  const model::SpatialGeometry& g = *p.geometry;
   auto frame = [](const Eigen::Isometry3d& x) {
     const Eigen::Matrix3d& R = x.linear();
     return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
@@ -47,14 +47,14 @@ KDL::Chain kdl_spatial_chain(const Params& p) {
 }
 
 // The gravity vector itself: the solvers accelerate the base by -grav.
-KDL::Vector kdl_gravity(const Params& p) {
+KDL::Vector kdl_gravity(const model::Params& p) {
   return p.spatial() ? KDL::Vector(p.gravity3.x(), p.gravity3.y(), p.gravity3.z())
                      : KDL::Vector(p.gravity.x(), p.gravity.y(), 0.0);
 }
 
 }  // namespace
 
-KDL::Chain kdl_chain(const Params& p) {
+KDL::Chain kdl_chain(const model::Params& p) {
   if (p.spatial()) return kdl_spatial_chain(p);
   if ((p.axis.array() != 1.0).any() || !p.zero_offset.isZero(0.0) || !p.length_across.isZero(0.0) ||
       !p.com_across.isZero(0.0))
@@ -77,7 +77,7 @@ KDL::Chain kdl_chain(const Params& p) {
   return chain;
 }
 
-KdlDynamics::KdlDynamics(const Params& p)
+KdlDynamics::KdlDynamics(const model::Params& p)
     : chain_(kdl_chain(p)),
       dyn_(chain_, kdl_gravity(p)),
       q_(p.dof()),
@@ -104,7 +104,7 @@ void KdlDynamics::bias(const Eigen::Ref<const Eigen::VectorXd>& q,
   b = coriolis_.data + gravity_.data;
 }
 
-KdlForwardDynamics::KdlForwardDynamics(const Params& p)
+KdlForwardDynamics::KdlForwardDynamics(const model::Params& p)
     : chain_(kdl_chain(p)),
       fd_(chain_, kdl_gravity(p)),
       q_(p.dof()),

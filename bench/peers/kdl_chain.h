@@ -21,13 +21,13 @@ namespace underact::peers {
 /// joint a fixed segment to its origin and a segment of the joint (RotAxis or TransAxis about
 /// its axis) whose tip frame is link i's, then a fixed segment to the tip frame; the chain's
 /// end frame is the tip frame.
-KDL::Chain kdl_chain(const Params& p);
+KDL::Chain kdl_chain(const model::Params& p);
 
 /// M(q) and b(q, qd) by KDL's ChainDynParam: b = JntToCoriolis + JntToGravity. The KDL joint
 /// arrays are allocated once, at construction.
 class KdlDynamics {
  public:
-  explicit KdlDynamics(const Params& p);
+  explicit KdlDynamics(const model::Params& p);
   // ChainDynParam keeps a reference to the chain: the pair must stay where it was built.
   KdlDynamics(const KdlDynamics&) = delete;
   KdlDynamics& operator=(const KdlDynamics&) = delete;
@@ -51,7 +51,7 @@ class KdlDynamics {
 /// bodies, b by Newton-Euler, an LDL^T solve). Workspaces allocated once, at construction.
 class KdlForwardDynamics {
  public:
-  explicit KdlForwardDynamics(const Params& p);
+  explicit KdlForwardDynamics(const model::Params& p);
   KdlForwardDynamics(const KdlForwardDynamics&) = delete;  // the solver refers to the chain
   KdlForwardDynamics& operator=(const KdlForwardDynamics&) = delete;
 

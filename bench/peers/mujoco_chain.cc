@@ -11,7 +11,7 @@
 
 namespace underact::peers {
 
-std::string mjcf_chain(const Params& p) {
+std::string mjcf_chain(const model::Params& p) {
   // A spec of these values (every joint actuated, no limits or friction), through the MJCF
   // export: the same model `underact export` writes.
   description::RobotSpec s;
@@ -19,7 +19,7 @@ std::string mjcf_chain(const Params& p) {
   s.name = "chain";
   if (p.spatial()) {  // the geometry, then the inertial parameters (docs/spatial.md)
     s.spatial = true;
-    const SpatialGeometry& g = *p.geometry;
+    const model::SpatialGeometry& g = *p.geometry;
     auto transform = [](const Eigen::Isometry3d& t) {
       description::Transform x;
       for (int r = 0; r < 3; ++r) {
@@ -83,7 +83,7 @@ mjModel* load_mjcf(const std::string& xml) {
   }
 }
 
-MujocoChain::MujocoChain(const Params& p) : MujocoChain(load_mjcf(mjcf_chain(p))) {}
+MujocoChain::MujocoChain(const model::Params& p) : MujocoChain(load_mjcf(mjcf_chain(p))) {}
 
 MujocoChain::MujocoChain(mjModel* model) : m_(model), d_(mj_makeData(model)) {}
 

@@ -17,7 +17,7 @@ namespace underact::peers {
 /// the COM, which is what MJCF's <inertial> takes; the x and y moments do not enter planar
 /// motion and are set to keep MuJoCo's triangle inequality. Spatial parameters
 /// (p.spatial()) give their arm: its geometry with these masses, COMs, inertias and gravity.
-std::string mjcf_chain(const Params& p);
+std::string mjcf_chain(const model::Params& p);
 
 /// An mjModel loaded from MJCF text (through a temporary file); throws std::runtime_error with
 /// MuJoCo's message if it does not load. Free it with mj_deleteModel.
@@ -28,7 +28,7 @@ mjModel* load_mjcf_file(const std::string& path);
 /// An mjModel/mjData pair for a chain; loads through a temporary file.
 class MujocoChain {
  public:
-  explicit MujocoChain(const Params& p);
+  explicit MujocoChain(const model::Params& p);
   /// Over a loaded model (load_mjcf_file), which it then owns.
   explicit MujocoChain(mjModel* model);
   ~MujocoChain();

@@ -25,7 +25,7 @@ std::unique_ptr<MujocoStep> mujoco_plant(const sim::Scenario& sc) {
   }
   if (!sc.disturbance.is_zero())
     throw std::invalid_argument(sc.file + ": MuJoCo's plant has no disturbance");
-  Params truth = plant_params(sc);
+  model::Params truth = plant_params(sc);
   truth.gravity = sc.plant_gravity;  // as make_plant (a spatial arm's gravity3 is its own)
   return std::make_unique<MujocoStep>(truth, sc.period / sc.substeps, damping);
 }
@@ -35,7 +35,7 @@ Eigen::MatrixXd applied_joint_torques(const sim::Simulation& run) {
   const sim::TrajectoryLog& log = run.trajectory();
   if (sc.log_every != 1 || log.count != run.steps() + 1)
     throw std::invalid_argument(sc.file + ": the run must be finished and log every period");
-  const Partition part = Partition::from_spec(sc.robot);
+  const model::Partition part = model::Partition::from_spec(sc.robot);
   const std::vector<std::string> names = sim::LogColumns::joint_names(sc.robot);
   Eigen::MatrixXd tau = Eigen::MatrixXd::Zero(part.n, static_cast<Eigen::Index>(run.steps()));
   for (const int j : part.actuated) {

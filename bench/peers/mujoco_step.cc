@@ -5,10 +5,11 @@
 
 namespace underact::peers {
 
-MujocoStep::MujocoStep(const Params& p, double dt)
+MujocoStep::MujocoStep(const model::Params& p, double dt)
     : MujocoStep(p, dt, Eigen::VectorXd::Zero(p.dof())) {}
 
-MujocoStep::MujocoStep(const Params& p, double dt, const Eigen::Ref<const Eigen::VectorXd>& damping)
+MujocoStep::MujocoStep(const model::Params& p, double dt,
+                       const Eigen::Ref<const Eigen::VectorXd>& damping)
     : chain_(p) {
   if (chain_.model()->opt.integrator != mjINT_RK4)
     throw std::logic_error("MujocoStep: the chain's MJCF must select integrator=\"RK4\"");

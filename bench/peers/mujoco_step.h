@@ -12,10 +12,10 @@ namespace underact::peers {
 class MujocoStep {
  public:
   /// The chain of mjcf_chain (integrator="RK4"), stepped with time step dt (s).
-  MujocoStep(const Params& p, double dt);
+  MujocoStep(const model::Params& p, double dt);
   /// The same with joint damping (dim n, N·m·s/rad: MuJoCo's dof_damping, the passive force
   /// -damping_i qdot_i, evaluated at every RK4 stage as the plant's viscous friction is).
-  MujocoStep(const Params& p, double dt, const Eigen::Ref<const Eigen::VectorXd>& damping);
+  MujocoStep(const model::Params& p, double dt, const Eigen::Ref<const Eigen::VectorXd>& damping);
 
   int dof() const { return chain_.model()->nv; }
   double dt() const { return chain_.model()->opt.timestep; }

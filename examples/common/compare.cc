@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
   }
   const underact::description::RobotSpec spec =
       underact::description::load_robot_description(argv[1]);
-  auto model =
-      underact::make_model(spec, underact::Params::from_spec(spec), underact::Backend::numeric);
+  auto model = underact::model::make_model(spec, underact::model::Params::from_spec(spec),
+                                           underact::model::Backend::numeric);
   Eigen::VectorXd q(3), qd(3), qc_dd(2), tau(2);
   q << 0.3, -0.6, 0.2;
   qd << 0.1, 0.0, -0.2;
@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
   myarm_default_params(&p);
   double gen[myarm_ACTUATED];
   myarm_joint_torque(&p, q.data(), qd.data(), qc_dd.data(), gen);
-  auto generated = underact::make_generated_model(underact::kernel_table_myarm(), spec,
-                                                  underact::Params::from_spec(spec));
+  auto generated = underact::model::make_generated_model(
+      underact::model::kernel_table_myarm(), spec, underact::model::Params::from_spec(spec));
   Eigen::VectorXd tau_table(2);
   generated->joint_torque(q, qd, qc_dd, tau_table);
   double worst = 0.0;

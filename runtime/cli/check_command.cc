@@ -19,12 +19,12 @@ namespace {
 
 std::vector<std::string> joint_names(const description::RobotSpec& spec,
                                      const std::vector<int>& idx) {
-  return choice_names(spec, idx);
+  return model::choice_names(spec, idx);
 }
 
 std::vector<std::string> task_names(const description::RobotSpec& spec,
                                     const std::vector<int>& idx) {
-  return choice_names(spec, idx, true);
+  return model::choice_names(spec, idx, true);
 }
 
 io::Json stats_json(const coupling::CouplingStats& s) {
@@ -49,9 +49,9 @@ std::string authority_cell(double a) {
 }
 
 /// The names of joint choice `k` of `rep`: q_c and q_d.
-io::Json choice_json(const description::RobotSpec& spec, const CouplingChoice& c) {
-  return {{"controlled", choice_names(spec, c.controlled)},
-          {"driving", choice_names(spec, c.driving)}};
+io::Json choice_json(const description::RobotSpec& spec, const model::CouplingChoice& c) {
+  return {{"controlled", model::choice_names(spec, c.controlled)},
+          {"driving", model::choice_names(spec, c.driving)}};
 }
 
 /// One row: the leading cells, then min, p5, median, the near-singular share, in joint space
@@ -96,12 +96,12 @@ std::string arm_difference(const description::RobotSpec& a, const description::R
       return fmt::format("joint '{}' has another torque_limit than the SPEC's", x.name);
   }
   const int n = a.dof();
-  const Params pa = Params::from_spec(a), pb = Params::from_spec(b);
-  NumericData da(n), db(n);
+  const model::Params pa = model::Params::from_spec(a), pb = model::Params::from_spec(b);
+  model::NumericData da(n), db(n);
   Eigen::MatrixXd Ma(n, n), Mb(n, n);
   Eigen::VectorXd ga(n), gb(n), q(n);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  coupling::ConfigurationSampler sampler(joint_ranges(a), coupling::kDefaultSeed);
+  coupling::ConfigurationSampler sampler(model::joint_ranges(a), coupling::kDefaultSeed);
   for (int k = 0; k < 8; ++k) {
     sampler.next(q);
     mass_matrix(pa, da, q, Ma);
@@ -125,7 +125,7 @@ double final_error(const sim::RunSummary& s) {
   return e;
 }
 
-io::Json run_json(const description::RobotSpec& spec, const CouplingReport& rep,
+io::Json run_json(const description::RobotSpec& spec, const model::CouplingReport& rep,
                   const CandidateRun& run) {
   io::Json e = choice_json(spec, rep.joint[run.choice]);
   e["ok"] = run.ok;
@@ -163,11 +163,13 @@ sim::Scenario load_check_scenario(const std::string& path, const description::Ro
   if (const std::string why = arm_difference(sc.robot, spec); !why.empty())
     root["robot"].fail(
         fmt::format("must be the arm of the check's SPEC ('{}'): {}", spec.name, why));
-  sc.backend = Backend::numeric;  // another q_c is other generated kernels; numeric needs none
+  sc.backend =
+      model::Backend::numeric;  // another q_c is other generated kernels; numeric needs none
   return sc;
 }
 
-std::vector<CandidateRun> run_candidates(const sim::Scenario& scenario, const CouplingReport& rep) {
+std::vector<CandidateRun> run_candidates(const sim::Scenario& scenario,
+                                         const model::CouplingReport& rep) {
   const auto count = static_cast<int>(rep.joint_rank.size());
   std::vector<CandidateRun> runs(static_cast<std::size_t>(count));
   tbb::parallel_for(0, count, [&](int k) {
@@ -188,12 +190,12 @@ std::vector<CandidateRun> run_candidates(const sim::Scenario& scenario, const Co
   return runs;
 }
 
-io::Json check_json(const description::RobotSpec& spec, const CouplingReport& rep,
+io::Json check_json(const description::RobotSpec& spec, const model::CouplingReport& rep,
                     const CheckOptions& o, const std::vector<CandidateRun>& runs) {
   io::Json j;
   io::Json choices = io::Json::array();
   for (int k : rep.joint_rank) {
-    const CouplingChoice& c = rep.joint[k];
+    const model::CouplingChoice& c = rep.joint[k];
     io::Json e = choice_json(spec, c);
     e.update(stats_json(c.stats));
     e.update(authority_json(c.authority));
@@ -238,7 +240,8 @@ void run_check(const CheckOptions& o, std::ostream& out) {
   // The scenario is checked before the sampling: a bad file is exit 2 at once.
   sim::Scenario scenario;
   if (!o.scenario_path.empty()) scenario = load_check_scenario(o.scenario_path, spec);
-  const CouplingReport rep = check_coupling(spec, Params::from_spec(spec), {o.samples, o.seed});
+  const model::CouplingReport rep =
+      model::check_coupling(spec, model::Params::from_spec(spec), {o.samples, o.seed});
   std::vector<CandidateRun> runs;
   if (!o.scenario_path.empty()) runs = run_candidates(scenario, rep);
   if (o.json) {
@@ -257,9 +260,9 @@ void run_check(const CheckOptions& o, std::ostream& out) {
       {"q_c", "q_d", "min", "p5", "median", "near singular", "authority p5", "a < 1", ""},
       "llrrrrrrl");
   for (int k : rep.joint_rank) {
-    const CouplingChoice& c = rep.joint[k];
+    const model::CouplingChoice& c = rep.joint[k];
     add_row(t, {joined(joint_names(spec, c.controlled)), joined(joint_names(spec, c.driving))},
-            c.stats, same_choice(c.controlled, spec.controlled), &c.authority);
+            c.stats, model::same_choice(c.controlled, spec.controlled), &c.authority);
   }
   out << t.render();
   out << fmt::format("\nrecommended: control: {{controlled: [{}]}}\n",
@@ -272,7 +275,7 @@ void run_check(const CheckOptions& o, std::ostream& out) {
     report::MarkdownTable st({"q_c", "q_d", "converged", "brake s", "final |q~| deg", "diagnosis"},
                              "llrrrl");
     for (const CandidateRun& r : runs) {
-      const CouplingChoice& c = rep.joint[r.choice];
+      const model::CouplingChoice& c = rep.joint[r.choice];
       std::vector<std::string> brakes;
       for (double b : r.summary.brake_times_s)
         brakes.push_back(std::isnan(b) ? std::string("-") : fmt::format("{:.3f}", b));
@@ -293,9 +296,9 @@ void run_check(const CheckOptions& o, std::ostream& out) {
   out << "\nCartesian space, eq. (12): c = sigma_min(M_pp^-1/2 M_p K_p (K_p^T M K_p)^-1/2)\n\n";
   report::MarkdownTable ct({"x_a", "min", "p5", "median", "near singular", ""}, "lrrrrl");
   for (int k : rep.cartesian_rank) {
-    const CouplingChoice& c = rep.cartesian[k];
+    const model::CouplingChoice& c = rep.cartesian[k];
     add_row(ct, {joined(task_names(spec, c.controlled))}, c.stats,
-            same_choice(c.controlled, spec.cartesian));
+            model::same_choice(c.controlled, spec.cartesian));
   }
   out << ct.render();
   out << fmt::format(

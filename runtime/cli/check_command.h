@@ -43,7 +43,7 @@ sim::Scenario load_check_scenario(const std::string& path, const description::Ro
 /// parallel on TBB's threads: ranked, the converged runs first, then in report.joint_rank's
 /// order. A run that throws is returned with its message.
 std::vector<CandidateRun> run_candidates(const sim::Scenario& scenario,
-                                         const CouplingReport& report);
+                                         const model::CouplingReport& report);
 
 /// The JSON of `--json`: {"choices": [{"controlled": [names], "driving": [names], "min", "p5",
 /// "median", "near_singular", "weak", "authority_min", "authority_p5", "authority_median",
@@ -52,7 +52,7 @@ std::vector<CandidateRun> run_candidates(const sim::Scenario& scenario,
 /// Cartesian law), and "scenario": null, or {"file", "runs": [{"controlled", "driving", "ok",
 /// "error", "converged", "brake_times_s", "final_error_deg", "diagnosis"}, ...] ranked,
 /// "recommended": the first converged run's q_c or null}}.
-io::Json check_json(const description::RobotSpec& spec, const CouplingReport& report,
+io::Json check_json(const description::RobotSpec& spec, const model::CouplingReport& report,
                     const CheckOptions& options, const std::vector<CandidateRun>& runs = {});
 
 /// Runs the command and prints the table (or the JSON) to `out`; throws description::SpecError

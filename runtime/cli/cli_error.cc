@@ -8,10 +8,10 @@
 
 namespace underact::cli {
 
-Backend parse_backend(const std::string& text) {
-  if (text.empty()) return Backend::best;
-  if (text == "numeric") return Backend::numeric;
-  if (text == "generated") return Backend::generated;
+model::Backend parse_backend(const std::string& text) {
+  if (text.empty()) return model::Backend::best;
+  if (text == "numeric") return model::Backend::numeric;
+  if (text == "generated") return model::Backend::generated;
   throw UsageError(fmt::format("--backend: '{}' is not a backend (numeric or generated)", text));
 }
 

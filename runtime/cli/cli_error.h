@@ -19,7 +19,7 @@ class UsageError : public std::runtime_error {
 };
 
 /// `--backend`: "numeric", "generated", or empty (the best available); UsageError otherwise.
-Backend parse_backend(const std::string& text);
+model::Backend parse_backend(const std::string& text);
 
 /// Parses `a,b,c` given to `flag` into exactly `count` finite numbers (count < 0: any number).
 std::vector<double> parse_number_list(const std::string& flag, const std::string& text, int count);

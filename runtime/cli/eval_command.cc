@@ -8,7 +8,7 @@
 
 namespace underact::cli {
 
-EvalResult evaluate(ArmModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+EvalResult evaluate(model::ArmModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                     const EvalAccelerations& acc) {
   const int n = m.dof(), r_ = m.partition().r();
   EvalResult r;
@@ -70,10 +70,10 @@ void run_eval(const EvalOptions& o, std::ostream& out) {
   if (!o.xa_dd.empty() && !spec.has_cartesian())
     throw UsageError(
         fmt::format("--xa-dd: robot '{}' has no Cartesian law (n = {} > 3)", spec.name, n));
-  const Backend backend = parse_backend(o.backend);
-  std::unique_ptr<ArmModel> model;
+  const model::Backend backend = parse_backend(o.backend);
+  std::unique_ptr<model::ArmModel> model;
   try {
-    model = make_model(spec, Params::from_spec(spec), backend);
+    model = model::make_model(spec, model::Params::from_spec(spec), backend);
   } catch (const std::invalid_argument& e) {
     throw UsageError(fmt::format("--backend: {}", e.what()));
   }

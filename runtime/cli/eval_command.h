@@ -36,7 +36,7 @@ struct EvalAccelerations {
   Eigen::VectorXd qc_dd, qa_dd, xa_dd;
 };
 
-EvalResult evaluate(ArmModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+EvalResult evaluate(model::ArmModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                     const EvalAccelerations& acc);
 
 /// The JSON object of docs/cli.md, "underact eval", on one line.

@@ -160,8 +160,9 @@ void run_excite(const ExciteOptions& options, std::ostream& out) {
   if (spec.actuated_count() == 0)
     throw UsageError(fmt::format("excite: robot '{}' has no actuated joint", spec.name));
   const ident::ExcitationOptions o = excitation_options(options, spec);
-  std::unique_ptr<ArmModel> model = make_model(spec, Params::from_spec(spec));
-  if (!model->has_regressor()) model = make_numeric_model(spec, Params::from_spec(spec));
+  std::unique_ptr<model::ArmModel> model = model::make_model(spec, model::Params::from_spec(spec));
+  if (!model->has_regressor())
+    model = model::make_numeric_model(spec, model::Params::from_spec(spec));
   const auto start = std::chrono::steady_clock::now();
   const ident::Excitation e = ident::optimise_excitation(*model, o);
   const double seconds =

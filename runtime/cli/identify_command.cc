@@ -25,7 +25,7 @@ namespace {
 // Link i's mass, COM and inertia (about the COM) of `p` into the map `link`: spatial {mass,
 // com: [x, y, z], inertia: {ixx, ...}}, planar {mass, inertia, com: [along, across]} (`across`
 // false: com the number along the link).
-void set_inertial(YAML::Node& link, const Params& p, int i, bool across) {
+void set_inertial(YAML::Node& link, const model::Params& p, int i, bool across) {
   link["mass"] = p.mass[i];
   if (p.spatial()) {
     link["com"] = std::vector<double>{p.com3(0, i), p.com3(1, i), p.com3(2, i)};
@@ -162,7 +162,7 @@ description::RobotSpec load_truth(const std::string& file, const description::Ro
 // joint, and the base parameters against the truth's (the same base-parameter map applied to
 // the truth's parameters) or the spec's.
 void draw_figure(const IdentifyOptions& options, const description::RobotSpec& spec,
-                 const std::optional<description::RobotSpec>& truth, ArmModel& model,
+                 const std::optional<description::RobotSpec>& truth, model::ArmModel& model,
                  const ident::Identification& id, const ident::LogSamples& shown,
                  const ident::IdentificationOptions& o) {
   report::IdentificationFigureData d;
@@ -182,7 +182,8 @@ void draw_figure(const IdentifyOptions& options, const description::RobotSpec& s
   Eigen::VectorXd reference = id.prior;
   if (truth) {
     const auto [viscous, coulomb] = ident::spec_friction(*truth);
-    reference = id.base.of(parameter_vector(Params::from_spec(*truth), viscous, coulomb));
+    reference =
+        id.base.of(model::parameter_vector(model::Params::from_spec(*truth), viscous, coulomb));
     d.reference_label = "truth";
   }
   d.names = id.names;
@@ -218,7 +219,7 @@ void run_identify(const IdentifyOptions& options, std::ostream& out) {
       options.truth.empty()
           ? std::nullopt
           : std::optional<description::RobotSpec>(load_truth(options.truth, spec));
-  const Backend backend = parse_backend(options.backend);
+  const model::Backend backend = parse_backend(options.backend);
   // The arm as the logs ran it: the spec under --gravity where given (the regressor's gravity
   // columns and so the base parameters depend on it). --out writes the spec's own gravity.
   description::RobotSpec run;
@@ -227,14 +228,15 @@ void run_identify(const IdentifyOptions& options, std::ostream& out) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(fmt::format("--gravity: {}", e.what()));
   }
-  std::unique_ptr<ArmModel> model = make_model(run, Params::from_spec(run), backend);
+  std::unique_ptr<model::ArmModel> model =
+      model::make_model(run, model::Params::from_spec(run), backend);
   if (!model->has_regressor()) {
-    if (backend == Backend::generated)
+    if (backend == model::Backend::generated)
       throw UsageError(fmt::format(
           "--backend generated: the kernels of robot '{}' have no regressor (underact-gen "
           "--regressor)",
           spec.name));
-    model = make_numeric_model(run, Params::from_spec(run));
+    model = model::make_numeric_model(run, model::Params::from_spec(run));
   }
   ident::IdentificationOptions o;
   o.cutoff_hz = options.cutoff_hz;
@@ -278,7 +280,7 @@ void run_identify(const IdentifyOptions& options, std::ostream& out) {
                          options.validate, id.validation_error, 100.0 * id.validation_error);
     if (!options.out.empty()) {
       const ident::ConsistentParameters full = ident::consistent_parameters(
-          id.base, id.estimate, id.deviation, Params::from_spec(spec), viscous, coulomb);
+          id.base, id.estimate, id.deviation, model::Params::from_spec(spec), viscous, coulomb);
       const std::string text = is_yaml_spec(spec)
                                    ? identified_spec_yaml(spec, full, options.logs)
                                    : identified_overlay_yaml(spec, full, options.logs, options.out);

@@ -41,14 +41,14 @@ std::vector<int> parse_braked(const description::RobotSpec& spec, const std::str
   return joints;
 }
 
-io::Json system_json(const description::RobotSpec& spec, const LinearModel& m) {
+io::Json system_json(const description::RobotSpec& spec, const model::LinearModel& m) {
   io::Json j;
-  j["joints"] = choice_names(spec, m.joints);
-  j["inputs"] = choice_names(spec, m.inputs);
+  j["joints"] = model::choice_names(spec, m.joints);
+  j["inputs"] = model::choice_names(spec, m.inputs);
   j["A"] = io::matrix(m.A);
   j["B"] = io::matrix(m.B);
   j["qdd"] = io::vector(m.qdd);
-  const Controllability c = controllability(m);
+  const model::Controllability c = controllability(m);
   io::Json cj;
   cj["rank"] = c.rank;
   cj["size"] = c.size;
@@ -73,17 +73,17 @@ void run_linearize(const LinearizeOptions& o, std::ostream& out) {
   const Eigen::VectorXd tau = vec("--tau", o.tau, r);
   const std::vector<int> braked = parse_braked(spec, o.braked);
   if (o.dt < 0) throw UsageError(fmt::format("--dt: expected a period > 0 s, got {}", o.dt));
-  std::unique_ptr<ArmModel> model;
+  std::unique_ptr<model::ArmModel> model;
   try {
-    model = make_model(spec, Params::from_spec(spec), parse_backend(o.backend));
+    model = model::make_model(spec, model::Params::from_spec(spec), parse_backend(o.backend));
   } catch (const std::invalid_argument& e) {
     throw UsageError(fmt::format("--backend: {}", e.what()));
   }
   auto system = [&](const std::vector<int>& locked) {
-    const LinearModel c = linearize(*model, q, qd, tau, locked);
+    const model::LinearModel c = linearize(*model, q, qd, tau, locked);
     return o.dt > 0 ? discretize(c, o.dt) : c;
   };
-  const LinearModel free = system({});
+  const model::LinearModel free = system({});
   io::Json j;
   j["robot"] = spec.name;
   j["backend"] = model->backend();

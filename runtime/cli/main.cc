@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
   // Kernels for arms that are not compiled in are generated, compiled and cached on first use
   // (runtime/model/kernel_cache.h).
   // `linearize` asks for their derivative kernels too (docs/linearization.md).
-  set_kernel_options({true, kernels_file, "", static_cast<bool>(*linearize_cmd)});
+  model::set_kernel_options({true, kernels_file, "", static_cast<bool>(*linearize_cmd)});
   try {
     if (*eval_cmd) cli::run_eval(eval, std::cout);
     if (*linearize_cmd) cli::run_linearize(linearize, std::cout);
@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
   } catch (const cli::UsageError& e) {
     std::cerr << "underact: error: " << e.what() << "\n";
     return cli::kExitBadInput;
-  } catch (const KernelError& e) {
+  } catch (const model::KernelError& e) {
     std::cerr << "underact: " << (e.bad_input() ? "error: " : "failure: ") << e.what() << "\n";
     return e.bad_input() ? cli::kExitBadInput : cli::kExitFailure;
   } catch (const std::exception& e) {

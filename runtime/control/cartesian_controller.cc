@@ -6,7 +6,7 @@
 
 namespace underact::control {
 
-CartesianController::CartesianController(std::unique_ptr<ArmModel> model,
+CartesianController::CartesianController(std::unique_ptr<model::ArmModel> model,
                                          std::vector<Reference> references,
                                          std::unique_ptr<AccelerationLaw> law)
     : Controller(std::move(model), static_cast<int>(references.size())),
@@ -15,7 +15,7 @@ CartesianController::CartesianController(std::unique_ptr<ArmModel> model,
       x_(3),
       xd_(model_->task_rows()),
       J_(model_->task_rows(), model_->dof()) {
-  const Partition& part = model_->partition();
+  const model::Partition& part = model_->partition();
   if (!part.has_cartesian())
     throw std::invalid_argument("CartesianController: this robot has no Cartesian law");
   const int r = part.r();
@@ -31,7 +31,7 @@ CartesianController::CartesianController(std::unique_ptr<ArmModel> model,
 }
 
 void CartesianController::step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept {
-  const Partition& part = model_->partition();
+  const model::Partition& part = model_->partition();
   model_->tip(q, x_);
   model_->jacobian(q, J_);
   xd_.noalias() = J_ * qd;  // eq. (7)

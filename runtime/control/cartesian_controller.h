@@ -19,7 +19,7 @@ class CartesianController final : public Controller {
  public:
   /// `references`: x_a^d, one per active task coordinate (partition().cartesian order); `law` of
   /// size r. Throws std::invalid_argument on a size mismatch or a robot without a Cartesian law.
-  CartesianController(std::unique_ptr<ArmModel> model, std::vector<Reference> references,
+  CartesianController(std::unique_ptr<model::ArmModel> model, std::vector<Reference> references,
                       std::unique_ptr<AccelerationLaw> law);
 
   void step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept override;

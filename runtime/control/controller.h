@@ -40,10 +40,10 @@ class Controller {
   /// True for a controller in Cartesian space.
   virtual bool cartesian() const = 0;
   /// The model the controller uses (estimated parameters).
-  const ArmModel& model() const { return *model_; }
+  const model::ArmModel& model() const { return *model_; }
 
  protected:
-  Controller(std::unique_ptr<ArmModel> model, int error_size)
+  Controller(std::unique_ptr<model::ArmModel> model, int error_size)
       : model_(std::move(model)),
         tau_(Eigen::VectorXd::Zero(model_->partition().r())),
         s_(Eigen::VectorXd::Zero(model_->partition().r())),
@@ -55,7 +55,7 @@ class Controller {
     if (status != 0) ++singular_steps_;
   }
 
-  std::unique_ptr<ArmModel> model_;
+  std::unique_ptr<model::ArmModel> model_;
   Eigen::VectorXd tau_, s_;
   std::vector<char> brakes_;
   Eigen::VectorXd error_, reference_;

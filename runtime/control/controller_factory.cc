@@ -36,7 +36,7 @@ std::unique_ptr<AccelerationLaw> make_law(const ControllerSpec& c, bool braked, 
 }  // namespace
 
 std::unique_ptr<JointController> make_joint_controller(const ControllerSpec& c,
-                                                       std::unique_ptr<ArmModel> model,
+                                                       std::unique_ptr<model::ArmModel> model,
                                                        const Eigen::VectorXd& q0,
                                                        double gain_scale) {
   if (!c.braking())
@@ -49,10 +49,9 @@ std::unique_ptr<JointController> make_joint_controller(const ControllerSpec& c,
       make_law(c, true, gain_scale), c.brake, c.wrap_after_brake);
 }
 
-std::unique_ptr<CartesianController> make_cartesian_controller(const ControllerSpec& c,
-                                                               std::unique_ptr<ArmModel> model,
-                                                               const Eigen::VectorXd& q0,
-                                                               double gain_scale) {
+std::unique_ptr<CartesianController> make_cartesian_controller(
+    const ControllerSpec& c, std::unique_ptr<model::ArmModel> model, const Eigen::VectorXd& q0,
+    double gain_scale) {
   if (!c.cartesian())
     throw std::invalid_argument(std::string("a Cartesian controller was asked of a ") +
                                 controller_name(c.type));
@@ -74,7 +73,7 @@ std::unique_ptr<CartesianController> make_cartesian_controller(const ControllerS
 }
 
 std::unique_ptr<LqrController> make_lqr_controller(const ControllerSpec& c,
-                                                   std::unique_ptr<ArmModel> model) {
+                                                   std::unique_ptr<model::ArmModel> model) {
   if (c.type != ControllerType::lqr)
     throw std::invalid_argument(std::string("an LQR was asked of a ") + controller_name(c.type));
   Eigen::VectorXd setpoint(static_cast<Eigen::Index>(c.references.size()));
@@ -83,9 +82,8 @@ std::unique_ptr<LqrController> make_lqr_controller(const ControllerSpec& c,
   return std::make_unique<LqrController>(std::move(model), setpoint, c.lqr, c.period);
 }
 
-std::unique_ptr<TrajectoryController> make_trajectory_controller(const ControllerSpec& c,
-                                                                 std::unique_ptr<ArmModel> model,
-                                                                 const Eigen::VectorXd& q0) {
+std::unique_ptr<TrajectoryController> make_trajectory_controller(
+    const ControllerSpec& c, std::unique_ptr<model::ArmModel> model, const Eigen::VectorXd& q0) {
   if (c.type != ControllerType::trajectory)
     throw std::invalid_argument(std::string("a trajectory tracker was asked of a ") +
                                 controller_name(c.type));
@@ -97,7 +95,7 @@ std::unique_ptr<TrajectoryController> make_trajectory_controller(const Controlle
 }
 
 std::unique_ptr<Controller> make_controller(const ControllerSpec& c,
-                                            std::unique_ptr<ArmModel> model,
+                                            std::unique_ptr<model::ArmModel> model,
                                             const Eigen::VectorXd& q0, double gain_scale) {
   if (c.cartesian()) return make_cartesian_controller(c, std::move(model), q0, gain_scale);
   if (c.type == ControllerType::lqr) return make_lqr_controller(c, std::move(model));

@@ -58,28 +58,26 @@ struct ControllerSpec {
 /// estimate), its references anchored at the initial angles q0; a PID uses `gain_scale`.
 /// Throws std::invalid_argument for a Cartesian spec.
 std::unique_ptr<JointController> make_joint_controller(const ControllerSpec& spec,
-                                                       std::unique_ptr<ArmModel> model,
+                                                       std::unique_ptr<model::ArmModel> model,
                                                        const Eigen::VectorXd& q0,
                                                        double gain_scale);
 /// The Cartesian controller of `spec` (cartesian_vsc or cartesian_pid), its references anchored
 /// at the tip's initial pose x(q0). Throws std::invalid_argument for a joint-space spec.
-std::unique_ptr<CartesianController> make_cartesian_controller(const ControllerSpec& spec,
-                                                               std::unique_ptr<ArmModel> model,
-                                                               const Eigen::VectorXd& q0,
-                                                               double gain_scale);
+std::unique_ptr<CartesianController> make_cartesian_controller(
+    const ControllerSpec& spec, std::unique_ptr<model::ArmModel> model, const Eigen::VectorXd& q0,
+    double gain_scale);
 /// The LQR of `spec` (lqr) on `model`, balancing about its constant set-point. Throws
 /// std::invalid_argument for another type, and what LqrController throws.
 std::unique_ptr<LqrController> make_lqr_controller(const ControllerSpec& spec,
-                                                   std::unique_ptr<ArmModel> model);
+                                                   std::unique_ptr<model::ArmModel> model);
 /// The trajectory tracker of `spec` (trajectory) on `model`: its references anchored at the
 /// actuated joints' initial angles, the outer law spec.pid. Throws std::invalid_argument for
 /// another type.
-std::unique_ptr<TrajectoryController> make_trajectory_controller(const ControllerSpec& spec,
-                                                                 std::unique_ptr<ArmModel> model,
-                                                                 const Eigen::VectorXd& q0);
+std::unique_ptr<TrajectoryController> make_trajectory_controller(
+    const ControllerSpec& spec, std::unique_ptr<model::ArmModel> model, const Eigen::VectorXd& q0);
 /// Any of them, as `spec.type` says.
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
-                                            std::unique_ptr<ArmModel> model,
+                                            std::unique_ptr<model::ArmModel> model,
                                             const Eigen::VectorXd& q0, double gain_scale);
 
 }  // namespace underact::control

@@ -7,7 +7,8 @@
 
 namespace underact::control {
 
-JointController::JointController(std::unique_ptr<ArmModel> model, std::vector<Reference> references,
+JointController::JointController(std::unique_ptr<model::ArmModel> model,
+                                 std::vector<Reference> references,
                                  std::unique_ptr<AccelerationLaw> controlled_law,
                                  std::unique_ptr<AccelerationLaw> braked_law,
                                  BrakeThresholds thresholds, ErrorWrap wrap)
@@ -36,7 +37,7 @@ void JointController::gather(const std::vector<int>& joints) noexcept {
 }
 
 void JointController::step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept {
-  const Partition& part = model_->partition();
+  const model::Partition& part = model_->partition();
   const int n = model_->dof();
   for (int i = 0; i < n; ++i) {
     const ReferenceSample d = references_[i].evaluate(t);

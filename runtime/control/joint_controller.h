@@ -30,7 +30,7 @@ class JointController final : public Controller {
   /// of size r. `wrap` says what happens to the active joints' errors once eq. (21) takes over
   /// (ErrorWrap; the paper's q~ = q^d - q is not wrapped, the default). Throws
   /// std::invalid_argument on a size mismatch.
-  JointController(std::unique_ptr<ArmModel> model, std::vector<Reference> references,
+  JointController(std::unique_ptr<model::ArmModel> model, std::vector<Reference> references,
                   std::unique_ptr<AccelerationLaw> controlled_law,
                   std::unique_ptr<AccelerationLaw> braked_law, BrakeThresholds thresholds,
                   ErrorWrap wrap = ErrorWrap::none);

@@ -26,10 +26,11 @@ Eigen::VectorXd weights_or_ones(const Eigen::VectorXd& w, Eigen::Index size, con
 
 }  // namespace
 
-LqrController::LqrController(std::unique_ptr<ArmModel> model, const Eigen::VectorXd& setpoint,
-                             const LqrWeights& weights, double period)
+LqrController::LqrController(std::unique_ptr<model::ArmModel> model,
+                             const Eigen::VectorXd& setpoint, const LqrWeights& weights,
+                             double period)
     : Controller(std::move(model), static_cast<int>(setpoint.size())) {
-  const Partition& part = model_->partition();
+  const model::Partition& part = model_->partition();
   const int n = part.n, r = part.r();
   if (setpoint.size() != n)
     throw std::invalid_argument(fmt::format("LQR: the set-point needs {} entries", n));
@@ -47,7 +48,7 @@ LqrController::LqrController(std::unique_ptr<ArmModel> model, const Eigen::Vecto
   tau_eq_.resize(r);
   for (int k = 0; k < r; ++k) tau_eq_[k] = b[part.actuated[k]];
 
-  const LinearModel d =
+  const model::LinearModel d =
       discretize(linearize(*model_, q_eq_, Eigen::VectorXd::Zero(n), tau_eq_), period);
   Eigen::VectorXd qw(2 * n);
   qw << weights_or_ones(weights.q, n, "position", false),

@@ -27,7 +27,7 @@ class LqrController final : public Controller {
   /// a torque weight that is not positive, or a set-point where a passive joint feels a torque
   /// (then no torque of the actuated joints holds the arm still there), and std::runtime_error
   /// when the Riccati equation has no stabilising solution (lqr.h).
-  LqrController(std::unique_ptr<ArmModel> model, const Eigen::VectorXd& setpoint,
+  LqrController(std::unique_ptr<model::ArmModel> model, const Eigen::VectorXd& setpoint,
                 const LqrWeights& weights, double period);
 
   void step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept override;

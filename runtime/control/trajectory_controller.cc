@@ -6,9 +6,9 @@
 
 namespace underact::control {
 
-int collocated_torque(const Partition& part, const Eigen::MatrixXd& M, const Eigen::VectorXd& b,
-                      const VecRef& qa_dd, Eigen::MatrixXd& Mpp, Eigen::VectorXd& qp_dd,
-                      Eigen::Ref<Eigen::VectorXd> tau_a) noexcept {
+int collocated_torque(const model::Partition& part, const Eigen::MatrixXd& M,
+                      const Eigen::VectorXd& b, const VecRef& qa_dd, Eigen::MatrixXd& Mpp,
+                      Eigen::VectorXd& qp_dd, Eigen::Ref<Eigen::VectorXd> tau_a) noexcept {
   const int r = part.r(), p = part.p();
   // qp_dd = -M_pp^-1 (M_pa qa_dd + b_p): the passive rows of eq. (2) with tau_p = 0.
   for (int i = 0; i < p; ++i) {
@@ -18,7 +18,7 @@ int collocated_torque(const Partition& part, const Eigen::MatrixXd& M, const Eig
     qp_dd[i] = -s;
     for (int j = 0; j < p; ++j) Mpp(i, j) = M(pi, part.passive[j]);
   }
-  if (p > 0 && !cholesky_solve_in_place(Mpp, qp_dd)) {
+  if (p > 0 && !model::cholesky_solve_in_place(Mpp, qp_dd)) {
     tau_a.setZero();
     return 1;
   }
@@ -33,7 +33,7 @@ int collocated_torque(const Partition& part, const Eigen::MatrixXd& M, const Eig
   return 0;
 }
 
-TrajectoryController::TrajectoryController(std::unique_ptr<ArmModel> model,
+TrajectoryController::TrajectoryController(std::unique_ptr<model::ArmModel> model,
                                            std::vector<Reference> references, PidGains gains)
     : Controller(std::move(model), 0), references_(std::move(references)), law_(std::move(gains)) {
   const int n = model_->dof(), r = model_->partition().r(), p = model_->partition().p();
@@ -49,7 +49,7 @@ TrajectoryController::TrajectoryController(std::unique_ptr<ArmModel> model,
 }
 
 void TrajectoryController::step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept {
-  const Partition& part = model_->partition();
+  const model::Partition& part = model_->partition();
   for (int i = 0; i < part.p(); ++i) {  // free, no reference
     reference_[part.passive[i]] = q[part.passive[i]];
     error_[part.passive[i]] = 0.0;

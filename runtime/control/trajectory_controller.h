@@ -25,7 +25,7 @@ class TrajectoryController final : public Controller {
   /// `model`: the controller's estimate; `references`: q_a^d of the r actuated joints (spec
   /// order); `law`: the outer law on q_a (size r). Throws std::invalid_argument on a size
   /// mismatch.
-  TrajectoryController(std::unique_ptr<ArmModel> model, std::vector<Reference> references,
+  TrajectoryController(std::unique_ptr<model::ArmModel> model, std::vector<Reference> references,
                        PidGains gains);
 
   void step(double t, const VecRef& q, const VecRef& qd, double dt) noexcept override;
@@ -41,8 +41,8 @@ class TrajectoryController final : public Controller {
 /// The collocated law above on M and b (n x n, n): tau_a (dim r) for the actuated
 /// accelerations qa_dd (dim r), with qp_dd (dim p) and Mpp (p x p) as scratch. Returns 0, or 1
 /// where M_pp is not positive definite (tau_a is then zero). Allocation-free.
-int collocated_torque(const Partition& part, const Eigen::MatrixXd& M, const Eigen::VectorXd& b,
-                      const VecRef& qa_dd, Eigen::MatrixXd& Mpp, Eigen::VectorXd& qp_dd,
-                      Eigen::Ref<Eigen::VectorXd> tau_a) noexcept;
+int collocated_torque(const model::Partition& part, const Eigen::MatrixXd& M,
+                      const Eigen::VectorXd& b, const VecRef& qa_dd, Eigen::MatrixXd& Mpp,
+                      Eigen::VectorXd& qp_dd, Eigen::Ref<Eigen::VectorXd> tau_a) noexcept;
 
 }  // namespace underact::control

@@ -17,7 +17,7 @@ constexpr int kMaxCatchUpSteps = 2000;  // per cycle: 0.2 s of physics at 10 kHz
 VirtualUarm::VirtualUarm(std::unique_ptr<sim::Plant> plant, const Eigen::VectorXd& q0,
                          VirtualArmConfig config)
     : plant_(std::move(plant)), config_(std::move(config)) {
-  const Partition& part = plant_->model().partition();
+  const model::Partition& part = plant_->model().partition();
   n_ = part.n;
   r_ = part.r();
   p_ = part.p();

@@ -60,7 +60,7 @@ void theta_of(const Eigen::MatrixXd& J, bool spatial, double* theta) {
 
 // One body's pseudo-inertia from its parameters (m, c, I about the COM), made positive
 // definite where the prior is degenerate (a point mass, a massless link).
-Eigen::MatrixXd prior_pseudo_inertia(const Params& p, int i, bool spatial) {
+Eigen::MatrixXd prior_pseudo_inertia(const model::Params& p, int i, bool spatial) {
   const int s = pseudo_size(spatial), d = s - 1;
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(s, s);
   const double m = std::max(p.mass[i], 1e-3);
@@ -107,13 +107,13 @@ bool physically_consistent(const double* x, bool spatial) {
 
 }  // namespace
 
-ConsistentParameters parameters_of(const Eigen::VectorXd& pi, const Params& like) {
+ConsistentParameters parameters_of(const Eigen::VectorXd& pi, const model::Params& like) {
   ConsistentParameters out;
   out.params = like;
   out.pi = pi;
   const int n = like.dof();
   const bool spatial = like.spatial();
-  const int per = regressor_columns_per_joint(spatial);
+  const int per = model::regressor_columns_per_joint(spatial);
   out.viscous.resize(n);
   out.coulomb.resize(n);
   for (int i = 0; i < n; ++i) {
@@ -142,15 +142,16 @@ ConsistentParameters parameters_of(const Eigen::VectorXd& pi, const Params& like
 
 ConsistentParameters consistent_parameters(const coupling::BaseParameters& base,
                                            const Eigen::VectorXd& estimate,
-                                           const Eigen::VectorXd& deviation, const Params& prior,
+                                           const Eigen::VectorXd& deviation,
+                                           const model::Params& prior,
                                            const Eigen::VectorXd& prior_viscous,
                                            const Eigen::VectorXd& prior_coulomb) {
   const int n = prior.dof();
   const bool spatial = prior.spatial();
-  const int per = regressor_columns_per_joint(spatial), inertial = per - 2;
+  const int per = model::regressor_columns_per_joint(spatial), inertial = per - 2;
   const int nb = body_parameters(spatial), P = n * per;
   const int unknowns = n * (nb + 2);  // per joint: its body's theta, then fv, fc
-  const Eigen::VectorXd pi0 = parameter_vector(prior, prior_viscous, prior_coulomb);
+  const Eigen::VectorXd pi0 = model::parameter_vector(prior, prior_viscous, prior_coulomb);
   // Each kind's scale: its largest |prior| over the arm (a floor for the kinds that are zero).
   Eigen::VectorXd scale(P);
   for (int k = 0; k < per; ++k) {

@@ -29,7 +29,7 @@
 namespace underact::ident {
 
 struct ConsistentParameters {
-  Params params;             ///< the full set: masses, COMs, inertias (about the COM)
+  model::Params params;      ///< the full set: masses, COMs, inertias (about the COM)
   Eigen::VectorXd viscous;   ///< per joint
   Eigen::VectorXd coulomb;   ///< per joint
   Eigen::VectorXd pi;        ///< its parameter vector (regressor.h)
@@ -49,12 +49,13 @@ inline constexpr int kMaxConsistentIterations = 500;
 /// physically consistent, by the method above. The geometry and gravity are `prior`'s.
 ConsistentParameters consistent_parameters(const coupling::BaseParameters& base,
                                            const Eigen::VectorXd& estimate,
-                                           const Eigen::VectorXd& deviation, const Params& prior,
+                                           const Eigen::VectorXd& deviation,
+                                           const model::Params& prior,
                                            const Eigen::VectorXd& prior_viscous,
                                            const Eigen::VectorXd& prior_coulomb);
 
 /// The parameters of pi (regressor.h's layout) on `like`'s geometry: c = h / m, the inertia
 /// moved from the link frame's origin to the COM, and the friction. m must be > 0.
-ConsistentParameters parameters_of(const Eigen::VectorXd& pi, const Params& like);
+ConsistentParameters parameters_of(const Eigen::VectorXd& pi, const model::Params& like);
 
 }  // namespace underact::ident

@@ -19,7 +19,7 @@ namespace {
 constexpr double kFrictionSmoothing = 0.01;  // rad/s: the plant's default (runtime/sim/friction.h)
 constexpr double kWorstCondition = 1e12;     // a rank-deficient run's condition number
 
-void check_options(const ArmModel& model, const ExcitationOptions& o) {
+void check_options(const model::ArmModel& model, const ExcitationOptions& o) {
   const int n = model.dof(), r = model.partition().r(), p = model.partition().p();
   if (o.harmonics < 1 || o.harmonics > control::Reference::kMaxHarmonics)
     throw std::invalid_argument("excitation: 1 to 16 harmonics");
@@ -38,7 +38,7 @@ void check_options(const ArmModel& model, const ExcitationOptions& o) {
 // sized once.
 class ExcitationRun {
  public:
-  ExcitationRun(ArmModel& model, const ExcitationOptions& o)
+  ExcitationRun(model::ArmModel& model, const ExcitationOptions& o)
       : model_(model), o_(o), part_(model.partition()), base_(model_base_parameters(model)) {
     const int n = part_.n, r = part_.r(), p = part_.p();
     M_ = Eigen::MatrixXd::Zero(n, n);
@@ -182,9 +182,9 @@ class ExcitationRun {
       e.violation = e.violation < 0 ? 0.0 : std::numeric_limits<double>::infinity();
   }
 
-  ArmModel& model_;
+  model::ArmModel& model_;
   const ExcitationOptions& o_;
-  const Partition& part_;
+  const model::Partition& part_;
   coupling::BaseParameters base_;
   std::vector<control::Reference> refs_;
   Eigen::MatrixXd M_, Mpp_, Y_, W_, gram_;
@@ -209,14 +209,14 @@ double uniform_signed(std::mt19937_64& g) {
 
 }  // namespace
 
-Excitation evaluate_excitation(ArmModel& model, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                               const ExcitationOptions& options) {
+Excitation evaluate_excitation(model::ArmModel& model, const Eigen::MatrixXd& a,
+                               const Eigen::MatrixXd& b, const ExcitationOptions& options) {
   check_options(model, options);
   ExcitationRun run(model, options);
   return run.run(a, b);
 }
 
-Excitation optimise_excitation(ArmModel& model, const ExcitationOptions& o) {
+Excitation optimise_excitation(model::ArmModel& model, const ExcitationOptions& o) {
   check_options(model, o);
   const int r = model.partition().r(), K = o.harmonics, d = 2 * r * K;
   ExcitationRun run(model, o);

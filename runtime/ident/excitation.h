@@ -57,11 +57,11 @@ struct Excitation {
 /// One run of the coefficients (a, b: r x K) with `options` (its offset, initial state, limits
 /// and friction): the condition number, the peaks and the violation. `model` gives the
 /// dynamics and the regressor (ArmModel::has_regressor()).
-Excitation evaluate_excitation(ArmModel& model, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                               const ExcitationOptions& options);
+Excitation evaluate_excitation(model::ArmModel& model, const Eigen::MatrixXd& a,
+                               const Eigen::MatrixXd& b, const ExcitationOptions& options);
 
 /// The optimised exciting run. Throws std::invalid_argument for options of the wrong sizes or
 /// out of range.
-Excitation optimise_excitation(ArmModel& model, const ExcitationOptions& options);
+Excitation optimise_excitation(model::ArmModel& model, const ExcitationOptions& options);
 
 }  // namespace underact::ident

@@ -181,7 +181,7 @@ PreparedLog prepare_log(const LogSamples& s, int n, const IdentificationOptions&
 
 }  // namespace
 
-IdentificationRows identification_rows(ArmModel& model, const coupling::BaseParameters& base,
+IdentificationRows identification_rows(model::ArmModel& model, const coupling::BaseParameters& base,
                                        const std::vector<LogSamples>& logs,
                                        const IdentificationOptions& options) {
   const int n = model.dof(), P = model.regressor_columns();
@@ -198,7 +198,7 @@ IdentificationRows identification_rows(ArmModel& model, const coupling::BasePara
   out.joint.reserve(static_cast<std::size_t>(total * n));
   Eigen::MatrixXd Y(n, P);
   Eigen::Index row = 0;
-  const Partition& part = model.partition();
+  const model::Partition& part = model.partition();
   for (const PreparedLog& p : prepared)
     for (Eigen::Index k = p.first; k < p.last; ++k) {
       ++out.samples;
@@ -234,7 +234,7 @@ IdentificationRows identification_rows(ArmModel& model, const coupling::BasePara
   return out;
 }
 
-TorquePrediction predicted_torques(ArmModel& model, const coupling::BaseParameters& base,
+TorquePrediction predicted_torques(model::ArmModel& model, const coupling::BaseParameters& base,
                                    const Eigen::VectorXd& estimate, const LogSamples& log,
                                    const IdentificationOptions& options) {
   const int n = model.dof(), P = model.regressor_columns();
@@ -258,7 +258,7 @@ TorquePrediction predicted_torques(ArmModel& model, const coupling::BaseParamete
   return out;
 }
 
-coupling::BaseParameters model_base_parameters(ArmModel& model) {
+coupling::BaseParameters model_base_parameters(model::ArmModel& model) {
   const int n = model.dof(), P = model.regressor_columns();
   const int states = 4 * P / n;
   std::vector<std::array<double, 2>> ranges;
@@ -280,7 +280,7 @@ namespace {
 // The names of the base parameters' combinations, one line each of format_base_parameters.
 std::vector<std::string> combination_names(const coupling::BaseParameters& b, int n, bool spatial) {
   const std::string text =
-      coupling::format_base_parameters(b, regressor_parameter_names(n, spatial));
+      coupling::format_base_parameters(b, model::regressor_parameter_names(n, spatial));
   std::vector<std::string> names;
   std::size_t start = 0;
   while (names.size() < b.base.size()) {
@@ -314,7 +314,7 @@ std::vector<int> unexcited(const Eigen::MatrixXd& W) {
 
 }  // namespace
 
-Identification identify(ArmModel& model, const std::vector<LogSamples>& logs,
+Identification identify(model::ArmModel& model, const std::vector<LogSamples>& logs,
                         const LogSamples* validation, const IdentificationOptions& options,
                         const Eigen::VectorXd& prior_viscous,
                         const Eigen::VectorXd& prior_coulomb) {
@@ -323,7 +323,7 @@ Identification identify(ArmModel& model, const std::vector<LogSamples>& logs,
   Identification id;
   id.base = model_base_parameters(model);
   id.names = combination_names(id.base, n, spatial);
-  id.prior = id.base.of(parameter_vector(model.params(), prior_viscous, prior_coulomb));
+  id.prior = id.base.of(model::parameter_vector(model.params(), prior_viscous, prior_coulomb));
   const Eigen::Index b = static_cast<Eigen::Index>(id.base.base.size());
   IdentificationRows rows = identification_rows(model, id.base, logs, options);
   id.samples = rows.samples;
@@ -379,7 +379,7 @@ Identification identify(ArmModel& model, const std::vector<LogSamples>& logs,
   if (validation) {
     const IdentificationRows v = identification_rows(model, id.base, {*validation}, options);
     double err = 0, ref = 0;
-    const Partition& part = model.partition();
+    const model::Partition& part = model.partition();
     for (Eigen::Index r = 0; r < v.W.rows(); ++r) {
       const int i = v.joint[static_cast<std::size_t>(r)];
       if (std::find(part.actuated.begin(), part.actuated.end(), i) == part.actuated.end()) continue;

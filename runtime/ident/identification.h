@@ -79,7 +79,7 @@ struct IdentificationRows {
 /// the two periods each acceleration spans (each is held over its period). Throws
 /// IdentificationError for a log with too few samples, or values so large that the rows
 /// overflow.
-IdentificationRows identification_rows(ArmModel& model, const coupling::BaseParameters& base,
+IdentificationRows identification_rows(model::ArmModel& model, const coupling::BaseParameters& base,
                                        const std::vector<LogSamples>& logs,
                                        const IdentificationOptions& options);
 
@@ -94,7 +94,7 @@ struct TorquePrediction {
 /// The torques `estimate` (the base parameters `base`) predicts on `log`: the states filtered
 /// and differentiated as identification_rows does with `options`, Y_b(q, qd, qdd) pi_b per
 /// sample. Throws IdentificationError as identification_rows does.
-TorquePrediction predicted_torques(ArmModel& model, const coupling::BaseParameters& base,
+TorquePrediction predicted_torques(model::ArmModel& model, const coupling::BaseParameters& base,
                                    const Eigen::VectorXd& estimate, const LogSamples& log,
                                    const IdentificationOptions& options);
 
@@ -102,7 +102,7 @@ TorquePrediction predicted_torques(ArmModel& model, const coupling::BaseParamete
 /// [-pi, pi), qd in [-2, 2), qdd in [-5, 5), coupling::ConfigurationSampler's kDefaultSeed:
 /// the states underact-gen --stats takes), stacked, reduced by coupling::base_parameters with
 /// regressor_priority.
-coupling::BaseParameters model_base_parameters(ArmModel& model);
+coupling::BaseParameters model_base_parameters(model::ArmModel& model);
 
 struct Identification {
   coupling::BaseParameters base;
@@ -124,7 +124,7 @@ struct Identification {
 /// Throws IdentificationError where the rows leave base parameters undetermined (naming them)
 /// or are fewer than twice the base parameters. `prior_viscous` and `prior_coulomb` (dim n)
 /// complete the model's parameters for Identification::prior.
-Identification identify(ArmModel& model, const std::vector<LogSamples>& logs,
+Identification identify(model::ArmModel& model, const std::vector<LogSamples>& logs,
                         const LogSamples* validation, const IdentificationOptions& options,
                         const Eigen::VectorXd& prior_viscous, const Eigen::VectorXd& prior_coulomb);
 

@@ -112,7 +112,7 @@ AnimationTiming animation_timing(double duration_s) {
 Animation animation(const sim::Scenario& sc, const sim::TrajectoryLog& log,
                     const sim::RunSummary& summary, const std::string& name,
                     const std::string& source) {
-  const Params& p = sc.params;  // the geometry: δ scales masses and inertias only
+  const model::Params& p = sc.params;  // the geometry: δ scales masses and inertias only
   const bool spatial = p.spatial(), cartesian = sc.controller.cartesian();
   const int n = p.dof();
   const std::vector<std::string> joints = sim::LogColumns::joint_names(sc.robot);

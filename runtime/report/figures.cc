@@ -100,7 +100,7 @@ Figure task_response(const ReproducedRun& r, std::string name, std::string title
               {},
               "outside right top"};
   PlotPanel e{"Tracking errors", "t (s)", "x_a^d - x_a (µm)", {}, {}, {}, "outside right top"};
-  const Partition& part = r.simulation->plant().model().partition();
+  const model::Partition& part = r.simulation->plant().model().partition();
   for (std::size_t k = 0; k < part.cartesian.size(); ++k) {
     const std::string c = description::task_coordinate_name(part.cartesian[k], part.spatial);
     const std::string style = fmt::format("lines lw 2 lc {}", k + 1);

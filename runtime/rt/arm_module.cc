@@ -20,7 +20,7 @@ ArmModule::ArmModule(std::unique_ptr<control::JointController> controller, Safet
       period_(period),
       tolerance_(tolerance),
       brake_settle_(brake_settle) {
-  const Partition& part = controller_->model().partition();
+  const model::Partition& part = controller_->model().partition();
   n_ = part.n;
   r_ = part.r();
   p_ = part.p();

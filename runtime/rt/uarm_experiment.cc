@@ -108,7 +108,7 @@ ExperimentResult UarmRig::run(ClockMode clock) {
   // The report.
   const sim::Scenario& sc = cfg_.scenario;
   const ArmMetrics& m = arm_->metrics();
-  const Partition& part = arm_->controller().model().partition();
+  const model::Partition& part = arm_->controller().model().partition();
   const double arm_period = 1.0 / cfg_.arm.rate_hz;
   sim::RunSummary& s = res.summary;
   s.scenario = cfg_.name;

@@ -16,7 +16,7 @@ namespace {
 
 /// Everything check_coupling reads, as bytes: the partition, the ranges, the torque limits and
 /// the parameters.
-std::string coupling_key(const description::RobotSpec& spec, const Params& p) {
+std::string coupling_key(const description::RobotSpec& spec, const model::Params& p) {
   std::string key;
   const auto add = [&key](const void* data, std::size_t size) {
     key.append(static_cast<const char*>(data), size);
@@ -62,15 +62,17 @@ std::string coupling_key(const description::RobotSpec& spec, const Params& p) {
 /// (and a PID gain matching's trial runs) share it. The check is deterministic (seeded), so a
 /// cached report is the one a fresh check would give. Bounded: cleared beyond 64 arms; a copy
 /// is returned, so a clear by another thread never pulls it away.
-CouplingReport cached_coupling(const description::RobotSpec& spec, const Params& params) {
+model::CouplingReport cached_coupling(const description::RobotSpec& spec,
+                                      const model::Params& params) {
   static std::mutex mutex;
-  static std::map<std::string, CouplingReport, std::less<>> cache;
+  static std::map<std::string, model::CouplingReport, std::less<>> cache;
   std::string key = coupling_key(spec, params);
   {
     std::lock_guard lock(mutex);
     if (const auto it = cache.find(key); it != cache.end()) return it->second;
   }
-  CouplingReport report = check_coupling(spec, params);  // outside the lock: milliseconds
+  model::CouplingReport report =
+      model::check_coupling(spec, params);  // outside the lock: milliseconds
   std::lock_guard lock(mutex);
   if (cache.size() >= 64) cache.clear();
   return cache.try_emplace(std::move(key), std::move(report)).first->second;
@@ -79,7 +81,7 @@ CouplingReport cached_coupling(const description::RobotSpec& spec, const Params&
 
 DiagnosisContext balancing_context(const description::RobotSpec& spec) {
   DiagnosisContext c;
-  const auto names = [&](const std::vector<int>& idx) { return choice_names(spec, idx); };
+  const auto names = [&](const std::vector<int>& idx) { return model::choice_names(spec, idx); };
   c.actuated = names(spec.actuated_joints());
   c.passive = names(spec.passive_joints());
   c.driving = names(spec.driving_joints());
@@ -88,34 +90,34 @@ DiagnosisContext balancing_context(const description::RobotSpec& spec) {
   return c;
 }
 
-DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Params& params,
+DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const model::Params& params,
                                    bool joint_space) {
   DiagnosisContext c = balancing_context(spec);
   c.balancing = false;
   c.joint_space = joint_space;
   if (spec.passive_count() == 0) return c;
-  const CouplingReport rep = cached_coupling(spec, params);
-  const std::vector<CouplingChoice>& all = joint_space ? rep.joint : rep.cartesian;
+  const model::CouplingReport rep = cached_coupling(spec, params);
+  const std::vector<model::CouplingChoice>& all = joint_space ? rep.joint : rep.cartesian;
   const std::vector<int>& order = joint_space ? rep.joint_rank : rep.cartesian_rank;
   const std::vector<int>& own = joint_space ? spec.controlled : spec.cartesian;
   if (all.empty()) return c;
   c.choice_name = joint_space ? "q_c" : "x_a";
-  c.choice = choice_names(spec, own, !joint_space);
+  c.choice = model::choice_names(spec, own, !joint_space);
   int own_k = -1;
   for (std::size_t k = 0; k < all.size(); ++k)
-    if (same_choice(all[k].controlled, own)) own_k = static_cast<int>(k);
+    if (model::same_choice(all[k].controlled, own)) own_k = static_cast<int>(k);
   if (own_k >= 0) {
     c.choice_stats = all[own_k].stats;
     c.choice_authority = all[own_k].authority;
   }
-  const CouplingChoice& best = all[order.front()];
-  c.recommended = choice_names(spec, best.controlled, !joint_space);
+  const model::CouplingChoice& best = all[order.front()];
+  c.recommended = model::choice_names(spec, best.controlled, !joint_space);
   // Only a strictly better rank counts: a tie is no evidence against the run's choice. In joint
   // space the rank is the torque authority's, then the index's (coupling::rank); x_a's is the
   // index's.
-  const bool above = joint_space && own_k >= 0 ? joint_ranks_above(rep, order.front(), own_k)
+  const bool above = joint_space && own_k >= 0 ? model::joint_ranks_above(rep, order.front(), own_k)
                                                : best.stats.p5 > c.choice_stats.p5;
-  c.recommended_differs = !same_choice(best.controlled, own) && above;
+  c.recommended_differs = !model::same_choice(best.controlled, own) && above;
   return c;
 }
 

@@ -35,7 +35,7 @@ struct DiagnosisContext {
 
 /// Runs the coupling check of the spec's partition (the index does not depend on delta, which
 /// scales M) for the diagnosis of a run in joint or Cartesian space.
-DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const Params& params,
+DiagnosisContext diagnosis_context(const description::RobotSpec& spec, const model::Params& params,
                                    bool joint_space);
 
 /// The context of a balancing controller's run (the LQR, docs/linearization.md): the names

@@ -14,7 +14,7 @@ namespace underact::sim {
 class LogColumns {
  public:
   /// `joints`: the n joints' names, in spec order.
-  LogColumns(std::vector<std::string> joints, const Partition& partition)
+  LogColumns(std::vector<std::string> joints, const model::Partition& partition)
       : joints_(std::move(joints)), part_(partition) {}
   /// The joints' names of a robot spec.
   static std::vector<std::string> joint_names(const description::RobotSpec& robot);
@@ -39,7 +39,7 @@ class LogColumns {
 
  private:
   std::vector<std::string> joints_;
-  const Partition& part_;
+  const model::Partition& part_;
   std::vector<std::string> names_;
 };
 

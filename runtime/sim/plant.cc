@@ -23,7 +23,7 @@ void check_plant_config(const PlantConfig& c, int n, int r) {
   if (c.substeps < 1) throw std::invalid_argument("Plant: substeps must be at least 1");
 }
 
-Plant::Plant(std::unique_ptr<ArmModel> truth, PlantConfig config)
+Plant::Plant(std::unique_ptr<model::ArmModel> truth, PlantConfig config)
     : truth_(std::move(truth)),
       config_(std::move(config)),
       rk4_(2 * truth_->dof()),
@@ -60,7 +60,7 @@ void Plant::reset(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
 }
 
 void Plant::update_held() noexcept {
-  const Partition& part = truth_->partition();
+  const model::Partition& part = truth_->partition();
   std::fill(held_.begin(), held_.end(), 0);
   for (int k = 0; k < part.p(); ++k) held_[part.passive[k]] = braked_[k];
   free_count_ = 0;
@@ -69,7 +69,7 @@ void Plant::update_held() noexcept {
 }
 
 void Plant::set_brakes(const std::vector<char>& engage) noexcept {
-  const Partition& part = truth_->partition();
+  const model::Partition& part = truth_->partition();
   const int n = dof();
   for (int k = 0; k < part.p(); ++k) {
     if (engage[k] == braked_[k]) continue;
@@ -87,7 +87,7 @@ void Plant::set_brakes(const std::vector<char>& engage) noexcept {
       B_(kj, 0) = 1.0;
       Eigen::Block<Eigen::MatrixXd> A = A_.topLeftCorner(free_count_, free_count_);
       Eigen::Block<Eigen::MatrixXd> x = B_.topRows(free_count_);
-      if (cholesky_solve_in_place(A, x)) {
+      if (model::cholesky_solve_in_place(A, x)) {
         const double lambda = -y_[n + j] / x(kj, 0);
         for (int a = 0; a < free_count_; ++a) y_[n + free_[a]] += lambda * x(a, 0);
       }
@@ -101,7 +101,7 @@ void Plant::set_brakes(const std::vector<char>& engage) noexcept {
 void Plant::acceleration(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                          const Eigen::Ref<const Eigen::VectorXd>& qd,
                          Eigen::Ref<Eigen::VectorXd> qdd) noexcept {
-  const Partition& part = truth_->partition();
+  const model::Partition& part = truth_->partition();
   const int n = dof();
   // Generalised force besides the brakes: tau (tau_p = 0, eq. (2)) - f + d.
   double* force = tau_.data();
@@ -141,7 +141,7 @@ void Plant::acceleration(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
   } else {
     Eigen::Block<Eigen::MatrixXd> A = A_.topLeftCorner(m, m);
     Eigen::Block<Eigen::MatrixXd> x = B_.topRows(m);
-    if (cholesky_solve_in_place(A, x))  // M_FF is positive definite: never fails
+    if (model::cholesky_solve_in_place(A, x))  // M_FF is positive definite: never fails
       for (int a = 0; a < m; ++a) qdd[free_[a]] = x(a, 0);
   }
   if (record_holding_) {

@@ -37,10 +37,10 @@ void check_plant_config(const PlantConfig& c, int n, int r);
 class Plant {
  public:
   /// `truth`: the model with the true parameters. Throws std::invalid_argument on bad sizes.
-  Plant(std::unique_ptr<ArmModel> truth, PlantConfig config);
+  Plant(std::unique_ptr<model::ArmModel> truth, PlantConfig config);
 
   int dof() const { return truth_->dof(); }
-  const ArmModel& model() const { return *truth_; }
+  const model::ArmModel& model() const { return *truth_; }
   const PlantConfig& config() const { return config_; }
 
   /// Sets the time and the state and releases every brake.
@@ -76,7 +76,7 @@ class Plant {
  private:
   void update_held() noexcept;
 
-  std::unique_ptr<ArmModel> truth_;
+  std::unique_ptr<model::ArmModel> truth_;
   PlantConfig config_;
   Rk4 rk4_;
   double t_ = 0.0;

@@ -14,7 +14,7 @@ int checked_count(int count) {
 
 }  // namespace
 
-PlantBatch::PlantBatch(std::unique_ptr<ArmModel> truth, PlantConfig config, int count)
+PlantBatch::PlantBatch(std::unique_ptr<model::ArmModel> truth, PlantConfig config, int count)
     : truth_(std::move(truth)),
       config_(std::move(config)),
       count_(checked_count(count)),
@@ -39,7 +39,7 @@ void PlantBatch::reset(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
 }
 
 void PlantBatch::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy) noexcept {
-  const Partition& part = truth_->partition();
+  const model::Partition& part = truth_->partition();
   const int n = dof(), c = count_;
   const Eigen::Index m = static_cast<Eigen::Index>(n) * c;
   const double* q = y.data();
@@ -60,11 +60,11 @@ void PlantBatch::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd&
   // eq. (1) solved for every arm: in one call of the batched kernel, or arm by arm.
   const double* in[] = {q, qd, force_.data()};
   double* out[] = {dy.data() + m};
-  truth_->evaluate_batch(KernelId::forward_dynamics, c, in, out, nullptr);
+  truth_->evaluate_batch(model::KernelId::forward_dynamics, c, in, out, nullptr);
 }
 
 void PlantBatch::step(const Eigen::Ref<const Eigen::VectorXd>& tau_a, double period) noexcept {
-  const Partition& part = truth_->partition();
+  const model::Partition& part = truth_->partition();
   for (int k = 0; k < part.r(); ++k) {
     const double lim = config_.torque_limit[k];
     for (int a = 0; a < count_; ++a) {

@@ -25,13 +25,13 @@ class PlantBatch {
  public:
   /// `truth`: the model with the true parameters, shared by every arm; `config` as Plant's.
   /// Throws std::invalid_argument on bad sizes or count < 1.
-  PlantBatch(std::unique_ptr<ArmModel> truth, PlantConfig config, int count);
+  PlantBatch(std::unique_ptr<model::ArmModel> truth, PlantConfig config, int count);
 
   int dof() const { return truth_->dof(); }
   int count() const { return count_; }
-  const ArmModel& model() const { return *truth_; }
+  const model::ArmModel& model() const { return *truth_; }
   /// Whether step() calls the batched kernel (else the model arm by arm).
-  bool batched() const { return truth_->batched(KernelId::forward_dynamics); }
+  bool batched() const { return truth_->batched(model::KernelId::forward_dynamics); }
 
   /// Sets the time and every arm's state (n x count each, structure of arrays).
   void reset(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -52,7 +52,7 @@ class PlantBatch {
   // dy = (qd, qdd) at (t, y) for every arm.
   void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy) noexcept;
 
-  std::unique_ptr<ArmModel> truth_;
+  std::unique_ptr<model::ArmModel> truth_;
   PlantConfig config_;
   int count_;
   bool has_disturbance_ = false;

@@ -12,7 +12,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-void RunMetrics::reset(const Partition& part, std::optional<control::BrakeThresholds> window) {
+void RunMetrics::reset(const model::Partition& part,
+                       std::optional<control::BrakeThresholds> window) {
   const int r = part.r(), p = part.p();
   last_unsettled_ = 0.0;
   ever_unsettled_ = false;

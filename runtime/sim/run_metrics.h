@@ -23,7 +23,7 @@ class RunMetrics {
   /// For the partition's r actuators, p passive and p driving joints; `window`: the braking
   /// sequence's thresholds in joint space (none in Cartesian space). Allocates (call before
   /// the run).
-  void reset(const Partition& part, std::optional<control::BrakeThresholds> window);
+  void reset(const model::Partition& part, std::optional<control::BrakeThresholds> window);
   /// A control instant t with the largest |error| of the task; `cartesian`: a task error in
   /// metres (kept as the run's largest), else joint angles.
   void observe_error(double t, double max_abs_error, double tolerance, bool cartesian) noexcept;

@@ -525,7 +525,7 @@ void read_lqr_controller(const Node& c, Scenario& sc) {
   }
   cs.period = sc.period;
   try {
-    control::make_lqr_controller(cs, make_numeric_model(sc.robot, controller_params(sc)));
+    control::make_lqr_controller(cs, model::make_numeric_model(sc.robot, controller_params(sc)));
   } catch (const std::exception& e) {
     c["setpoint_deg"].fail(e.what());
   }
@@ -583,7 +583,7 @@ void read_model(const Node& root, Scenario& sc) {
       node.fail(fmt::format("joint {} is '{}' ({}), the robot's '{}' ({})", i + 1, m.joints[i].name,
                             m.joints[i].actuated ? "actuated" : "passive", sc.robot.joints[i].name,
                             sc.robot.joints[i].actuated ? "actuated" : "passive"));
-  Params p = Params::from_spec(m);
+  model::Params p = model::Params::from_spec(m);
   if (p.axis != sc.params.axis)
     node.fail("its axis signs are not the robot's (they are its structure)");
   if (p.spatial() && !(*p.geometry == *sc.params.geometry))
@@ -619,7 +619,7 @@ Scenario read_scenario(const Node& root, bool allow_match) {
                              : std::filesystem::path(sc.file).stem().string();
   sc.robot = load_robot(root["robot"]);
   const int n = sc.robot.dof();
-  sc.params = Params::from_spec(sc.robot);
+  sc.params = model::Params::from_spec(sc.robot);
   if (root.has("gravity")) {  // the plane's 2-vector, a spatial arm's 3-vector (base frame)
     if (sc.robot.spatial)
       sc.params.gravity3 = read_vector(root["gravity"], 3, 1.0, gravity_value);
@@ -674,10 +674,10 @@ namespace {
 
 /// The parameters of the side `side`: the robot's (the controller's own `model` where the
 /// scenario names one), with delta (§5) and the per-link model errors where delta_on names it.
-Params side_params(const Scenario& sc, DeltaSide side) {
-  const Params& base = side == DeltaSide::controller && sc.model ? *sc.model : sc.params;
+model::Params side_params(const Scenario& sc, DeltaSide side) {
+  const model::Params& base = side == DeltaSide::controller && sc.model ? *sc.model : sc.params;
   if (sc.delta_on != side) return base;
-  Params p = base.scaled(sc.delta);
+  model::Params p = base.scaled(sc.delta);
   const ModelErrors& e = sc.model_errors;
   if (e.mass.size() == 0 || e.none()) return p;
   p.mass.array() *= e.mass.array();
@@ -696,9 +696,11 @@ Params side_params(const Scenario& sc, DeltaSide side) {
 
 }  // namespace
 
-Params plant_params(const Scenario& sc) { return side_params(sc, DeltaSide::plant); }
+model::Params plant_params(const Scenario& sc) { return side_params(sc, DeltaSide::plant); }
 
-Params controller_params(const Scenario& sc) { return side_params(sc, DeltaSide::controller); }
+model::Params controller_params(const Scenario& sc) {
+  return side_params(sc, DeltaSide::controller);
+}
 
 Scenario parse_scenario(const std::string& yaml, const std::string& file) {
   return read_scenario(description::parse_yaml(yaml, file), true);

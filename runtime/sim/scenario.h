@@ -48,12 +48,12 @@ struct Scenario {
   std::string file;  ///< where it was loaded from
   std::string name;  ///< the `name` key, else the file's stem
   description::RobotSpec robot;
-  Params params;                  ///< the spec's parameters (gravity override applied, no tilt)
+  model::Params params;           ///< the spec's parameters (gravity override applied, no tilt)
   Eigen::Vector2d plant_gravity;  ///< the plant's gravity: params.gravity plus the tilt
   /// The `model` key: the controller's model's parameters (masses, COMs, inertias and the
   /// lengths) from another spec of the same structure, e.g. one `underact identify --out`
   /// wrote; the gravity is the scenario's. Empty: the controller's model is the robot's.
-  std::optional<Params> model;
+  std::optional<model::Params> model;
   double delta = 1.0;  ///< masses and inertias of one side = delta x the other's (§5)
   DeltaSide delta_on = DeltaSide::plant;  ///< the side delta scales
   double duration = 0.0;                  ///< s
@@ -75,7 +75,7 @@ struct Scenario {
   std::shared_ptr<const Scenario> match_peak_torque;
 
   /// Which dynamics the plant and the controller use (not a scenario key: `simulate --backend`).
-  Backend backend = Backend::best;
+  model::Backend backend = model::Backend::best;
 
   /// `joint_limits: stop` (the default): the run stops at the first control instant a joint is
   /// beyond its spec limits (a hard stop or the arm's safety); `ignore`: limits are not checked.
@@ -87,10 +87,10 @@ struct Scenario {
 
 /// The plant's parameters: `params`, times delta and the model errors on the plant side (the
 /// tilt is not applied).
-Params plant_params(const Scenario& sc);
+model::Params plant_params(const Scenario& sc);
 /// The controller's parameters: `params`, times delta and the model errors on the controller
 /// side.
-Params controller_params(const Scenario& sc);
+model::Params controller_params(const Scenario& sc);
 
 /// Loads and validates a scenario file; the robot path is relative to the scenario's folder.
 Scenario load_scenario(const std::string& path);

@@ -15,16 +15,16 @@
 namespace underact::sim {
 
 std::unique_ptr<Plant> make_plant(const Scenario& sc, int substeps) {
-  Params truth = plant_params(sc);   // delta_on: plant scales the true arm (§5)
+  model::Params truth = plant_params(sc);  // delta_on: plant scales the true arm (§5)
   truth.gravity = sc.plant_gravity;  // the tilt is the plant's; the controller does not know it
   PlantConfig cfg{sc.friction, sc.torque_limit, sc.disturbance,
                   substeps > 0 ? substeps : sc.substeps};
-  return std::make_unique<Plant>(make_model(sc.robot, truth, sc.backend), std::move(cfg));
+  return std::make_unique<Plant>(model::make_model(sc.robot, truth, sc.backend), std::move(cfg));
 }
 
-std::unique_ptr<ArmModel> make_controller_model(const Scenario& sc) {
+std::unique_ptr<model::ArmModel> make_controller_model(const Scenario& sc) {
   // Uncertainty (§5): delta_on: controller scales the model's masses and inertias.
-  return make_model(sc.robot, controller_params(sc), sc.backend);
+  return model::make_model(sc.robot, controller_params(sc), sc.backend);
 }
 
 int TrajectoryLog::column(const std::string& name) const {
@@ -42,7 +42,7 @@ Simulation::Simulation(const Scenario& sc, PidTuning tuning)
       measuring_(sc.measurement.active()),
       actuating_(sc.actuation.active()) {
   plant_ = make_plant(scenario_);
-  const Partition& part = plant_->model().partition();
+  const model::Partition& part = plant_->model().partition();
   q_read_.resize(part.n);
   qd_read_.resize(part.n);
   tau_out_.resize(part.r());
@@ -100,7 +100,7 @@ void Simulation::control_at(double t, bool measured) noexcept {
 void Simulation::log_row(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) noexcept {
   if (log_.count >= log_.rows.rows()) return;
   const int n = static_cast<int>(q.size());
-  const Partition& part = plant_->model().partition();
+  const model::Partition& part = plant_->model().partition();
   const int r = part.r(), p = part.p();
   auto row = log_.rows.row(log_.count++);
   int c = 0;

@@ -100,7 +100,7 @@ class Simulation {
 /// friction, limits, disturbances; `substeps` > 0 overrides the scenario's RK4 substeps.
 std::unique_ptr<Plant> make_plant(const Scenario& scenario, int substeps = 0);
 /// The controller's model: the scenario's robot with controller_params(scenario) (§5).
-std::unique_ptr<ArmModel> make_controller_model(const Scenario& scenario);
+std::unique_ptr<model::ArmModel> make_controller_model(const Scenario& scenario);
 
 /// Runs a scenario; a PID scenario with match_peak_torque first runs the named VSC scenario and
 /// runs the PID saturated at its peak torque, at the smallest gain scale that reaches it

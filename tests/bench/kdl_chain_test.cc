@@ -14,7 +14,7 @@ using namespace underact::testing;
 
 TEST_CASE("kdl_chain has one RotZ joint per link and its tip at the arm's tip", "[bench][kdl]") {
   RandomArm rnd(5);
-  const Params p = rnd.params(4);
+  const model::Params p = rnd.params(4);
   const KDL::Chain chain = kdl_chain(p);
   REQUIRE(chain.getNrOfJoints() == 4);
   REQUIRE(chain.getNrOfSegments() == 4);
@@ -36,10 +36,10 @@ TEST_CASE("KDL's M and b equal the numeric model's on random chains, n = 2..8", 
   int compared = 0;
   for (int n = 2; n <= 8; ++n) {
     for (int chain = 0; chain < 5; ++chain) {
-      const Params p = rnd.params(n);
+      const model::Params p = rnd.params(n);
       KdlDynamics kdl(p);
       REQUIRE(kdl.dof() == n);
-      NumericData d(n);
+      model::NumericData d(n);
       Eigen::MatrixXd M(n, n), M_kdl(n, n);
       Eigen::VectorXd b(n), b_kdl(n);
       for (int k = 0; k < 20; ++k) {
@@ -64,9 +64,9 @@ TEST_CASE("KDL's forward dynamics equal M^-1 (tau - b) of the numeric model, n =
           "[bench][kdl]") {
   RandomArm rnd(24);
   for (int n = 2; n <= 8; ++n) {
-    const Params p = rnd.params(n);
+    const model::Params p = rnd.params(n);
     KdlForwardDynamics kdl(p);
-    NumericData d(n);
+    model::NumericData d(n);
     Eigen::MatrixXd M(n, n);
     Eigen::VectorXd b(n), qdd(n);
     for (int k = 0; k < 20; ++k) {

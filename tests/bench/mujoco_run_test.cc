@@ -37,7 +37,7 @@ double max_state_difference(const sim::Simulation& run, MujocoStep& mj, int subs
 TEST_CASE("F1's MuJoCo plant steps as the numeric plant does over F1's first 200 ms",
           "[bench][mujoco]") {
   sim::Scenario sc = sim::load_scenario(std::string(UNDERACT_SOURCE_DIR) + "/scenarios/F1.yaml");
-  sc.backend = Backend::numeric;
+  sc.backend = model::Backend::numeric;
   sc.duration = 0.2;  // before the brake (1.418 s): every joint free in both
   sim::Simulation run(sc);
   run.run();

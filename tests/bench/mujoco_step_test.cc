@@ -13,7 +13,7 @@ using namespace underact::testing;
 namespace {
 
 /// One classical RK4 step of (q, qd)' = (qd, M^-1 (tau - b)) with tau held.
-void rk4_step(const Params& p, NumericData& d, double h, const Eigen::VectorXd& tau,
+void rk4_step(const model::Params& p, model::NumericData& d, double h, const Eigen::VectorXd& tau,
               Eigen::VectorXd& q, Eigen::VectorXd& qd) {
   const Eigen::VectorXd v1 = qd, a1 = forward_dynamics(p, d, q, v1, tau);
   const Eigen::VectorXd v2 = qd + h / 2 * a1, a2 = forward_dynamics(p, d, q + h / 2 * v1, v2, tau);
@@ -32,11 +32,11 @@ TEST_CASE("MujocoStep is one classical RK4 step of the chain's dynamics, n = 2..
   int compared = 0;
   for (int n = 2; n <= 8; ++n) {
     for (int chain = 0; chain < 3; ++chain) {
-      const Params p = rnd.params(n);
+      const model::Params p = rnd.params(n);
       MujocoStep mj(p, dt);
       REQUIRE(mj.dof() == n);
       REQUIRE(mj.dt() == dt);
-      NumericData d(n);
+      model::NumericData d(n);
       for (int k = 0; k < 5; ++k) {
         Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n);
         const Eigen::VectorXd tau = rnd.vector(n, 2.0);

@@ -37,21 +37,22 @@ TEST_CASE("the spatial form of a planar arm reads back as that arm's planar valu
           "[spec][planar]") {
   RandomArm rnd(81);
   for (int n = 1; n <= 5; ++n) {
-    Params p = rnd.general_params(n);  // axis signs, zero offsets, across offsets
+    model::Params p = rnd.general_params(n);  // axis signs, zero offsets, across offsets
     // Joint 1's axis is the plane's normal, +1 by definition (with -1 the same arm is seen from
     // the plane's other side: mirrored values, the same dynamics, tested below).
     p.axis[0] = 1;
     const auto planar = planar_form(planar_as_spatial(p));
     REQUIRE(planar);
     CHECK_FALSE(planar->spatial);
-    const Params back = Params::from_spec(*planar);
+    const model::Params back = model::Params::from_spec(*planar);
     INFO("n = " << n);
     CHECK((back.axis - p.axis).cwiseAbs().maxCoeff() == 0.0);
     for (int i = 0; i < n; ++i)
       CHECK(std::remainder(back.zero_offset[i] - p.zero_offset[i], 2 * kPi) ==
             Approx(0.0).margin(1e-14));
-    for (const auto field : {&Params::mass, &Params::inertia, &Params::length,
-                             &Params::length_across, &Params::com, &Params::com_across})
+    for (const auto field :
+         {&model::Params::mass, &model::Params::inertia, &model::Params::length,
+          &model::Params::length_across, &model::Params::com, &model::Params::com_across})
       CHECK(((back.*field) - (p.*field)).cwiseAbs().maxCoeff() <= 1e-14);
     CHECK((back.gravity - p.gravity).cwiseAbs().maxCoeff() <= 1e-14);
   }
@@ -83,9 +84,9 @@ TEST_CASE("a planar arm in any plane, its axes either way, has the spatial model
     s.gravity3 = {g.x(), g.y(), g.z()};
     const auto planar = planar_form(s);
     REQUIRE(planar);
-    const Params ps = Params::from_spec(s), pp = Params::from_spec(*planar);
-    SpatialData d(n);
-    NumericData pd(n);
+    const model::Params ps = model::Params::from_spec(s), pp = model::Params::from_spec(*planar);
+    model::SpatialData d(n);
+    model::NumericData pd(n);
     Eigen::MatrixXd M(n, n), Mp(n, n);
     Eigen::VectorXd b(n), bp(n);
     for (int k = 0; k < 5; ++k) {

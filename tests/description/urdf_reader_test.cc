@@ -206,8 +206,9 @@ TEST_CASE("a URDF's rotated, offset frames give the M and b MuJoCo computes from
 
 TEST_CASE("the numeric model of a rotated, offset URDF gives MuJoCo's M and b", "[urdf]") {
   const std::string path = kUrdfDir + "tilted3.urdf";
-  const underact::Params p = underact::Params::from_spec(load_robot_description(path));
-  underact::NumericData d(3);
+  const underact::model::Params p =
+      underact::model::Params::from_spec(load_robot_description(path));
+  underact::model::NumericData d(3);
   Mujoco mj(path);
   std::mt19937 rng(112);
   std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-4.0, 4.0);
@@ -215,8 +216,8 @@ TEST_CASE("the numeric model of a rotated, offset URDF gives MuJoCo's M and b", 
     Eigen::VectorXd q(3), qd(3), b(3), bm;
     for (int i = 0; i < 3; ++i) q[i] = angle(rng), qd[i] = rate(rng);
     Eigen::MatrixXd M(3, 3), Mm;
-    underact::mass_matrix(p, d, q, M);
-    underact::bias(p, d, q, qd, b);
+    underact::model::mass_matrix(p, d, q, M);
+    underact::model::bias(p, d, q, qd, b);
     mj.evaluate(q, qd, Mm, bm);
     INFO("q = " << q.transpose() << ", qd = " << qd.transpose());
     CHECK((M - Mm).cwiseAbs().maxCoeff() < 1e-9 * Mm.cwiseAbs().maxCoeff());  // as above

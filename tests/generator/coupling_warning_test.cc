@@ -29,7 +29,7 @@ TEST_CASE("the generator's coupling index equals the runtime check's", "[generat
     const auto spec = description::load_robot_spec(std::string(UNDERACT_SOURCE_DIR) + file);
     const coupling::CouplingStats g = gen::spec_coupling(spec);
     const coupling::CouplingStats m =
-        joint_coupling(spec, Params::from_spec(spec), spec.driving_joints());
+        model::joint_coupling(spec, model::Params::from_spec(spec), spec.driving_joints());
     CHECK(g.samples == m.samples);
     CHECK(g.min == Approx(m.min).epsilon(1e-12));
     CHECK(g.p5 == Approx(m.p5).epsilon(1e-12));

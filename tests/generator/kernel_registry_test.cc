@@ -47,8 +47,8 @@ TEST_CASE("derive_kernels gives the registry's kernels in its order, with its ar
     CHECK_THROWS_AS(check_against_registry(spec, ks, !derivatives, regressor), std::logic_error);
     CHECK_THROWS_AS(check_against_registry(spec, ks, derivatives, !regressor), std::logic_error);
     std::vector<std::string> expected;
-    for (const KernelInfo& e : kKernels)
-      if (kernel_available(e, spec.spatial, spec.has_cartesian(), derivatives, regressor))
+    for (const model::KernelInfo& e : model::kKernels)
+      if (model::kernel_available(e, spec.spatial, spec.has_cartesian(), derivatives, regressor))
         expected.push_back(e.name);
     std::vector<std::string> names;
     for (const Kernel& k : ks) names.push_back(k.name);
@@ -82,8 +82,9 @@ TEST_CASE("every registry kernel has its wrappers and pointers in NAME_table.c",
         const bool regressor = !derivatives;  // each with and without
         const TableEntries t = table_entries("arm", spatial, cartesian, derivatives, regressor);
         int pointers = 0, missing = 0;
-        for (const KernelInfo& e : kKernels) {
-          const bool present = kernel_available(e, spatial, cartesian, derivatives, regressor);
+        for (const model::KernelInfo& e : model::kKernels) {
+          const bool present =
+              model::kernel_available(e, spatial, cartesian, derivatives, regressor);
           INFO(e.name << (spatial ? " spatial" : " planar") << (cartesian ? " with" : " without")
                       << " the Cartesian law" << (derivatives ? ", with" : ", without")
                       << " the derivatives");

@@ -31,7 +31,7 @@ namespace {
 // origin in the linear form the runtime converts them to, description::linear_inertia).
 std::optional<double> leaf_value(const std::string& c,
                                  const std::map<std::string, std::vector<double>>& inputs,
-                                 const Params& p) {
+                                 const model::Params& p) {
   int i = 0, k = 0;
   char field[32] = {0};
   if (std::sscanf(c.c_str(), "p->%31[a-z_][%d][%d]", field, &i, &k) == 3) {
@@ -60,7 +60,7 @@ std::optional<double> leaf_value(const std::string& c,
 // Returns its outputs, flattened in order, and its status (1 where a guard failed).
 std::pair<std::vector<double>, int> run(const Kernel& k, const ModelSymbols& sym,
                                         const std::map<std::string, std::vector<double>>& inputs,
-                                        const Params& p) {
+                                        const model::Params& p) {
   GiNaC::exmap values;
   for (const auto& [s, c] : sym.c_names)
     if (const auto v = leaf_value(c, inputs, p)) values[s] = GiNaC::numeric(*v);
@@ -104,23 +104,23 @@ TEST_CASE("the spatial kernels equal the numeric spatial model", "[generator][sp
     CHECK(methods == std::vector<std::string>{"LDL^T", "ABA"});
     CHECK_NOTHROW(check_against_registry(spec, emitted));
     // The model's own parameters differ from the spec's: they are run-time inputs.
-    Params p = Params::from_spec(spec).scaled(rnd.uniform(0.5, 1.5));
+    model::Params p = model::Params::from_spec(spec).scaled(rnd.uniform(0.5, 1.5));
     p.gravity3 = {rnd.uniform(-9, 9), rnd.uniform(-9, 9), rnd.uniform(-9, 9)};
-    const auto model = make_numeric_model(spec, p);
+    const auto model = model::make_numeric_model(spec, p);
     for (const Kernel& raw : kernels) {
-      const KernelInfo& e = kKernels[static_cast<int>([&] {
-        for (const KernelInfo& x : kKernels)
+      const model::KernelInfo& e = model::kKernels[static_cast<int>([&] {
+        for (const model::KernelInfo& x : model::kKernels)
           if (raw.name == x.name) return x.id;
         FAIL("not a registry kernel: " << raw.name);
-        return KernelId::mass_matrix;
+        return model::KernelId::mass_matrix;
       }())];
       INFO(e.name);
       // Random inputs of the registry's shapes (q's slides within ±0.5 m).
       std::map<std::string, std::vector<double>> inputs;
       std::vector<const double*> in;
-      const int ins = array_count(e.inputs), outs = array_count(e.outputs);
+      const int ins = model::array_count(e.inputs), outs = model::array_count(e.outputs);
       for (int i = 0; i < ins; ++i) {
-        const std::string name(array_name(e.inputs, i));
+        const std::string name(model::array_name(e.inputs, i));
         std::vector<double>& v = inputs[name];
         if (name == "q") {
           const Eigen::VectorXd q = testing::random_positions(rnd, spec);

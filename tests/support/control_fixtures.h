@@ -28,8 +28,8 @@ inline description::RobotSpec robot_spec(const std::string& name) {
 #endif
 
 /// A model of `spec` with its own parameters (the generated backend where compiled in).
-inline std::unique_ptr<ArmModel> spec_model(const description::RobotSpec& spec) {
-  return make_model(spec, Params::from_spec(spec));
+inline std::unique_ptr<model::ArmModel> spec_model(const description::RobotSpec& spec) {
+  return model::make_model(spec, model::Params::from_spec(spec));
 }
 
 #ifdef UNDERACT_SOURCE_DIR
@@ -37,9 +37,9 @@ inline std::unique_ptr<ArmModel> spec_model(const description::RobotSpec& spec) 
 struct TestRobot {
   explicit TestRobot(const std::string& name)
       : spec(robot_spec(name)), model(spec_model(spec)), n(spec.dof()), r(spec.actuated_count()) {}
-  const Partition& partition() const { return model->partition(); }
+  const model::Partition& partition() const { return model->partition(); }
   description::RobotSpec spec;
-  std::unique_ptr<ArmModel> model;
+  std::unique_ptr<model::ArmModel> model;
   int n, r;
 };
 #endif

@@ -22,8 +22,8 @@ class RandomArm {
   /// Plausible link parameters: 0.1–3 kg, 0.001–0.1 kg·m², 0.1–1 m, COM anywhere on the link;
   /// gravity of random direction and magnitude up to 10 m/s². The paper's geometry (axes +1, no
   /// offsets).
-  Params params(int n) {
-    Params p = Params::sized(n);
+  model::Params params(int n) {
+    model::Params p = model::Params::sized(n);
     for (int i = 0; i < n; ++i) {
       p.mass[i] = uniform(0.1, 3.0);
       p.inertia[i] = uniform(0.001, 0.1);
@@ -39,10 +39,10 @@ class RandomArm {
   /// has (docs/abi.md, "Parameters"), random values: zero offsets within ±180°, across offsets
   /// of the next joint and the COM within ±0.5 m. For a spec without the general geometry the
   /// same draws as params(n).
-  Params params(const description::RobotSpec& spec) {
+  model::Params params(const description::RobotSpec& spec) {
     if (spec.spatial) return spatial_params(spec);
     const int n = spec.dof();
-    Params p = params(n);
+    model::Params p = params(n);
     for (int i = 0; i < n; ++i) p.axis[i] = spec.joints[i].axis;
     for (int i = 0; i < n; ++i) {
       if (spec.has_zero_offsets()) p.zero_offset[i] = uniform(-kPi, kPi);
@@ -56,8 +56,8 @@ class RandomArm {
   /// scaled by one factor in [0.5, 2] (a rigid body's tensor stays one), its COM moved by up to
   /// 0.1 m along each axis, gravity of random direction and magnitude up to 10 m/s²; the
   /// geometry (structural) kept.
-  Params spatial_params(const description::RobotSpec& spec) {
-    Params p = Params::from_spec(spec);
+  model::Params spatial_params(const description::RobotSpec& spec) {
+    model::Params p = model::Params::from_spec(spec);
     for (int i = 0; i < spec.dof(); ++i) {
       const double k = uniform(0.5, 2.0);
       p.mass[i] *= k;
@@ -71,8 +71,8 @@ class RandomArm {
 
   /// params(n) with every quantity of the general geometry at random: axis signs, zero offsets
   /// within ±180°, across offsets within ±0.5 m.
-  Params general_params(int n) {
-    Params p = params(n);
+  model::Params general_params(int n) {
+    model::Params p = params(n);
     for (int i = 0; i < n; ++i) {
       p.axis[i] = integer(0, 1) ? 1.0 : -1.0;
       p.zero_offset[i] = uniform(-kPi, kPi);

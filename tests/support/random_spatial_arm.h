@@ -108,7 +108,7 @@ inline Eigen::VectorXd random_positions(RandomArm& rnd, const description::Robot
 /// the COM at (com, com_across, 0), the tip at the last link's (length, length_across, 0),
 /// gravity in the x-y plane. The moments about x and y (which planar motion never excites)
 /// equal the one about z.
-inline description::RobotSpec planar_as_spatial(const Params& p) {
+inline description::RobotSpec planar_as_spatial(const model::Params& p) {
   description::RobotSpec s;
   s.file = "planar";
   s.name = "planar";

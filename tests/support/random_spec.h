@@ -118,7 +118,7 @@ inline std::string spec_yaml(const description::RobotSpec& s) {
 
 /// The spec with the values of `p` (RandomArm::params(spec)), for what reads the spec's values
 /// (the generator's defaults, the MJCF export).
-inline description::RobotSpec with_values(description::RobotSpec s, const Params& p) {
+inline description::RobotSpec with_values(description::RobotSpec s, const model::Params& p) {
   for (int i = 0; i < s.dof(); ++i) {
     auto& j = s.joints[static_cast<std::size_t>(i)];
     j.link = {p.mass[i], p.inertia[i], p.length[i], p.com[i], p.length_across[i], p.com_across[i]};

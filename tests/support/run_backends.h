@@ -10,11 +10,11 @@
 
 namespace underact::testing {
 
-inline std::vector<Backend> whole_run_backends() {
+inline std::vector<model::Backend> whole_run_backends() {
 #if defined(UNDERACT_TEST_ASAN) || defined(UNDERACT_TEST_TSAN)
-  return {Backend::generated};
+  return {model::Backend::generated};
 #else
-  return {Backend::generated, Backend::numeric};
+  return {model::Backend::generated, model::Backend::numeric};
 #endif
 }
 

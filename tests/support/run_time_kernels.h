@@ -20,9 +20,9 @@ namespace underact::testing {
 
 /// A robot's kernel table and spec; `owner` keeps run-time generated kernels loaded.
 struct TestRobot {
-  const KernelTable* table;
+  const model::KernelTable* table;
   description::RobotSpec spec;
-  std::shared_ptr<const LoadedKernels> owner = nullptr;
+  std::shared_ptr<const model::LoadedKernels> owner = nullptr;
 };
 
 /// Random arms make(n) for each n of `sizes`, named PREFIX + n and written as yaml(spec), their
@@ -36,11 +36,11 @@ std::vector<TestRobot> generated_at_run_time(const std::string& prefix,
                                              IsKind is_kind, bool derivatives = false) {
   const std::string gen = UNDERACT_BINARY_DIR "/generator/underact-gen";
   const auto stamp = std::filesystem::last_write_time(gen).time_since_epoch().count();
-  KernelOptions options;
+  model::KernelOptions options;
   options.generate = true;
   options.cache_dir = fmt::format("{}/tests/{}-kernels-{}", UNDERACT_BINARY_DIR, prefix, stamp);
   options.derivatives = derivatives;
-  set_kernel_options(options);
+  model::set_kernel_options(options);
   std::vector<TestRobot> out;
   const std::string dir = temp_dir();
   for (int n : sizes) {
@@ -50,10 +50,10 @@ std::vector<TestRobot> generated_at_run_time(const std::string& prefix,
     write_file(file, yaml(s));
     const auto spec = description::load_robot_spec(file);
     REQUIRE(is_kind(spec));
-    auto k = cached_kernels(spec);
+    auto k = model::cached_kernels(spec);
     out.push_back({&k->table(), spec, k});
   }
-  set_kernel_options({});
+  model::set_kernel_options({});
   return out;
 }
 

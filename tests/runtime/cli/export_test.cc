@@ -70,11 +70,11 @@ TEST_CASE("the exported MJCF gives MuJoCo underact's M and b (planar and spatial
         std::string(UNDERACT_SOURCE_DIR "/robots/iiwa7.urdf"),
         std::string(UNDERACT_SOURCE_DIR "/robots/spatial4.urdf")}) {
     const auto spec = description::load_robot_description(file);
-    const Params p = Params::from_spec(spec);
+    const model::Params p = model::Params::from_spec(spec);
     const int n = spec.dof();
     const auto mj = exported(file, dir);
     REQUIRE(mj->model()->nv == n);
-    NumericData d(n);
+    model::NumericData d(n);
     Eigen::MatrixXd M(n, n);
     Eigen::VectorXd b(n), x(3);
     double worst_M = 0.0, worst_b = 0.0, worst_tip = 0.0;

@@ -27,7 +27,7 @@ TEST_CASE("the task error is x_a^d - x_a of the tip, the torque eq. (12) at the 
           "[control][cartesian]") {
   const TestRobot robot(GENERATE(as<std::string>(), "uarm2", "arm3"));
   INFO(robot.spec.name);
-  const Partition& part = robot.partition();
+  const model::Partition& part = robot.partition();
   const int n = robot.n, r = robot.r;
   RandomArm rnd(30);
   const VscGains gains = vsc_gains(r, 50.0, 100.0, 0.1);

@@ -42,7 +42,7 @@ JointErrors joint_errors(const std::vector<Reference>& refs, double t, const Eig
 }
 
 /// tau_a (spec order of q_a) placed into the generalised force on all n joints.
-Eigen::VectorXd full_torque(const Partition& part, const Eigen::VectorXd& tau_a) {
+Eigen::VectorXd full_torque(const model::Partition& part, const Eigen::VectorXd& tau_a) {
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(part.n);
   for (int k = 0; k < part.r(); ++k) tau[part.actuated[k]] = tau_a[k];
   return tau;
@@ -58,7 +58,7 @@ TEST_CASE("a free passive joint: eq. (20) at the VSC's required acceleration of 
           "[control][joint]") {
   const TestRobot robot(GENERATE(as<std::string>(), "uarm2", "arm3"));
   INFO(robot.spec.name);
-  const Partition& part = robot.partition();
+  const model::Partition& part = robot.partition();
   const int n = robot.n, r = robot.r;
   RandomArm rnd(20);
   const VscGains gains = vsc_gains(r, 12.0, 25.0, 0.1);
@@ -97,7 +97,7 @@ TEST_CASE("the braking sequence switches to eq. (21) inside the thresholds and s
           "[control][joint][brake]") {
   const TestRobot robot(GENERATE(as<std::string>(), "uarm2", "arm3"));
   INFO(robot.spec.name);
-  const Partition& part = robot.partition();
+  const model::Partition& part = robot.partition();
   const int n = robot.n, r = robot.r;
   RandomArm rnd(21);
   REQUIRE(part.p() == 1);
@@ -171,7 +171,7 @@ TEST_CASE("the braked law starts afresh when eq. (21) takes over", "[control][jo
 
 TEST_CASE("a PID outer law integrates the error of q_c step by step", "[control][joint][pid]") {
   const TestRobot robot("arm3");
-  const Partition& part = robot.partition();
+  const model::Partition& part = robot.partition();
   const PidGains gains = pid_gains(2, 16.0, 8.0, 4.0);
   JointController c(spec_model(robot.spec), moving_references(3, kAmplitude),
                     std::make_unique<PidLaw>(gains), std::make_unique<PidLaw>(gains), {});

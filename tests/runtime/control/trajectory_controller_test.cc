@@ -35,7 +35,7 @@ TEST_CASE("the trajectory tracker's torque moves the actuated joints as required
     const double a[] = {0.4, -0.3}, b[] = {0.2, 0.1};
     for (int k = 0; k < r; ++k) refs.push_back(Reference::fourier(0.1 * k, 0.3, a, b, 2));
     TrajectoryController c(spec_model(spec), refs, pd(r, 100.0, 20.0));
-    std::unique_ptr<ArmModel> plant = spec_model(spec);
+    std::unique_ptr<model::ArmModel> plant = spec_model(spec);
     Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(n, 0.3, -0.5),
                     qd = Eigen::VectorXd::LinSpaced(n, -0.2, 0.4);
     HeapCounter heap;
@@ -45,7 +45,7 @@ TEST_CASE("the trajectory tracker's torque moves the actuated joints as required
     // The plant's forward dynamics under tau = (tau_a, 0): the actuated joints' accelerations
     // are the law's, q_dd^d + K_d e_dot + K_p e.
     Eigen::VectorXd tau = Eigen::VectorXd::Zero(n), qdd(n);
-    const Partition& part = plant->partition();
+    const model::Partition& part = plant->partition();
     for (int k = 0; k < r; ++k) tau[part.actuated[k]] = c.tau()[k];
     plant->forward_dynamics(q, qd, tau, qdd);
     for (int k = 0; k < r; ++k) {

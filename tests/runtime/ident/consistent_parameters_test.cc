@@ -19,7 +19,7 @@ namespace {
 
 // Every body physically consistent: m > 0 and I about the COM positive definite, in space with
 // each principal moment below the sum of the other two.
-void check_consistent(const Params& p) {
+void check_consistent(const model::Params& p) {
   for (int i = 0; i < p.dof(); ++i) {
     INFO("body " << i + 1);
     CHECK(p.mass[i] > 0);
@@ -38,13 +38,13 @@ void check_consistent(const Params& p) {
 
 struct Case {
   description::RobotSpec spec;
-  Params prior, truth;
+  model::Params prior, truth;
   Eigen::VectorXd viscous, coulomb;
 };
 
 Case make_case(const std::string& file) {
   Case c{description::load_robot_description(file), {}, {}, {}, {}};
-  c.prior = Params::from_spec(c.spec);
+  c.prior = model::Params::from_spec(c.spec);
   c.truth = c.prior.scaled(1.3);
   const int n = c.spec.dof();
   c.viscous = Eigen::VectorXd::LinSpaced(n, 0.01, 0.05);
@@ -61,9 +61,10 @@ TEST_CASE("the consistent full set reproduces the base parameters, planar and sp
         UNDERACT_SOURCE_DIR "/tests/specs/tspatial3.yaml"}) {
     const Case c = make_case(file);
     const int n = c.spec.dof();
-    auto model = make_numeric_model(c.spec, c.prior);
+    auto model = model::make_numeric_model(c.spec, c.prior);
     const coupling::BaseParameters base = model_base_parameters(*model);
-    const Eigen::VectorXd estimate = base.of(parameter_vector(c.truth, c.viscous, c.coulomb));
+    const Eigen::VectorXd estimate =
+        base.of(model::parameter_vector(c.truth, c.viscous, c.coulomb));
     const Eigen::VectorXd deviation = 1e-4 * estimate.cwiseAbs();
     const ConsistentParameters full = consistent_parameters(
         base, estimate, deviation, c.prior, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
@@ -84,7 +85,7 @@ TEST_CASE("the consistent full set reproduces the base parameters, planar and sp
     CHECK((full.viscous - c.viscous).cwiseAbs().maxCoeff() < 1e-6);
     CHECK((full.coulomb - c.coulomb).cwiseAbs().maxCoeff() < 1e-6);
     // parameters_of inverts parameter_vector.
-    CHECK((parameter_vector(full.params, full.viscous, full.coulomb) - full.pi)
+    CHECK((model::parameter_vector(full.params, full.viscous, full.coulomb) - full.pi)
               .cwiseAbs()
               .maxCoeff() <= 1e-12 * full.pi.cwiseAbs().maxCoeff());
   }
@@ -96,10 +97,10 @@ TEST_CASE("the consistent full set moves a mass where the spec's would make a bo
   // m2: with a mass below 5 m2 link 2's inertia about its COM would be negative, so m2 must grow
   // (link 1's mx1 + 0.26 m2 and zz1 + 0.0676 m2 absorb it).
   const Case c = make_case(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
-  auto model = make_numeric_model(c.spec, c.prior);
+  auto model = model::make_numeric_model(c.spec, c.prior);
   const coupling::BaseParameters base = model_base_parameters(*model);
-  Eigen::VectorXd estimate = base.of(parameter_vector(c.truth, c.viscous, c.coulomb));
-  const auto names = regressor_parameter_names(2, false);
+  Eigen::VectorXd estimate = base.of(model::parameter_vector(c.truth, c.viscous, c.coulomb));
+  const auto names = model::regressor_parameter_names(2, false);
   Eigen::Index zz2 = -1, mx2 = -1;
   for (std::size_t j = 0; j < base.base.size(); ++j) {
     if (names[static_cast<std::size_t>(base.base[j])] == "zz2") zz2 = static_cast<Eigen::Index>(j);

@@ -39,7 +39,7 @@ ExcitationOptions uarm2_options() {
 TEST_CASE("an optimised exciting run is within its limits and better conditioned than its start",
           "[control][excitation]") {
   const description::RobotSpec spec = robot_spec("uarm2");
-  std::unique_ptr<ArmModel> model = spec_model(spec);
+  std::unique_ptr<model::ArmModel> model = spec_model(spec);
   ExcitationOptions o = uarm2_options();
   const Excitation e = optimise_excitation(*model, o);
   REQUIRE(e.feasible());
@@ -72,7 +72,7 @@ TEST_CASE("an optimised exciting run is within its limits and better conditioned
 TEST_CASE("an exciting run that exceeds a limit is reported, and bad options are refused",
           "[control][excitation]") {
   const description::RobotSpec spec = robot_spec("uarm2");
-  std::unique_ptr<ArmModel> model = spec_model(spec);
+  std::unique_ptr<model::ArmModel> model = spec_model(spec);
   ExcitationOptions o = uarm2_options();
   o.speed[1] = 20.0;  // the free link swings (about 6.5 rad/s below)
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(1, 3), b = Eigen::MatrixXd::Zero(1, 3);

@@ -31,7 +31,7 @@ const description::RobotSpec& ident_spec() {
 }
 
 struct Plant {
-  Params params = Params::from_spec(ident_spec()).scaled(1.3);
+  model::Params params = model::Params::from_spec(ident_spec()).scaled(1.3);
   Eigen::Vector2d viscous{0.05, 0.01}, coulomb{0.10, 0.02};
   double smoothing = 1e-3;  // the Coulomb part's tanh, rad/s
 };
@@ -42,7 +42,7 @@ struct Plant {
 // generated_model_test.cc): the numeric model would take most of this file's time under the
 // sanitizers.
 io::CsvTable plant_log(const Plant& plant, double seconds, bool braked, double phase) {
-  auto model = make_model(ident_spec(), plant.params, Backend::generated);
+  auto model = model::make_model(ident_spec(), plant.params, model::Backend::generated);
   const double dt = 1e-3, h = dt / 10;
   Eigen::Vector2d q(0.3, -0.4), qd(0, 0), qdd, tau;
   auto f = [&](const Eigen::Vector2d& x, const Eigen::Vector2d& v, Eigen::Vector2d& a) {
@@ -86,7 +86,7 @@ io::CsvTable plant_log(const Plant& plant, double seconds, bool braked, double p
 
 Identification identify_plant(const Plant& plant, const std::vector<io::CsvTable>& tables,
                               const io::CsvTable* validation, const IdentificationOptions& o) {
-  auto model = make_numeric_model(ident_spec(), Params::from_spec(ident_spec()));
+  auto model = model::make_numeric_model(ident_spec(), model::Params::from_spec(ident_spec()));
   std::vector<LogSamples> logs;
   for (const auto& t : tables) logs.push_back(log_samples(t, ident_spec()));
   std::optional<LogSamples> v;
@@ -100,13 +100,13 @@ TEST_CASE("identify recovers the plant's base parameters from its logs", "[ident
   const Plant plant;
   const std::vector<io::CsvTable> logs{plant_log(plant, 8.0, false, 0.0)};
   const io::CsvTable other = plant_log(plant, 4.0, false, 1.0);
-  auto truth_model = make_numeric_model(ident_spec(), plant.params);
+  auto truth_model = model::make_numeric_model(ident_spec(), plant.params);
   for (const double cutoff : {0.0, 20.0}) {
     IdentificationOptions o;
     o.cutoff_hz = cutoff;
     const Identification id = identify_plant(plant, logs, &other, o);
     const Eigen::VectorXd truth =
-        id.base.of(parameter_vector(plant.params, plant.viscous, plant.coulomb));
+        id.base.of(model::parameter_vector(plant.params, plant.viscous, plant.coulomb));
     INFO("cutoff " << cutoff << " Hz, condition " << id.condition);
     CHECK(id.names.size() == 10);  // uarm2 under gravity (docs/identification.md)
     CHECK(id.rows > 10000);
@@ -140,10 +140,10 @@ TEST_CASE("predicted_torques with the plant's base parameters gives its logged t
   const Plant plant;
   const io::CsvTable table = plant_log(plant, 4.0, false, 0.5);
   const LogSamples log = log_samples(table, ident_spec());
-  auto model = make_numeric_model(ident_spec(), Params::from_spec(ident_spec()));
+  auto model = model::make_numeric_model(ident_spec(), model::Params::from_spec(ident_spec()));
   const coupling::BaseParameters base = model_base_parameters(*model);
   const Eigen::VectorXd truth =
-      base.of(parameter_vector(plant.params, plant.viscous, plant.coulomb));
+      base.of(model::parameter_vector(plant.params, plant.viscous, plant.coulomb));
   IdentificationOptions o;
   o.cutoff_hz = 0;
   o.min_speed = 0;
@@ -183,7 +183,7 @@ TEST_CASE("log_samples names the file and the column a log lacks, and refuses sh
   short_log.values.resize(2 * log.columns.size());
   CHECK_THROWS_WITH(log_samples(short_log, ident_spec()), Catch::Contains("2 samples"));
   // 101 samples: too few for the 20 Hz filter's edges (2 x 102) and the differences.
-  auto model = make_numeric_model(ident_spec(), Params::from_spec(ident_spec()));
+  auto model = model::make_numeric_model(ident_spec(), model::Params::from_spec(ident_spec()));
   CHECK_THROWS_WITH(identify(*model, {log_samples(log, ident_spec())}, nullptr, {},
                              Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)),
                     Catch::Contains("101 samples, fewer than"));

@@ -13,12 +13,12 @@ TEST_CASE("ArmModel (numeric) calls allocate nothing", "[model][alloc]") {
   underact::testing::RandomArm rnd(31);
   for (int n : {2, 3, 6}) {
     const auto s = underact::testing::random_spec(rnd, n);
-    auto m = make_numeric_model(s, rnd.params(n));
+    auto m = model::make_numeric_model(s, rnd.params(n));
     const int r = m->partition().r();
     Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(r, 1);
     Eigen::MatrixXd M(n, n), J(3, n);
     Eigen::VectorXd b(n), x(3), a(3), tau(r), qdd(n), hold(m->partition().p());
-    const Params other = rnd.params(n);
+    const model::Params other = rnd.params(n);
     HeapCounter heap;
     m->mass_matrix(q, M);
     m->bias(q, qd, b);

@@ -39,7 +39,8 @@ TEST_CASE("a passive link balanced on its joint is weakly coupled everywhere", "
   // |M_12| / sqrt(M_11 M_22) = sqrt(I2 / M_11) is a constant: 0.00322 for I2 = 1e-6.
   const double I2 = 1e-6, M11 = 0.03 + 1.0 * 0.15 * 0.15 + I2 + 0.5 * 0.3 * 0.3;
   const auto spec = balanced_two_link(I2);
-  const CouplingReport rep = check_coupling(spec, Params::from_spec(spec), {500, 1});
+  const model::CouplingReport rep =
+      model::check_coupling(spec, model::Params::from_spec(spec), {500, 1});
   REQUIRE(rep.joint.size() == 1);
   const coupling::CouplingStats& s = rep.joint[0].stats;
   // CRBA forms M_12 = I2 as I2 + m2 |p2|^2 - m2 p2.p2, a cancellation of 0.045 against 1e-6:
@@ -50,7 +51,7 @@ TEST_CASE("a passive link balanced on its joint is weakly coupled everywhere", "
   CHECK(s.weak());
   // The Cartesian law (12) cannot move x_p with it either, for either choice of x_a.
   REQUIRE(rep.cartesian.size() == 2);
-  for (const CouplingChoice& c : rep.cartesian) CHECK(c.stats.weak());
+  for (const model::CouplingChoice& c : rep.cartesian) CHECK(c.stats.weak());
   // The paper's U-ARM (uarm2's links, COM 0.25 m out) is not weak.
   const auto uarm = parse_robot_spec(R"(name: u
 joints:
@@ -58,7 +59,8 @@ joints:
   - {name: q2, actuated: false, link: {mass: 0.29, inertia: 0.020, length: 0.29, com: 0.25}}
 )",
                                      "u.yaml");
-  CHECK(!check_coupling(uarm, Params::from_spec(uarm), {500, 1}).joint[0].stats.weak());
+  CHECK(
+      !model::check_coupling(uarm, model::Params::from_spec(uarm), {500, 1}).joint[0].stats.weak());
 }
 
 TEST_CASE("M_pd vanishes where the hand calculation says, and the check counts it", "[coupling]") {
@@ -71,13 +73,13 @@ joints:
   - {name: q3, actuated: false, link: {mass: 0.5, inertia: 0.002, length: 0.2, com: 0.1}}
 )",
                                      "t.yaml");
-  const Params params = Params::from_spec(spec);
-  NumericData d(3);
+  const model::Params params = model::Params::from_spec(spec);
+  model::NumericData d(3);
   Eigen::MatrixXd M(3, 3);
   const double q3 = std::acos(-(0.002 + 0.5 * 0.01) / (0.5 * 0.3 * 0.1));
   mass_matrix(params, d, Eigen::Vector3d(0.4, -1.0, q3), M);
   CHECK(coupling::joint_coupling_index(M, {2}, {1}) < 1e-14);
-  const CouplingReport rep = check_coupling(spec, params);
+  const model::CouplingReport rep = model::check_coupling(spec, params);
   REQUIRE(rep.joint.size() == 2);
   REQUIRE(rep.joint[0].driving == std::vector<int>{1});
   const coupling::CouplingStats& s = rep.joint[0].stats;
@@ -87,19 +89,21 @@ joints:
 
 TEST_CASE("the 3-link middle-passive arm ranks q_c = (wrist, elbow) first", "[coupling]") {
   const auto spec = description::load_robot_spec(UNDERACT_SOURCE_DIR "/examples/common/myarm.yaml");
-  const CouplingReport rep = check_coupling(spec, Params::from_spec(spec));
+  const model::CouplingReport rep = model::check_coupling(spec, model::Params::from_spec(spec));
   REQUIRE(rep.joint.size() == 2);
-  const CouplingChoice& best = rep.joint[rep.joint_rank[0]];
+  const model::CouplingChoice& best = rep.joint[rep.joint_rank[0]];
   CHECK(best.controlled == std::vector<int>{2, 1});  // wrist, elbow (passive joints last)
   CHECK(best.driving == std::vector<int>{0});
   CHECK(rep.joint[rep.joint_rank[1]].driving == std::vector<int>{2});
   // The same samples give the same numbers; another seed other samples.
-  const CouplingReport again = check_coupling(spec, Params::from_spec(spec));
+  const model::CouplingReport again = model::check_coupling(spec, model::Params::from_spec(spec));
   CHECK(again.joint[0].stats.p5 == rep.joint[0].stats.p5);
-  const CouplingReport other = check_coupling(spec, Params::from_spec(spec), {2000, 7});
+  const model::CouplingReport other =
+      model::check_coupling(spec, model::Params::from_spec(spec), {2000, 7});
   CHECK(other.joint[0].stats.p5 != rep.joint[0].stats.p5);
   // The index does not depend on delta (M scales with the masses and inertias).
-  const CouplingReport scaled = check_coupling(spec, Params::from_spec(spec).scaled(1.3));
+  const model::CouplingReport scaled =
+      model::check_coupling(spec, model::Params::from_spec(spec).scaled(1.3));
   CHECK(scaled.joint[0].stats.p5 == Approx(rep.joint[0].stats.p5).epsilon(1e-12));
 }
 
@@ -114,7 +118,7 @@ joints:
      link: {mass: 0.5, inertia: 0.002, length: 0.2, com: 0.1}}
 )",
                                      "t.yaml");
-  const CouplingReport rep = check_coupling(spec, Params::from_spec(spec));
+  const model::CouplingReport rep = model::check_coupling(spec, model::Params::from_spec(spec));
   REQUIRE(rep.joint[0].driving == std::vector<int>{1});
   INFO(rep.joint[0].stats.min);
   CHECK(rep.joint[0].stats.min > 0.5);

@@ -38,14 +38,15 @@ const std::vector<TestRobot>& derivative_robots() {
     std::vector<TestRobot> out;
     for (const char* name : {"uarm2", "arm3"}) {
       const std::string yaml = fmt::format("{}/robots/{}.yaml", UNDERACT_SOURCE_DIR, name);
-      out.push_back({find_compiled_robot(name),
+      out.push_back({model::find_compiled_robot(name),
                      description::load_robot_description(
                          std::filesystem::exists(yaml)
                              ? yaml
                              : fmt::format("{}/robots/{}.urdf", UNDERACT_SOURCE_DIR, name))});
     }
-    for (const KernelTable* t :
-         {&kernel_table_tchain3(), &kernel_table_tgeom3(), &kernel_table_tspatial3()})
+    for (const model::KernelTable* t :
+         {&model::kernel_table_tchain3(), &model::kernel_table_tgeom3(),
+          &model::kernel_table_tspatial3()})
       out.push_back({t, description::load_robot_spec(
                             fmt::format("{}/tests/specs/{}.yaml", UNDERACT_SOURCE_DIR, t->name))});
     RandomArm rnd(50);
@@ -83,7 +84,7 @@ template <class F>
 Eigen::MatrixXd deriv_central(const Eigen::VectorXd& x0, int rows, F f) {
   Eigen::MatrixXd D(rows, x0.size());
   Eigen::VectorXd x = x0, up(rows), down(rows);
-  central_differences(x, f, D, up, down);
+  model::central_differences(x, f, D, up, down);
   return D;
 }
 
@@ -94,10 +95,11 @@ TEST_CASE("every robot under test has its derivative kernels, and the numeric ba
   for (const TestRobot& r : derivative_robots()) {
     INFO(r.spec.name);
     REQUIRE(r.table != nullptr);
-    CHECK(kernel_mismatch(*r.table, r.spec).empty());
+    CHECK(model::kernel_mismatch(*r.table, r.spec).empty());
     CHECK(r.table->inverse_dynamics_derivatives_batch != nullptr);
-    CHECK(make_generated_model(*r.table, r.spec, Params::from_spec(r.spec))->has_derivatives());
-    CHECK(make_numeric_model(r.spec, Params::from_spec(r.spec))->has_derivatives());
+    CHECK(model::make_generated_model(*r.table, r.spec, model::Params::from_spec(r.spec))
+              ->has_derivatives());
+    CHECK(model::make_numeric_model(r.spec, model::Params::from_spec(r.spec))->has_derivatives());
   }
 }
 
@@ -113,9 +115,9 @@ TEST_CASE("generated derivatives equal central differences of the numeric model"
   for (const TestRobot& r : derivative_robots()) {
     const int n = r.spec.dof();
     for (int set = 0; set < 3; ++set) {
-      const Params p = rnd.params(r.spec);
-      auto gen = make_generated_model(*r.table, r.spec, p);
-      auto num = make_numeric_model(r.spec, p);
+      const model::Params p = rnd.params(r.spec);
+      auto gen = model::make_generated_model(*r.table, r.spec, p);
+      auto num = model::make_numeric_model(r.spec, p);
       Eigen::MatrixXd dq(n, n), dqd(n, n), num_dq(n, n), num_dqd(n, n), Minv(n, n), M(n, n);
       for (int k = 0; k < 5; ++k) {
         const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), qdd = rnd.vector(n, 5),
@@ -165,8 +167,8 @@ TEST_CASE("generated d qdd / dq and d qdd / dqd equal central differences of MuJ
     if (name != "arm3" && name != "tspatial3") continue;
     const int n = r.spec.dof();
     for (int set = 0; set < 2; ++set) {
-      const Params p = rnd.params(r.spec);
-      auto gen = make_generated_model(*r.table, r.spec, p);
+      const model::Params p = rnd.params(r.spec);
+      auto gen = model::make_generated_model(*r.table, r.spec, p);
       peers::MujocoChain mj(p);
       Eigen::MatrixXd dq(n, n), dqd(n, n), Minv(n, n);
       for (int k = 0; k < 5; ++k) {
@@ -190,7 +192,7 @@ TEST_CASE("the derivative kernels call the heap nowhere, scalar or batched, type
           "[generated][derivatives][alloc]") {
   for (const TestRobot& r : derivative_robots()) {
     const int n = r.spec.dof(), count = 50;
-    auto gen = make_generated_model(*r.table, r.spec, Params::from_spec(r.spec));
+    auto gen = model::make_generated_model(*r.table, r.spec, model::Params::from_spec(r.spec));
     const Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 0.3), qd = q, x = q;
     Eigen::MatrixXd A(n, n), B(n, n), C(n, n);
     std::vector<double> in(static_cast<std::size_t>(3 * n * count), 0.2),
@@ -200,8 +202,8 @@ TEST_CASE("the derivative kernels call the heap nowhere, scalar or batched, type
     underact::testing::HeapCounter heap;
     gen->inverse_dynamics_derivatives(q, qd, x, A, B);
     gen->forward_dynamics_derivatives(q, qd, x, A, B, C);
-    gen->evaluate_batch(KernelId::inverse_dynamics_derivatives, count, ins, outs, nullptr);
-    gen->evaluate_batch(KernelId::forward_dynamics_derivatives, count, ins, outs, nullptr);
+    gen->evaluate_batch(model::KernelId::inverse_dynamics_derivatives, count, ins, outs, nullptr);
+    gen->evaluate_batch(model::KernelId::forward_dynamics_derivatives, count, ins, outs, nullptr);
     const std::size_t calls = heap.calls();  // before INFO, which allocates
     INFO(r.spec.name);
     CHECK(calls == 0);

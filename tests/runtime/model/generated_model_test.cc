@@ -71,11 +71,11 @@ std::vector<Robot> robots_under_test() {
   std::vector<Robot> out;
   for (const char* name : {"uarm2", "arm3", "iiwa7", "spatial4"})
     out.push_back(
-        {find_compiled_robot(name), description::load_robot_description(robot_file(name))});
-#define UNDERACT_ADD(NAME)          \
-  if (!kernel_table_##NAME().baked) \
-    out.push_back(                  \
-        {&kernel_table_##NAME(),    \
+        {model::find_compiled_robot(name), description::load_robot_description(robot_file(name))});
+#define UNDERACT_ADD(NAME)                 \
+  if (!model::kernel_table_##NAME().baked) \
+    out.push_back(                         \
+        {&model::kernel_table_##NAME(),    \
          description::load_robot_spec(UNDERACT_SOURCE_DIR "/tests/specs/" #NAME ".yaml")});
   UNDERACT_TEST_ROBOTS(UNDERACT_ADD)
 #undef UNDERACT_ADD
@@ -85,7 +85,7 @@ std::vector<Robot> robots_under_test() {
 }
 
 // The spec a compiled-in table was generated from (robots/ or tests/specs/).
-description::RobotSpec spec_of(const KernelTable& t) {
+description::RobotSpec spec_of(const model::KernelTable& t) {
   const std::string robot = robot_file(t.name);
   return description::load_robot_description(
       std::filesystem::exists(robot)
@@ -100,7 +100,7 @@ bool close(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tol) {
   return max_abs(a - b) <= tol * (1.0 + max_abs(b));
 }
 
-Eigen::VectorXd embed(const Partition& part, const Eigen::VectorXd& tau_a) {
+Eigen::VectorXd embed(const model::Partition& part, const Eigen::VectorXd& tau_a) {
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(part.n);
   for (int i = 0; i < part.r(); ++i) tau[part.actuated[i]] = tau_a[i];
   return tau;
@@ -112,13 +112,13 @@ TEST_CASE("every robot of robots/ is compiled in, matches its spec and is the de
           "[generated]") {
   for (const auto& r : robots_under_test()) {
     REQUIRE(r.table != nullptr);
-    CHECK(kernel_mismatch(*r.table, r.spec).empty());
+    CHECK(model::kernel_mismatch(*r.table, r.spec).empty());
   }
-  CHECK(compiled_robots().size() == 4);
-  for (const KernelTable* t : compiled_robots()) {
+  CHECK(model::compiled_robots().size() == 4);
+  for (const model::KernelTable* t : model::compiled_robots()) {
     const auto s = description::load_robot_description(robot_file(t->name));
-    CHECK(make_model(s, Params::from_spec(s))->backend() == std::string("generated"));
-    CHECK(make_model(s, Params::from_spec(s), Backend::numeric)->backend() ==
+    CHECK(model::make_model(s, model::Params::from_spec(s))->backend() == std::string("generated"));
+    CHECK(model::make_model(s, model::Params::from_spec(s), model::Backend::numeric)->backend() ==
           std::string("numeric"));
   }
   // A spec whose structure differs from the compiled robot of its name falls back (best) or
@@ -126,17 +126,17 @@ TEST_CASE("every robot of robots/ is compiled in, matches its spec and is the de
   auto s = description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
   std::swap(s.joints[0].actuated, s.joints[1].actuated);
   s.controlled = {0};
-  CHECK(make_model(s, Params::from_spec(s))->backend() == std::string("numeric"));
+  CHECK(model::make_model(s, model::Params::from_spec(s))->backend() == std::string("numeric"));
   CHECK_THROWS_WITH(
-      make_model(s, Params::from_spec(s), Backend::generated),
+      model::make_model(s, model::Params::from_spec(s), model::Backend::generated),
       Catch::Contains("do not fit the spec") && Catch::Contains("actuated joints differ"));
   // Likewise a uarm2 with a zero offset or a clockwise joint: the geometry is structure.
   for (int variant = 0; variant < 2; ++variant) {
     auto g = description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
     if (variant == 0) g.joints[1].zero_offset = 0.1;
     if (variant == 1) g.joints[1].axis = -1;
-    CHECK(make_model(g, Params::from_spec(g))->backend() == std::string("numeric"));
-    CHECK_THROWS_WITH(make_model(g, Params::from_spec(g), Backend::generated),
+    CHECK(model::make_model(g, model::Params::from_spec(g))->backend() == std::string("numeric"));
+    CHECK_THROWS_WITH(model::make_model(g, model::Params::from_spec(g), model::Backend::generated),
                       Catch::Contains("the geometry differs"));
   }
 }
@@ -144,10 +144,11 @@ TEST_CASE("every robot of robots/ is compiled in, matches its spec and is the de
 TEST_CASE("the general geometry's parameters: offsets where the spec has them, axes fixed",
           "[generated]") {
   const auto spec = description::load_robot_spec(UNDERACT_SOURCE_DIR "/tests/specs/tgeom3.yaml");
-  auto m = make_generated_model(kernel_table_tgeom3(), spec, Params::from_spec(spec));
-  auto num = make_numeric_model(spec, Params::from_spec(spec));
+  auto m = model::make_generated_model(model::kernel_table_tgeom3(), spec,
+                                       model::Params::from_spec(spec));
+  auto num = model::make_numeric_model(spec, model::Params::from_spec(spec));
   // tgeom3 has across offsets of the COMs: a new value is honoured ...
-  Params p = Params::from_spec(spec);
+  model::Params p = model::Params::from_spec(spec);
   p.com_across[0] = 0.07;
   m->set_params(p);
   num->set_params(p);
@@ -158,18 +159,19 @@ TEST_CASE("the general geometry's parameters: offsets where the spec has them, a
   CHECK(close(Mg, Mn, 1e-12));
   // ... but it has no zero offsets and no across offsets of the next joints: its kernels take
   // them as zero, and refuse parameters that are not.
-  Params q_off = p;
+  model::Params q_off = p;
   q_off.zero_offset[1] = 0.2;
   CHECK_THROWS_WITH(m->set_params(q_off), Catch::Contains("no zero offsets"));
-  Params l_off = p;
+  model::Params l_off = p;
   l_off.length_across[2] = 0.01;
   CHECK_THROWS_WITH(m->set_params(l_off), Catch::Contains("no across offsets of the next joint"));
   // The axis signs are the arm's structure, in either backend.
-  Params flipped = p;
+  model::Params flipped = p;
   flipped.axis[0] = -1;
   CHECK_THROWS_WITH(m->set_params(flipped), Catch::Contains("axis signs are structural"));
   CHECK_THROWS_WITH(num->set_params(flipped), Catch::Contains("axis signs are structural"));
-  CHECK_THROWS_WITH(make_numeric_model(spec, flipped), Catch::Contains("joint 'q1' has axis 1"));
+  CHECK_THROWS_WITH(model::make_numeric_model(spec, flipped),
+                    Catch::Contains("joint 'q1' has axis 1"));
 }
 
 TEST_CASE("generated kernels equal the numeric model at 1000 states and parameter sets each",
@@ -177,15 +179,15 @@ TEST_CASE("generated kernels equal the numeric model at 1000 states and paramete
   RandomArm rnd(41);
   for (const auto& r : robots_under_test()) {
     const int n = r.spec.dof(), nr = r.spec.actuated_count();
-    auto gen = make_generated_model(*r.table, r.spec, Params::from_spec(r.spec));
-    auto num = make_numeric_model(r.spec, Params::from_spec(r.spec));
+    auto gen = model::make_generated_model(*r.table, r.spec, model::Params::from_spec(r.spec));
+    auto num = model::make_numeric_model(r.spec, model::Params::from_spec(r.spec));
     const int m = gen->task_rows();  // 3 planar, 6 spatial
     Eigen::MatrixXd Mg(n, n), Mn(n, n), Jg(m, n), Jn(m, n), Rg(3, 3), Rn(3, 3);
     Eigen::VectorXd bg(n), bn(n), xg(3), xn(3), ag(m), an(m), tg(nr), tn(nr);
     int mismatches = 0, singular = 0;
     for (int k = 0; k < 1000; ++k) {
       bool ok = true;
-      const Params p = rnd.params(r.spec);
+      const model::Params p = rnd.params(r.spec);
       gen->set_params(p);
       num->set_params(p);
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), acc = rnd.vector(nr, 5);
@@ -202,7 +204,7 @@ TEST_CASE("generated kernels equal the numeric model at 1000 states and paramete
       gen->forward_dynamics(q, qd, tau, qdd);
       ok = ok && close(qdd, Mn.llt().solve(tau - bn), 1e-9);
       // Braked forward dynamics against the numeric backend's ...
-      const Partition& part = gen->partition();
+      const model::Partition& part = gen->partition();
       Eigen::VectorXd qa_g(nr), qa_n(nr), hold_g(part.p()), hold_n(part.p()), tau_a(nr);
       gen->braked_forward_dynamics(q, qd, tau, qa_g, hold_g);
       num->braked_forward_dynamics(q, qd, tau, qa_n, hold_n);
@@ -262,8 +264,8 @@ TEST_CASE("generated M, b and forward dynamics equal MuJoCo's at random states",
   for (const auto& r : robots_under_test()) {
     const int n = r.spec.dof();
     for (int set = 0; set < 5; ++set) {
-      const Params p = rnd.params(r.spec);
-      auto gen = make_generated_model(*r.table, r.spec, p);
+      const model::Params p = rnd.params(r.spec);
+      auto gen = model::make_generated_model(*r.table, r.spec, p);
       peers::MujocoChain mj(p);
       Eigen::MatrixXd M(n, n);
       Eigen::VectorXd b(n), qdd(n);
@@ -288,7 +290,8 @@ TEST_CASE("a spatial arm's kernel parameters are the linear form of the spec's, 
   // NAME_default_params writes each link's (m, m c, I_o) of the spec, and the table's
   // set_params puts the runtime's conversion of the same values in the same places, bit for
   // bit; an inertia about the COM in the first-moment slots would be another struct.
-  for (const KernelTable* t : {&kernel_table_tspatial3(), find_compiled_robot("iiwa7")}) {
+  for (const model::KernelTable* t :
+       {&model::kernel_table_tspatial3(), model::find_compiled_robot("iiwa7")}) {
     REQUIRE(t);
     const description::RobotSpec spec = spec_of(*t);
     REQUIRE(spec.spatial);
@@ -320,8 +323,8 @@ TEST_CASE("generated torque laws by their defining properties", "[generated][law
   RandomArm rnd(43);
   for (const auto& r : robots_under_test()) {
     const int n = r.spec.dof(), nr = r.spec.actuated_count();
-    auto m = make_generated_model(*r.table, r.spec, Params::from_spec(r.spec));
-    const Partition& part = m->partition();
+    auto m = model::make_generated_model(*r.table, r.spec, model::Params::from_spec(r.spec));
+    const model::Partition& part = m->partition();
     Eigen::MatrixXd M(n, n), J(m->task_rows(), n);
     Eigen::VectorXd b(n), tau_a(nr), a(m->task_rows());
     for (int k = 0; k < 100; ++k) {
@@ -364,7 +367,7 @@ TEST_CASE("generated torque laws by their defining properties", "[generated][law
 TEST_CASE("singular matrices: status 1 and zero torques from the generated laws", "[generated]") {
   const description::RobotSpec s =
       description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml");
-  auto m = make_model(s, Params::from_spec(s), Backend::generated);
+  auto m = model::make_model(s, model::Params::from_spec(s), model::Backend::generated);
   Eigen::VectorXd tau_a = Eigen::VectorXd::Constant(1, 42.0);
   // A stretched arm (q2 = 0): J is singular.
   CHECK(m->cartesian_torque(Eigen::Vector2d(0.4, 0.0), Eigen::Vector2d(0.1, 0.2),
@@ -376,9 +379,9 @@ TEST_CASE("baked kernels equal the parametric ones at the spec's values", "[gene
   // tbaked2 is uarm2 baked; tbakedg3 is tabag3 (the general geometry) baked; tbakeds3 is the
   // spatial tspatial3 baked.
   for (const auto& [baked, plain] :
-       {std::pair{&kernel_table_tbaked2(), find_compiled_robot("uarm2")},
-        std::pair{&kernel_table_tbakedg3(), &kernel_table_tabag3()},
-        std::pair{&kernel_table_tbakeds3(), &kernel_table_tspatial3()}}) {
+       {std::pair{&model::kernel_table_tbaked2(), model::find_compiled_robot("uarm2")},
+        std::pair{&model::kernel_table_tbakedg3(), &model::kernel_table_tabag3()},
+        std::pair{&model::kernel_table_tbakeds3(), &model::kernel_table_tspatial3()}}) {
     REQUIRE(baked->baked);
     REQUIRE(plain);
     REQUIRE(!plain->baked);
@@ -410,12 +413,12 @@ TEST_CASE("baked kernels equal the parametric ones at the spec's values", "[gene
 
 TEST_CASE("batched kernels equal the scalar ones state by state", "[generated][batch]") {
   RandomArm rnd(47);
-  std::vector<const KernelTable*> tables = compiled_robots();
-#define UNDERACT_TABLE(NAME) tables.push_back(&kernel_table_##NAME());
+  std::vector<const model::KernelTable*> tables = model::compiled_robots();
+#define UNDERACT_TABLE(NAME) tables.push_back(&model::kernel_table_##NAME());
   UNDERACT_TEST_ROBOTS(UNDERACT_TABLE)
 #undef UNDERACT_TABLE
   using Soa = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  for (const KernelTable* t : tables) {
+  for (const model::KernelTable* t : tables) {
     const int n = t->dof, r = t->actuated, count = 37;  // not a multiple of any vector width
     std::vector<double> p(t->params_size / sizeof(double));
     t->default_params(p.data());
@@ -473,11 +476,11 @@ TEST_CASE("batched kernels equal the scalar ones state by state", "[generated][b
 
 TEST_CASE("no generated kernel calls the heap", "[generated][alloc]") {
   RandomArm rnd(45);
-  std::vector<const KernelTable*> tables = compiled_robots();
-#define UNDERACT_TABLE(NAME) tables.push_back(&kernel_table_##NAME());
+  std::vector<const model::KernelTable*> tables = model::compiled_robots();
+#define UNDERACT_TABLE(NAME) tables.push_back(&model::kernel_table_##NAME());
   UNDERACT_TEST_ROBOTS(UNDERACT_TABLE)
 #undef UNDERACT_TABLE
-  for (const KernelTable* t : tables) {
+  for (const model::KernelTable* t : tables) {
     const int n = t->dof;
     // out: room for M, a spatial arm's 6 x n J and its 3 x 3 tip rotation.
     std::vector<double> p(t->params_size / sizeof(double)), out(n * n + 6 * n + 9), b(n), tau(n);

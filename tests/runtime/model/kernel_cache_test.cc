@@ -43,7 +43,7 @@ std::vector<std::string> cache_files(const std::string& cache) {
 
 /// Where the cache keeps the object of `spec` built with this process's $CC.
 std::string cached_object(const std::string& cache, const underact::description::RobotSpec& spec) {
-  return cache + "/" + fs::path(underact::cached_kernel_path(spec)).filename().string();
+  return cache + "/" + fs::path(underact::model::cached_kernel_path(spec)).filename().string();
 }
 
 void check_same(const nlohmann::json& a, const nlohmann::json& b) {

@@ -26,26 +26,26 @@ namespace {
 // uarm2 and arm3 (robots/, Cartesian law), tchain5 and tgeom4 (tests/specs/, n > 3; tgeom4 with
 // the general geometry), the spatial spatial4 (robots/), each by both backends on random
 // parameters. The robots of robots/ have the derivative kernels, tchain5 and tgeom4 not.
-std::vector<std::unique_ptr<ArmModel>> models() {
+std::vector<std::unique_ptr<model::ArmModel>> models() {
   underact::testing::RandomArm rnd(77);
-  std::vector<std::unique_ptr<ArmModel>> out;
-  const std::pair<const char*, const KernelTable*> robots[] = {
-      {UNDERACT_SOURCE_DIR "/robots/uarm2.yaml", find_compiled_robot("uarm2")},
-      {UNDERACT_SOURCE_DIR "/robots/arm3.yaml", find_compiled_robot("arm3")},
-      {UNDERACT_SOURCE_DIR "/tests/specs/tchain5.yaml", &kernel_table_tchain5()},
-      {UNDERACT_SOURCE_DIR "/tests/specs/tgeom4.yaml", &kernel_table_tgeom4()},
-      {UNDERACT_SOURCE_DIR "/robots/spatial4.urdf", find_compiled_robot("spatial4")}};
+  std::vector<std::unique_ptr<model::ArmModel>> out;
+  const std::pair<const char*, const model::KernelTable*> robots[] = {
+      {UNDERACT_SOURCE_DIR "/robots/uarm2.yaml", model::find_compiled_robot("uarm2")},
+      {UNDERACT_SOURCE_DIR "/robots/arm3.yaml", model::find_compiled_robot("arm3")},
+      {UNDERACT_SOURCE_DIR "/tests/specs/tchain5.yaml", &model::kernel_table_tchain5()},
+      {UNDERACT_SOURCE_DIR "/tests/specs/tgeom4.yaml", &model::kernel_table_tgeom4()},
+      {UNDERACT_SOURCE_DIR "/robots/spatial4.urdf", model::find_compiled_robot("spatial4")}};
   for (const auto& [file, table] : robots) {
     const auto spec = description::load_robot_description(file);
     REQUIRE(table != nullptr);
-    Params p = rnd.params(spec);
-    out.push_back(make_generated_model(*table, spec, p));
-    out.push_back(make_numeric_model(spec, p));
+    model::Params p = rnd.params(spec);
+    out.push_back(model::make_generated_model(*table, spec, p));
+    out.push_back(model::make_numeric_model(spec, p));
   }
   return out;
 }
 
-bool has(const ArmModel& m, const KernelInfo& e) { return m.has_kernel(e.id); }
+bool has(const model::ArmModel& m, const model::KernelInfo& e) { return m.has_kernel(e.id); }
 
 // Random values for kernel k's inputs over `count` states (structure of arrays), and room for
 // its outputs: arrays[i] is array i of the registry's list, inputs then outputs.
@@ -54,9 +54,10 @@ struct States {
   std::vector<const double*> in;
   std::vector<double*> out;
   std::vector<int> status;
-  States(const ArmModel& m, KernelId k, int count, std::mt19937& rng) : status(count, -1) {
-    const KernelInfo& e = kernel_info(k);
-    const int inputs = array_count(e.inputs), outputs = array_count(e.outputs);
+  States(const model::ArmModel& m, model::KernelId k, int count, std::mt19937& rng)
+      : status(count, -1) {
+    const model::KernelInfo& e = model::kernel_info(k);
+    const int inputs = model::array_count(e.inputs), outputs = model::array_count(e.outputs);
     std::uniform_real_distribution<double> u(-2.0, 2.0);
     for (int i = 0; i < inputs + outputs; ++i) {
       std::vector<double> a(static_cast<std::size_t>(m.array_shape(k, i).size() * count), -7.0);
@@ -79,38 +80,38 @@ double max_abs(const std::vector<double>& v) {
 
 TEST_CASE("the registry: one entry per kernel, known arrays, the laws cite their equations",
           "[registry]") {
-  for (int i = 0; i < kKernelCount; ++i) {
-    const KernelInfo& e = kKernels[i];
+  for (int i = 0; i < model::kKernelCount; ++i) {
+    const model::KernelInfo& e = model::kKernels[i];
     INFO(e.name);
     CHECK(static_cast<int>(e.id) == i);
-    CHECK(&kernel_info(e.id) == &e);
-    for (int j = 0; j < i; ++j) CHECK(std::string(kKernels[j].name) != e.name);
-    CHECK(array_count(e.inputs) >= 1);
-    CHECK(array_count(e.inputs) <= kMaxKernelInputs);
-    CHECK(array_count(e.outputs) >= 1);
-    CHECK(array_count(e.outputs) <= kMaxKernelOutputs);
-    CHECK(array_name(e.inputs, 0) == "q");
+    CHECK(&model::kernel_info(e.id) == &e);
+    for (int j = 0; j < i; ++j) CHECK(std::string(model::kKernels[j].name) != e.name);
+    CHECK(model::array_count(e.inputs) >= 1);
+    CHECK(model::array_count(e.inputs) <= model::kMaxKernelInputs);
+    CHECK(model::array_count(e.outputs) >= 1);
+    CHECK(model::array_count(e.outputs) <= model::kMaxKernelOutputs);
+    CHECK(model::array_name(e.inputs, 0) == "q");
     for (const char* list : {e.inputs, e.outputs})
-      for (int a = 0; a < array_count(list); ++a) {
-        INFO(array_name(list, a));
-        CHECK(array_shape(array_name(list, a), 5, 2, 3, false).rows > 0);
-        CHECK(array_shape(array_name(list, a), 5, 2, 3, true).rows > 0);
+      for (int a = 0; a < model::array_count(list); ++a) {
+        INFO(model::array_name(list, a));
+        CHECK(model::array_shape(model::array_name(list, a), 5, 2, 3, false).rows > 0);
+        CHECK(model::array_shape(model::array_name(list, a), 5, 2, 3, true).rows > 0);
       }
     if (e.status) CHECK(std::string(e.equation).size() > 2);
     CHECK(std::string(e.doc).size() > 10);
   }
-  CHECK(array_shape("M", 4, 2, 2, false).size() == 16);
-  CHECK(array_shape("J", 4, 2, 2, false).cols == 4);
-  CHECK(array_shape("J", 4, 2, 2, false).rows == 3);
-  CHECK(array_shape("J", 4, 2, 2, true).rows == 6);  // linear, then angular
-  CHECK(array_shape("a", 4, 2, 2, true).rows == 6);
-  CHECK(array_shape("R", 4, 2, 2, true).size() == 9);
-  CHECK(array_shape("x", 4, 2, 2, true).rows == 3);
-  CHECK(array_shape("hold", 4, 3, 1, false).rows == 1);
-  CHECK(array_shape("nothing", 4, 2, 2, false).rows == -1);
-  CHECK(array_count("q qd  tau") == 3);
-  CHECK(array_name("q qd tau", 2) == "tau");
-  CHECK(array_name("q qd tau", 3).empty());
+  CHECK(model::array_shape("M", 4, 2, 2, false).size() == 16);
+  CHECK(model::array_shape("J", 4, 2, 2, false).cols == 4);
+  CHECK(model::array_shape("J", 4, 2, 2, false).rows == 3);
+  CHECK(model::array_shape("J", 4, 2, 2, true).rows == 6);  // linear, then angular
+  CHECK(model::array_shape("a", 4, 2, 2, true).rows == 6);
+  CHECK(model::array_shape("R", 4, 2, 2, true).size() == 9);
+  CHECK(model::array_shape("x", 4, 2, 2, true).rows == 3);
+  CHECK(model::array_shape("hold", 4, 3, 1, false).rows == 1);
+  CHECK(model::array_shape("nothing", 4, 2, 2, false).rows == -1);
+  CHECK(model::array_count("q qd  tau") == 3);
+  CHECK(model::array_name("q qd tau", 2) == "tau");
+  CHECK(model::array_name("q qd tau", 3).empty());
 }
 
 TEST_CASE("evaluate gives the typed methods' results on row-major arrays, both backends",
@@ -119,15 +120,15 @@ TEST_CASE("evaluate gives the typed methods' results on row-major arrays, both b
   for (const auto& m : models()) {
     INFO(m->backend() << " n = " << m->dof());
     const int n = m->dof(), r = m->partition().r();
-    States s(*m, KernelId::jacobian, 1, rng);  // J is not symmetric: its layout shows
-    REQUIRE(m->evaluate(KernelId::jacobian, s.in.data(), s.out.data()) == 0);
+    States s(*m, model::KernelId::jacobian, 1, rng);  // J is not symmetric: its layout shows
+    REQUIRE(m->evaluate(model::KernelId::jacobian, s.in.data(), s.out.data()) == 0);
     Eigen::MatrixXd J(m->task_rows(), n);
     m->jacobian(Eigen::Map<const Eigen::VectorXd>(s.in[0], n), J);
     for (int i = 0; i < m->task_rows(); ++i)
       for (int j = 0; j < n; ++j) CHECK(s.out[0][i * n + j] == J(i, j));
 
-    States d(*m, KernelId::dynamics, 1, rng);
-    m->evaluate(KernelId::dynamics, d.in.data(), d.out.data());
+    States d(*m, model::KernelId::dynamics, 1, rng);
+    m->evaluate(model::KernelId::dynamics, d.in.data(), d.out.data());
     Eigen::MatrixXd M(n, n);
     Eigen::VectorXd b(n);
     m->dynamics(Eigen::Map<const Eigen::VectorXd>(d.in[0], n),
@@ -137,12 +138,12 @@ TEST_CASE("evaluate gives the typed methods' results on row-major arrays, both b
       for (int j = 0; j < n; ++j) CHECK(d.out[0][i * n + j] == M(i, j));
     }
 
-    States t(*m, KernelId::joint_torque, 1, rng);
+    States t(*m, model::KernelId::joint_torque, 1, rng);
     Eigen::VectorXd tau(r);
     const int status = m->joint_torque(Eigen::Map<const Eigen::VectorXd>(t.in[0], n),
                                        Eigen::Map<const Eigen::VectorXd>(t.in[1], n),
                                        Eigen::Map<const Eigen::VectorXd>(t.in[2], r), tau);
-    CHECK(m->evaluate(KernelId::joint_torque, t.in.data(), t.out.data()) == status);
+    CHECK(m->evaluate(model::KernelId::joint_torque, t.in.data(), t.out.data()) == status);
     for (int i = 0; i < r; ++i) CHECK(t.out[0][i] == tau[i]);
   }
 }
@@ -152,7 +153,7 @@ TEST_CASE("evaluate_batch agrees with evaluate state by state for every kernel, 
   std::mt19937 rng(11);
   for (const auto& m : models()) {
     const bool generated = std::string(m->backend()) == "generated";
-    for (const KernelInfo& e : kKernels) {
+    for (const model::KernelInfo& e : model::kKernels) {
       INFO(m->backend() << " n = " << m->dof() << ": " << e.name);
       CHECK(m->batched(e.id) == (generated && e.batch && has(*m, e)));
       if (!has(*m, e)) continue;
@@ -160,7 +161,7 @@ TEST_CASE("evaluate_batch agrees with evaluate state by state for every kernel, 
       States batch(*m, e.id, count, rng);
       const int failed =
           m->evaluate_batch(e.id, count, batch.in.data(), batch.out.data(), batch.status.data());
-      const int inputs = array_count(e.inputs), outputs = array_count(e.outputs);
+      const int inputs = model::array_count(e.inputs), outputs = model::array_count(e.outputs);
       int expected_failed = 0;
       for (int k = 0; k < count; ++k) {  // state k alone
         std::vector<std::vector<double>> one(static_cast<std::size_t>(inputs + outputs));
@@ -191,7 +192,7 @@ TEST_CASE("evaluate_batch agrees with evaluate state by state for every kernel, 
 TEST_CASE("evaluate and evaluate_batch allocate nothing, both backends", "[registry][alloc]") {
   std::mt19937 rng(3);
   for (const auto& m : models()) {
-    for (const KernelInfo& e : kKernels) {
+    for (const model::KernelInfo& e : model::kKernels) {
       if (!has(*m, e)) continue;
       States one(*m, e.id, 1, rng), many(*m, e.id, 300, rng);
       HeapCounter heap;
@@ -210,12 +211,12 @@ TEST_CASE("the Cartesian law's kernel is refused on an arm without it, both back
   for (const auto& m : models()) {
     if (m->partition().has_cartesian()) continue;
     INFO(m->backend() << " n = " << m->dof());
-    States s(*m, KernelId::cartesian_torque, 4, rng);
-    CHECK_FALSE(m->batched(KernelId::cartesian_torque));
-    CHECK_THROWS_WITH(m->evaluate(KernelId::cartesian_torque, s.in.data(), s.out.data()),
+    States s(*m, model::KernelId::cartesian_torque, 4, rng);
+    CHECK_FALSE(m->batched(model::KernelId::cartesian_torque));
+    CHECK_THROWS_WITH(m->evaluate(model::KernelId::cartesian_torque, s.in.data(), s.out.data()),
                       Catch::Contains("has no Cartesian law"));
-    CHECK_THROWS_AS(m->evaluate_batch(KernelId::cartesian_torque, 4, s.in.data(), s.out.data(),
-                                      s.status.data()),
+    CHECK_THROWS_AS(m->evaluate_batch(model::KernelId::cartesian_torque, 4, s.in.data(),
+                                      s.out.data(), s.status.data()),
                     std::logic_error);
   }
 }
@@ -230,8 +231,8 @@ TEST_CASE("the derivative kernels are refused by generated kernels without them"
     INFO(m->backend() << " n = " << m->dof());
     CHECK(m->has_derivatives() == derivatives);
     if (derivatives) continue;
-    for (KernelId k :
-         {KernelId::inverse_dynamics_derivatives, KernelId::forward_dynamics_derivatives}) {
+    for (model::KernelId k : {model::KernelId::inverse_dynamics_derivatives,
+                              model::KernelId::forward_dynamics_derivatives}) {
       CHECK_FALSE(m->has_kernel(k));
       States s(*m, k, 2, rng);
       CHECK_THROWS_WITH(m->evaluate(k, s.in.data(), s.out.data()),
@@ -251,11 +252,11 @@ TEST_CASE("the regressor kernel is refused by generated kernels without it", "[r
     const bool regressor = !generated || (m->dof() <= 3 && !m->partition().spatial);
     INFO(m->backend() << " n = " << m->dof());
     CHECK(m->has_regressor() == regressor);
-    CHECK(m->has_kernel(KernelId::regressor) == regressor);
+    CHECK(m->has_kernel(model::KernelId::regressor) == regressor);
     if (regressor) continue;
-    States s(*m, KernelId::regressor, 2, rng);
+    States s(*m, model::KernelId::regressor, 2, rng);
     CHECK_THROWS_WITH(
-        m->evaluate(KernelId::regressor, s.in.data(), s.out.data()),
+        m->evaluate(model::KernelId::regressor, s.in.data(), s.out.data()),
         Catch::Contains("generated without their regressor") && Catch::Contains("--regressor"));
   }
 }

@@ -18,9 +18,10 @@ namespace {
 
 /// qdd of the free joints of `lin` at x + dx with input tau_a: the forward dynamics with every
 /// joint free, or the braked one (every passive joint braked) when lin holds the actuated only.
-Eigen::VectorXd free_qdd(ArmModel& m, const LinearModel& lin, const Eigen::VectorXd& q,
-                         const Eigen::VectorXd& qd, const Eigen::VectorXd& tau_a) {
-  const Partition& part = m.partition();
+Eigen::VectorXd free_qdd(model::ArmModel& m, const model::LinearModel& lin,
+                         const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                         const Eigen::VectorXd& tau_a) {
+  const model::Partition& part = m.partition();
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(part.n);
   for (int k = 0; k < part.r(); ++k) tau[part.actuated[k]] = tau_a[k];
   if (static_cast<int>(lin.joints.size()) == part.n) {
@@ -34,8 +35,9 @@ Eigen::VectorXd free_qdd(ArmModel& m, const LinearModel& lin, const Eigen::Vecto
 }
 
 /// [A B] by central differences of f(x, u) = (qd, qdd) over the free joints' state.
-Eigen::MatrixXd central_differences(ArmModel& m, const LinearModel& lin, const Eigen::VectorXd& q,
-                                    const Eigen::VectorXd& qd, const Eigen::VectorXd& tau_a) {
+Eigen::MatrixXd central_differences(model::ArmModel& m, const model::LinearModel& lin,
+                                    const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                    const Eigen::VectorXd& tau_a) {
   const int s = static_cast<int>(lin.joints.size()), r = m.partition().r();
   Eigen::MatrixXd AB(2 * s, 2 * s + r);
   const double h = 1e-6;
@@ -66,15 +68,15 @@ TEST_CASE("linearize: A and B equal central differences of the forward dynamics,
   std::uniform_real_distribution<double> u(-1.5, 1.5);
   for (const char* name : {"uarm2", "arm3"}) {
     const description::RobotSpec spec = robot_spec(name);
-    for (const Backend backend : {Backend::numeric, Backend::generated}) {
-      auto model = make_model(spec, Params::from_spec(spec), backend);
+    for (const model::Backend backend : {model::Backend::numeric, model::Backend::generated}) {
+      auto model = model::make_model(spec, model::Params::from_spec(spec), backend);
       const int n = spec.dof(), r = spec.actuated_count();
       for (int trial = 0; trial < 5; ++trial) {
         Eigen::VectorXd q(n), qd(n), tau(r);
         for (int i = 0; i < n; ++i) q[i] = u(rng), qd[i] = u(rng);
         for (int i = 0; i < r; ++i) tau[i] = 3 * u(rng);
         for (const bool braked : {false, true}) {
-          const LinearModel lin = linearize(
+          const model::LinearModel lin = linearize(
               *model, q, qd, tau, braked ? model->partition().passive : std::vector<int>{});
           const int s = static_cast<int>(lin.joints.size());
           CHECK(s == (braked ? r : n));
@@ -96,22 +98,22 @@ TEST_CASE("linearize: A and B equal central differences of the forward dynamics,
 }
 
 TEST_CASE("discretize: the zero-order hold of a double integrator, and controllability's rank") {
-  LinearModel c;
+  model::LinearModel c;
   c.joints = {0};
   c.inputs = {0};
   c.A = (Eigen::MatrixXd(2, 2) << 0, 1, 0, 0).finished();
   c.B = (Eigen::MatrixXd(2, 1) << 0, 1).finished();
   const double dt = 0.01;
-  const LinearModel d = discretize(c, dt);
+  const model::LinearModel d = discretize(c, dt);
   CHECK(d.dt == dt);
   CHECK((d.A - (Eigen::MatrixXd(2, 2) << 1, dt, 0, 1).finished()).cwiseAbs().maxCoeff() < 1e-15);
   CHECK((d.B - (Eigen::MatrixXd(2, 1) << dt * dt / 2, dt).finished()).cwiseAbs().maxCoeff() <
         1e-15);
   CHECK(controllability(c).rank == 2);
   CHECK(controllability(d).rank == 2);
-  LinearModel pushed_position = c;  // u acts on the position only: the rate never moves
+  model::LinearModel pushed_position = c;  // u acts on the position only: the rate never moves
   pushed_position.B = (Eigen::MatrixXd(2, 1) << 1, 0).finished();
-  const Controllability p = controllability(pushed_position);
+  const model::Controllability p = controllability(pushed_position);
   CHECK(p.rank == 1);
   CHECK(p.smallest == 0.0);
   CHECK_THROWS_AS(discretize(d, dt), std::invalid_argument);
@@ -120,14 +122,14 @@ TEST_CASE("discretize: the zero-order hold of a double integrator, and controlla
 
 TEST_CASE("linearize: the pendubot upright is controllable, its braked arm too, and the refusals") {
   const description::RobotSpec spec = robot_spec("uarm2");
-  auto model = make_model(spec, Params::from_spec(spec));
+  auto model = model::make_model(spec, model::Params::from_spec(spec));
   const Eigen::VectorXd q = Eigen::Vector2d(1.5707963267948966, 0), zero = Eigen::VectorXd::Zero(2);
-  const LinearModel up = linearize(*model, q, zero, Eigen::VectorXd::Zero(1));
+  const model::LinearModel up = linearize(*model, q, zero, Eigen::VectorXd::Zero(1));
   CHECK(up.qdd.cwiseAbs().maxCoeff() < 1e-12);  // an equilibrium
   CHECK(controllability(up).rank == 4);
   // Upright is unstable: A has an eigenvalue with a positive real part.
   CHECK(up.A.eigenvalues().real().maxCoeff() > 1.0);
-  const LinearModel braked = linearize(*model, q, zero, Eigen::VectorXd::Zero(1), {1});
+  const model::LinearModel braked = linearize(*model, q, zero, Eigen::VectorXd::Zero(1), {1});
   CHECK(braked.joints == std::vector<int>{0});
   CHECK(controllability(braked).rank == 2);
   CHECK_THROWS_AS(linearize(*model, q, zero, Eigen::VectorXd::Zero(1), {0}), std::invalid_argument);

@@ -22,10 +22,10 @@ Differences against_mujoco(RandomArm& rnd, int n_max, int sets, bool general) {
   Differences worst;
   for (int n = 2; n <= n_max; ++n) {
     for (int set = 0; set < sets; ++set) {
-      const Params p = general ? rnd.general_params(n) : rnd.params(n);
+      const model::Params p = general ? rnd.general_params(n) : rnd.params(n);
       MujocoChain mj(p);
       REQUIRE(mj.model()->nv == n);
-      NumericData d(n);
+      model::NumericData d(n);
       Eigen::MatrixXd M(n, n);
       Eigen::VectorXd b(n);
       for (int k = 0; k < 20; ++k) {
@@ -76,14 +76,14 @@ TEST_CASE(
   RandomArm rnd(13);
   for (int n = 2; n <= 5; ++n) {
     for (int k = 0; k < n; ++k) {
-      Params p = rnd.general_params(n);
+      model::Params p = rnd.general_params(n);
       p.axis.setOnes();
-      Params flipped = p;
+      model::Params flipped = p;
       flipped.axis[k] = -1.0;
       Eigen::VectorXd S = Eigen::VectorXd::Ones(n);
       S[k] = -1.0;
       MujocoChain mj(flipped);
-      NumericData d(n);
+      model::NumericData d(n);
       Eigen::MatrixXd M(n, n), Mf(n, n);
       Eigen::VectorXd b(n), bf(n);
       for (int s = 0; s < 10; ++s) {

@@ -20,7 +20,7 @@ struct TwoLink {
   Eigen::Matrix2d M;
   Eigen::Vector2d b;
 };
-TwoLink closed_form(const Params& p, const Eigen::Vector2d& q, const Eigen::Vector2d& qd) {
+TwoLink closed_form(const model::Params& p, const Eigen::Vector2d& q, const Eigen::Vector2d& qd) {
   const double m1 = p.mass[0], m2 = p.mass[1], I1 = p.inertia[0], I2 = p.inertia[1];
   const double l1 = p.length[0], lc1 = p.com[0], lc2 = p.com[1];
   const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
@@ -46,11 +46,11 @@ double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 TEST_CASE("two-link M and b match the closed form at 200 random states and parameter sets",
           "[model]") {
   RandomArm rnd(1);
-  NumericData d(2);
+  model::NumericData d(2);
   Eigen::MatrixXd M(2, 2);
   Eigen::VectorXd b(2);
   for (int k = 0; k < 200; ++k) {
-    const Params p = rnd.params(2);
+    const model::Params p = rnd.params(2);
     const Eigen::VectorXd q = rnd.angles(2), qd = rnd.velocities(2);
     mass_matrix(p, d, q, M);
     bias(p, d, q, qd, b);
@@ -62,9 +62,9 @@ TEST_CASE("two-link M and b match the closed form at 200 random states and param
 }
 
 TEST_CASE("uarm2's M and b at a reference state (6 digits)", "[model]") {
-  const Params p =
-      Params::from_spec(description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml"));
-  NumericData d(2);
+  const model::Params p = model::Params::from_spec(
+      description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/uarm2.yaml"));
+  model::NumericData d(2);
   Eigen::MatrixXd M(2, 2);
   Eigen::VectorXd b(2);
   const Eigen::Vector2d q(0.3, 0.7), qd(1.1, -0.4);
@@ -80,12 +80,12 @@ TEST_CASE("uarm2's M and b at a reference state (6 digits)", "[model]") {
 TEST_CASE("CRBA equals Newton–Euler with unit accelerations, n = 2..8", "[model]") {
   RandomArm rnd(2);
   for (int n = 2; n <= 8; ++n) {
-    NumericData d(n);
+    model::NumericData d(n);
     Eigen::MatrixXd M(n, n);
     Eigen::VectorXd tau0(n), tau(n);
     for (int k = 0; k < 20; ++k) {
       // Every second arm with the general geometry (axis signs, zero and across offsets).
-      const Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
+      const model::Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n),
                             zero = Eigen::VectorXd::Zero(n);
       mass_matrix(p, d, q, M);
@@ -107,7 +107,7 @@ TEST_CASE("CRBA equals Newton–Euler with unit accelerations, n = 2..8", "[mode
 TEST_CASE("M is symmetric positive definite", "[model]") {
   RandomArm rnd(3);
   for (int n = 2; n <= 8; ++n) {
-    NumericData d(n);
+    model::NumericData d(n);
     Eigen::MatrixXd M(n, n);
     for (int k = 0; k < 20; ++k) {
       mass_matrix(k % 2 ? rnd.general_params(n) : rnd.params(n), d, rnd.angles(n), M);
@@ -121,9 +121,9 @@ TEST_CASE("b - G = C qd and Mdot - 2C is skew-symmetric (Christoffel C from M)",
   RandomArm rnd(4);
   const double h = 1e-5;
   for (int n = 2; n <= 6; ++n) {
-    NumericData d(n);
+    model::NumericData d(n);
     for (int k = 0; k < 10; ++k) {
-      const Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
+      const model::Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n),
                             zero = Eigen::VectorXd::Zero(n);
       // dM/dq_k by central differences.
@@ -155,8 +155,8 @@ TEST_CASE("energy is conserved without torque or friction (RK4, 1 kHz, 2 s)", "[
   RandomArm rnd(5);
   for (const bool general : {false, true})
     for (int n : {2, 3, 5}) {
-      const Params p = general ? rnd.general_params(n) : rnd.params(n);
-      NumericData d(n);
+      const model::Params p = general ? rnd.general_params(n) : rnd.params(n);
+      model::NumericData d(n);
       Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n) * 0.5;
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
       const double E0 = total_energy(p, d, q, qd);
@@ -186,11 +186,11 @@ TEST_CASE("J and Jdot*qd match finite differences of the tip (every second arm g
   RandomArm rnd(6);
   const double h = 1e-6;
   for (int n = 2; n <= 8; ++n) {
-    NumericData d(n);
+    model::NumericData d(n);
     Eigen::MatrixXd J(3, n), Jp(3, n), Jm(3, n);
     Eigen::VectorXd xp(3), xm(3), a(3);
     for (int k = 0; k < 10; ++k) {
-      const Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
+      const model::Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n);
       jacobian(p, d, q, J);
       for (int j = 0; j < n; ++j) {
@@ -208,8 +208,8 @@ TEST_CASE("J and Jdot*qd match finite differences of the tip (every second arm g
 
 TEST_CASE("Params::scaled multiplies masses and inertias only", "[model]") {
   RandomArm rnd(7);
-  const Params p = rnd.params(3);
-  const Params s = p.scaled(1.3);
+  const model::Params p = rnd.params(3);
+  const model::Params s = p.scaled(1.3);
   CHECK(max_abs(s.mass - 1.3 * p.mass) < 1e-15);
   CHECK(max_abs(s.inertia - 1.3 * p.inertia) < 1e-15);
   CHECK(s.length == p.length);
@@ -221,10 +221,10 @@ TEST_CASE("joint_positions: the base, the joints and the tip, the last one tip()
           "[model]") {
   RandomArm rnd(7);
   for (int n = 1; n <= 6; ++n) {
-    NumericData d(n);
+    model::NumericData d(n);
     Eigen::VectorXd x(3);
     for (int k = 0; k < 10; ++k) {
-      const Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
+      const model::Params p = k % 2 ? rnd.general_params(n) : rnd.params(n);
       const Eigen::VectorXd q = rnd.angles(n);
       const Eigen::Matrix3Xd points = joint_positions(p, q);
       REQUIRE(points.cols() == n + 2);

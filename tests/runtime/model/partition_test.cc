@@ -11,7 +11,7 @@ TEST_CASE("the partitions of arm3: q_a, q_p, q_c, q_d and x_a, x_p", "[model][pa
   // Joints 1 and 2 actuated, joint 3 passive; q_c = (q1, q3), x_a = (x, y).
   const description::RobotSpec spec =
       description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/arm3.yaml");
-  const Partition part = Partition::from_spec(spec);
+  const model::Partition part = model::Partition::from_spec(spec);
   CHECK(part.n == 3);
   CHECK(part.actuated == std::vector<int>{0, 1});  // eq. (2)
   CHECK(part.passive == std::vector<int>{2});
@@ -29,11 +29,11 @@ TEST_CASE("without task coordinates there is no x_p, and x_a keeps the spec's or
   description::RobotSpec spec =
       description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/arm3.yaml");
   spec.cartesian.clear();
-  Partition part = Partition::from_spec(spec);
+  model::Partition part = model::Partition::from_spec(spec);
   CHECK_FALSE(part.has_cartesian());
   CHECK(part.cartesian_passive.empty());
   spec.cartesian = {2, 0};  // (phi, x): y is the passive coordinate
-  part = Partition::from_spec(spec);
+  part = model::Partition::from_spec(spec);
   CHECK(part.cartesian == std::vector<int>{2, 0});
   CHECK(part.cartesian_passive == std::vector<int>{1});
 }

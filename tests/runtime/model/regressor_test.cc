@@ -27,7 +27,7 @@ namespace {
 
 struct RegressorRobot {
   description::RobotSpec spec;
-  const KernelTable* table;
+  const model::KernelTable* table;
 };
 
 // uarm2 and arm3 (robots/), tgeom3 (axis signs, zero and across offsets) and tspatial3
@@ -37,8 +37,9 @@ std::vector<RegressorRobot> regressor_robots() {
   for (const char* name : {"uarm2", "arm3"})
     out.push_back({description::load_robot_description(
                        fmt::format("{}/robots/{}.yaml", UNDERACT_SOURCE_DIR, name)),
-                   find_compiled_robot(name)});
-  for (const KernelTable* t : {&kernel_table_tgeom3(), &kernel_table_tspatial3()})
+                   model::find_compiled_robot(name)});
+  for (const model::KernelTable* t :
+       {&model::kernel_table_tgeom3(), &model::kernel_table_tspatial3()})
     out.push_back({description::load_robot_spec(
                        fmt::format("{}/tests/specs/{}.yaml", UNDERACT_SOURCE_DIR, t->name)),
                    t});
@@ -58,12 +59,12 @@ TEST_CASE("Y pi equals M qdd + b plus friction on random states and parameters, 
     REQUIRE(r.table != nullptr);
     const int n = r.spec.dof();
     for (int set = 0; set < 10; ++set) {
-      const Params p = rnd.params(r.spec);
+      const model::Params p = rnd.params(r.spec);
       Eigen::VectorXd viscous(n), coulomb(n);
       for (int i = 0; i < n; ++i) viscous[i] = f(rng), coulomb[i] = f(rng);
-      const Eigen::VectorXd pi = parameter_vector(p, viscous, coulomb);
-      auto num = make_numeric_model(r.spec, p);
-      auto gen = make_generated_model(*r.table, r.spec, p);
+      const Eigen::VectorXd pi = model::parameter_vector(p, viscous, coulomb);
+      auto num = model::make_numeric_model(r.spec, p);
+      auto gen = model::make_generated_model(*r.table, r.spec, p);
       REQUIRE(gen->has_regressor());
       REQUIRE(pi.size() == num->regressor_columns());
       Eigen::MatrixXd Yn(n, pi.size()), Yg(n, pi.size()), M(n, n);
@@ -94,8 +95,8 @@ TEST_CASE("the regressor does not depend on the inertial parameters", "[regresso
   std::uniform_real_distribution<double> u(-2.0, 2.0);
   for (const RegressorRobot& r : regressor_robots()) {
     const int n = r.spec.dof();
-    const Params p = rnd.params(r.spec);
-    Params other = p;  // other masses, COMs and inertias, the same geometry and gravity
+    const model::Params p = rnd.params(r.spec);
+    model::Params other = p;  // other masses, COMs and inertias, the same geometry and gravity
     other.mass *= 2.5;
     other.com *= 0.5;
     other.inertia *= 3.0;
@@ -103,8 +104,8 @@ TEST_CASE("the regressor does not depend on the inertial parameters", "[regresso
       other.com3 *= -1.0;
       other.inertia3 *= 2.0;
     }
-    auto a = make_generated_model(*r.table, r.spec, p),
-         c = make_generated_model(*r.table, r.spec, other);
+    auto a = model::make_generated_model(*r.table, r.spec, p),
+         c = model::make_generated_model(*r.table, r.spec, other);
     Eigen::VectorXd q(n), qd(n), qdd(n);
     for (int i = 0; i < n; ++i) q[i] = u(rng), qd[i] = u(rng), qdd[i] = u(rng);
     Eigen::MatrixXd Ya(n, a->regressor_columns()), Yc(n, a->regressor_columns());
@@ -116,13 +117,13 @@ TEST_CASE("the regressor does not depend on the inertial parameters", "[regresso
 }
 
 TEST_CASE("parameter_vector moves the inertia to the link frame's origin", "[regressor]") {
-  Params p = Params::sized(1);
+  model::Params p = model::Params::sized(1);
   p.mass[0] = 2.0;
   p.com[0] = 0.3;
   p.com_across[0] = -0.1;
   p.inertia[0] = 0.05;
-  const Eigen::VectorXd pi =
-      parameter_vector(p, Eigen::VectorXd::Constant(1, 0.4), Eigen::VectorXd::Constant(1, 0.7));
+  const Eigen::VectorXd pi = model::parameter_vector(p, Eigen::VectorXd::Constant(1, 0.4),
+                                                     Eigen::VectorXd::Constant(1, 0.7));
   // m, m l_c, m l_across, I + m (l_c² + l_across²), fv, fc.
   CHECK(pi.size() == 6);
   CHECK(pi[0] == 2.0);
@@ -131,7 +132,7 @@ TEST_CASE("parameter_vector moves the inertia to the link frame's origin", "[reg
   CHECK(pi[3] == Approx(0.05 + 2.0 * 0.1));
   CHECK(pi[4] == 0.4);
   CHECK(pi[5] == 0.7);
-  CHECK(regressor_parameter_names(2, false) ==
+  CHECK(model::regressor_parameter_names(2, false) ==
         std::vector<std::string>{"m1", "mx1", "my1", "zz1", "fv1", "fc1", "m2", "mx2", "my2", "zz2",
                                  "fv2", "fc2"});
 }
@@ -148,10 +149,10 @@ TEST_CASE("a two-link planar arm has 10 base parameters under gravity and 8 with
   // and my1 vanish too and m2 regroups into zz1 alone (8 of 12).
   const double l1 = 0.7;
   for (const double g : {9.81, 0.0}) {
-    Params p = Params::sized(2);
+    model::Params p = model::Params::sized(2);
     p.length << l1, 0.5;
     p.gravity = {0.0, -g};
-    RegressorData d(p);
+    model::RegressorData d(p);
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> u(-3.0, 3.0);
     const int states = 30;
@@ -163,7 +164,7 @@ TEST_CASE("a two-link planar arm has 10 base parameters under gravity and 8 with
       W.middleRows(2 * s, 2) = Y;
     }
     const auto b = coupling::base_parameters(W, coupling::regressor_priority(2, false));
-    const auto names = regressor_parameter_names(2, false);
+    const auto names = model::regressor_parameter_names(2, false);
     INFO("g = " << g << "\n" << coupling::format_base_parameters(b, names));
     std::vector<std::string> base, dependent;
     for (int c : b.base) base.push_back(names[c]);

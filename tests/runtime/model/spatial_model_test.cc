@@ -30,14 +30,14 @@ double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& ref) {
 // The model's values at one state, for comparing with a peer.
 struct Values {
   explicit Values(int n) : d(n), M(n, n), b(n), J(6, n), x(3) {}
-  void evaluate(const Params& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  void evaluate(const model::Params& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     mass_matrix(p, d, q, M);
     bias(p, d, q, qd, b);
     jacobian(p, d, q, J);
     tip(p, d, q, x);
     tip_rotation(p, d, q, R);
   }
-  SpatialData d;
+  model::SpatialData d;
   Eigen::MatrixXd M;
   Eigen::VectorXd b;
   Eigen::MatrixXd J;
@@ -67,7 +67,7 @@ TEST_CASE("spatial M, b, J, tip position and rotation match MuJoCo on 21 random 
       const description::RobotSpec s = random_spatial_arm(rnd, n, o);
       for (const auto& j : s.joints)
         prismatic += j.spatial.type == description::JointType::prismatic;
-      const Params p = Params::from_spec(s);
+      const model::Params p = model::Params::from_spec(s);
       peers::MujocoChain mj(peers::load_mjcf(description::mjcf_model(s)));
       REQUIRE(mj.model()->nv == n);
       const int site = mj_name2id(mj.model(), mjOBJ_SITE, "tip");
@@ -112,7 +112,7 @@ TEST_CASE("spatial M, b, J, forward dynamics and Jdot qd match KDL on 21 random 
   for (int n = 1; n <= 7; ++n) {
     for (int set = 0; set < 3; ++set) {
       const description::RobotSpec s = random_spatial_arm(rnd, n);
-      const Params p = Params::from_spec(s);
+      const model::Params p = model::Params::from_spec(s);
       peers::KdlDynamics dyn(p);
       peers::KdlForwardDynamics fd(p);
       const KDL::Chain chain = peers::kdl_chain(p);
@@ -176,8 +176,8 @@ TEST_CASE("spatial Jdot qd is the central difference of J along qd, n = 1..7", "
   for (int n = 1; n <= 7; ++n) {
     for (int set = 0; set < 3; ++set) {
       const description::RobotSpec s = random_spatial_arm(rnd, n);
-      const Params p = Params::from_spec(s);
-      SpatialData d(n);
+      const model::Params p = model::Params::from_spec(s);
+      model::SpatialData d(n);
       Eigen::MatrixXd Jp(6, n), Jm(6, n);
       Eigen::VectorXd a(6);
       for (int k = 0; k < 5; ++k) {
@@ -204,8 +204,8 @@ TEST_CASE(
   for (int n = 1; n <= 7; ++n) {
     for (int set = 0; set < 3; ++set) {
       const description::RobotSpec s = random_spatial_arm(rnd, n);
-      const Params p = Params::from_spec(s);
-      SpatialData d(n);
+      const model::Params p = model::Params::from_spec(s);
+      model::SpatialData d(n);
       Eigen::MatrixXd M(n, n);
       Eigen::VectorXd b(n), tau0(n), tau(n), qdd(n);
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
@@ -247,10 +247,10 @@ TEST_CASE(
   for (int n = 1; n <= 6; ++n) {
     for (int set = 0; set < 4; ++set) {
       // The general geometry: axis signs, zero offsets, across offsets.
-      const Params planar = rnd.general_params(n);
-      const Params p = Params::from_spec(planar_as_spatial(planar));
-      NumericData pd(n);
-      SpatialData d(n);
+      const model::Params planar = rnd.general_params(n);
+      const model::Params p = model::Params::from_spec(planar_as_spatial(planar));
+      model::NumericData pd(n);
+      model::SpatialData d(n);
       Eigen::MatrixXd M(n, n), Mp(n, n), J(6, n), Jp(3, n);
       Eigen::VectorXd b(n), bp(n), x(3), xp(3), a(6), ap(3);
       Eigen::Matrix3d R;
@@ -289,8 +289,8 @@ TEST_CASE("the spatial model allocates nothing once its workspace exists",
   RandomArm rnd(46);
   for (int n : {1, 3, 7}) {
     const description::RobotSpec s = random_spatial_arm(rnd, n);
-    const Params p = Params::from_spec(s);
-    SpatialData d(n);
+    const model::Params p = model::Params::from_spec(s);
+    model::SpatialData d(n);
     Eigen::MatrixXd M(n, n), J(6, n);
     Eigen::VectorXd b(n), tau(n), qdd(n), x(3), a(6);
     Eigen::Matrix3d R;
@@ -319,8 +319,8 @@ TEST_CASE("joint_positions of a spatial arm: joint 1 at its origin, the last poi
   for (int n = 1; n <= 7; ++n) {
     for (int set = 0; set < 3; ++set) {
       const description::RobotSpec s = random_spatial_arm(rnd, n);
-      const Params p = Params::from_spec(s);
-      SpatialData d(n);
+      const model::Params p = model::Params::from_spec(s);
+      model::SpatialData d(n);
       Eigen::VectorXd x(3);
       const Eigen::VectorXd q = random_positions(rnd, s);
       const Eigen::Matrix3Xd points = joint_positions(p, q);

@@ -15,13 +15,13 @@ using underact::testing::RandomArm;
 namespace {
 
 // Full joint torque from the r actuated ones (zero at the passive joints, eq. 2).
-Eigen::VectorXd embed(const Partition& part, const Eigen::VectorXd& tau_a) {
+Eigen::VectorXd embed(const model::Partition& part, const Eigen::VectorXd& tau_a) {
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(part.n);
   for (int i = 0; i < part.r(); ++i) tau[part.actuated[i]] = tau_a[i];
   return tau;
 }
 
-Eigen::VectorXd qdd_of(ArmModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+Eigen::VectorXd qdd_of(model::ArmModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                        const Eigen::VectorXd& tau) {
   const int n = m.dof();
   Eigen::MatrixXd M(n, n);
@@ -35,12 +35,12 @@ Eigen::VectorXd qdd_of(ArmModel& m, const Eigen::VectorXd& q, const Eigen::Vecto
 /// x_a (positions, or the angular rows 3..5 for roll, pitch, yaw). 0 where the law is singular.
 int spatial_law_holds(const description::RobotSpec& s, RandomArm& rnd) {
   const int n = s.dof(), r = s.actuated_count();
-  auto m = make_numeric_model(s, rnd.params(s));
-  const Partition& part = m->partition();
+  auto m = model::make_numeric_model(s, rnd.params(s));
+  const model::Partition& part = m->partition();
   const Eigen::VectorXd q = underact::testing::random_positions(rnd, s), qd = rnd.velocities(n),
                         xa_dd = rnd.vector(r, 5);
   Eigen::VectorXd tau_a(r);
-  if (m->cartesian_torque(q, qd, xa_dd, tau_a) != kTorqueOk) return 0;
+  if (m->cartesian_torque(q, qd, xa_dd, tau_a) != model::kTorqueOk) return 0;
   const Eigen::VectorXd qdd = qdd_of(*m, q, qd, embed(part, tau_a));
   Eigen::MatrixXd J(6, n);
   Eigen::VectorXd a(6);
@@ -61,12 +61,12 @@ TEST_CASE("eq. (20) yields the asked qc_dd in the forward dynamics", "[model][la
   for (int n = 2; n <= 7; ++n)
     for (int k = 0; k < 30; ++k) {
       const description::RobotSpec s = underact::testing::random_spec(rnd, n);
-      auto m = make_numeric_model(s, rnd.params(n));
-      const Partition& part = m->partition();
+      auto m = model::make_numeric_model(s, rnd.params(n));
+      const model::Partition& part = m->partition();
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n),
                             qc_dd = rnd.vector(part.r(), 5);
       Eigen::VectorXd tau_a(part.r());
-      REQUIRE(m->joint_torque(q, qd, qc_dd, tau_a) == kTorqueOk);
+      REQUIRE(m->joint_torque(q, qd, qc_dd, tau_a) == model::kTorqueOk);
       const Eigen::VectorXd qdd = qdd_of(*m, q, qd, embed(part, tau_a));
       for (int i = 0; i < part.r(); ++i)
         CHECK(qdd[part.controlled[i]] == Approx(qc_dd[i]).margin(1e-8));
@@ -80,12 +80,12 @@ TEST_CASE("eq. (21) yields the asked qa_dd with the passive joints locked", "[mo
   for (int n = 2; n <= 7; ++n)
     for (int k = 0; k < 30; ++k) {
       const description::RobotSpec s = underact::testing::random_spec(rnd, n);
-      auto m = make_numeric_model(s, rnd.params(n));
-      const Partition& part = m->partition();
+      auto m = model::make_numeric_model(s, rnd.params(n));
+      const model::Partition& part = m->partition();
       const int r = part.r();
       Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n), qa_dd = rnd.vector(r, 5);
       Eigen::VectorXd tau_a(r);
-      REQUIRE(m->braked_torque(q, qd, qa_dd, tau_a) == kTorqueOk);
+      REQUIRE(m->braked_torque(q, qd, qa_dd, tau_a) == model::kTorqueOk);
       // Locked: passive velocities zero, and the reduced dynamics M_aa qa_dd + b_a = tau_a.
       for (int j : part.passive) qd[j] = 0.0;
       Eigen::MatrixXd M(n, n), Maa(r, r);
@@ -107,12 +107,12 @@ TEST_CASE("eq. (12) yields the asked xa_dd", "[model][laws]") {
   for (int n = 2; n <= 3; ++n)
     for (int k = 0; k < 100; ++k) {
       const description::RobotSpec s = underact::testing::random_spec(rnd, n);
-      auto m = make_numeric_model(s, rnd.params(n));
-      const Partition& part = m->partition();
+      auto m = model::make_numeric_model(s, rnd.params(n));
+      const model::Partition& part = m->partition();
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n),
                             xa_dd = rnd.vector(part.r(), 5);
       Eigen::VectorXd tau_a(part.r());
-      if (m->cartesian_torque(q, qd, xa_dd, tau_a) != kTorqueOk) continue;
+      if (m->cartesian_torque(q, qd, xa_dd, tau_a) != model::kTorqueOk) continue;
       const Eigen::VectorXd qdd = qdd_of(*m, q, qd, embed(part, tau_a));
       Eigen::MatrixXd J(3, n);
       Eigen::VectorXd a(3);
@@ -181,19 +181,19 @@ TEST_CASE("eq. (12) in joint space gives the torque of the K = J^-1 form of a pl
       planar.cartesian = {rnd.integer(0, 1)};
       if (planar.actuated_count() == 2) planar.cartesian = {1, 0};
       if (planar.actuated_count() == 3) continue;
-      const Params pp = rnd.general_params(n);
+      const model::Params pp = rnd.general_params(n);
       for (int i = 0; i < n; ++i) planar.joints[i].axis = pp.axis[i] > 0 ? 1 : -1;
       description::RobotSpec spatial = underact::testing::planar_as_spatial(pp);
       for (int i = 0; i < n; ++i) spatial.joints[i].actuated = planar.joints[i].actuated;
       spatial.controlled = planar.controlled;
       spatial.cartesian = planar.cartesian;
-      auto mp = make_numeric_model(planar, pp);
-      auto ms = make_numeric_model(spatial, Params::from_spec(spatial));
+      auto mp = model::make_numeric_model(planar, pp);
+      auto ms = model::make_numeric_model(spatial, model::Params::from_spec(spatial));
       const Eigen::VectorXd q = rnd.angles(n), qd = rnd.velocities(n),
                             xa_dd = rnd.vector(planar.actuated_count(), 5);
       Eigen::VectorXd tp(xa_dd.size()), ts(xa_dd.size());
-      if (mp->cartesian_torque(q, qd, xa_dd, tp) != kTorqueOk) continue;
-      REQUIRE(ms->cartesian_torque(q, qd, xa_dd, ts) == kTorqueOk);
+      if (mp->cartesian_torque(q, qd, xa_dd, tp) != model::kTorqueOk) continue;
+      REQUIRE(ms->cartesian_torque(q, qd, xa_dd, ts) == model::kTorqueOk);
       INFO("n = " << n << ", arm " << k);
       CHECK((tp - ts).cwiseAbs().maxCoeff() <= 1e-9 * (1 + tp.cwiseAbs().maxCoeff()));
       ++checked;
@@ -209,14 +209,14 @@ joints:
   - {name: b, actuated: true, link: {mass: 1, inertia: 0.1, length: 1, com: 0.5}}
 )",
                                                            "two.yaml");
-  auto m = make_numeric_model(s, Params::from_spec(s));
+  auto m = model::make_numeric_model(s, model::Params::from_spec(s));
   Eigen::VectorXd tau_a = Eigen::VectorXd::Constant(1, 42.0);
   const Eigen::Vector2d q(0.3, std::acos(-0.7)), qd(0.5, -1.0);
-  CHECK(m->joint_torque(q, qd, Eigen::VectorXd::Constant(1, 1.0), tau_a) == kTorqueSingular);
+  CHECK(m->joint_torque(q, qd, Eigen::VectorXd::Constant(1, 1.0), tau_a) == model::kTorqueSingular);
   CHECK(tau_a[0] == 0.0);
   // A straight arm (q2 = 0) has a singular Jacobian.
   tau_a[0] = 42.0;
   CHECK(m->cartesian_torque(Eigen::Vector2d(0.3, 0.0), qd, Eigen::VectorXd::Constant(1, 1.0),
-                            tau_a) == kTorqueSingular);
+                            tau_a) == model::kTorqueSingular);
   CHECK(tau_a[0] == 0.0);
 }

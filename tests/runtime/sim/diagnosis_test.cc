@@ -93,11 +93,11 @@ TEST_CASE("the diagnosis's coupling check: once per arm, the same as a fresh che
           "[sim][metrics]") {
   const description::RobotSpec spec =
       description::load_robot_spec(UNDERACT_SOURCE_DIR "/examples/common/myarm.yaml");
-  const Params p = Params::from_spec(spec);
-  const CouplingReport fresh = check_coupling(spec, p);
-  const auto stats_of = [&](const CouplingReport& r) {
-    for (const CouplingChoice& c : r.joint)
-      if (same_choice(c.controlled, spec.controlled)) return c.stats;
+  const model::Params p = model::Params::from_spec(spec);
+  const model::CouplingReport fresh = model::check_coupling(spec, p);
+  const auto stats_of = [&](const model::CouplingReport& r) {
+    for (const model::CouplingChoice& c : r.joint)
+      if (model::same_choice(c.controlled, spec.controlled)) return c.stats;
     FAIL("the spec's q_c is not among the choices");
     return coupling::CouplingStats{};
   };
@@ -108,10 +108,10 @@ TEST_CASE("the diagnosis's coupling check: once per arm, the same as a fresh che
     CHECK(c.choice_stats.min == stats_of(fresh).min);
   }
   // Other parameters are another arm: not the cached report.
-  Params heavy = p;
+  model::Params heavy = p;
   heavy.mass[2] *= 20.0;
   heavy.inertia[2] *= 20.0;
   const sim::DiagnosisContext h = sim::diagnosis_context(spec, heavy, true);
-  CHECK(h.choice_stats.p5 == stats_of(check_coupling(spec, heavy)).p5);
+  CHECK(h.choice_stats.p5 == stats_of(model::check_coupling(spec, heavy)).p5);
   CHECK(h.choice_stats.p5 != stats_of(fresh).p5);
 }

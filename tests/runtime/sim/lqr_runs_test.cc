@@ -16,7 +16,7 @@ using underact::testing::kScenarios;
 using underact::testing::whole_run_backends;
 
 TEST_CASE("L1: the LQR balances the Table 1 arm upright on its passive joint, delta = 1.3") {
-  for (const Backend backend : whole_run_backends()) {
+  for (const model::Backend backend : whole_run_backends()) {
     Scenario sc = load_scenario(kScenarios + "L1.yaml");
     sc.backend = backend;
     Simulation sim(sc);
@@ -40,7 +40,7 @@ TEST_CASE("L1: the LQR balances the Table 1 arm upright on its passive joint, de
 }
 
 TEST_CASE("L1-delta: at delta = 4 the nominal gain no longer holds the arm upright") {
-  for (const Backend backend : whole_run_backends()) {
+  for (const model::Backend backend : whole_run_backends()) {
     Scenario sc = load_scenario(kScenarios + "L1-delta.yaml");
     sc.backend = backend;
     Simulation sim(sc);

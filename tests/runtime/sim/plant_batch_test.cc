@@ -41,13 +41,13 @@ double relative_gap(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 
 TEST_CASE("each arm of a batch follows the scalar plant stepped alone", "[sim][plant_batch]") {
   for (const char* name : {"uarm2", "arm3"}) {
-    for (Backend backend : {Backend::generated, Backend::numeric}) {
-      INFO(name << (backend == Backend::generated ? " generated" : " numeric"));
+    for (model::Backend backend : {model::Backend::generated, model::Backend::numeric}) {
+      INFO(name << (backend == model::Backend::generated ? " generated" : " numeric"));
       const auto s = testing::robot_spec(name);
-      const Params p = Params::from_spec(s);
+      const model::Params p = model::Params::from_spec(s);
       const int n = s.dof(), r = s.actuated_count(), count = 7;  // not a multiple of 4 or 8
-      PlantBatch batch(make_model(s, p, backend), rough(s), count);
-      CHECK(batch.batched() == (backend == Backend::generated));
+      PlantBatch batch(model::make_model(s, p, backend), rough(s), count);
+      CHECK(batch.batched() == (backend == model::Backend::generated));
       std::mt19937 rng(11);
       std::uniform_real_distribution<double> u(-1.0, 1.0);
       Eigen::VectorXd q(n * count), qd(n * count), tau(r * count);
@@ -55,7 +55,7 @@ TEST_CASE("each arm of a batch follows the scalar plant stepped alone", "[sim][p
       batch.reset(0.5, q, qd);
       std::vector<Plant> alone;
       for (int a = 0; a < count; ++a) {
-        alone.emplace_back(make_model(s, p, backend), rough(s));
+        alone.emplace_back(model::make_model(s, p, backend), rough(s));
         Eigen::VectorXd qa(n), qda(n);
         for (int i = 0; i < n; ++i) qa[i] = q[i * count + a], qda[i] = qd[i * count + a];
         alone.back().reset(0.5, qa, qda);
@@ -81,7 +81,7 @@ TEST_CASE("each arm of a batch follows the scalar plant stepped alone", "[sim][p
       // Arm by arm through the model: the same operations, the same numbers. The batched
       // kernel's sin and cos are libmvec's (a few ulp from libm's): 300 steps stay within
       // rounding (measured 4e-16 and 9e-16).
-      if (backend == Backend::numeric)
+      if (backend == model::Backend::numeric)
         CHECK(gap == 0.0);
       else
         CHECK(gap < 1e-12);
@@ -92,8 +92,8 @@ TEST_CASE("each arm of a batch follows the scalar plant stepped alone", "[sim][p
 TEST_CASE("a batched step allocates nothing", "[sim][plant_batch][heap]") {
   const auto s = testing::robot_spec("arm3");
   const int n = s.dof(), count = 16;
-  for (Backend backend : {Backend::generated, Backend::numeric}) {
-    PlantBatch batch(make_model(s, Params::from_spec(s), backend), rough(s), count);
+  for (model::Backend backend : {model::Backend::generated, model::Backend::numeric}) {
+    PlantBatch batch(model::make_model(s, model::Params::from_spec(s), backend), rough(s), count);
     batch.reset(0.0, Eigen::VectorXd::Constant(n * count, 0.3), Eigen::VectorXd::Zero(n * count));
     const Eigen::VectorXd tau = Eigen::VectorXd::Constant(s.actuated_count() * count, 0.5);
     testing::HeapCounter heap;
@@ -105,13 +105,14 @@ TEST_CASE("a batched step allocates nothing", "[sim][plant_batch][heap]") {
 TEST_CASE("the batched plant refuses a count below one and states of the wrong size",
           "[sim][plant_batch]") {
   const auto s = testing::robot_spec("uarm2");
-  const Params p = Params::from_spec(s);
-  CHECK_THROWS_WITH(PlantBatch(make_model(s, p), rough(s), 0),
+  const model::Params p = model::Params::from_spec(s);
+  CHECK_THROWS_WITH(PlantBatch(model::make_model(s, p), rough(s), 0),
                     "PlantBatch: count must be at least 1");
   PlantConfig bad = rough(s);
   bad.substeps = 0;
-  CHECK_THROWS_WITH(PlantBatch(make_model(s, p), bad, 4), "Plant: substeps must be at least 1");
-  PlantBatch batch(make_model(s, p), rough(s), 4);
+  CHECK_THROWS_WITH(PlantBatch(model::make_model(s, p), bad, 4),
+                    "Plant: substeps must be at least 1");
+  PlantBatch batch(model::make_model(s, p), rough(s), 4);
   CHECK_THROWS_WITH(batch.reset(0.0, Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(8)),
                     "PlantBatch::reset: q and qd need n x count values");
 }

@@ -31,13 +31,13 @@ PlantConfig frictionless(const description::RobotSpec& s) {
 }
 
 Plant make_plant(const description::RobotSpec& s, PlantConfig c, Eigen::Vector2d g) {
-  Params p = Params::from_spec(s);
+  model::Params p = model::Params::from_spec(s);
   p.gravity = g;
-  return Plant(make_model(s, p), std::move(c));
+  return Plant(model::make_model(s, p), std::move(c));
 }
 
 double energy(const Plant& plant) {
-  NumericData d(plant.dof());
+  model::NumericData d(plant.dof());
   return total_energy(plant.model().params(), d, plant.q(), plant.qd());
 }
 
@@ -54,7 +54,7 @@ TEST_CASE("without friction or torque the energy is conserved over 10 s at 1 kHz
       plant.reset(0.0, q, qd);
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(s.actuated_count());
       // The scale of the energy: kinetic energy at the start plus the potential's swing.
-      NumericData d(n);
+      model::NumericData d(n);
       const double e0 = energy(plant);
       const double scale = total_energy(plant.model().params(), d, q, qd) -
                            total_energy(plant.model().params(), d, q, Eigen::VectorXd::Zero(n)) +
@@ -112,8 +112,8 @@ TEST_CASE("a braked joint does not move and its holding torque balances the load
   plant.reset(0.0, Eigen::Vector2d(0.2, 0.7), Eigen::Vector2d(0.0, 0.0));
   plant.set_brakes({1});
   // Hold joint 1 still too by commanding its gravity torque b_1 (with qdd = 0).
-  const Params& p = plant.model().params();
-  NumericData d(2);
+  const model::Params& p = plant.model().params();
+  model::NumericData d(2);
   Eigen::VectorXd b(2);
   bias(p, d, Eigen::Vector2d(0.2, 0.7), Eigen::Vector2d::Zero(), b);
   tau[0] = b[0];
@@ -129,7 +129,7 @@ TEST_CASE("engaging a brake on a moving joint stops it and keeps the other joint
   plant.reset(0.0, Eigen::Vector2d(0.2, 0.7), Eigen::Vector2d(1.0, 0.5));
   // An impulse at joint 2 only leaves joint 1's generalised momentum (M qd)_1 unchanged.
   Eigen::MatrixXd M(2, 2);
-  NumericData d(2);
+  model::NumericData d(2);
   mass_matrix(plant.model().params(), d, plant.q(), M);
   const double p1 = M.row(0).dot(plant.qd());
   plant.set_brakes({1});
@@ -185,7 +185,7 @@ TEST_CASE("disturbances act on the plant: a constant and a sinusoidal torque", "
   Plant plant = make_plant(s, c, Eigen::Vector2d::Zero());
   plant.reset(0.0, Eigen::Vector2d(0.3, 0.4), Eigen::Vector2d::Zero());
   Eigen::MatrixXd M(2, 2);
-  NumericData d(2);
+  model::NumericData d(2);
   mass_matrix(plant.model().params(), d, plant.q(), M);
   const Eigen::Vector2d qdd0 = M.ldlt().solve(Eigen::Vector2d(0.0, 0.05));
   const Eigen::Vector2d qdd1 = M.ldlt().solve(Eigen::Vector2d(0.02, 0.05));

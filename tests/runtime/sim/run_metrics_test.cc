@@ -14,8 +14,8 @@ using sim::RunSummary;
 namespace {
 
 /// 3 joints: 0 and 2 actuated, 1 passive; q_c = (0, 1), q_d = (2).
-Partition middle_passive() {
-  Partition part;
+model::Partition middle_passive() {
+  model::Partition part;
   part.n = 3;
   part.actuated = {0, 2};
   part.passive = {1};

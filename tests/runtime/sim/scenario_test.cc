@@ -339,7 +339,7 @@ TEST_CASE("measurement, actuation, perturbation and model_errors read into the s
   CHECK(other.disturbance.pulses[3].time != sc.disturbance.pulses[3].time);
   // Model errors: link q2's mass and COM on the plant (delta_on: plant), times delta; the
   // friction offsets on the plant's friction, clamped at zero.
-  const underact::Params plant = plant_params(sc), ctrl = controller_params(sc);
+  const underact::model::Params plant = plant_params(sc), ctrl = controller_params(sc);
   CHECK(plant.mass[1] == sc.params.mass[1] * 1.3 * 1.25);
   CHECK(plant.mass[0] == sc.params.mass[0] * 1.3);
   CHECK(plant.com[1] == sc.params.com[1] * 0.8);

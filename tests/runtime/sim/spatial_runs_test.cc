@@ -13,12 +13,12 @@
 #include "tests/support/run_command.h"
 
 using namespace underact::sim;
-using underact::Backend;
+using underact::model::Backend;
 
 namespace {
 using underact::testing::kScenarios;
 
-Scenario scenario(const char* name, Backend backend) {
+Scenario scenario(const char* name, model::Backend backend) {
   Scenario sc = load_scenario(kScenarios + name + ".yaml");
   sc.backend = backend;
   return sc;
@@ -31,14 +31,14 @@ TEST_CASE("F1: the failed elbow of the iiwa is brought to its set-point, braked,
   // numeric model runs some 60 times slower there: tests/support/run_backends.h).
   RunSummary by[2];
   int k = 0;
-  for (Backend backend : underact::testing::whole_run_backends()) {
+  for (model::Backend backend : underact::testing::whole_run_backends()) {
     const Scenario sc = scenario("F1", backend);
     Simulation sim(sc);
     sim.run();
     const RunSummary s = sim.summary();
     INFO(s.backend << ": brake " << s.brake_times_s[0] << ", errors "
                    << s.final_error_deg.transpose() << ", " << s.diagnosis);
-    CHECK(s.backend == (backend == Backend::generated ? "generated" : "numeric"));
+    CHECK(s.backend == (backend == model::Backend::generated ? "generated" : "numeric"));
     REQUIRE(s.brake_times_s.size() == 1);
     CHECK(s.brake_times_s[0] > 0.5);
     CHECK(s.brake_times_s[0] < 5.0);
@@ -75,7 +75,7 @@ TEST_CASE("F1-PID: the PID at F1's peak torque leaves the elbow outside the brak
   // gets inside the brake window, so the arm is never braked (docs/scenario.md).
   // The gain search runs F1-PID some 20 times: under ASan the numeric model's runs take minutes,
   // so the sanitizer builds check the generated backend only (the normal build checks both).
-  for (Backend backend : underact::testing::whole_run_backends()) {
+  for (model::Backend backend : underact::testing::whole_run_backends()) {
     Simulation vsc(scenario("F1", backend));
     vsc.run();
     const auto pid = run_scenario(scenario("F1-PID", backend));
@@ -120,7 +120,7 @@ TEST_CASE("F2: the small spatial arm's tip tracks its reference with the passive
           "[sim][run][spatial]") {
   RunSummary by[2];
   int k = 0;
-  for (Backend backend : underact::testing::whole_run_backends()) {  // as F1's
+  for (model::Backend backend : underact::testing::whole_run_backends()) {  // as F1's
     const Scenario sc = scenario("F2", backend);
     REQUIRE(sc.controller.cartesian());
     Simulation sim(sc);
@@ -175,7 +175,7 @@ TEST_CASE("a joint past its limit stops the run and says which, when and where",
 
 TEST_CASE("a spatial control step and simulation step allocate nothing", "[sim][alloc][spatial]") {
   for (const char* name : {"F1", "F2"})
-    for (Backend backend : {Backend::generated, Backend::numeric}) {
+    for (model::Backend backend : {model::Backend::generated, model::Backend::numeric}) {
       Scenario sc = scenario(name, backend);
       sc.duration = 0.3;
       Simulation sim(sc);
@@ -195,7 +195,7 @@ TEST_CASE("the tip's whole pose as x_a: position and roll, pitch, yaw tracked to
   // pitch hold; the orientation's error is the error quaternion's vector part, its rate the
   // tip's angular velocity (runtime/control/orientation.h).
   Scenario sc = load_scenario(UNDERACT_SOURCE_DIR "/tests/specs/scenarios/arm6-pose.yaml");
-  sc.backend = Backend::numeric;
+  sc.backend = model::Backend::numeric;
   REQUIRE(sc.robot.cartesian == std::vector<int>{0, 1, 2, 3, 4, 5});
   Simulation sim(sc);
   sim.run();
