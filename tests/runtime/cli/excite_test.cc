@@ -3,7 +3,8 @@
 // friction (EJ1's: a motor and gearbox on joint 1, a bearing on joint 2) and its 1 mrad
 // encoder, identify recovers the plant's base parameters from the run's log (its positions
 // quantised as the encoder gives them, no velocities) and J2 rerun with the identified model
-// brakes where J1 does. The same loop through the real-time controller: the exciting run
+// brakes where J1 does (the figure of docs/identification.md drawn on the way). The same loop
+// through the real-time controller: the exciting run
 // played by `underact uarm` on the virtual U-ARM of that plant, identified from its log's
 // encoder positions. Bad options are exit 2 with nothing written.
 #include <catch2/catch.hpp>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/report/gnuplot.h"
 #include "tests/support/identify_output.h"
 #include "tests/support/run_command.h"
 
@@ -98,15 +100,26 @@ std::string excite_on_plant(const std::string& dir, const std::string& extra) {
 // identify on the encoder log `log` (--cutoff 8 --min-speed 0.2) recovers the plant's base
 // parameters (1 %) and friction (5 %), and J2 rerun with the model it wrote brakes within
 // 0.05 s of J1.
-void check_identified(const std::string& dir, const std::string& log) {
+// With `figure`, the figure of docs/identification.md where gnuplot is installed: the plant's
+// base parameters (examples/identification/uarm2-plant.yaml) as the truth.
+void check_identified(const std::string& dir, const std::string& log, bool figure = false) {
   // The encoder's 1 mrad steps differentiated twice: the filter's cutoff lowered from 20 Hz to
   // 8 Hz (at 20 Hz the quantisation noise in the accelerations biases the inertias by a fifth
   // towards zero), and the rows slower than 0.2 rad/s dropped (about the velocity reversals,
   // where the filter smears the Coulomb step; docs/identification.md).
+  const bool draw = figure && !underact::report::find_program("gnuplot").empty();
+  const std::string figure_options = " --figure " + dir + "/identification.png --truth " +
+                                     UNDERACT_SOURCE_DIR
+                                     "/examples/identification/uarm2-plant.yaml";
   auto r = run_command(kUnderact + " identify --robot " + kUarm2 + " --log " + log +
-                       " --cutoff 8 --min-speed 0.2 --out " + dir + "/uarm2-identified.yaml");
+                       " --cutoff 8 --min-speed 0.2 --out " + dir + "/uarm2-identified.yaml" +
+                       (draw ? figure_options : ""));
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
+  if (draw)
+    CHECK(read_file(dir + "/identification.png").rfind("\x89PNG\r\n\x1a\n", 0) == 0);
+  else if (figure)
+    WARN("gnuplot is not on PATH: the figure is not drawn");
   // The plant's base parameters (uarm2: l1 = 0.26, m1 = 1.06, I1 = 0.031, c1 = 0.12; m2 = 0.29,
   // I2 = 0.020, c2 = 0.25), times delta = 1.3.
   const double d = 1.3;
@@ -196,7 +209,7 @@ TEST_CASE("the loop closed: excite, simulate on the heavier plant, identify, J2 
   REQUIRE(r.exit_code == 0);
   write_file(dir + "/encoder.csv",
              encoder_log(read_file(dir + "/run/trajectory.csv"), {"q1", "q2"}));
-  check_identified(dir, dir + "/encoder.csv");
+  check_identified(dir, dir + "/encoder.csv", true);
 }
 
 TEST_CASE("the loop on the real-time controller: excite, uarm on the virtual U-ARM, identify",
