@@ -55,6 +55,7 @@ void bind_identify(py::module_& m) {
           out["condition"] = id.condition;
           out["samples"] = id.samples;
           out["rows"] = id.rows;
+          out["short_samples"] = id.short_samples;
           out["validation_error"] = id.validation_error;
           return out;
         } catch (const io::CsvError& e) {
@@ -70,7 +71,8 @@ void bind_identify(py::module_& m) {
       "trajectory.csv files of underact simulate, or underact uarm's logs), as `underact "
       "identify` (docs/identification.md): a dict with names (each base parameter's "
       "combination, 'zz1 + 0.0676 m2'), estimate, deviation (standard deviations), spec (the "
-      "spec's own values), condition (of the weighted base regressor), samples, rows and "
+      "spec's own values), condition (of the weighted base regressor), samples, rows, "
+      "short_samples (of pieces between missed samples too short for the filter, left out) and "
       "validation_error (NaN without `validate`). `gravity` (2 or 3 values) is the one the logs "
       "ran under, default the spec's. ValueError naming the file for a bad log.");
 }

@@ -259,6 +259,17 @@ void run_identify(const IdentifyOptions& options, std::ostream& out) {
         "joints and {} slower than {} dropped)\n",
         spec.name, n, model->backend(), logs.size(), logs.size() == 1 ? "" : "s", id.samples,
         id.rows, id.braked_rows, id.slow_rows, options.min_speed);
+    std::int64_t missed = 0;
+    std::size_t pieces = 0;
+    for (const ident::LogSamples& l : logs) {
+      missed += l.missed;
+      pieces += l.pieces.size();
+    }
+    if (missed > 0)
+      out << fmt::format(
+          "{} samples missed (t steps by whole periods): the logs cut into {} uniform pieces, "
+          "each filtered alone; {} samples of pieces too short for the filter left out\n",
+          missed, pieces, id.short_samples);
     out << (options.cutoff_hz > 0
                 ? fmt::format("filter: zero-phase (second-order Butterworth forward and "
                               "backward), cutoff {} Hz, sampling {:.6g} Hz\n",

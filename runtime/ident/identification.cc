@@ -67,11 +67,22 @@ LogSamples log_samples(const io::CsvTable& log, const description::RobotSpec& sp
   if (rows < 3)
     throw IdentificationError(fmt::format(
         "{}: {} samples; identification needs many more (a run's log)", log.file, rows));
-  // Uniform sampling; a final, shorter interval (a run's last row) is dropped.
-  const double dt = log.at(1, t_col) - log.at(0, t_col);
-  if (!(dt > 0))
-    throw IdentificationError(fmt::format("{}:3: column 't': {} does not rise after {}", log.file,
-                                          log.at(1, t_col), log.at(0, t_col)));
+  // One period from row to row, or a whole number of them where samples were missed (a piece
+  // ends there); a final, shorter interval (a run's last row) is dropped. The period is the
+  // median rise but the final one's: most rows are one period apart.
+  std::vector<double> steps;
+  steps.reserve(rows);
+  for (std::size_t k = 1; k + 1 < rows; ++k) {
+    const double step = log.at(k, t_col) - log.at(k - 1, t_col);
+    if (!(step > 0))
+      throw IdentificationError(fmt::format("{}:{}: column 't': {} does not rise after {}",
+                                            log.file, k + 2, log.at(k, t_col),
+                                            log.at(k - 1, t_col)));
+    steps.push_back(step);
+  }
+  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
+  const double dt = steps[steps.size() / 2];
+  std::vector<std::size_t> starts{0};  // the log's rows where the pieces begin
   for (std::size_t k = 1; k < rows; ++k) {
     const double step = log.at(k, t_col) - log.at(k - 1, t_col);
     if (std::abs(step - dt) <= 1e-6 * dt) continue;
@@ -79,26 +90,52 @@ LogSamples log_samples(const io::CsvTable& log, const description::RobotSpec& sp
       --rows;
       break;
     }
+    const double periods = std::round(step / dt);
+    if (periods >= 2 && periods < 1e9 && std::abs(step - periods * dt) <= 1e-6 * dt) {
+      starts.push_back(k);
+      s.missed += static_cast<std::int64_t>(periods) - 1;
+      continue;
+    }
     throw IdentificationError(fmt::format(
-        "{}:{}: column 't': {} is not one period ({} s) after {}: the samples must be uniform",
+        "{}:{}: column 't': {} is not one period ({:.6g} s), nor a whole number of them (samples "
+        "missed), after {}: the samples must be uniform",
         log.file, k + 2, log.at(k, t_col), dt, log.at(k - 1, t_col)));
+  }
+  starts.push_back(rows);
+  // A row's torque is the one held over the period after it: applied_ is the next row's.
+  bool applied = false;
+  for (int i = 0; i < n; ++i)
+    applied =
+        applied || (tau_col[i] >= 0 &&
+                    log.columns[static_cast<std::size_t>(tau_col[i])].rfind("applied_", 0) == 0);
+  std::vector<std::size_t> kept;  // the log's rows the samples are, piece by piece
+  s.pieces.clear();
+  for (std::size_t p = 0; p + 1 < starts.size(); ++p) {
+    const std::size_t end = starts[p + 1] - (applied ? 1 : 0);
+    if (end <= starts[p]) continue;
+    s.pieces.push_back(static_cast<Eigen::Index>(kept.size()));
+    for (std::size_t k = starts[p]; k < end; ++k) kept.push_back(k);
   }
   s.t0 = log.at(0, t_col);
   s.dt = dt;
-  const Eigen::Index m = static_cast<Eigen::Index>(rows);
+  const Eigen::Index m = static_cast<Eigen::Index>(kept.size());
+  s.t.resize(m);
   s.q.resize(m, n);
   s.tau = Eigen::MatrixXd::Zero(m, n);
   s.braked = Eigen::MatrixXd::Zero(m, n);
   if (all_qd) s.qd.resize(m, n);
-  for (Eigen::Index k = 0; k < m; ++k)
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const std::size_t row = kept[static_cast<std::size_t>(k)];
+    s.t[k] = log.at(row, t_col);
     for (int i = 0; i < n; ++i) {
-      const auto row = static_cast<std::size_t>(k);
       s.q(k, i) = log.at(row, static_cast<std::size_t>(q_col[i]));
       if (all_qd) s.qd(k, i) = log.at(row, static_cast<std::size_t>(qd_col[i]));
-      if (tau_col[i] >= 0) s.tau(k, i) = log.at(row, static_cast<std::size_t>(tau_col[i]));
+      if (tau_col[i] >= 0)
+        s.tau(k, i) = log.at(row + (applied ? 1 : 0), static_cast<std::size_t>(tau_col[i]));
       if (brake_col[i] >= 0)
         s.braked(k, i) = log.at(row, static_cast<std::size_t>(brake_col[i])) != 0.0;
     }
+  }
   return s;
 }
 
@@ -125,16 +162,18 @@ void zero_phase_lowpass(Eigen::Ref<Eigen::MatrixXd> x, double dt, double cutoff_
 
 namespace {
 
-// A log filtered and differentiated for its rows: the samples first to last (exclusive) kept.
+// A log filtered and differentiated for its rows, piece by piece: the samples [first, last) of
+// each piece long enough for the filter's edges kept.
 struct PreparedLog {
   Eigen::MatrixXd q, qd, qdd, tau;
   const LogSamples* log;
-  Eigen::Index first, last;
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> kept;  // [first, last) of each piece
+  int short_samples = 0;  // the samples of the pieces too short to keep
 };
 
 // Filters (zero-phase) the positions, the logged velocities and the torques, differentiates by
 // central differences (the velocities where the log has none, then the accelerations) and
-// averages the torques of the two periods each acceleration spans.
+// averages the torques of the two periods each acceleration spans: each piece alone.
 PreparedLog prepare_log(const LogSamples& s, int n, const IdentificationOptions& options) {
   PreparedLog p;
   p.log = &s;
@@ -147,35 +186,47 @@ PreparedLog prepare_log(const LogSamples& s, int n, const IdentificationOptions&
   // The filter's start and end transients: about two periods of the cutoff at each end.
   const Eigen::Index edge =
       2 + (filter ? static_cast<Eigen::Index>(std::ceil(2.0 / (options.cutoff_hz * s.dt))) : 0);
-  if (m < 2 * edge + 3)
-    throw IdentificationError(
-        fmt::format("{}: {} samples, fewer than the {} the filter's edges and the differences need",
-                    s.file, m, 2 * edge + 3));
   p.q = s.q;
   p.tau = s.tau;
-  if (filter) {
-    zero_phase_lowpass(p.q, s.dt, options.cutoff_hz);
-    zero_phase_lowpass(p.tau, s.dt, options.cutoff_hz);
+  p.qd = s.qd.size() ? s.qd : Eigen::MatrixXd::Zero(m, n);
+  p.qdd = Eigen::MatrixXd::Zero(m, n);
+  const std::size_t pieces = s.pieces.size();
+  for (std::size_t i = 0; i < pieces; ++i) {
+    const Eigen::Index a = s.pieces[i], len = (i + 1 < pieces ? s.pieces[i + 1] : m) - a;
+    if (len < 2 * edge + 3) {
+      if (pieces == 1)
+        throw IdentificationError(fmt::format(
+            "{}: {} samples, fewer than the {} the filter's edges and the differences need", s.file,
+            len, 2 * edge + 3));
+      p.short_samples += static_cast<int>(len);
+      continue;
+    }
+    auto q = p.q.middleRows(a, len), qd = p.qd.middleRows(a, len), qdd = p.qdd.middleRows(a, len),
+         tau = p.tau.middleRows(a, len);
+    if (filter) {
+      zero_phase_lowpass(q, s.dt, options.cutoff_hz);
+      zero_phase_lowpass(tau, s.dt, options.cutoff_hz);
+    }
+    auto central = [&](const auto& x, auto&& d) {
+      d.middleRows(1, len - 2) = (x.bottomRows(len - 2) - x.topRows(len - 2)) / (2.0 * s.dt);
+    };
+    if (s.qd.size()) {
+      if (filter) zero_phase_lowpass(qd, s.dt, options.cutoff_hz);
+    } else {
+      central(q, qd);
+    }
+    central(qd, qdd);
+    // qdd_k is the mean acceleration over [t_(k-1), t_(k+1)], where the torques tau_(k-1) and
+    // tau_k were held: their mean.
+    const Eigen::MatrixXd held = tau;
+    tau.bottomRows(len - 1) = 0.5 * (held.bottomRows(len - 1) + held.topRows(len - 1));
+    p.kept.emplace_back(a + edge, a + len - edge);
   }
-  auto central = [&](const Eigen::MatrixXd& x) {
-    Eigen::MatrixXd d = Eigen::MatrixXd::Zero(m, n);
-    d.middleRows(1, m - 2) = (x.bottomRows(m - 2) - x.topRows(m - 2)) / (2.0 * s.dt);
-    return d;
-  };
-  if (s.qd.size()) {
-    p.qd = s.qd;
-    if (filter) zero_phase_lowpass(p.qd, s.dt, options.cutoff_hz);
-  } else {
-    p.qd = central(p.q);
-  }
-  p.qdd = central(p.qd);
-  // qdd_k is the mean acceleration over [t_(k-1), t_(k+1)], where the torques tau_(k-1) and
-  // tau_k were held: their mean.
-  Eigen::MatrixXd held = p.tau;
-  held.bottomRows(m - 1) = 0.5 * (p.tau.bottomRows(m - 1) + p.tau.topRows(m - 1));
-  p.tau = held;
-  p.first = edge;
-  p.last = m - edge;
+  if (p.kept.empty())
+    throw IdentificationError(fmt::format(
+        "{}: no piece between its missed samples has the {} samples the filter's edges and the "
+        "differences need",
+        s.file, 2 * edge + 3));
   return p;
 }
 
@@ -188,11 +239,12 @@ IdentificationRows identification_rows(model::ArmModel& model, const coupling::B
   const Eigen::Index b = static_cast<Eigen::Index>(base.base.size());
   std::vector<PreparedLog> prepared;
   Eigen::Index total = 0;
+  IdentificationRows out;
   for (const LogSamples& s : logs) {
     prepared.push_back(prepare_log(s, n, options));
-    total += prepared.back().last - prepared.back().first;
+    for (const auto& [first, last] : prepared.back().kept) total += last - first;
+    out.short_samples += prepared.back().short_samples;
   }
-  IdentificationRows out;
   out.W.resize(total * n, b);
   out.tau.resize(total * n);
   out.joint.reserve(static_cast<std::size_t>(total * n));
@@ -200,31 +252,32 @@ IdentificationRows identification_rows(model::ArmModel& model, const coupling::B
   Eigen::Index row = 0;
   const model::Partition& part = model.partition();
   for (const PreparedLog& p : prepared)
-    for (Eigen::Index k = p.first; k < p.last; ++k) {
-      ++out.samples;
-      const Eigen::VectorXd q = p.q.row(k).transpose(), qd = p.qd.row(k).transpose(),
-                            qdd = p.qdd.row(k).transpose();
-      model.regressor(q, qd, qdd, Y);
-      for (int i = 0; i < n; ++i) {
-        const bool passive =
-            std::find(part.passive.begin(), part.passive.end(), i) != part.passive.end();
-        // Braked over the differences' span: its torque is the brake's, unknown.
-        if (passive && (p.log->braked(k - 1, i) != 0 || p.log->braked(k, i) != 0 ||
-                        p.log->braked(k + 1, i) != 0)) {
-          ++out.braked_rows;
-          continue;
+    for (const auto& [first, last] : p.kept)
+      for (Eigen::Index k = first; k < last; ++k) {
+        ++out.samples;
+        const Eigen::VectorXd q = p.q.row(k).transpose(), qd = p.qd.row(k).transpose(),
+                              qdd = p.qdd.row(k).transpose();
+        model.regressor(q, qd, qdd, Y);
+        for (int i = 0; i < n; ++i) {
+          const bool passive =
+              std::find(part.passive.begin(), part.passive.end(), i) != part.passive.end();
+          // Braked over the differences' span: its torque is the brake's, unknown.
+          if (passive && (p.log->braked(k - 1, i) != 0 || p.log->braked(k, i) != 0 ||
+                          p.log->braked(k + 1, i) != 0)) {
+            ++out.braked_rows;
+            continue;
+          }
+          if (std::abs(qd[i]) < options.min_speed) {
+            ++out.slow_rows;
+            continue;
+          }
+          for (Eigen::Index j = 0; j < b; ++j)
+            out.W(row, j) = Y(i, base.base[static_cast<std::size_t>(j)]);
+          out.tau[row] = passive ? 0.0 : p.tau(k, i);
+          out.joint.push_back(i);
+          ++row;
         }
-        if (std::abs(qd[i]) < options.min_speed) {
-          ++out.slow_rows;
-          continue;
-        }
-        for (Eigen::Index j = 0; j < b; ++j)
-          out.W(row, j) = Y(i, base.base[static_cast<std::size_t>(j)]);
-        out.tau[row] = passive ? 0.0 : p.tau(k, i);
-        out.joint.push_back(i);
-        ++row;
       }
-    }
   out.W.conservativeResize(row, b);
   out.tau.conservativeResize(row);
   if (!out.W.allFinite() || !out.tau.allFinite())
@@ -239,22 +292,26 @@ TorquePrediction predicted_torques(model::ArmModel& model, const coupling::BaseP
                                    const IdentificationOptions& options) {
   const int n = model.dof(), P = model.regressor_columns();
   const PreparedLog p = prepare_log(log, n, options);
-  const Eigen::Index m = p.last - p.first;
+  Eigen::Index m = 0;
+  for (const auto& [first, last] : p.kept) m += last - first;
   TorquePrediction out;
   out.t.resize(m);
-  out.logged = log.tau.middleRows(p.first, m);
+  out.logged.resize(m, n);
   out.predicted.resize(m, n);
   Eigen::MatrixXd Y(n, P);
-  for (Eigen::Index k = p.first; k < p.last; ++k) {
-    model.regressor(p.q.row(k).transpose(), p.qd.row(k).transpose(), p.qdd.row(k).transpose(), Y);
-    out.t[k - p.first] = log.t0 + static_cast<double>(k) * log.dt;
-    for (int i = 0; i < n; ++i) {
-      double tau = 0;  // Y_b pi_b: the base columns of Y
-      for (std::size_t j = 0; j < base.base.size(); ++j)
-        tau += Y(i, base.base[j]) * estimate[static_cast<Eigen::Index>(j)];
-      out.predicted(k - p.first, i) = tau;
+  Eigen::Index row = 0;
+  for (const auto& [first, last] : p.kept)
+    for (Eigen::Index k = first; k < last; ++k, ++row) {
+      model.regressor(p.q.row(k).transpose(), p.qd.row(k).transpose(), p.qdd.row(k).transpose(), Y);
+      out.t[row] = log.t[k];
+      out.logged.row(row) = log.tau.row(k);
+      for (int i = 0; i < n; ++i) {
+        double tau = 0;  // Y_b pi_b: the base columns of Y
+        for (std::size_t j = 0; j < base.base.size(); ++j)
+          tau += Y(i, base.base[j]) * estimate[static_cast<Eigen::Index>(j)];
+        out.predicted(row, i) = tau;
+      }
     }
-  }
   return out;
 }
 
@@ -330,6 +387,7 @@ Identification identify(model::ArmModel& model, const std::vector<LogSamples>& l
   id.rows = static_cast<int>(rows.W.rows());
   id.braked_rows = rows.braked_rows;
   id.slow_rows = rows.slow_rows;
+  id.short_samples = rows.short_samples;
   if (rows.W.rows() < 2 * b)
     throw IdentificationError(fmt::format(
         "{}: {} rows for {} base parameters; the logs need at least twice as many (longer runs, "

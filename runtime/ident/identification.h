@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -28,11 +29,17 @@ class IdentificationError : public std::runtime_error {
 /// One log's samples, in the spec's joint order.
 struct LogSamples {
   std::string file;
-  double t0 = 0;        ///< the first sample's time, s
-  double dt = 0;        ///< the sample period, s
-  Eigen::MatrixXd q;    ///< samples x n
-  Eigen::MatrixXd qd;   ///< samples x n; empty where the log has positions only
-  Eigen::MatrixXd tau;  ///< samples x n: the actuated joints' torques, zero on the passive
+  double t0 = 0;      ///< the first sample's time, s
+  double dt = 0;      ///< the sample period, s
+  Eigen::VectorXd t;  ///< samples: each sample's time, s
+  /// The first sample of each uniform piece, from 0: a log of `underact uarm` on the real clock
+  /// misses a release of the arm's task now and then (its t steps by a whole number of periods
+  /// there); each piece is filtered and differentiated alone.
+  std::vector<Eigen::Index> pieces{0};
+  std::int64_t missed = 0;  ///< the samples absent at the pieces' gaps
+  Eigen::MatrixXd q;        ///< samples x n
+  Eigen::MatrixXd qd;       ///< samples x n; empty where the log has positions only
+  Eigen::MatrixXd tau;      ///< samples x n: the actuated joints' torques, zero on the passive
   /// samples x n: 1 where a passive joint's brake is engaged (the log's brake_ columns), else 0
   Eigen::MatrixXd braked;
 };
@@ -40,8 +47,12 @@ struct LogSamples {
 /// The columns of a log for `spec`: t; each joint's position (its name); qdot_NAME where there
 /// (else the positions are differentiated); per actuated joint applied_NAME where there (what
 /// `underact uarm` logs the actuators applied), else tau_NAME; brake_NAME per passive joint where
-/// there (else free). t must rise uniformly (a last, shorter interval is dropped: a run's final
-/// row). Throws IdentificationError naming the file and the column.
+/// there (else free). A row's torque is the one held over the period after it: tau_NAME's
+/// (the command of the row's state), or the next row's applied_NAME (what the actuators report
+/// at the start of a cycle was held over the period before it), so a piece's last row goes
+/// with applied_. t must rise by one period from row to row, or by a whole number of them where
+/// samples were missed (the log is cut there into pieces); a last, shorter interval is dropped
+/// (a run's final row). Throws IdentificationError naming the file, the row and the column.
 LogSamples log_samples(const io::CsvTable& log, const description::RobotSpec& spec);
 /// Every column log_samples may read for `spec` (t, the positions, qdot_, applied_, tau_ and
 /// brake_ columns): the ones io::read_csv must find finite; a log's others (a PID's NaN
@@ -70,15 +81,17 @@ struct IdentificationRows {
   Eigen::VectorXd tau;     ///< rows
   std::vector<int> joint;  ///< rows: the joint of each row
   int samples = 0, braked_rows = 0, slow_rows = 0;
+  int short_samples = 0;  ///< samples of pieces too short for the filter's edges, left out
 };
 
 /// The rows of `logs` for the base parameters `base` with the arm's regressor (ArmModel::
 /// regressor of `model`: the geometry and gravity are the model's). Filters (zero-phase) the
 /// positions, the logged velocities and the torques, differentiates by central differences
 /// (the velocities where the log has none, then the accelerations) and averages the torques of
-/// the two periods each acceleration spans (each is held over its period). Throws
-/// IdentificationError for a log with too few samples, or values so large that the rows
-/// overflow.
+/// the two periods each acceleration spans (each is held over its period), piece by piece of
+/// each log; a piece too short for the filter's edges is left out (short_samples) where its log
+/// has others. Throws IdentificationError for a log with too few samples, or values so large
+/// that the rows overflow.
 IdentificationRows identification_rows(model::ArmModel& model, const coupling::BaseParameters& base,
                                        const std::vector<LogSamples>& logs,
                                        const IdentificationOptions& options);
@@ -112,6 +125,7 @@ struct Identification {
   Eigen::VectorXd prior;           ///< the base parameters of the model's own parameters
   double condition = 0;            ///< of the weighted base regressor (2-norm)
   int samples = 0, rows = 0, braked_rows = 0, slow_rows = 0;
+  int short_samples = 0;  ///< samples of pieces between missed samples too short to filter
   /// The relative torque error of `estimate` on the validation log, ||tau_a - Y_b pi_b|| /
   /// ||tau_a|| over its actuated rows; NaN without one.
   double validation_error = 0;

@@ -152,8 +152,8 @@ TEST_CASE("predicted_torques with the plant's base parameters gives its logged t
   REQUIRE(p.t.size() == m);
   REQUIRE(p.logged.rows() == m);
   REQUIRE(p.predicted.rows() == m);
-  CHECK(p.t[0] == Approx(log.t0 + 2 * log.dt));
-  CHECK(p.t[m - 1] == Approx(log.t0 + static_cast<double>(m + 1) * log.dt));
+  CHECK(p.t[0] == table.at(2, 0));
+  CHECK(p.t[m - 1] == table.at(static_cast<std::size_t>(m + 1), 0));
   CHECK(p.logged.col(0).cwiseEqual(log.tau.col(0).segment(2, m)).all());
   const double norm = p.logged.col(0).norm();
   CHECK((p.predicted.col(0) - p.logged.col(0)).norm() <= 0.01 * norm);
@@ -192,6 +192,82 @@ TEST_CASE("log_samples names the file and the column a log lacks, and refuses sh
   CHECK_THROWS_WITH(
       log_samples(jump, ident_spec()),
       Catch::Contains("plant.csv:5: column 't'") && Catch::Contains("the samples must be uniform"));
+}
+
+namespace {
+
+// `table` without its rows [first, first + count): samples a real-clock run missed.
+io::CsvTable without_rows(io::CsvTable table, std::size_t first, std::size_t count) {
+  const std::size_t c = table.columns.size();
+  const auto at = [&](std::size_t row) {
+    return table.values.begin() + static_cast<long>(row * c);
+  };
+  table.values.erase(at(first), at(first + count));
+  return table;
+}
+
+}  // namespace
+
+TEST_CASE("a log is cut at its missed samples and identified piece by piece", "[identify]") {
+  const Plant plant;
+  const io::CsvTable whole = plant_log(plant, 8.0, false, 0.0);
+  // 5 samples missed at row 3000, 2 at 6000; 2 more at 6100 leave a piece of 98 samples between,
+  // too short for the 20 Hz filter's edges (2 x 102 and 3): left out.
+  const io::CsvTable cut =
+      without_rows(without_rows(without_rows(whole, 6100, 2), 6000, 2), 3000, 5);
+  const LogSamples s = log_samples(cut, ident_spec());
+  CHECK(s.pieces == std::vector<Eigen::Index>{0, 3000, 5995, 6093});
+  CHECK(s.missed == 9);
+  CHECK(s.q.rows() == static_cast<Eigen::Index>(cut.rows()));
+  CHECK(s.t[3000] == whole.at(3005, 0));
+  IdentificationOptions o;
+  o.cutoff_hz = 20;
+  const Identification id = identify_plant(plant, {cut}, nullptr, o);
+  CHECK(id.short_samples == 98);
+  const Eigen::VectorXd truth =
+      id.base.of(model::parameter_vector(plant.params, plant.viscous, plant.coulomb));
+  for (std::size_t j = 0; j < id.names.size(); ++j) {
+    const auto k = static_cast<Eigen::Index>(j);
+    const std::string& name = id.names[j];
+    INFO(name << ": " << id.estimate[k] << ", truth " << truth[k]);
+    // As from the whole log: the inertial parameters within 1 %, friction within 5 %, and a
+    // moment across the link (zero) within 1 % of link 1's along it.
+    const bool friction = name.rfind("fv", 0) == 0 || name.rfind("fc", 0) == 0;
+    const double scale = name.rfind("my", 0) == 0 ? std::abs(truth[0]) : std::abs(truth[k]);
+    CHECK(std::abs(id.estimate[k] - truth[k]) <= (friction ? 0.05 : 0.01) * scale);
+  }
+  // A step that is not a whole number of periods is refused; so is a log of short pieces only.
+  io::CsvTable odd = cut;
+  odd.values[3000 * odd.columns.size()] -= 0.5e-3;  // 5.5 periods after the row before
+  CHECK_THROWS_WITH(log_samples(odd, ident_spec()),
+                    Catch::Contains("plant.csv:3002: column 't'") &&
+                        Catch::Contains("nor a whole number of them"));
+  const io::CsvTable shreds =
+      without_rows(without_rows(plant_log(plant, 0.3, false, 0.0), 200, 2), 100, 2);
+  auto model = model::make_numeric_model(ident_spec(), model::Params::from_spec(ident_spec()));
+  CHECK_THROWS_WITH(identify(*model, {log_samples(shreds, ident_spec())}, nullptr, o,
+                             Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)),
+                    Catch::Contains("no piece between its missed samples has the 207 samples"));
+}
+
+TEST_CASE("applied_ is the torque held before its row: a row takes the next row's", "[identify]") {
+  // underact uarm's applied_NAME is what the actuators report at the start of the arm's cycle,
+  // the torque held over the period before; tau_NAME (and simulate's) is held over the next.
+  const Plant plant;
+  const io::CsvTable commanded = plant_log(plant, 0.5, false, 0.0);
+  io::CsvTable reported = commanded;
+  const std::size_t c = reported.columns.size(), tau = 5;
+  reported.columns[tau] = "applied_q1";
+  for (std::size_t k = reported.rows(); k-- > 1;)
+    reported.values[k * c + tau] = reported.values[(k - 1) * c + tau];
+  reported.values[tau] = 0.0;  // before the run: nothing applied yet
+  const LogSamples a = log_samples(commanded, ident_spec()),
+                   b = log_samples(reported, ident_spec());
+  const Eigen::Index m = a.q.rows();
+  REQUIRE(b.q.rows() == m - 1);  // the last row has no next
+  CHECK(b.q == a.q.topRows(m - 1));
+  CHECK(b.tau == a.tau.topRows(m - 1));
+  CHECK(b.pieces == std::vector<Eigen::Index>{0});
 }
 
 TEST_CASE("the zero-phase filter has no phase lag and the Butterworth's squared gain",
