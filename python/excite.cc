@@ -20,7 +20,8 @@ void bind_excite(py::module_& m) {
       [](const py::object& robot, const py::object& out, double duration, int harmonics,
          double base_frequency, double seed, int restarts, int iterations, double max_speed,
          double max_passive_speed, double max_torque, double range_deg,
-         const std::vector<double>& initial_deg, double kp, double kd) {
+         const std::vector<double>& initial_deg, double kp, double kd,
+         const std::vector<double>& gravity) {
         const description::RobotSpec spec = description::load_robot_description(fs_path(robot));
         ident::ExciteRequest r;
         r.duration = duration;
@@ -36,6 +37,7 @@ void bind_excite(py::module_& m) {
         r.initial_deg = initial_deg;
         r.kp = kp;
         r.kd = kd;
+        r.gravity = gravity;
         const std::string path = out.is_none() ? std::string() : fs_path(out);
         ident::ExciteResult res;
         try {
@@ -75,6 +77,7 @@ void bind_excite(py::module_& m) {
       py::arg("restarts") = 4, py::arg("iterations") = 200, py::arg("max_speed") = 2.0,
       py::arg("max_passive_speed") = 12.0, py::arg("max_torque") = 5.0, py::arg("range_deg") = 90.0,
       py::arg("initial_deg") = std::vector<double>{}, py::arg("kp") = 400.0, py::arg("kd") = 40.0,
+      py::arg("gravity") = std::vector<double>{},
       "The exciting run of the arm `robot` (a spec path) for identification, as `underact "
       "excite` optimises it (docs/identification.md): a dict with scenario (the YAML text of "
       "the scenario underact simulate and underact uarm run), condition (of the base regressor "

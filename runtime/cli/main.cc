@@ -115,6 +115,11 @@ int main(int argc, char** argv) {
                          "the scenario's tracking gain K_p, 1/s^2 (default 400)");
   excite_cmd->add_option("--kd", excite.request.kd,
                          "the scenario's tracking gain K_d, 1/s (default 40)");
+  excite_cmd
+      ->add_option("--gravity", excite.request.gravity,
+                   "the gravity the run will play under, m/s^2: gx,gy (planar) or gx,gy,gz "
+                   "(spatial), written into the scenario; default the spec's (a U-ARM's is 0,0)")
+      ->delimiter(',');
   cli::LinearizeOptions linearize;
   auto* linearize_cmd = app.add_subcommand(
       "linearize", "Print the linearisation A, B (actuated inputs) about one state as JSON");

@@ -11,6 +11,7 @@
 
 #include "description/units.h"
 #include "runtime/control/references.h"
+#include "runtime/ident/identification.h"
 #include "runtime/model/params.h"
 
 namespace underact::ident {
@@ -76,9 +77,9 @@ std::string scenario_yaml(const description::RobotSpec& spec, const ExciteReques
       "# An exciting run of {} for identification, written by underact excite\n"
       "# (docs/identification.md): each actuated joint on a finite Fourier series optimised for\n"
       "# the condition number of the base regressor, {:.6g} on the model (seed {}), every passive\n"
-      "# joint free. Run it with underact simulate (or underact uarm); identify from its log.\n"
+      "# joint free. Run it with underact simulate (or underact uarm); identify from its log.\n{}"
       "name: excite-{}\n"
-      "robot: {}\n"
+      "robot: {}\n{}"
       "duration_s: {}\n"
       "control_period_s: 0.001\n"
       "initial_deg: [{}]\n"
@@ -86,7 +87,14 @@ std::string scenario_yaml(const description::RobotSpec& spec, const ExciteReques
       "controller:\n"
       "  type: trajectory\n"
       "  reference:\n",
-      spec.name, e.condition, in.seed, spec.name, robot, in.duration, numbers(q0), numbers(qd0));
+      spec.name, e.condition, in.seed,
+      in.gravity.empty()
+          ? ""
+          : fmt::format("# Under this gravity, not the spec's: identify with --gravity {}.\n",
+                        fmt::join(in.gravity, ",")),
+      spec.name, robot,
+      in.gravity.empty() ? "" : fmt::format("gravity: [{}]\n", fmt::join(in.gravity, ", ")),
+      in.duration, numbers(q0), numbers(qd0));
   for (int k = 0; k < static_cast<int>(act.size()); ++k) {
     const int i = act[k];
     s += fmt::format(
@@ -187,10 +195,16 @@ ExciteResult excite(const description::RobotSpec& spec, const ExciteRequest& req
   if (spec.actuated_count() == 0)
     throw ExciteRequestError(fmt::format("excite: robot '{}' has no actuated joint", spec.name));
   ExciteResult res;
-  res.options = excitation_options(request, spec, style);
-  std::unique_ptr<model::ArmModel> model = model::make_model(spec, model::Params::from_spec(spec));
+  description::RobotSpec run;  // the arm as the run will play: under the request's gravity
+  try {
+    run = spec_under_gravity(spec, request.gravity);
+  } catch (const std::invalid_argument& e) {
+    throw ExciteRequestError(fmt::format("{}: {}", option_name("gravity", style), e.what()));
+  }
+  res.options = excitation_options(request, run, style);
+  std::unique_ptr<model::ArmModel> model = model::make_model(run, model::Params::from_spec(run));
   if (!model->has_regressor())
-    model = model::make_numeric_model(spec, model::Params::from_spec(spec));
+    model = model::make_numeric_model(run, model::Params::from_spec(run));
   res.backend = model->backend();
   const auto start = std::chrono::steady_clock::now();
   res.excitation = optimise_excitation(*model, res.options);

@@ -35,6 +35,9 @@ struct ExciteRequest {
   double range_deg = 90.0;          ///< half the range of an actuated joint without limits
   std::vector<double> initial_deg;  ///< n or empty: the actuated series' offsets, the passive start
   double kp = 400.0, kd = 40.0;     ///< the tracking gains of the scenario's controller
+  /// The gravity the run will play under, m/s² in the base frame (2 values planar, 3 spatial):
+  /// the optimisation's and the scenario's `gravity:`; empty: the spec's.
+  std::vector<double> gravity;
 };
 
 /// A request that cannot be run: an option out of range, or no run within the limits. what()
@@ -62,10 +65,10 @@ struct ExciteResult {
   std::string scenario;
 };
 
-/// Optimises the exciting run of `spec` for `request` (on the spec's own model: generated
-/// where it has the regressor, else numeric) and writes its scenario's text for a file at
-/// `scenario_path` (its folder anchors `robot:`; empty: the current folder). Throws
-/// ExciteRequestError for a bad request, a robot without an actuated joint, or when no run
+/// Optimises the exciting run of `spec` for `request` (on the spec's own model under the
+/// request's gravity: generated where it has the regressor, else numeric) and writes its scenario's
+/// text for a file at `scenario_path` (its folder anchors `robot:`; empty: the current folder).
+/// Throws ExciteRequestError for a bad request, a robot without an actuated joint, or when no run
 /// within the limits is found (naming the joint and the limit the best run exceeds most).
 ExciteResult excite(const description::RobotSpec& spec, const ExciteRequest& request,
                     OptionStyle style, const std::string& scenario_path);

@@ -33,6 +33,21 @@ def test_excite_writes_the_commands_scenario(source_dir, tmp_path):
     assert underact.simulate(out).summary["controller"] == "trajectory"
 
 
+def test_excite_under_another_gravity_plays_under_it(source_dir, tmp_path):
+    # The U-ARM lies horizontal: the run is optimised and written under gravity 0, 0, and the
+    # command with --gravity writes the same file.
+    robot = source_dir / "robots/uarm2.yaml"
+    out = tmp_path / "excite.yaml"
+    run = underact.excite(robot, out=out, gravity=[0, 0], **OPTIONS)
+    assert "\ngravity: [0, 0]\n" in run["scenario"]
+    cli = tmp_path / "cli.yaml"
+    r = run_underact("excite", "--robot", robot, "--out", cli, "--gravity", "0,0", *FLAGS)
+    assert r.returncode == 0, r.stderr
+    assert cli.read_text() == run["scenario"]
+    with pytest.raises(ValueError, match="^gravity: expected 2 values for the planar arm"):
+        underact.excite(robot, gravity=[0, 0, -9.81], **OPTIONS)
+
+
 def test_excite_without_out_writes_nothing(source_dir, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     run = underact.excite(source_dir / "robots/uarm2.yaml", **OPTIONS)

@@ -87,6 +87,22 @@ TEST_CASE("the scenario of an exciting run: the same for the same request, robot
   CHECK(a.scenario.find("  type: trajectory\n") != std::string::npos);
   CHECK(a.scenario.find("  gains: {kp: 400, kd: 40, ki: 0}\n") != std::string::npos);
   CHECK(excite(spec, r, OptionStyle::flag, at).scenario == a.scenario);
+  // Under another gravity (the U-ARM lies horizontal): optimised under it, and the scenario
+  // plays under it; a wrong count is named in the caller's style.
+  ExciteRequest flat = r;
+  flat.gravity = {0, 0};
+  const ExciteResult h = excite(spec, flat, OptionStyle::flag, at);
+  CHECK(h.excitation.feasible());
+  CHECK(h.excitation.condition != a.excitation.condition);
+  CHECK(h.scenario.find("robot: ../robots/uarm2.yaml\ngravity: [0, 0]\n") != std::string::npos);
+  CHECK(h.scenario.find("\n# Under this gravity, not the spec's: identify with --gravity 0,0.\n") !=
+        std::string::npos);
+  CHECK(a.scenario.find("gravity") == std::string::npos);
+  flat.gravity = {0, 0, -9.81};
+  CHECK_THROWS_WITH(excite(spec, flat, OptionStyle::keyword, at),
+                    "gravity: expected 2 values for the planar arm 'uarm2', got 3");
+  CHECK_THROWS_WITH(excite(spec, flat, OptionStyle::flag, at),
+                    "--gravity: expected 2 values for the planar arm 'uarm2', got 3");
   // No run within a torque no run can keep: the advice names the keywords.
   r.max_torque = 0.01;
   std::string error = "no error";
