@@ -18,6 +18,12 @@ const char* task_coordinate_name(int c, bool spatial) {
   return (c >= 0 && c < 3) ? planar[c] : "?";
 }
 
+int RobotSpec::find_joint(std::string_view name) const {
+  for (int i = 0; i < dof(); ++i)
+    if (joints[static_cast<std::size_t>(i)].name == name) return i;
+  return -1;
+}
+
 int RobotSpec::actuated_count() const {
   return static_cast<int>(
       std::count_if(joints.begin(), joints.end(), [](const JointSpec& j) { return j.actuated; }));
@@ -231,8 +237,7 @@ JointSpec read_joint(const Node& n, bool spatial) {
 
 int joint_index(const RobotSpec& spec, const Node& n) {
   const std::string name = n.as_string();
-  for (int i = 0; i < spec.dof(); ++i)
-    if (spec.joints[i].name == name) return i;
+  if (const int i = spec.find_joint(name); i >= 0) return i;
   n.fail(fmt::format("'{}' is not a joint of this robot", name));
 }
 

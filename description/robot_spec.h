@@ -7,6 +7,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "description/yaml_node.h"
@@ -116,6 +117,8 @@ struct RobotSpec {
   std::vector<int> actuated_joints() const;
   /// Indices of the passive joints (q_p of eq. (2)), in spec order.
   std::vector<int> passive_joints() const;
+  /// The index of the joint called `name`, or -1.
+  int find_joint(std::string_view name) const;
   /// q_d of eq. (5): the actuated joints not in q_c, in spec order (p of them).
   std::vector<int> driving_joints() const;
   bool has_cartesian() const { return !cartesian.empty(); }

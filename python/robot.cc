@@ -264,12 +264,9 @@ std::vector<int> braked_joints(const Robot& r, const py::iterable& braked) {
   std::vector<int> joints;
   for (const py::handle& h : braked) {
     int found = -1;
-    for (int i = 0; i < r.n(); ++i) {
-      const bool by_name =
-          py::isinstance<py::str>(h) && h.cast<std::string>() == r.spec().joints[i].name;
-      const bool by_index = py::isinstance<py::int_>(h) && h.cast<long>() == i;
-      if (by_name || by_index) found = i;
-    }
+    if (py::isinstance<py::str>(h)) found = r.spec().find_joint(h.cast<std::string>());
+    if (py::isinstance<py::int_>(h) && h.cast<long>() >= 0 && h.cast<long>() < r.n())
+      found = static_cast<int>(h.cast<long>());
     if (found < 0)
       throw py::value_error(
           fmt::format("braked: {} is no joint of robot '{}' (a name, or an "

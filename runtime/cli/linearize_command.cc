@@ -22,9 +22,9 @@ std::vector<int> parse_braked(const description::RobotSpec& spec, const std::str
     std::size_t end = text.find(',', start);
     if (end == std::string::npos) end = text.size();
     const std::string item = text.substr(start, end - start);
-    int found = -1;
-    for (int i = 0; i < spec.dof(); ++i)
-      if (spec.joints[i].name == item || std::to_string(i + 1) == item) found = i;
+    int found = spec.find_joint(item);
+    for (int i = 0; i < spec.dof() && found < 0; ++i)
+      if (std::to_string(i + 1) == item) found = i;
     if (found < 0)
       throw UsageError(
           fmt::format("--braked: '{}' is no joint of robot '{}' (a name or a number "

@@ -76,6 +76,14 @@ TEST_CASE("the repository's robots load", "[spec]") {
   CHECK(a.cartesian == std::vector<int>{0, 1});
 }
 
+TEST_CASE("a joint is found by its name", "[spec]") {
+  const RobotSpec a =
+      underact::description::load_robot_spec(UNDERACT_SOURCE_DIR "/robots/arm3.yaml");
+  for (int i = 0; i < a.dof(); ++i) CHECK(a.find_joint(a.joints[i].name) == i);
+  CHECK(a.find_joint("no such joint") == -1);
+  CHECK(a.find_joint("") == -1);
+}
+
 TEST_CASE("unknown keys are errors at the key", "[spec][errors]") {
   CHECK(spec_error_of(
             replaced(kValid, "    actuated: false", "    actuated: false\n    brake: yes")) ==
