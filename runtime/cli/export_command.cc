@@ -1,7 +1,6 @@
 #include "runtime/cli/export_command.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <filesystem>
 
@@ -9,6 +8,7 @@
 #include "description/rigid_body.h"
 #include "description/robot_description.h"
 #include "runtime/cli/cli_error.h"
+#include "runtime/cli/out_dir.h"
 #include "runtime/io/write_file.h"
 
 namespace underact::cli {
@@ -19,24 +19,6 @@ namespace {
 
 // MuJoCo refuses a moving body whose mass or inertia is below its mjMINVAL (1e-15).
 constexpr double kMujocoMinimum = 1e-15;
-
-// FILE must be a file (or nothing yet) in an existing, writable folder.
-void check_out_file(const std::string& path, const char* flag) {
-  if (path.empty()) throw UsageError(fmt::format("{}: empty path", flag));
-  std::error_code ec;
-  const fs::path file = fs::absolute(path).lexically_normal();
-  if (!file.has_filename() || fs::is_directory(file, ec))
-    throw UsageError(fmt::format("{}: '{}' is a folder, not a file", flag, path));
-  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
-    throw UsageError(fmt::format("{}: '{}' exists and is not a regular file", flag, path));
-  const fs::path dir = file.parent_path();
-  if (!fs::is_directory(dir, ec))
-    throw UsageError(
-        fmt::format("{}: '{}': the folder '{}' does not exist", flag, path, dir.string()));
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw UsageError(
-        fmt::format("{}: '{}': the folder '{}' is not writable", flag, path, dir.string()));
-}
 
 }  // namespace
 

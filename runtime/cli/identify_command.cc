@@ -1,7 +1,6 @@
 #include "runtime/cli/identify_command.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -11,6 +10,7 @@
 
 #include "description/robot_description.h"
 #include "runtime/cli/cli_error.h"
+#include "runtime/cli/out_dir.h"
 #include "runtime/cli/sweep_command.h"
 #include "runtime/ident/consistent_parameters.h"
 #include "runtime/ident/identification.h"
@@ -115,21 +115,10 @@ bool is_yaml_spec(const description::RobotSpec& spec) {
 
 // --figure's file: a .png (the pngcairo terminal) in a writable folder, not a folder itself.
 void check_figure(const std::string& figure) {
-  namespace fs = std::filesystem;
-  const fs::path png(figure);
-  if (png.extension() != ".png")
+  if (std::filesystem::path(figure).extension() != ".png")
     throw UsageError(
         fmt::format("--figure: '{}' is not a .png file (the figure is drawn as PNG)", figure));
-  const fs::path dir = png.parent_path().empty() ? fs::path(".") : png.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw UsageError(
-        fmt::format("--figure: '{}': its folder '{}' does not exist", figure, dir.string()));
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw UsageError(
-        fmt::format("--figure: '{}': its folder '{}' is not writable", figure, dir.string()));
-  if (fs::is_directory(png, ec))
-    throw UsageError(fmt::format("--figure: '{}' is a folder", figure));
+  check_out_file(figure, "--figure");
 }
 
 // --truth's robot: a description of the spec's joints (names, actuated and passive alike).

@@ -13,4 +13,8 @@ namespace underact::cli {
 /// default). Returns the folder as an absolute, normal path. Creates nothing.
 std::filesystem::path check_out_dir(const std::string& out, std::string_view what);
 
+/// `path` must be a file (or nothing yet) in an existing, writable folder. Throws UsageError
+/// `WHAT: 'PATH' REASON` otherwise (`what`: the flag). Creates nothing.
+void check_out_file(const std::string& path, std::string_view what);
+
 }  // namespace underact::cli

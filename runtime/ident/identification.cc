@@ -51,6 +51,7 @@ LogSamples log_samples(const io::CsvTable& log, const description::RobotSpec& sp
   const int t_col = log_column(log, "t", true);
   std::vector<int> q_col(n), qd_col(n, -1), tau_col(n, -1), brake_col(n, -1);
   bool all_qd = true;
+  bool applied = false;  // the actuators' torques (applied_), held over the period before a row
   for (int i = 0; i < n; ++i) {
     const auto& j = spec.joints[i];
     q_col[i] = log_column(log, j.name, true);
@@ -58,6 +59,7 @@ LogSamples log_samples(const io::CsvTable& log, const description::RobotSpec& sp
     all_qd = all_qd && qd_col[i] >= 0;
     if (j.actuated) {
       tau_col[i] = log_column(log, "applied_" + j.name, false);
+      applied = applied || tau_col[i] >= 0;
       if (tau_col[i] < 0) tau_col[i] = log_column(log, "tau_" + j.name, true);
     } else {
       brake_col[i] = log_column(log, "brake_" + j.name, false);
@@ -103,11 +105,6 @@ LogSamples log_samples(const io::CsvTable& log, const description::RobotSpec& sp
   }
   starts.push_back(rows);
   // A row's torque is the one held over the period after it: applied_ is the next row's.
-  bool applied = false;
-  for (int i = 0; i < n; ++i)
-    applied =
-        applied || (tau_col[i] >= 0 &&
-                    log.columns[static_cast<std::size_t>(tau_col[i])].rfind("applied_", 0) == 0);
   std::vector<std::size_t> kept;  // the log's rows the samples are, piece by piece
   s.pieces.clear();
   for (std::size_t p = 0; p + 1 < starts.size(); ++p) {
@@ -116,7 +113,6 @@ LogSamples log_samples(const io::CsvTable& log, const description::RobotSpec& sp
     s.pieces.push_back(static_cast<Eigen::Index>(kept.size()));
     for (std::size_t k = starts[p]; k < end; ++k) kept.push_back(k);
   }
-  s.t0 = log.at(0, t_col);
   s.dt = dt;
   const Eigen::Index m = static_cast<Eigen::Index>(kept.size());
   s.t.resize(m);

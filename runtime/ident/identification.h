@@ -29,7 +29,6 @@ class IdentificationError : public std::runtime_error {
 /// One log's samples, in the spec's joint order.
 struct LogSamples {
   std::string file;
-  double t0 = 0;      ///< the first sample's time, s
   double dt = 0;      ///< the sample period, s
   Eigen::VectorXd t;  ///< samples: each sample's time, s
   /// The first sample of each uniform piece, from 0: a log of `underact uarm` on the real clock
